@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(tactus VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Floating point must be reproducible: no fused multiply-add contraction, no fast-math.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+
+option(TACTUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TACTUS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The profile names the build in trace headers and golden digests.
+set(TACTUS_PROFILE "${CMAKE_BUILD_TYPE}")
+if(TACTUS_SANITIZE)
+  set(TACTUS_PROFILE "${TACTUS_PROFILE}-sanitize")
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+
+add_subdirectory(components)
+add_subdirectory(tools/tactus)
+
+option(TACTUS_TESTS "Build the test suite" ON)
+if(TACTUS_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+option(TACTUS_BENCH "Build the benchmarks" ON)
+if(TACTUS_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/bench)
+endif()

@@ -1,0 +1,5 @@
+add_subdirectory(kernel)
+add_subdirectory(signal)
+
+add_library(tactus_components STATIC register_all.cpp)
+target_link_libraries(tactus_components PUBLIC tactus_kernel tactus_signal)

@@ -1,0 +1,110 @@
+// The component: the unit every element of tactus is built from.
+//
+// A component declares, in its constructor, its ports (members of type Input<T>/Output<T>),
+// its parameters (through Config), its random streams, optionally a default rate, and its
+// feedthrough: which inputs each output depends on within one instant (default: all). The
+// kernel then calls, at each of the component's activations:
+//
+//   evaluate(ctx)  compute outputs from inputs and state; do not change state
+//   update(ctx)    advance state from inputs (direct inputs show this instant's values)
+//   -- the kernel commits every output of the instant at once, then runs observers --
+//   emit(ctx)      side effects (hardware writes), after the commit; never changes outputs
+//
+// plus initialize(ctx) once before the first instant, and save/load of the full state for
+// checkpoints. Observers (set_observer) have only inputs, see committed values, and run after
+// the commit; they never drive the simulation.
+#pragma once
+
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kernel/config.h"
+#include "kernel/port.h"
+#include "kernel/rng.h"
+#include "kernel/time.h"
+
+namespace tactus {
+
+// Something that happened, for the summary, the digest and `expect: event` assertions.
+struct Event {
+  Time t;
+  std::string source;  // instance name
+  std::string type;
+  std::vector<Field> values;
+};
+
+// What a component sees of the run during a call.
+class Context {
+ public:
+  Time now() const { return now_; }
+  // This component's activation index k (its k-th activation is at rate.activation(k)).
+  int64_t activation() const { return k_; }
+  void event(std::string type, std::vector<Field> values = {}) {
+    events_->push_back({now_, *source_, std::move(type), std::move(values)});
+  }
+
+ private:
+  friend class Executor;
+  Time now_{};
+  int64_t k_ = 0;
+  const std::string* source_ = nullptr;
+  std::vector<Event>* events_ = nullptr;
+};
+
+class Component {
+ public:
+  explicit Component(Config& cfg);
+  virtual ~Component();
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  const std::string& name() const { return name_; }
+  const std::vector<InputBase*>& inputs() const { return inputs_; }
+  const std::vector<OutputBase*>& outputs() const { return outputs_; }
+  const InputBase* find_input(std::string_view name) const;
+  const OutputBase* find_output(std::string_view name) const;
+  const std::optional<Rate>& default_rate() const { return default_rate_; }
+  bool is_observer() const { return observer_; }
+  // True if output `y` depends on input `u` within one instant.
+  bool feeds(const OutputBase& y, const InputBase& u) const;
+  // True if any output depends on input `u` within one instant.
+  bool feeds_any(const InputBase& u) const;
+  const std::vector<std::unique_ptr<Rng>>& rngs() const { return rngs_; }
+
+  virtual void initialize(Context&) {}
+  virtual void evaluate(Context&) {}
+  virtual void update(Context&) {}
+  virtual void emit(Context&) {}
+  // Full state beyond ports and random streams (the kernel saves those itself).
+  virtual void save(ByteWriter&) const {}
+  virtual void load(ByteReader&) {}
+
+ protected:
+  Rng& make_rng(std::string_view stream);
+  void set_default_rate(Rate r) { default_rate_ = r; }
+  void set_observer() { observer_ = true; }
+  // Output `y` depends on exactly `from` within one instant.
+  void set_feedthrough(const OutputBase& y, std::initializer_list<const InputBase*> from);
+  // No output depends on any input within one instant (outputs come from state alone).
+  void set_no_feedthrough();
+
+ private:
+  friend class OutputBase;
+  friend class InputBase;
+  void add_port(InputBase* p);
+  void add_port(OutputBase* p);
+  std::string name_;
+  uint64_t seed_;
+  std::vector<InputBase*> inputs_;
+  std::vector<OutputBase*> outputs_;
+  // feedthrough_[y]: the input indices output y depends on; no entry means "all inputs".
+  std::vector<std::optional<std::vector<int>>> feedthrough_;
+  std::optional<Rate> default_rate_;
+  bool observer_ = false;
+  std::vector<std::unique_ptr<Rng>> rngs_;
+};
+
+}  // namespace tactus

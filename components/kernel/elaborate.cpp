@@ -1,0 +1,365 @@
+#include "kernel/elaborate.h"
+
+#include <algorithm>
+#include <set>
+
+#include "kernel/yaml_util.h"
+
+namespace tactus {
+namespace {
+
+std::string describe(const PortBase& p) {
+  std::string s = p.type().name;
+  if (!p.spec().unit.empty()) s += ", " + p.spec().unit;
+  if (!p.spec().frame.empty()) s += ", frame " + p.spec().frame;
+  return s;
+}
+
+std::string port_list(const std::vector<const PortBase*>& ports) {
+  std::string s;
+  for (const auto* p : ports) s += (s.empty() ? "" : ", ") + p->name();
+  return s.empty() ? "(none)" : s;
+}
+
+// True if the schema holds a variable-length list ("[T]"), whose fields vary with the value.
+bool has_list(const std::string& schema) {
+  for (size_t i = 0; i + 1 < schema.size(); ++i)
+    if (schema[i] == '[' && !std::isdigit(static_cast<unsigned char>(schema[i + 1]))) return true;
+  return false;
+}
+
+template <class P>
+std::vector<const PortBase*> as_bases(const std::vector<P*>& v) {
+  return {v.begin(), v.end()};
+}
+
+class Elaborator {
+ public:
+  Elaborator(System& sys, const Registry& reg) : sys_(sys), reg_(reg), f_(sys.schedule.file) {}
+
+  void run() {
+    for (auto& spec : sys_.schedule.instances) instantiate(spec);
+    for (const auto& c : sys_.schedule.connections) connect(c);
+    for (size_t i = 0; i < sys_.instances.size(); ++i) bind_unconnected(i);
+    for (const auto& st : sys_.schedule.timeline) stimulus(st);
+    std::stable_sort(sys_.timeline.begin(), sys_.timeline.end(),
+                     [](const Stimulus& a, const Stimulus& b) { return a.at < b.at; });
+    order();
+    trace();
+    for (const auto& e : sys_.schedule.expects) check_expect(e);
+  }
+
+ private:
+  Instance& inst(const PortRef& r) {
+    const int i = sys_.find(r.instance);
+    if (i < 0)
+      throw SpecError(r.loc, "unknown instance '" + r.instance + "' in '" + r.str() +
+                                 "'; instances are: " + instance_names());
+    return sys_.instances[static_cast<size_t>(i)];
+  }
+
+  std::string instance_names() const {
+    std::string s;
+    for (const auto& i : sys_.instances) s += (s.empty() ? "" : ", ") + i.name;
+    return s;
+  }
+
+  const OutputBase& output(const PortRef& r) {
+    Instance& i = inst(r);
+    if (const auto* o = i.component->find_output(r.port)) return *o;
+    const bool is_input = i.component->find_input(r.port) != nullptr;
+    throw SpecError(r.loc, "'" + r.str() + "' is not an output of '" + i.name + "' (" + i.impl +
+                               ")" + (is_input ? "; it is an input" : "") + "; outputs are: " +
+                               port_list(as_bases(i.component->outputs())));
+  }
+
+  InputBase& input(const PortRef& r) {
+    Instance& i = inst(r);
+    for (auto* in : i.component->inputs())
+      if (in->name() == r.port) return *in;
+    const bool is_output = i.component->find_output(r.port) != nullptr;
+    throw SpecError(r.loc, "'" + r.str() + "' is not an input of '" + i.name + "' (" + i.impl +
+                               ")" + (is_output ? "; it is an output" : "") + "; inputs are: " +
+                               port_list(as_bases(i.component->inputs())));
+  }
+
+  void instantiate(InstanceSpec& spec) {
+    const Implementation* impl = reg_.find(spec.impl);
+    if (!impl)
+      throw SpecError(spec.impl_loc, "instance '" + spec.name + "': unknown implementation '" +
+                                         spec.impl + "'; " + reg_.suggest(spec.impl));
+    const SourceLoc params_loc = spec.params ? loc_of(f_, spec.params) : spec.loc;
+    Config cfg(spec.name, sys_.schedule.seed, spec.params ? &spec.params : nullptr, params_loc,
+               sys_.schedule.base_dir, reg_);
+    Instance in;
+    in.name = spec.name;
+    in.impl = spec.impl;
+    in.loc = spec.loc;
+    in.component = impl->make(cfg);
+    cfg.check_all_used(spec.impl);
+    Component& c = *in.component;
+    if (spec.rate) {
+      in.rate = *spec.rate;
+    } else if (c.default_rate()) {
+      in.rate = *c.default_rate();
+    } else {
+      throw SpecError(spec.loc, "instance '" + spec.name + "' (" + spec.impl +
+                                    ") has no rate; add e.g. `rate: 100 Hz`");
+    }
+    if (c.is_observer() && !c.outputs().empty())
+      throw SpecError(spec.loc, "implementation '" + spec.impl +
+                                    "' is an observer with outputs; observers only read");
+    for (const auto& [port, value] : spec.defaults) {
+      InputBase* target = nullptr;
+      for (auto* i : c.inputs())
+        if (i->name() == port) target = i;
+      if (!target)
+        throw SpecError(loc_of(f_, value), "instance '" + spec.name + "': defaults: '" + port +
+                                               "' is not an input; inputs are: " +
+                                               port_list(as_bases(c.inputs())));
+      assign_value(*target, value);
+      scheduled_default_.insert(target);
+    }
+    if (!spec.journal.empty()) in.journal = sys_.schedule.resolve(spec.journal);
+    sys_.instances.push_back(std::move(in));
+  }
+
+  void assign_value(InputBase& target, const YAML::Node& value) {
+    const std::vector<double> nums = yaml_numbers(f_, value);
+    if (!target.type().assign(target.default_value(), nums))
+      throw SpecError(loc_of(f_, value),
+                      "value for " + target.owner().name() + "." + target.name() +
+                          ": expected numbers laid out as " + target.type().schema + " (" +
+                          target.type().name + "), got " + std::to_string(nums.size()) +
+                          " number(s)");
+  }
+
+  void connect(const ConnectionSpec& c) {
+    const OutputBase& from = output(c.from);
+    InputBase& to = input(c.to);
+    for (const auto& prev : sys_.connections)
+      if (prev.to == &to)
+        throw SpecError(c.loc, "input '" + c.to.str() + "' already has a source: " +
+                                   prev.from->owner().name() + "." + prev.from->name() + " (at " +
+                                   prev.loc.str() +
+                                   "); an input reads exactly one source — remove one "
+                                   "connection, or add a component that combines them");
+    if (scheduled_default_.count(&to))
+      throw SpecError(c.loc, "input '" + c.to.str() +
+                                 "' is connected and also has a schedule default; remove one");
+    const auto& fs = from.spec();
+    const auto& ts = to.spec();
+    if (from.type().name != to.type().name)
+      throw SpecError(c.loc, "type mismatch: " + c.from.str() + " is " + from.type().name +
+                                 " but " + c.to.str() + " is " + to.type().name +
+                                 "; connected ports must have the same type");
+    if (fs.unit != ts.unit)
+      throw SpecError(c.loc, "unit mismatch: " + c.from.str() + " is in '" + fs.unit + "' but " +
+                                 c.to.str() + " expects '" + ts.unit +
+                                 "'; units must match exactly — insert a conversion component");
+    if (fs.frame != ts.frame)
+      throw SpecError(c.loc, "frame mismatch: " + c.from.str() + " is expressed in frame '" +
+                                 fs.frame + "' but " + c.to.str() + " expects frame '" + ts.frame +
+                                 "'; insert a component that changes the frame");
+    const bool observer = to.owner().is_observer();
+    to.bind((c.delayed || observer) ? from.committed() : from.next());
+    sys_.connections.push_back({&from, &to, c.delayed, c.loc});
+  }
+
+  void bind_unconnected(size_t index) {
+    Instance& in = sys_.instances[index];
+    for (auto* i : in.component->inputs()) {
+      if (i->source()) continue;
+      if (!i->has_default() && !scheduled_default_.count(i))
+        throw SpecError(in.loc, "input '" + in.name + "." + i->name() + "' (" + describe(*i) +
+                                    ") has no source; connect it (connections: - SOURCE.OUT -> " +
+                                    in.name + "." + i->name() +
+                                    ") or give it a default (defaults: {" + i->name() + ": ...})");
+      i->bind_default();
+    }
+  }
+
+  void stimulus(const StimulusSpec& st) {
+    InputBase& target = input(st.target);
+    for (const auto& c : sys_.connections)
+      if (c.to == &target)
+        throw SpecError(st.loc, "timeline: input '" + st.target.str() +
+                                    "' is connected; a timeline sets only unconnected inputs");
+    if (st.at.ns >= sys_.schedule.duration.ns)
+      throw SpecError(st.loc, "timeline: entry at " + format_time(st.at) +
+                                  " is not before the end of the run (" +
+                                  format_duration(sys_.schedule.duration) + ")");
+    ErasedValue tmp(target.type());
+    const std::vector<double> nums = yaml_numbers(f_, st.value);
+    if (!target.type().assign(tmp.get(), nums))
+      throw SpecError(loc_of(f_, st.value), "timeline value for " + st.target.str() +
+                                                ": expected numbers laid out as " +
+                                                target.type().schema);
+    Stimulus s{st.at, &target, {}, st.loc};
+    ByteWriter w(s.value);
+    target.type().encode(tmp.get(), w);
+    sys_.timeline.push_back(std::move(s));
+  }
+
+  // Component-level dependency edges: a direct connection into an input that feeds an output.
+  struct Edge {
+    int from, to;
+    const Connection* conn;
+  };
+
+  void order() {
+    const int n = static_cast<int>(sys_.instances.size());
+    std::vector<Edge> edges;
+    auto idx = [&](const Component& c) { return sys_.find(c.name()); };
+    for (const auto& c : sys_.connections) {
+      const Component& target = c.to->owner();
+      if (c.delayed || target.is_observer() || !target.feeds_any(*c.to)) continue;
+      edges.push_back({idx(c.from->owner()), idx(target), &c});
+    }
+    std::vector<int> indegree(static_cast<size_t>(n), 0);
+    for (const auto& e : edges) ++indegree[static_cast<size_t>(e.to)];
+    std::set<int> ready;  // declaration order breaks ties
+    for (int i = 0; i < n; ++i)
+      if (indegree[static_cast<size_t>(i)] == 0 && !is_observer(i)) ready.insert(i);
+    std::vector<bool> placed(static_cast<size_t>(n), false);
+    while (!ready.empty()) {
+      const int i = *ready.begin();
+      ready.erase(ready.begin());
+      placed[static_cast<size_t>(i)] = true;
+      sys_.order.push_back(i);
+      for (const auto& e : edges)
+        if (e.from == i && --indegree[static_cast<size_t>(e.to)] == 0) ready.insert(e.to);
+    }
+    for (int i = 0; i < n; ++i)
+      if (!placed[static_cast<size_t>(i)] && !is_observer(i)) report_loop(edges, placed, i);
+    for (int i = 0; i < n; ++i)
+      if (is_observer(i)) sys_.order.push_back(i);
+  }
+
+  bool is_observer(int i) const {
+    return sys_.instances[static_cast<size_t>(i)].component->is_observer();
+  }
+
+  // Some component could not be placed: walk back along unplaced edges until a node repeats.
+  [[noreturn]] void report_loop(const std::vector<Edge>& edges, const std::vector<bool>& placed,
+                                int start) {
+    // Every unplaced node has an unplaced predecessor; follow predecessors from `start`.
+    std::vector<const Edge*> path;
+    std::vector<int> seen_at(placed.size(), -1);
+    int node = start;
+    while (seen_at[static_cast<size_t>(node)] < 0) {
+      seen_at[static_cast<size_t>(node)] = static_cast<int>(path.size());
+      const Edge* in = nullptr;
+      for (const auto& e : edges)
+        if (e.to == node && !placed[static_cast<size_t>(e.from)]) {
+          in = &e;
+          break;
+        }
+      path.push_back(in);
+      node = in->from;
+    }
+    // path[k] enters the k-th node visited; the cycle is path[seen_at[node]..] reversed.
+    std::vector<const Edge*> cycle(path.begin() + seen_at[static_cast<size_t>(node)], path.end());
+    std::reverse(cycle.begin(), cycle.end());
+    // Start the message at the connection declared first, so it does not depend on the walk.
+    const auto first = std::min_element(cycle.begin(), cycle.end(), [](auto* a, auto* b) {
+      return a->conn < b->conn;
+    });
+    std::rotate(cycle.begin(), first, cycle.end());
+    std::string hops;
+    for (const Edge* e : cycle) {
+      const Connection& c = *e->conn;
+      hops += c.from->owner().name() + "." + c.from->name() + " -> " + c.to->owner().name() +
+              "." + c.to->name() + " (line " + std::to_string(c.loc.line) + "), ";
+    }
+    const Connection& c0 = *cycle.front()->conn;
+    hops += "back to " + c0.from->owner().name() + "." + c0.from->name();
+    throw SpecError(c0.loc,
+                    "algebraic loop: " + hops +
+                        ". Every hop is a direct connection into an input that the target's "
+                        "outputs depend on within the same instant, so no evaluation order "
+                        "exists. Fix: mark one of these connections `delayed: true` (it then "
+                        "reads the value committed at the previous instant), or narrow the "
+                        "feedthrough of a component whose outputs do not depend on that input");
+  }
+
+  void trace() {
+    if (sys_.schedule.trace.ports.empty()) {
+      for (const auto& in : sys_.instances)
+        for (const auto* o : in.component->outputs()) sys_.traced.push_back(o);
+      return;
+    }
+    for (const auto& r : sys_.schedule.trace.ports) sys_.traced.push_back(&output(r));
+  }
+
+  void check_expect(const ExpectSpec& e) {
+    const Time end{sys_.schedule.duration.ns};
+    if (e.kind == ExpectSpec::kEvent) {
+      if (!e.source.empty() && sys_.find(e.source) < 0)
+        throw SpecError(e.loc, "expectation '" + e.name + "': unknown source instance '" +
+                                   e.source + "'; instances are: " + instance_names());
+    } else {
+      const OutputBase& o = output(e.port);
+      if (!has_list(o.type().schema)) {  // fixed layout: the field names are known now
+        std::vector<Field> fields;
+        o.type().flatten(o.committed(), fields);
+        std::string names;
+        bool found = false;
+        for (const auto& f : fields) {
+          found = found || f.name == e.field;
+          names += (names.empty() ? "" : ", ") + (f.name.empty() ? "\"\"" : f.name);
+        }
+        if (!found)
+          throw SpecError(e.loc, "expectation '" + e.name + "': " + e.port.str() + " (" +
+                                     o.type().name + ") has no field '" + e.field +
+                                     "'; fields are: " + names);
+      }
+    }
+    if (e.kind == ExpectSpec::kValueAt && e.at >= end)
+      throw SpecError(e.loc, "expectation '" + e.name + "' at " + format_time(e.at) +
+                                 " is not before the end of the run (" +
+                                 format_duration(sys_.schedule.duration) + ")");
+    if (e.windowed && e.from >= end)
+      throw SpecError(e.loc, "expectation '" + e.name + "': its window starts at or after the "
+                                 "end of the run (" + format_duration(sys_.schedule.duration) +
+                                 ")");
+  }
+
+  System& sys_;
+  const Registry& reg_;
+  const std::string& f_;
+  std::set<const InputBase*> scheduled_default_;
+};
+
+void collect_numbers(const std::string& file, const YAML::Node& n, std::vector<double>& out) {
+  if (n.IsSequence()) {
+    for (const auto& e : n) collect_numbers(file, e, out);
+  } else if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) {
+    out.push_back(n.Scalar() == "true" ? 1.0 : 0.0);
+  } else {
+    out.push_back(yaml_number(file, n, "value"));
+  }
+}
+
+}  // namespace
+
+int System::find(std::string_view instance) const {
+  for (size_t i = 0; i < instances.size(); ++i)
+    if (instances[i].name == instance) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<double> yaml_numbers(const std::string& file, const YAML::Node& n) {
+  std::vector<double> out;
+  collect_numbers(file, n, out);
+  return out;
+}
+
+System elaborate(Schedule schedule, const Registry& registry) {
+  System sys;
+  sys.schedule = std::move(schedule);
+  Elaborator(sys, registry).run();
+  return sys;
+}
+
+}  // namespace tactus

@@ -1,0 +1,106 @@
+// The executor: runs an elaborated system, one instant at a time, deterministically.
+//
+// The instants are the union of every instance's activation times. At each instant `now`:
+//   1. timeline stimuli due at or before now set their inputs;
+//   2. the instances due now are evaluated in the compiled order, then updated;
+//   3. every output of those instances is committed at once;
+//   4. the committed values are folded into the digests and written to trace and journals;
+//   5. observers due now run (they read committed values);
+//   6. the instances due now emit their side effects; the instant's events are digested;
+//   7. each due instance's activation index k advances; its next time is rate.activation(k).
+// Nothing here reads a clock: pacing and progress belong to RunHooks, which only watch.
+//
+// Digests (xxHash3-64, chained: h = XXH3(bytes, seed = h)): the run digest starts from a hash
+// of the wiring's names, types and rates and folds, per instant, the time and the canonical
+// bytes of every due output, then the instant's events. Each instance has its own digest of
+// its outputs and events. Implementation names are not part of either, so replaying a
+// journal in place of the recorded instance reproduces the digest.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kernel/elaborate.h"
+#include "kernel/expect.h"
+#include "kernel/trace.h"
+
+namespace tactus {
+
+// Watches the run from outside (real-time pacing, progress, Ctrl-C). Must not touch the
+// system. Called before each instant; returning false stops the run before that instant.
+class RunHooks {
+ public:
+  virtual ~RunHooks() = default;
+  virtual bool before_instant(Time now) = 0;
+};
+
+struct ExecOptions {
+  std::string trace_file;  // overrides the schedule's trace.file when not ""
+  std::string profile;     // build profile written into trace headers and checkpoints
+  RunHooks* hooks = nullptr;
+};
+
+class Executor {
+ public:
+  // Opens the trace and journal files; throws SpecError if one cannot be created.
+  Executor(System& sys, ExecOptions opts);
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  // Hooks may be attached late, e.g. after initialisation and checkpoint loading.
+  void set_hooks(RunHooks* hooks) { opts_.hooks = hooks; }
+  // Calls every component's initialize(), in evaluation order.
+  void initialize();
+  // Runs every instant t with reached() <= t < end; false if the hooks stopped it early.
+  bool run_until(Time end);
+  // Time up to which the run has executed (all instants before it are done).
+  Time reached() const { return reached_; }
+  // Writes the footers of trace and journals; call once, after the last run_until.
+  void close_files();
+  // Marks trace and journals as ended by a fault and flushes them.
+  void abort(const std::string& message);
+  // Expectation results; complete only if the run reached the schedule's duration.
+  std::vector<ExpectResult> expectations();
+
+  void save_checkpoint(const std::string& path) const;
+  // Call after initialize(); the run continues from the saved time.
+  void load_checkpoint(const std::string& path);
+
+  uint64_t digest() const { return digest_; }
+  uint64_t instants() const { return instants_; }
+  const std::vector<Event>& events() const { return events_; }
+  uint64_t instance_digest(int instance) const;
+  int64_t activations(int instance) const;
+  std::vector<std::string> output_files() const;
+
+ private:
+  struct Slot;
+  void step(Time now);
+  Time next_instant() const;
+  void record(Time now);
+  void digest_events(size_t first);
+  System& sys_;
+  ExecOptions opts_;
+  std::vector<std::unique_ptr<Slot>> slots_;  // evaluation order
+  std::vector<Slot*> by_instance_;
+  std::vector<Slot*> due_;
+  std::vector<char> due_flags_;  // by instance
+  std::vector<int> trace_index_;  // by global output id: index in the trace, or -1
+  std::unique_ptr<TraceWriter> trace_;
+  std::vector<std::unique_ptr<TraceWriter>> journals_;
+  ExpectChecker checker_;
+  std::vector<uint8_t> rec_;
+  struct Span {
+    uint32_t id, offset, len;
+  };
+  std::vector<Span> spans_;
+  std::vector<Event> events_;
+  size_t next_stimulus_ = 0;
+  Time reached_{};
+  uint64_t digest_ = 0;
+  uint64_t instants_ = 0;
+};
+
+}  // namespace tactus

@@ -1,0 +1,34 @@
+// replay — plays a journal back in place of the instance that recorded it.
+//
+// Ports: exactly the recorded instance's outputs (names, types, units, frames from the
+// journal header); no inputs. Rate: the recorded rate (leave `rate:` out of the schedule).
+// At each activation it delivers the values journaled for that instant; if the journal has no
+// record at this instant, or ends early, the run stops with a RunError naming both times.
+// Parameters: file (the journal). A journal is written by any instance with `journal: FILE`.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "kernel/component.h"
+#include "kernel/trace.h"
+
+namespace tactus {
+
+class Replay final : public Component {
+ public:
+  explicit Replay(Config& cfg);
+  void evaluate(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  void open();
+  std::string file_;
+  std::unique_ptr<TraceReader> reader_;
+  std::vector<std::unique_ptr<ErasedOutput>> outs_;
+  uint64_t consumed_ = 0;  // records delivered so far
+  TraceInstant rec_;
+};
+
+}  // namespace tactus

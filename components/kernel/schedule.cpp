@@ -1,0 +1,316 @@
+#include "kernel/schedule.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <xxhash.h>
+
+#include "kernel/yaml_util.h"
+
+namespace tactus {
+namespace {
+
+class Parser {
+ public:
+  Parser(Schedule& s) : s_(s), f_(s.file) {}
+
+  void parse(const YAML::Node& root) {
+    if (!root.IsMap())
+      fail(root, "a schedule must be a map with keys run, instances, connections, ...; got " +
+                     yaml_kind(root));
+    keys(root, "the schedule",
+         {"tactus", "run", "instances", "connections", "timeline", "trace", "expect"});
+    if (const auto v = root["tactus"]) {
+      if (yaml_integer(f_, v, "tactus (the schedule format version)") != 1)
+        fail(v, "this build reads schedule format version 1; got " + v.Scalar());
+    }
+    run(need(root, "run", "the run settings (duration, seed, pacing)"));
+    const auto insts = need(root, "instances", "the list of component instances");
+    if (!insts.IsSequence()) fail(insts, "instances: expected a list, got " + yaml_kind(insts));
+    for (const auto& n : insts) instance(n);
+    if (const auto c = root["connections"]) list(c, "connections", [&](auto& n) { connection(n); });
+    if (const auto t = root["timeline"]) list(t, "timeline", [&](auto& n) { stimulus(n); });
+    if (const auto t = root["trace"]) trace(t);
+    if (const auto e = root["expect"]) list(e, "expect", [&](auto& n) { expect(n); });
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw SpecError(loc_of(f_, n), what);
+  }
+
+  YAML::Node need(const YAML::Node& map, const char* key, const std::string& what) const {
+    const auto v = map[key];
+    if (!v) fail(map, std::string("missing key '") + key + "' (" + what + ")");
+    return v;
+  }
+
+  void keys(const YAML::Node& map, const std::string& where,
+            std::initializer_list<const char*> allowed) const {
+    if (!map.IsMap()) fail(map, where + ": expected a map, got " + yaml_kind(map));
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string& k = it->first.Scalar();
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || k == a;
+      if (ok) continue;
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(it->first, "unknown key '" + k + "' in " + where + "; expected one of: " + list);
+    }
+  }
+
+  template <class F>
+  void list(const YAML::Node& n, const char* what, F&& each) {
+    if (!n.IsSequence()) fail(n, std::string(what) + ": expected a list, got " + yaml_kind(n));
+    for (const auto& e : n) each(e);
+  }
+
+  Duration duration(const YAML::Node& n, const std::string& what) const {
+    const std::string s = yaml_text(f_, n, what);
+    try {
+      return parse_duration(s);
+    } catch (const std::invalid_argument& e) {
+      fail(n, what + ": " + e.what());
+    }
+  }
+
+  Time time(const YAML::Node& n, const std::string& what) const {
+    const Duration d = duration(n, what);
+    return Time{d.ns};
+  }
+
+  void window(const YAML::Node& n, const std::string& what, Time& from, Time& to) const {
+    if (!n.IsSequence() || n.size() != 2)
+      fail(n, what + ": expected [from, to], e.g. [1 s, 2 s]; got " + yaml_kind(n));
+    from = time(n[0], what);
+    to = time(n[1], what);
+    if (to < from) fail(n, what + ": the window ends before it starts");
+  }
+
+  PortRef port_ref(const YAML::Node& n, const std::string& what) const {
+    return port_ref(yaml_text(f_, n, what), loc_of(f_, n), what);
+  }
+
+  static PortRef port_ref(const std::string& s, const SourceLoc& loc, const std::string& what) {
+    const auto dot = s.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == s.size() ||
+        s.find('.', dot + 1) != std::string::npos)
+      throw SpecError(loc, what + ": expected 'instance.port', got '" + s + "'");
+    return {s.substr(0, dot), s.substr(dot + 1), loc};
+  }
+
+  static bool identifier(const std::string& s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_'))
+      return false;
+    for (char c : s)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+    return true;
+  }
+
+  void run(const YAML::Node& n) {
+    keys(n, "run", {"duration", "seed", "pacing"});
+    s_.duration = duration(need(n, "duration", "how long to simulate, e.g. 10 s"), "run.duration");
+    if (s_.duration.ns <= 0) fail(n["duration"], "run.duration: must be positive");
+    if (const auto v = n["seed"]) {
+      const int64_t seed = yaml_integer(f_, v, "run.seed");
+      if (seed < 0) fail(v, "run.seed: expected a non-negative integer");
+      s_.seed = static_cast<uint64_t>(seed);
+    }
+    if (const auto v = n["pacing"]) {
+      const std::string p = yaml_text(f_, v, "run.pacing");
+      if (p != "fast" && p != "realtime")
+        fail(v, "run.pacing: expected 'fast' or 'realtime', got '" + p + "'");
+      s_.realtime = p == "realtime";
+    }
+  }
+
+  void instance(const YAML::Node& n) {
+    keys(n, "an instance", {"name", "impl", "rate", "offset", "params", "defaults", "journal"});
+    InstanceSpec i;
+    i.loc = loc_of(f_, n);
+    const auto name = need(n, "name", "the instance's name, e.g. filter");
+    i.name = yaml_text(f_, name, "instance name");
+    if (!identifier(i.name))
+      fail(name, "instance name '" + i.name +
+                     "' must be an identifier (letters, digits, '_'; not starting with a digit)");
+    for (const auto& other : s_.instances)
+      if (other.name == i.name)
+        fail(name, "instance '" + i.name + "' is declared twice (first at " + other.loc.str() +
+                       ")");
+    const auto impl = need(n, "impl", "the implementation, e.g. signal.sine; see `tactus list`");
+    i.impl = yaml_text(f_, impl, "instance '" + i.name + "': impl");
+    i.impl_loc = loc_of(f_, impl);
+    Duration offset{};
+    if (const auto v = n["offset"]) {
+      offset = duration(v, "instance '" + i.name + "': offset");
+      if (offset.ns < 0) fail(v, "instance '" + i.name + "': offset must not be negative");
+    }
+    if (const auto v = n["rate"]) {
+      i.rate_loc = loc_of(f_, v);
+      try {
+        i.rate = parse_rate(yaml_text(f_, v, "instance '" + i.name + "': rate"), offset);
+      } catch (const std::invalid_argument& e) {
+        fail(v, "instance '" + i.name + "': rate: " + e.what());
+      }
+    } else if (n["offset"]) {
+      fail(n["offset"], "instance '" + i.name + "': an offset needs a rate");
+    }
+    if (const auto v = n["params"]) {
+      if (!v.IsMap() && !v.IsNull())
+        fail(v, "instance '" + i.name + "': params: expected a map, got " + yaml_kind(v));
+      i.params = v;
+    }
+    if (const auto v = n["defaults"]) {
+      if (!v.IsMap())
+        fail(v, "instance '" + i.name + "': defaults: expected a map of input: value, got " +
+                    yaml_kind(v));
+      for (auto it = v.begin(); it != v.end(); ++it)
+        i.defaults.emplace_back(it->first.Scalar(), it->second);
+    }
+    if (const auto v = n["journal"]) i.journal = yaml_text(f_, v, "instance '" + i.name + "': journal");
+    s_.instances.push_back(std::move(i));
+  }
+
+  void connection(const YAML::Node& n) {
+    ConnectionSpec c;
+    c.loc = loc_of(f_, n);
+    if (n.IsScalar()) {
+      const std::string s = n.Scalar();
+      const auto arrow = s.find("->");
+      if (arrow == std::string::npos)
+        fail(n, "connection: expected 'a.out -> b.in' or a map {from, to, delayed}; got '" + s +
+                    "'");
+      auto trim = [](std::string t) {
+        while (!t.empty() && t.front() == ' ') t.erase(t.begin());
+        while (!t.empty() && t.back() == ' ') t.pop_back();
+        return t;
+      };
+      c.from = port_ref(trim(s.substr(0, arrow)), c.loc, "connection source");
+      c.to = port_ref(trim(s.substr(arrow + 2)), c.loc, "connection target");
+    } else {
+      keys(n, "a connection", {"from", "to", "delayed"});
+      c.from = port_ref(need(n, "from", "the source output, e.g. filter.y"), "connection from");
+      c.to = port_ref(need(n, "to", "the target input, e.g. sink.u"), "connection to");
+      if (const auto d = n["delayed"]) c.delayed = yaml_bool(f_, d, "connection delayed");
+    }
+    s_.connections.push_back(std::move(c));
+  }
+
+  void stimulus(const YAML::Node& n) {
+    keys(n, "a timeline entry", {"at", "set", "value"});
+    StimulusSpec st;
+    st.loc = loc_of(f_, n);
+    st.at = time(need(n, "at", "when, e.g. 2 s"), "timeline at");
+    st.target = port_ref(need(n, "set", "the input to set, e.g. source.amplitude"), "timeline set");
+    st.value = need(n, "value", "the value the input takes from then on");
+    s_.timeline.push_back(std::move(st));
+  }
+
+  void trace(const YAML::Node& n) {
+    keys(n, "trace", {"file", "ports"});
+    if (const auto f = n["file"]) s_.trace.file = yaml_text(f_, f, "trace.file");
+    if (const auto p = n["ports"]) {
+      if (p.IsScalar() && p.Scalar() == "all") return;
+      list(p, "trace.ports", [&](auto& e) { s_.trace.ports.push_back(port_ref(e, "trace port")); });
+    }
+  }
+
+  void expect(const YAML::Node& n) {
+    keys(n, "an expectation", {"name", "port", "field", "at", "value", "tol", "during", "min",
+                               "max", "event", "source", "count", "min_count", "max_count",
+                               "happened"});
+    ExpectSpec e;
+    e.loc = loc_of(f_, n);
+    if (const auto v = n["name"]) e.name = yaml_text(f_, v, "expectation name");
+    if (const auto v = n["during"]) {
+      window(v, "expectation during", e.from, e.to);
+      e.windowed = true;
+    }
+    if (const auto ev = n["event"]) {
+      e.kind = ExpectSpec::kEvent;
+      e.event = yaml_text(f_, ev, "expectation event");
+      for (const char* k : {"port", "field", "at", "value", "tol", "min", "max"})
+        if (n[k]) fail(n[k], std::string("'") + k + "' does not apply to an event expectation");
+      if (const auto v = n["source"]) e.source = yaml_text(f_, v, "expectation source");
+      if (const auto v = n["count"]) e.min_count = e.max_count = yaml_integer(f_, v, "count");
+      if (const auto v = n["min_count"]) e.min_count = yaml_integer(f_, v, "min_count");
+      if (const auto v = n["max_count"]) e.max_count = yaml_integer(f_, v, "max_count");
+      if (const auto v = n["happened"]) {
+        if (yaml_bool(f_, v, "happened"))
+          e.min_count = std::max<int64_t>(e.min_count, 1);
+        else
+          e.min_count = e.max_count = 0;
+      }
+      if (e.name.empty()) e.name = "event " + e.event;
+    } else {
+      e.port = port_ref(need(n, "port", "the output to check, e.g. filter.y (or event: NAME)"),
+                        "expectation port");
+      if (const auto v = n["field"]) e.field = yaml_text(f_, v, "expectation field");
+      for (const char* k : {"source", "count", "min_count", "max_count", "happened"})
+        if (n[k]) fail(n[k], std::string("'") + k + "' applies only to an event expectation");
+      if (const auto at = n["at"]) {
+        e.kind = ExpectSpec::kValueAt;
+        if (e.windowed) fail(at, "an expectation has either 'at' or 'during', not both");
+        e.at = time(at, "expectation at");
+        e.value = yaml_number(f_, need(n, "value", "the expected value at that time"), "value");
+        if (const auto t = n["tol"]) e.tol = yaml_number(f_, t, "tol");
+        if (e.tol < 0) fail(n["tol"], "tol: must not be negative");
+        if (n["min"] || n["max"]) fail(n, "'min'/'max' go with 'during', not with 'at'");
+      } else if (e.windowed) {
+        e.kind = ExpectSpec::kRange;
+        if (const auto v = n["min"]) e.min = yaml_number(f_, v, "min");
+        if (const auto v = n["max"]) e.max = yaml_number(f_, v, "max");
+        if (!n["min"] && !n["max"]) fail(n, "a 'during' expectation needs 'min', 'max' or both");
+        if (n["value"] || n["tol"]) fail(n, "'value'/'tol' go with 'at', not with 'during'");
+      } else {
+        fail(n, "a port expectation needs 'at' (with value, tol) or 'during' (with min, max)");
+      }
+      if (e.name.empty()) e.name = e.port.str() + (e.field.empty() ? "" : ":" + e.field);
+    }
+    s_.expects.push_back(std::move(e));
+  }
+
+  Schedule& s_;
+  const std::string& f_;
+};
+
+}  // namespace
+
+std::string Schedule::resolve(const std::string& path) const {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+Schedule parse_schedule(const std::string& text, const std::string& file_name) {
+  Schedule s;
+  s.file = file_name;
+  s.base_dir = std::filesystem::path(file_name).parent_path().string();
+  s.digest = XXH3_64bits(text.data(), text.size());
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SpecError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
+                    "not valid YAML: " + e.msg);
+  }
+  try {
+    Parser(s).parse(root);
+  } catch (const YAML::Exception& e) {
+    throw SpecError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  return s;
+}
+
+Schedule load_schedule(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw SpecError(SourceLoc{path}, std::string("cannot open schedule: ") + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_schedule(ss.str(), path);
+}
+
+}  // namespace tactus

@@ -1,0 +1,91 @@
+// A schedule file, parsed and checked for shape (keys, types, time syntax) but not yet wired.
+//
+// Every key is documented in docs/schedules.md. Parsing stops at the first problem with a
+// SpecError that names file:line:column and what was expected; nothing runs. Wiring checks
+// (ports, types, units, loops) are elaboration's job (elaborate.h).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "kernel/error.h"
+#include "kernel/time.h"
+
+namespace tactus {
+
+// "instance.port" as written, with its place.
+struct PortRef {
+  std::string instance, port;
+  SourceLoc loc;
+  std::string str() const { return instance + "." + port; }
+};
+
+struct InstanceSpec {
+  std::string name, impl;
+  std::optional<Rate> rate;
+  YAML::Node params;                                       // map or null
+  std::vector<std::pair<std::string, YAML::Node>> defaults;  // input name -> value
+  std::string journal;                                     // file to record outputs to, or ""
+  SourceLoc loc, impl_loc, rate_loc;
+};
+
+struct ConnectionSpec {
+  PortRef from, to;
+  bool delayed = false;
+  SourceLoc loc;
+};
+
+// At time `at`, input `target` (an unconnected input) starts reading `value`.
+struct StimulusSpec {
+  Time at;
+  PortRef target;
+  YAML::Node value;
+  SourceLoc loc;
+};
+
+struct ExpectSpec {
+  enum Kind { kValueAt, kRange, kEvent } kind = kValueAt;
+  std::string name;
+  SourceLoc loc;
+  // kValueAt and kRange
+  PortRef port;
+  std::string field;  // flattened field name; "" for a scalar port
+  Time at{};
+  double value = 0, tol = 0;
+  Time from{}, to{};  // kRange window, and the optional window of kEvent
+  bool windowed = false;
+  double min = -INFINITY, max = INFINITY;
+  // kEvent
+  std::string event, source;
+  int64_t min_count = 1, max_count = INT64_MAX;
+};
+
+struct TraceSpec {
+  std::string file;             // "" = no trace unless --trace is given
+  std::vector<PortRef> ports;   // empty = every output
+};
+
+struct Schedule {
+  std::string file;       // as given
+  std::string base_dir;   // directory that relative paths in the file resolve against
+  uint64_t digest = 0;    // xxHash3 of the file's bytes
+  Duration duration{};
+  uint64_t seed = 0;
+  bool realtime = false;
+  std::vector<InstanceSpec> instances;
+  std::vector<ConnectionSpec> connections;
+  std::vector<StimulusSpec> timeline;
+  std::vector<ExpectSpec> expects;
+  TraceSpec trace;
+  // Resolves a path written in the schedule against base_dir.
+  std::string resolve(const std::string& path) const;
+};
+
+Schedule load_schedule(const std::string& path);
+Schedule parse_schedule(const std::string& text, const std::string& file_name);
+
+}  // namespace tactus

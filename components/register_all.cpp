@@ -1,0 +1,21 @@
+#include "register_all.h"
+
+#include "kernel/replay.h"
+#include "signal/register.h"
+
+namespace tactus {
+
+void register_all(Registry& reg) {
+  reg.add_type<bool>();
+  reg.add_type<double>();
+  reg.add_type<float>();
+  reg.add_type<int32_t>();
+  reg.add_type<int64_t>();
+  reg.add_type<uint8_t>();
+  reg.add_type<uint32_t>();
+  reg.add_type<uint64_t>();
+  reg.add<Replay>("replay", "plays back a journal in place of the instance that recorded it");
+  signal::register_components(reg);
+}
+
+}  // namespace tactus

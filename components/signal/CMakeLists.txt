@@ -1,0 +1,2 @@
+add_library(tactus_signal STATIC filters.cpp math.cpp register.cpp sinks.cpp sources.cpp)
+target_link_libraries(tactus_signal PUBLIC tactus_kernel)

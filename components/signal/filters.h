@@ -1,0 +1,55 @@
+// Filters with state: the demonstration of feedthrough and of save/load.
+#pragma once
+
+#include "kernel/component.h"
+
+namespace tactus::signal {
+
+// filter.lowpass — first-order low-pass, exact for inputs held between activations:
+//   y_k = y_{k-1} + (1 - exp(-2π fc Δt)) (u_k - y_{k-1}),  Δt = time since the last activation,
+//   y_0 = u_0.
+//
+//   in  u  f64  unit param  frame -  the signal to smooth
+//   out y  f64  unit param  frame -  the smoothed signal (feedthrough from u)
+// Parameters: cutoff_Hz, unit. State: y_{k-1}, time of the last activation.
+class Lowpass final : public Component {
+ public:
+  explicit Lowpass(Config& cfg);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  double cutoff_Hz_;
+  Input<double> u_;
+  Output<double> y_;
+  bool started_ = false;
+  double y_prev_ = 0;
+  Time t_prev_{};
+};
+
+// filter.integrator — y = ∫ u dt by the rectangle rule on the activation lattice:
+//   y_k = y_{k-1} + u_{k-1} Δt. The output depends on state only (no feedthrough), so it may
+//   close a loop on a direct connection.
+//
+//   in  u  f64  unit param "unit_in"   frame -
+//   out y  f64  unit param "unit_out"  frame -  the integral up to the previous activation
+// Parameters: initial, unit_in, unit_out. State: y, u and time of the last activation.
+class Integrator final : public Component {
+ public:
+  explicit Integrator(Config& cfg);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  Input<double> u_;
+  Output<double> y_;
+  double y_state_;
+  double u_prev_ = 0;
+  Time t_prev_{};
+};
+
+}  // namespace tactus::signal

@@ -1,0 +1,11 @@
+#pragma once
+
+#include "kernel/registry.h"
+
+namespace tactus::signal {
+
+// Registers signal.sine, signal.noise, math.sum, math.gain, filter.lowpass,
+// filter.integrator, sink.stats and observe.print.
+void register_components(Registry& reg);
+
+}  // namespace tactus::signal

@@ -1,0 +1,52 @@
+// Sinks: statistics with events, and a printing observer.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "kernel/component.h"
+
+namespace tactus::signal {
+
+// sink.stats — running statistics of its input, and an event at each upward crossing.
+//
+//   in  u      f64  unit param  frame -  the signal
+//   out mean   f64  unit param  frame -  mean of all samples so far (feedthrough)
+//   out min    f64  unit param  frame -  smallest sample so far
+//   out max    f64  unit param  frame -  largest sample so far
+//   out count  i64  unit ""     frame -  number of samples
+// Events: "crossing" {value} when u passes `level` upward (previous < level <= current).
+// Parameters: level, unit.
+class Stats final : public Component {
+ public:
+  explicit Stats(Config& cfg);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  double level_;
+  Input<double> u_;
+  Output<double> mean_, min_, max_;
+  Output<int64_t> count_;
+  double sum_ = 0, lo_ = INFINITY, hi_ = -INFINITY, prev_ = 0;
+  int64_t n_ = 0;
+};
+
+// observe.print — an observer that prints its input's committed value at its rate:
+// "  1.5 s  label = 0.25 V". It never changes the simulation.
+//
+//   in  u  f64  unit param  frame -  the value to print
+// Parameters: label, unit.
+class Print final : public Component {
+ public:
+  explicit Print(Config& cfg);
+  void evaluate(Context& ctx) override;
+
+ private:
+  std::string label_;
+  Input<double> u_;
+};
+
+}  // namespace tactus::signal

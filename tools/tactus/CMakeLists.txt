@@ -1,0 +1,8 @@
+add_library(tactus_cli STATIC inspect.cpp json.cpp pacer.cpp run.cpp trace_tools.cpp)
+target_link_libraries(tactus_cli PUBLIC tactus_components)
+target_compile_definitions(tactus_cli PRIVATE TACTUS_PROFILE="${TACTUS_PROFILE}")
+
+add_executable(tactus main.cpp)
+target_link_libraries(tactus PRIVATE tactus_cli CLI11::CLI11)
+set_target_properties(tactus PROPERTIES OUTPUT_NAME tactus-bin
+                      RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

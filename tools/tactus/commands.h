@@ -1,0 +1,38 @@
+// The subcommands of `tactus`. Each returns the process exit code:
+// 0 success, 1 an expectation failed (or traces differ), 2 bad input, 3 a run-time fault.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kernel/elaborate.h"
+
+namespace tactus::cli {
+
+enum Exit { kOk = 0, kFailed = 1, kBadInput = 2, kFault = 3 };
+
+struct RunArgs {
+  std::string schedule;
+  std::string until;  // "" = the schedule's duration
+  std::optional<uint64_t> seed;
+  std::string trace, summary, checkpoint, resume;
+  std::vector<std::string> journals;  // "instance=FILE"
+  bool realtime = false, quiet = false, progress = true;
+};
+
+const Registry& registry();
+// Parses and elaborates; `seed` overrides run.seed; `journals` adds `journal:` entries.
+System load_system(const std::string& file, std::optional<uint64_t> seed = {},
+                   const std::vector<std::string>& journals = {});
+
+int run(const RunArgs& args);
+int validate(const std::vector<std::string>& files);
+int graph(const std::string& file, const std::string& out);
+int list(const std::vector<std::string>& names);
+int trace_diff(const std::string& a, const std::string& b);
+int trace_export(const std::string& file, const std::vector<std::string>& ports,
+                 const std::string& out);
+
+}  // namespace tactus::cli

@@ -1,0 +1,116 @@
+// `tactus validate`, `tactus graph` and `tactus list`: look at schedules and implementations
+// without running anything.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "commands.h"
+
+namespace tactus::cli {
+namespace {
+
+std::string port_line(const PortBase& p) {
+  std::string s = p.name() + "  " + p.type().name;
+  if (p.type().schema != p.type().name) s += " " + p.type().schema;
+  s += "  unit '" + p.spec().unit + "'";
+  if (!p.spec().frame.empty()) s += "  frame " + p.spec().frame;
+  return s;
+}
+
+std::string dot_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+int validate(const std::vector<std::string>& files) {
+  for (const auto& f : files) {
+    const System sys = load_system(f);
+    std::printf("%s: ok — %zu instances, %zu connections, %zu expectations, %s\n", f.c_str(),
+                sys.instances.size(), sys.connections.size(), sys.schedule.expects.size(),
+                format_duration(sys.schedule.duration).c_str());
+  }
+  return kOk;
+}
+
+int graph(const std::string& file, const std::string& out) {
+  const System sys = load_system(file);
+  std::ostringstream d;
+  d << "digraph \"" << dot_escape(file) << "\" {\n"
+    << "  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n"
+    << "  edge [fontname=\"Helvetica\", fontsize=10];\n";
+  for (int i : sys.order) {
+    const Instance& in = sys.instances[static_cast<size_t>(i)];
+    d << "  \"" << in.name << "\" [label=\"" << in.name << "\\n" << in.impl << "\\n"
+      << in.rate.to_string() << "\"" << (in.component->is_observer() ? ", shape=note" : "")
+      << "];\n";
+  }
+  for (const auto& c : sys.connections) {
+    const auto& unit = c.from->spec().unit;
+    d << "  \"" << c.from->owner().name() << "\" -> \"" << c.to->owner().name()
+      << "\" [label=\"" << c.from->name() << " → " << c.to->name() << "\\n"
+      << c.from->type().name << (unit.empty() ? "" : " [" + unit + "]")
+      << (c.from->spec().frame.empty() ? "" : " in " + c.from->spec().frame) << "\""
+      << (c.delayed ? ", style=dashed, taillabel=\"delayed\"" : "") << "];\n";
+  }
+  d << "}\n";
+  if (out.empty() || out == "-") {
+    std::fputs(d.str().c_str(), stdout);
+  } else {
+    std::ofstream f(out);
+    f << d.str();
+    if (!f) throw SpecError(SourceLoc{out}, "cannot write the graph");
+  }
+  return kOk;
+}
+
+int list(const std::vector<std::string>& names) {
+  const Registry& reg = registry();
+  for (const Implementation* impl : reg.all()) {
+    if (!names.empty() && std::find(names.begin(), names.end(), impl->name) == names.end())
+      continue;
+    std::printf("%s — %s\n", impl->name.c_str(), impl->summary.c_str());
+    Config cfg(impl->name, 0, nullptr, SourceLoc{}, ".", reg);
+    std::unique_ptr<Component> c;
+    std::string why;
+    try {
+      c = impl->make(cfg);
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    if (c) {
+      std::printf("  rate: %s%s\n",
+                  c->default_rate() ? c->default_rate()->to_string().c_str() : "set in schedule",
+                  c->is_observer() ? "  (observer: reads committed values only)" : "");
+      for (InputBase* in : c->inputs()) {
+        std::string def = "  (must be connected)";
+        if (in->has_default()) {
+          std::vector<Field> f;
+          in->type().flatten(in->default_value(), f);
+          def = "  default " + format_fields(f);
+        }
+        std::printf("  in   %s%s — %s\n", port_line(*in).c_str(), def.c_str(),
+                    in->spec().doc.c_str());
+      }
+      for (const auto* out : c->outputs())
+        std::printf("  out  %s — %s\n", port_line(*out).c_str(), out->spec().doc.c_str());
+    } else {
+      std::printf("  ports: depend on its parameters (%s)\n", why.c_str());
+    }
+    for (const auto& p : cfg.declared()) {
+      const std::string unit = p.unit.empty() ? "" : " " + p.unit;
+      std::printf("  param %s: %s = %s%s — %s\n", p.name.c_str(), p.type.c_str(),
+                  p.default_text.c_str(), unit.c_str(), p.help.c_str());
+    }
+    std::printf("\n");
+  }
+  return kOk;
+}
+
+}  // namespace tactus::cli

@@ -1,0 +1,84 @@
+// tactus — the command line. See `tactus --help` and docs/schedules.md.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+
+using namespace tactus;
+using namespace tactus::cli;
+
+int main(int argc, char** argv) {
+  CLI::App app{"tactus: physics-based virtual grasping as a deterministic component model"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Show help for every subcommand");
+
+  RunArgs ra;
+  auto* run_cmd = app.add_subcommand("run", "Run a schedule; check its expectations");
+  run_cmd->add_option("schedule", ra.schedule, "Schedule file (YAML)")->required();
+  run_cmd->add_option("--until", ra.until, "Stop at this simulated time, e.g. '5 s'");
+  run_cmd->add_option("--seed", ra.seed, "Master seed (overrides run.seed)");
+  run_cmd->add_option("--trace", ra.trace, "Write the trace to FILE (overrides trace.file)");
+  run_cmd->add_option("--summary", ra.summary, "Write a JSON summary to FILE");
+  run_cmd->add_option("--journal", ra.journals, "Record INSTANCE's outputs: INSTANCE=FILE");
+  run_cmd->add_option("--checkpoint", ra.checkpoint, "Save the run state to FILE at the end");
+  run_cmd->add_option("--resume", ra.resume, "Continue from a checkpoint FILE");
+  run_cmd->add_flag("--realtime", ra.realtime, "Pace simulated time to the wall clock");
+  run_cmd->add_flag("--quiet", ra.quiet, "Print only the digest");
+  bool no_progress = false;
+  run_cmd->add_flag("--no-progress", no_progress, "Do not print progress lines");
+
+  std::vector<std::string> validate_files;
+  auto* validate_cmd = app.add_subcommand("validate", "Check schedules without running them");
+  validate_cmd->add_option("schedules", validate_files, "Schedule files")->required();
+
+  std::string graph_file, graph_out;
+  auto* graph_cmd = app.add_subcommand("graph", "Print the wiring as Graphviz DOT");
+  graph_cmd->add_option("schedule", graph_file, "Schedule file")->required();
+  graph_cmd->add_option("-o,--output", graph_out, "Write to FILE instead of standard output");
+
+  std::vector<std::string> list_names;
+  auto* list_cmd = app.add_subcommand("list", "List implementations: ports, parameters, help");
+  list_cmd->add_option("names", list_names, "Only these implementations");
+
+  auto* trace_cmd = app.add_subcommand("trace", "Compare and export trace files");
+  trace_cmd->require_subcommand(1);
+  std::string diff_a, diff_b;
+  auto* diff_cmd = trace_cmd->add_subcommand("diff", "Name the first divergent time and port");
+  diff_cmd->add_option("a", diff_a, "First trace")->required();
+  diff_cmd->add_option("b", diff_b, "Second trace")->required();
+  std::string export_file, export_out, export_ports;
+  bool csv = false;
+  auto* export_cmd = trace_cmd->add_subcommand("export", "Export a trace as CSV");
+  export_cmd->add_option("file", export_file, "Trace file")->required();
+  export_cmd->add_flag("--csv", csv, "CSV output (the only format)")->required();
+  export_cmd->add_option("--ports", export_ports, "Comma-separated instance.port list");
+  export_cmd->add_option("-o,--output", export_out, "Write to FILE instead of standard output");
+
+  CLI11_PARSE(app, argc, argv);
+  ra.progress = !no_progress;
+  try {
+    if (run_cmd->parsed()) return run(ra);
+    if (validate_cmd->parsed()) return validate(validate_files);
+    if (graph_cmd->parsed()) return graph(graph_file, graph_out);
+    if (list_cmd->parsed()) return list(list_names);
+    if (diff_cmd->parsed()) return trace_diff(diff_a, diff_b);
+    if (export_cmd->parsed()) {
+      std::vector<std::string> ports;
+      for (size_t b = 0; b < export_ports.size();) {
+        size_t e = export_ports.find(',', b);
+        if (e == std::string::npos) e = export_ports.size();
+        if (e > b) ports.push_back(export_ports.substr(b, e - b));
+        b = e + 1;
+      }
+      return trace_export(export_file, ports, export_out);
+    }
+  } catch (const SpecError& e) {
+    std::fprintf(stderr, "tactus: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tactus: run-time fault: %s\n", e.what());
+    return kFault;
+  }
+  return kOk;
+}

@@ -1,0 +1,37 @@
+// Run hooks of the command line: real-time pacing, progress lines and Ctrl-C. The only
+// place that reads the wall clock; it sleeps and counts, and never changes a result.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+
+#include "kernel/executor.h"
+
+namespace tactus::cli {
+
+class Pacer final : public RunHooks {
+ public:
+  // `realtime`: sleep so that simulated time does not run ahead of the wall clock.
+  // `progress`: print a progress line to stderr about once a second (TTY) or every 10 s.
+  Pacer(bool realtime, bool progress, Time start, Time end);
+  bool before_instant(Time now) override;
+  // Instants that started later than 1 ms behind their wall-clock time (real time only).
+  int64_t overruns() const { return overruns_; }
+  double max_lateness_s() const { return max_lateness_s_; }
+  double wall_s() const;
+  bool interrupted() const;
+  void finish_progress() const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool realtime_, progress_, tty_;
+  Time start_, end_;
+  Clock::time_point wall0_, next_report_;
+  int64_t overruns_ = 0;
+  double max_lateness_s_ = 0;
+};
+
+// Installs a SIGINT handler that asks running pacers to stop at the next instant.
+void install_interrupt_handler();
+
+}  // namespace tactus::cli

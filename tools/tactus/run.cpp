@@ -1,0 +1,180 @@
+// `tactus run`: elaborate, run, check expectations, print and write the summary.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "commands.h"
+#include "json.h"
+#include "kernel/executor.h"
+#include "pacer.h"
+#include "register_all.h"
+
+#ifndef TACTUS_PROFILE
+#define TACTUS_PROFILE "unknown"
+#endif
+
+namespace tactus::cli {
+
+const Registry& registry() {
+  static const Registry reg = [] {
+    Registry r;
+    register_all(r);
+    return r;
+  }();
+  return reg;
+}
+
+System load_system(const std::string& file, std::optional<uint64_t> seed,
+                   const std::vector<std::string>& journals) {
+  Schedule s = load_schedule(file);
+  if (seed) s.seed = *seed;
+  for (const auto& j : journals) {
+    const auto eq = j.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == j.size())
+      throw SpecError("--journal: expected INSTANCE=FILE, got '" + j + "'");
+    const std::string name = j.substr(0, eq);
+    bool found = false;
+    for (auto& in : s.instances)
+      if (in.name == name) {
+        in.journal = std::filesystem::absolute(j.substr(eq + 1)).string();
+        found = true;
+      }
+    if (!found) throw SpecError("--journal: no instance named '" + name + "' in " + file);
+  }
+  return elaborate(std::move(s), registry());
+}
+
+namespace {
+
+std::string hex(uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+void write_summary(const std::string& path, const System& sys, Executor& ex, const Pacer& pacer,
+                   const std::vector<ExpectResult>& results, bool complete) {
+  const double sim_s = ex.reached().to_seconds(), wall_s = pacer.wall_s();
+  Json j;
+  j.begin_object();
+  j.key("schedule").value(sys.schedule.file);
+  j.key("seed").value(sys.schedule.seed);
+  j.key("profile").value(TACTUS_PROFILE);
+  j.key("digest").value(hex(ex.digest()));
+  j.key("complete").value(complete);
+  j.key("sim_time_s").value(sim_s);
+  j.key("instants").value(ex.instants());
+  j.key("wall_time_s").value(wall_s);
+  j.key("realtime_factor").value(wall_s > 0 ? sim_s / wall_s : 0.0);
+  j.key("overruns").value(pacer.overruns());
+  j.key("instances").begin_array();
+  for (size_t i = 0; i < sys.instances.size(); ++i) {
+    const Instance& in = sys.instances[i];
+    j.begin_object();
+    j.key("name").value(in.name);
+    j.key("impl").value(in.impl);
+    j.key("rate").value(in.rate.to_string());
+    j.key("activations").value(ex.activations(static_cast<int>(i)));
+    j.key("digest").value(hex(ex.instance_digest(static_cast<int>(i))));
+    j.end_object();
+  }
+  j.end_array();
+  j.key("events").begin_array();
+  for (const auto& e : ex.events()) {
+    j.begin_object();
+    j.key("t_s").value(e.t.to_seconds());
+    j.key("type").value(e.type);
+    j.key("source").value(e.source);
+    for (const auto& f : e.values) j.key(f.name).value(f.value);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("expectations").begin_array();
+  for (const auto& r : results) {
+    j.begin_object();
+    j.key("name").value(r.name);
+    j.key("kind").value(r.kind);
+    j.key("passed").value(r.passed);
+    j.key("detail").value(r.detail);
+    j.key("where").value(r.loc.str());
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  std::ofstream out(path);
+  out << j.str() << "\n";
+  if (!out) throw RunError("cannot write summary " + path);
+}
+
+}  // namespace
+
+int run(const RunArgs& a) {
+  System sys = load_system(a.schedule, a.seed, a.journals);
+  const Time end{sys.schedule.duration.ns};
+  Time until = end;
+  if (!a.until.empty()) {
+    try {
+      until = Time{parse_duration(a.until).ns};
+    } catch (const std::invalid_argument& e) {
+      throw SpecError(std::string("--until: ") + e.what());
+    }
+    if (until > end)
+      throw SpecError("--until " + a.until + " is past the end of the run (" +
+                      format_duration(sys.schedule.duration) +
+                      "); raise run.duration in the schedule");
+  }
+  // Fail before the run on unwritable outputs.
+  for (const std::string* p : {&a.summary, &a.checkpoint})
+    if (!p->empty() && !std::ofstream(*p, std::ios::app))
+      throw SpecError(SourceLoc{*p}, "cannot write this file (check the directory exists)");
+  ExecOptions opts;
+  opts.trace_file = a.trace;
+  opts.profile = TACTUS_PROFILE;
+  Executor ex(sys, opts);
+  ex.initialize();
+  if (!a.resume.empty()) ex.load_checkpoint(a.resume);
+  // The pacer's clock starts after initialisation (device opening) and checkpoint loading.
+  Pacer pacer(a.realtime || sys.schedule.realtime, a.progress && !a.quiet, ex.reached(), until);
+  ex.set_hooks(&pacer);
+  install_interrupt_handler();
+  bool finished;
+  try {
+    finished = ex.run_until(until);
+  } catch (const std::exception& e) {
+    ex.abort(e.what());
+    throw;
+  }
+  pacer.finish_progress();
+  const bool complete = finished && until == end;
+  if (!finished) ex.abort("interrupted");
+  else ex.close_files();
+  if (!a.checkpoint.empty()) ex.save_checkpoint(a.checkpoint);
+  std::vector<ExpectResult> results;
+  if (complete) results = ex.expectations();
+  if (!a.summary.empty()) write_summary(a.summary, sys, ex, pacer, results, complete);
+
+  const double sim_s = (ex.reached() - Time{}).to_seconds(), wall_s = pacer.wall_s();
+  bool all_passed = true;
+  for (const auto& r : results) all_passed = all_passed && r.passed;
+  if (!a.quiet) {
+    std::printf("tactus: %s: %s simulated in %.3f s wall (%.1fx real time), %llu instants%s\n",
+                sys.schedule.file.c_str(), format_time(ex.reached()).c_str(), wall_s,
+                wall_s > 0 ? sim_s / wall_s : 0.0,
+                static_cast<unsigned long long>(ex.instants()),
+                finished ? "" : " — interrupted");
+    if (pacer.overruns() > 0)
+      std::printf("  real time: %lld overruns, worst %.3f ms late\n",
+                  static_cast<long long>(pacer.overruns()), pacer.max_lateness_s() * 1e3);
+    if (!complete && !sys.schedule.expects.empty())
+      std::printf("  expectations not checked: the run stopped before %s\n",
+                  format_duration(sys.schedule.duration).c_str());
+    for (const auto& r : results)
+      std::printf("  expect %-4s %s: %s\n", r.passed ? "ok" : "FAIL", r.name.c_str(),
+                  r.detail.c_str());
+    for (const auto& f : ex.output_files()) std::printf("  wrote %s\n", f.c_str());
+  }
+  std::printf("digest %s\n", hex(ex.digest()).c_str());
+  return all_passed ? kOk : kFailed;
+}
+
+}  // namespace tactus::cli
