@@ -1,1 +1,24 @@
+include(GoogleTest)
 
+# Components that exist only to probe kernel semantics in tests.
+add_library(tactus_test_support STATIC support/probes.cpp support/run_helpers.cpp)
+target_include_directories(tactus_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tactus_test_support PUBLIC tactus_components GTest::gtest GTest::gmock)
+target_compile_definitions(tactus_test_support PUBLIC
+  TACTUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TACTUS_BINARY="$<TARGET_FILE:tactus>")
+
+add_executable(tactus_tests
+  kernel/time_test.cpp
+  kernel/value_test.cpp
+  kernel/rng_test.cpp
+  kernel/elaborate_test.cpp
+  kernel/executor_test.cpp
+  kernel/determinism_test.cpp
+  kernel/schedule_errors_test.cpp
+  signal/signal_test.cpp)
+target_link_libraries(tactus_tests PRIVATE tactus_test_support GTest::gtest_main)
+gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
+
+# The command line end to end: exit codes, files, and documented messages.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

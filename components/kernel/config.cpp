@@ -113,7 +113,7 @@ std::vector<double> Config::numbers(std::string_view name, std::vector<double> d
 }
 
 void Config::check_all_used(std::string_view impl) const {
-  if (!yaml_->params) return;
+  if (!yaml_->params || yaml_->params.IsNull()) return;
   if (!yaml_->params.IsMap())
     throw SpecError(loc_of(where_.file, yaml_->params),
                     "instance '" + instance_ + "': params must be a map, got " +

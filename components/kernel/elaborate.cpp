@@ -88,8 +88,9 @@ class Elaborator {
     if (!impl)
       throw SpecError(spec.impl_loc, "instance '" + spec.name + "': unknown implementation '" +
                                          spec.impl + "'; " + reg_.suggest(spec.impl));
-    const SourceLoc params_loc = spec.params ? loc_of(f_, spec.params) : spec.loc;
-    Config cfg(spec.name, sys_.schedule.seed, spec.params ? &spec.params : nullptr, params_loc,
+    const bool has_params = spec.params.IsMap();
+    const SourceLoc params_loc = has_params ? loc_of(f_, spec.params) : spec.loc;
+    Config cfg(spec.name, sys_.schedule.seed, has_params ? &spec.params : nullptr, params_loc,
                sys_.schedule.base_dir, reg_);
     Instance in;
     in.name = spec.name;

@@ -15,6 +15,12 @@ namespace tactus {
 class Rng {
  public:
   Rng(uint64_t seed, std::string_view instance, std::string_view stream);
+  // A stream with an explicit key (tests, tools); draw i is SplitMix64's output i from `key`.
+  static Rng with_key(uint64_t key) {
+    Rng r;
+    r.key_ = key;
+    return r;
+  }
   // Raw 64 random bits.
   uint64_t next_u64();
   // Uniform in [0, 1) with 53 random bits.
@@ -31,7 +37,8 @@ class Rng {
   uint64_t key() const { return key_; }
 
  private:
-  uint64_t key_;
+  Rng() = default;
+  uint64_t key_ = 0;
   uint64_t counter_ = 0;
 };
 

@@ -1,0 +1,67 @@
+#include "support/probes.h"
+
+namespace tactus::test {
+namespace {
+std::string fmt(const char* phase, const std::string& who, Time t, double v) {
+  return std::string(phase) + " " + who + " " + std::to_string(t.ns) + " " + format_number(v);
+}
+}  // namespace
+
+std::vector<std::string>& probe_log() {
+  static std::vector<std::string> log;
+  return log;
+}
+
+Counter::Counter(Config& cfg)
+    : Component(cfg),
+      k_(this, {"k", "", "", "activation index"}),
+      t_ns_(this, {"t_ns", "ns", "", "activation time"}) {
+  set_no_feedthrough();
+}
+
+void Counter::evaluate(Context& ctx) {
+  k_.set(ctx.activation());
+  t_ns_.set(ctx.now().ns);
+}
+
+Echo::Echo(Config& cfg)
+    : Component(cfg),
+      feedthrough_(cfg.flag("feedthrough", true, "y = u now (true) or u of the last activation")),
+      u_(this, {"u", cfg.text("unit", "V", "unit of u and y"), cfg.text("frame", "", "frame"),
+                "input"},
+         0.0),
+      y_(this, {"y", u_.spec().unit, u_.spec().frame, "echo of u"}) {
+  if (!feedthrough_) set_no_feedthrough();
+}
+
+void Echo::evaluate(Context& ctx) {
+  y_.set(feedthrough_ ? u_.get() : held_);
+  probe_log().push_back(fmt("eval", name(), ctx.now(), y_.get()));
+}
+
+void Echo::update(Context& ctx) {
+  held_ = u_.get();
+  probe_log().push_back(fmt("update", name(), ctx.now(), u_.get()));
+}
+
+void Echo::emit(Context& ctx) {
+  // After the commit, the committed value equals what evaluate produced.
+  const double committed = *static_cast<const double*>(y_.committed());
+  probe_log().push_back(fmt("emit", name(), ctx.now(), committed));
+}
+
+Watch::Watch(Config& cfg) : Component(cfg), u_(this, {"u", "V", "", "watched value"}) {
+  set_observer();
+}
+
+void Watch::evaluate(Context& ctx) {
+  probe_log().push_back(fmt("observe", name(), ctx.now(), u_.get()));
+}
+
+void register_probes(Registry& reg) {
+  reg.add<Counter>("test.counter", "activation index and time");
+  reg.add<Echo>("test.echo", "echo with switchable feedthrough; logs its phases");
+  reg.add<Watch>("test.watch", "observer that logs its input");
+}
+
+}  // namespace tactus::test

@@ -1,0 +1,55 @@
+// Components that exist only to observe the kernel's semantics in tests.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kernel/component.h"
+#include "kernel/registry.h"
+
+namespace tactus::test {
+
+// Every probe call appends "phase instance t_ns [values]" here; tests read and clear it.
+std::vector<std::string>& probe_log();
+
+// test.counter — out k (i64): the activation index; out t_ns (i64): the activation time.
+class Counter final : public Component {
+ public:
+  explicit Counter(Config& cfg);
+  void evaluate(Context& ctx) override;
+
+ private:
+  Output<int64_t> k_, t_ns_;
+};
+
+// test.echo — in u (f64, unit param), out y (f64): y = u (feedthrough: true) or the u of the
+// previous activation (feedthrough: false). Logs "eval", "update" and "emit" with values.
+class Echo final : public Component {
+ public:
+  explicit Echo(Config& cfg);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void emit(Context& ctx) override;
+  void save(ByteWriter& w) const override { w.f64(held_); }
+  void load(ByteReader& r) override { held_ = r.f64(); }
+
+ private:
+  bool feedthrough_;
+  Input<double> u_;
+  Output<double> y_;
+  double held_ = 0;
+};
+
+// test.watch — an observer that logs "observe instance t value" of its f64 input.
+class Watch final : public Component {
+ public:
+  explicit Watch(Config& cfg);
+  void evaluate(Context& ctx) override;
+
+ private:
+  Input<double> u_;
+};
+
+void register_probes(Registry& reg);
+
+}  // namespace tactus::test

@@ -1,0 +1,68 @@
+#include "support/run_helpers.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "register_all.h"
+#include "support/probes.h"
+
+namespace tactus::test {
+
+const Registry& test_registry() {
+  static const Registry reg = [] {
+    Registry r;
+    register_all(r);
+    register_probes(r);
+    return r;
+  }();
+  return reg;
+}
+
+System make_system(const std::string& yaml, const std::string& name) {
+  return elaborate(parse_schedule(yaml, name), test_registry());
+}
+
+std::string spec_error(const std::string& yaml, const std::string& name) {
+  try {
+    make_system(yaml, name);
+  } catch (const SpecError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+RunResult run_system(System& sys, const std::string& trace_file, std::optional<Time> until) {
+  ExecOptions opts;
+  opts.trace_file = trace_file;
+  opts.profile = "test";
+  Executor ex(sys, opts);
+  ex.initialize();
+  const Time end{sys.schedule.duration.ns};
+  ex.run_until(until.value_or(end));
+  ex.close_files();
+  RunResult r;
+  r.digest = ex.digest();
+  r.instants = ex.instants();
+  for (size_t i = 0; i < sys.instances.size(); ++i)
+    r.instance_digests.push_back(ex.instance_digest(static_cast<int>(i)));
+  r.events = ex.events();
+  if (!until || *until == end) r.expects = ex.expectations();
+  return r;
+}
+
+std::string temp_path(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "tactus-tests";
+  if (info) dir /= std::string(info->test_suite_name()) + "." + info->name();
+  std::filesystem::create_directories(dir);
+  const auto p = dir / name;
+  std::filesystem::remove(p);
+  return p.string();
+}
+
+std::string source_path(const std::string& rel) {
+  return (std::filesystem::path(TACTUS_SOURCE_DIR) / rel).string();
+}
+
+}  // namespace tactus::test

@@ -1,0 +1,38 @@
+// Building and running systems from YAML text in tests.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kernel/executor.h"
+
+namespace tactus::test {
+
+// register_all() plus the probes.
+const Registry& test_registry();
+
+// Parses `yaml` as if it were the file `name` and elaborates it. Throws SpecError.
+System make_system(const std::string& yaml, const std::string& name = "test.yaml");
+
+// The SpecError message elaborating `yaml` produces; "" if there is none.
+std::string spec_error(const std::string& yaml, const std::string& name = "test.yaml");
+
+struct RunResult {
+  uint64_t digest = 0, instants = 0;
+  std::vector<uint64_t> instance_digests;
+  std::vector<Event> events;
+  std::vector<ExpectResult> expects;
+};
+
+// Runs a system to `until` (default: its duration). Trace and journals as the schedule says.
+RunResult run_system(System& sys, const std::string& trace_file = "",
+                     std::optional<Time> until = {});
+
+// A fresh path under the test's temporary directory.
+std::string temp_path(const std::string& name);
+
+// Path of a file in the source tree.
+std::string source_path(const std::string& rel);
+
+}  // namespace tactus::test
