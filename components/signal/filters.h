@@ -5,9 +5,9 @@
 
 namespace tactus::signal {
 
-// filter.lowpass — first-order low-pass, exact for inputs held between activations:
-//   y_k = y_{k-1} + (1 - exp(-2π fc Δt)) (u_k - y_{k-1}),  Δt = time since the last activation,
-//   y_0 = u_0.
+// filter.lowpass — first-order low-pass, exact when the input is constant over the interval
+// (t_{k-1}, t_k] that ends at the activation reading it:
+//   y_k = y_{k-1} + (1 - exp(-2π fc Δt)) (u_k - y_{k-1}),  Δt = t_k - t_{k-1},  y_0 = u_0.
 //
 //   in  u  f64  unit param  frame -  the signal to smooth
 //   out y  f64  unit param  frame -  the smoothed signal (feedthrough from u)

@@ -1,0 +1,143 @@
+#!/usr/bin/env bash
+# The command line end to end: exit codes, output files and documented messages.
+# Usage: cli_test.sh TACTUS_BINARY SOURCE_DIR
+set -u
+bin="$1"
+src="$2"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
+}
+# run_tactus OUT_PREFIX ARGS...: runs the binary, keeps stdout, stderr and the exit code.
+run_tactus() {
+  local out="$1"; shift
+  "$bin" "$@" >"$out.out" 2>"$out.err"
+  echo $? >"$out.rc"
+}
+rc() { cat "$1.rc"; }
+has() { grep -q -- "$2" "$1"; }
+digest_of() { sed -n 's/^digest \([0-9a-f]\{16\}\)$/\1/p' "$1.out"; }
+
+demo="$src/schedules/demo.yaml"
+
+# A run: exit 0, a digest, the summary's keys, and the trace.
+run_tactus "$tmp/a" run "$demo" --summary "$tmp/a.json" --trace "$tmp/a.trace" --no-progress
+check "demo run exits 0" test "$(rc "$tmp/a")" = 0
+check "demo prints a digest" test -n "$(digest_of "$tmp/a")"
+for key in digest sim_time_s instants wall_time_s realtime_factor events expectations; do
+  check "summary has $key" has "$tmp/a.json" "\"$key\": "
+done
+check "summary digest equals printed digest" has "$tmp/a.json" "\"digest\": \"$(digest_of "$tmp/a")\""
+check "summary records a crossing event" has "$tmp/a.json" '"type": "crossing"'
+check "all demo expectations pass" test "$(grep -o '"passed": true' "$tmp/a.json" | wc -l)" = 4
+
+# Twice: same digest and the same trace bytes.
+run_tactus "$tmp/b" run "$demo" --trace "$tmp/b.trace" --quiet
+check "second run has the same digest" test "$(digest_of "$tmp/a")" = "$(digest_of "$tmp/b")"
+check "second run writes the same trace bytes" cmp -s "$tmp/a.trace" "$tmp/b.trace"
+run_tactus "$tmp/d0" trace diff "$tmp/a.trace" "$tmp/b.trace"
+check "identical traces diff as identical" test "$(rc "$tmp/d0")" = 0
+check "diff says identical" has "$tmp/d0.out" "^identical: 11400 instants$"
+
+# Another seed: another digest; trace diff names the first divergent time, component, port.
+run_tactus "$tmp/c" run "$demo" --seed 8 --trace "$tmp/c.trace" --quiet
+check "seed 8 changes the digest" test "$(digest_of "$tmp/a")" != "$(digest_of "$tmp/c")"
+run_tactus "$tmp/d1" trace diff "$tmp/a.trace" "$tmp/c.trace"
+check "different traces diff with exit 1" test "$(rc "$tmp/d1")" = 1
+check "diff names time, component and port" has "$tmp/d1.out" \
+  "^first divergence at t = 0 s: component noise, port y$"
+check "diff shows both values" test "$(grep -c ' V$' "$tmp/d1.out")" = 2
+
+# CSV export.
+run_tactus "$tmp/e" trace export "$tmp/a.trace" --csv --ports smooth.y,stats.count
+check "export exits 0" test "$(rc "$tmp/e")" = 0
+check "export header" test "$(head -1 "$tmp/e.out")" = "t_s,smooth.y,stats.count"
+check "export has a row per traced instant" test "$(wc -l <"$tmp/e.out")" = 11401
+check "export holds values between activations" has "$tmp/e.out" "^0.001,"
+run_tactus "$tmp/e2" trace export "$tmp/a.trace" --csv --ports nope.y
+check "export of an unknown port exits 2" test "$(rc "$tmp/e2")" = 2
+
+# Checkpoint at half time, then resume: the uninterrupted run's digest.
+run_tactus "$tmp/h1" run "$demo" --until "5 s" --checkpoint "$tmp/half.ckpt" --quiet
+check "half run exits 0" test "$(rc "$tmp/h1")" = 0
+run_tactus "$tmp/h2" run "$demo" --resume "$tmp/half.ckpt" --quiet
+check "resumed run ends with the uninterrupted digest" \
+  test "$(digest_of "$tmp/h2")" = "$(digest_of "$tmp/a")"
+
+# Record a journal, replay it in place of the recorded instance: the same digest.
+cat >"$tmp/rec.yaml" <<'YAML'
+run: {duration: 2 s, seed: 3}
+instances:
+  - {name: n, impl: signal.noise, rate: 250 Hz}
+  - {name: f, impl: filter.lowpass, rate: 1 kHz}
+connections: [n.y -> f.u]
+YAML
+sed 's|{name: n, impl: signal.noise, rate: 250 Hz}|{name: n, impl: replay, params: {file: n.journal}}|' \
+  "$tmp/rec.yaml" >"$tmp/rep.yaml"
+run_tactus "$tmp/r1" run "$tmp/rec.yaml" --journal "n=$tmp/n.journal" --quiet
+run_tactus "$tmp/r2" run "$tmp/rep.yaml" --quiet
+check "replay exits 0" test "$(rc "$tmp/r2")" = 0
+check "replay reproduces the recorded digest" test "$(digest_of "$tmp/r1")" = "$(digest_of "$tmp/r2")"
+sed 's|params: {file: n.journal}|rate: 100 Hz, params: {file: n.journal}|' "$tmp/rep.yaml" >"$tmp/bad_rep.yaml"
+run_tactus "$tmp/r3" run "$tmp/bad_rep.yaml" --trace "$tmp/r3.trace" --quiet
+check "a replay fault exits 3" test "$(rc "$tmp/r3")" = 3
+check "a replay fault says what happened" has "$tmp/r3.err" "run-time fault: replay 'n': journal"
+run_tactus "$tmp/r4" trace export "$tmp/r3.trace" --csv
+check "the trace of a faulted run is readable" test "$(rc "$tmp/r4")" = 0
+
+# A failing expectation exits 1.
+sed 's/value: 900$/value: 901/' "$demo" >"$tmp/fail.yaml"
+run_tactus "$tmp/f" run "$tmp/fail.yaml" --quiet
+check "a failed expectation exits 1" test "$(rc "$tmp/f")" = 1
+
+# Bad input stops before anything runs, names the place, exits 2.
+run_tactus "$tmp/u" run "$demo" --until "20 s"
+check "--until past the end exits 2" test "$(rc "$tmp/u")" = 2
+check "--until message" has "$tmp/u.err" "is past the end of the run (10 s)"
+run_tactus "$tmp/w" run "$demo" --trace "$tmp/no/such/dir/x.trace"
+check "unwritable trace exits 2" test "$(rc "$tmp/w")" = 2
+check "unwritable trace: nothing ran" test ! -s "$tmp/w.out"
+check "unwritable trace message" has "$tmp/w.err" "cannot create trace file: No such file or directory"
+run_tactus "$tmp/m" validate "$tmp/missing.yaml"
+check "missing schedule exits 2" test "$(rc "$tmp/m")" = 2
+for f in "$src"/tests/data/bad/*.yaml; do
+  [ -e "$f" ] || continue
+  run_tactus "$tmp/v" validate "$f"
+  check "validate $(basename "$f") exits 2" test "$(rc "$tmp/v")" = 2
+  check "validate $(basename "$f") names file:line:column" \
+    grep -qE "^tactus: error: $f(:[0-9]+:[0-9]+)?: " "$tmp/v.err"
+done
+run_tactus "$tmp/v0" validate "$demo"
+check "validate demo exits 0" test "$(rc "$tmp/v0")" = 0
+
+# graph and list describe the demo completely.
+run_tactus "$tmp/g" graph "$demo"
+check "graph exits 0" test "$(rc "$tmp/g")" = 0
+for name in source noise mix smooth damp stats area show; do
+  check "graph has $name" has "$tmp/g.out" "\"$name\" \[label="
+done
+check "graph marks the delayed edge" has "$tmp/g.out" "style=dashed"
+check "graph shows rates and units" has "$tmp/g.out" "1000 Hz"
+check "graph has 8 edges" test "$(grep -c -- ' -> ' "$tmp/g.out")" = 8
+run_tactus "$tmp/l" list
+for impl in signal.sine signal.noise math.sum math.gain filter.lowpass filter.integrator \
+  sink.stats observe.print replay; do
+  check "list has $impl" has "$tmp/l.out" "^$impl — "
+done
+check "list shows parameters with defaults and help" \
+  has "$tmp/l.out" "param cutoff_Hz: number = 5 Hz — cut-off frequency (-3 dB)"
+check "list shows ports with units" has "$tmp/l.out" "out  y  f64  unit 'V' — smoothed signal"
+
+for sub in run validate graph list "trace diff" "trace export"; do
+  # shellcheck disable=SC2086
+  "$bin" $sub --help >/dev/null 2>&1
+  check "$sub --help exits 0" test $? = 0
+done
+
+echo "$passed passed, $failed failed"
+[ "$failed" = 0 ]
