@@ -115,9 +115,9 @@ std::vector<double> Config::numbers(std::string_view name, std::vector<double> d
 void Config::check_all_used(std::string_view impl) const {
   if (!yaml_->params || yaml_->params.IsNull()) return;
   if (!yaml_->params.IsMap())
-    throw SpecError(loc_of(where_.file, yaml_->params),
-                    "instance '" + instance_ + "': params must be a map, got " +
-                        yaml_kind(yaml_->params));
+    throw SpecError(
+        loc_of(where_.file, yaml_->params),
+        "instance '" + instance_ + "': params must be a map, got " + yaml_kind(yaml_->params));
   for (auto it = yaml_->params.begin(); it != yaml_->params.end(); ++it) {
     const std::string& key = it->first.Scalar();
     bool known = false;
@@ -125,10 +125,10 @@ void Config::check_all_used(std::string_view impl) const {
     if (known) continue;
     std::string list;
     for (const auto& p : declared_) list += (list.empty() ? "" : ", ") + p.name;
-    throw SpecError(loc_of(where_.file, it->first),
-                    "instance '" + instance_ + "': unknown parameter '" + key + "' for '" +
-                        std::string(impl) + "'; expected one of: " +
-                        (list.empty() ? "(none: it takes no parameters)" : list));
+    throw SpecError(
+        loc_of(where_.file, it->first),
+        "instance '" + instance_ + "': unknown parameter '" + key + "' for '" + std::string(impl) +
+            "'; expected one of: " + (list.empty() ? "(none: it takes no parameters)" : list));
   }
 }
 

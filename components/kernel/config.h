@@ -39,15 +39,14 @@ class Config {
   const Registry& registry() const { return *registry_; }
 
   double number(std::string_view name, double def, std::string_view unit, std::string_view help);
-  int64_t integer(std::string_view name, int64_t def, std::string_view unit,
-                  std::string_view help);
+  int64_t integer(std::string_view name, int64_t def, std::string_view unit, std::string_view help);
   bool flag(std::string_view name, bool def, std::string_view help);
   std::string text(std::string_view name, std::string def, std::string_view help);
   Duration duration(std::string_view name, Duration def, std::string_view help);
   // A file path; a relative path resolves against the schedule's directory. "" stays "".
   std::string path(std::string_view name, std::string def, std::string_view help);
-  std::vector<double> numbers(std::string_view name, std::vector<double> def,
-                              std::string_view unit, std::string_view help);
+  std::vector<double> numbers(std::string_view name, std::vector<double> def, std::string_view unit,
+                              std::string_view help);
 
   // A SpecError at the parameter's place in the schedule (or the instance's, if not given).
   [[noreturn]] void fail(std::string_view name, const std::string& what) const;

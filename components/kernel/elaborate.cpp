@@ -69,8 +69,8 @@ class Elaborator {
     if (const auto* o = i.component->find_output(r.port)) return *o;
     const bool is_input = i.component->find_input(r.port) != nullptr;
     throw SpecError(r.loc, "'" + r.str() + "' is not an output of '" + i.name + "' (" + i.impl +
-                               ")" + (is_input ? "; it is an input" : "") + "; outputs are: " +
-                               port_list(as_bases(i.component->outputs())));
+                               ")" + (is_input ? "; it is an input" : "") +
+                               "; outputs are: " + port_list(as_bases(i.component->outputs())));
   }
 
   InputBase& input(const PortRef& r) {
@@ -79,8 +79,8 @@ class Elaborator {
       if (in->name() == r.port) return *in;
     const bool is_output = i.component->find_output(r.port) != nullptr;
     throw SpecError(r.loc, "'" + r.str() + "' is not an input of '" + i.name + "' (" + i.impl +
-                               ")" + (is_output ? "; it is an output" : "") + "; inputs are: " +
-                               port_list(as_bases(i.component->inputs())));
+                               ")" + (is_output ? "; it is an output" : "") +
+                               "; inputs are: " + port_list(as_bases(i.component->inputs())));
   }
 
   void instantiate(InstanceSpec& spec) {
@@ -115,24 +115,26 @@ class Elaborator {
       for (auto* i : c.inputs())
         if (i->name() == port) target = i;
       if (!target)
-        throw SpecError(loc_of(f_, value), "instance '" + spec.name + "': defaults: '" + port +
-                                               "' is not an input; inputs are: " +
-                                               port_list(as_bases(c.inputs())));
-      assign_value(*target, value);
+        throw SpecError(loc_of(f_, value),
+                        "instance '" + spec.name + "': defaults: '" + port +
+                            "' is not an input; inputs are: " + port_list(as_bases(c.inputs())));
+      assign_value(*target, target->default_value(), value,
+                   "default for " + spec.name + "." + port);
       scheduled_default_.insert(target);
     }
     if (!spec.journal.empty()) in.journal = sys_.schedule.resolve(spec.journal);
     sys_.instances.push_back(std::move(in));
   }
 
-  void assign_value(InputBase& target, const YAML::Node& value) {
-    const std::vector<double> nums = yaml_numbers(f_, value);
-    if (!target.type().assign(target.default_value(), nums))
-      throw SpecError(loc_of(f_, value),
-                      "value for " + target.owner().name() + "." + target.name() +
-                          ": expected numbers laid out as " + target.type().schema + " (" +
-                          target.type().name + "), got " + std::to_string(nums.size()) +
-                          " number(s)");
+  // Writes numbers from the schedule into `dst`, a value of the input's type.
+  void assign_value(const InputBase& target, void* dst, const YAML::Node& value,
+                    const std::string& what) {
+    const std::vector<double> nums = yaml_numbers(f_, value, what);
+    if (target.type().assign(dst, nums)) return;
+    const TypeInfo& t = target.type();
+    throw SpecError(loc_of(f_, value), what + ": expected numbers laid out as " + t.schema +
+                                           (t.schema == t.name ? "" : " (" + t.name + ")") +
+                                           ", got " + std::to_string(nums.size()) + " number(s)");
   }
 
   void connect(const ConnectionSpec& c) {
@@ -140,9 +142,9 @@ class Elaborator {
     InputBase& to = input(c.to);
     for (const auto& prev : sys_.connections)
       if (prev.to == &to)
-        throw SpecError(c.loc, "input '" + c.to.str() + "' already has a source: " +
-                                   prev.from->owner().name() + "." + prev.from->name() + " (at " +
-                                   prev.loc.str() +
+        throw SpecError(c.loc, "input '" + c.to.str() +
+                                   "' already has a source: " + prev.from->owner().name() + "." +
+                                   prev.from->name() + " (at " + prev.loc.str() +
                                    "); an input reads exactly one source — remove one "
                                    "connection, or add a component that combines them");
     if (scheduled_default_.count(&to))
@@ -191,11 +193,7 @@ class Elaborator {
                                   " is not before the end of the run (" +
                                   format_duration(sys_.schedule.duration) + ")");
     ErasedValue tmp(target.type());
-    const std::vector<double> nums = yaml_numbers(f_, st.value);
-    if (!target.type().assign(tmp.get(), nums))
-      throw SpecError(loc_of(f_, st.value), "timeline value for " + st.target.str() +
-                                                ": expected numbers laid out as " +
-                                                target.type().schema);
+    assign_value(target, tmp.get(), st.value, "timeline value for " + st.target.str());
     Stimulus s{st.at, &target, {}, st.loc};
     ByteWriter w(s.value);
     target.type().encode(tmp.get(), w);
@@ -263,15 +261,14 @@ class Elaborator {
     std::vector<const Edge*> cycle(path.begin() + seen_at[static_cast<size_t>(node)], path.end());
     std::reverse(cycle.begin(), cycle.end());
     // Start the message at the connection declared first, so it does not depend on the walk.
-    const auto first = std::min_element(cycle.begin(), cycle.end(), [](auto* a, auto* b) {
-      return a->conn < b->conn;
-    });
+    const auto first = std::min_element(cycle.begin(), cycle.end(),
+                                        [](auto* a, auto* b) { return a->conn < b->conn; });
     std::rotate(cycle.begin(), first, cycle.end());
     std::string hops;
     for (const Edge* e : cycle) {
       const Connection& c = *e->conn;
-      hops += c.from->owner().name() + "." + c.from->name() + " -> " + c.to->owner().name() +
-              "." + c.to->name() + " (line " + std::to_string(c.loc.line) + "), ";
+      hops += c.from->owner().name() + "." + c.from->name() + " -> " + c.to->owner().name() + "." +
+              c.to->name() + " (line " + std::to_string(c.loc.line) + "), ";
     }
     const Connection& c0 = *cycle.front()->conn;
     hops += "back to " + c0.from->owner().name() + "." + c0.from->name();
@@ -310,6 +307,19 @@ class Elaborator {
           found = found || f.name == e.field;
           names += (names.empty() ? "" : ", ") + (f.name.empty() ? "\"\"" : f.name);
         }
+        const bool scalar = fields.size() == 1 && fields[0].name.empty();
+        if (!found && scalar)
+          throw SpecError(e.loc, "expectation '" + e.name + "': " + e.port.str() + " (" +
+                                     o.type().name +
+                                     ") is a single number with no fields; "
+                                     "remove `field: " +
+                                     e.field + "`");
+        if (!found && e.field.empty())
+          throw SpecError(e.loc, "expectation '" + e.name + "': " + e.port.str() + " (" +
+                                     o.type().name +
+                                     ") has several fields; choose one with "
+                                     "`field:`, one of: " +
+                                     names);
         if (!found)
           throw SpecError(e.loc, "expectation '" + e.name + "': " + e.port.str() + " (" +
                                      o.type().name + ") has no field '" + e.field +
@@ -321,9 +331,10 @@ class Elaborator {
                                  " is not before the end of the run (" +
                                  format_duration(sys_.schedule.duration) + ")");
     if (e.windowed && e.from >= end)
-      throw SpecError(e.loc, "expectation '" + e.name + "': its window starts at or after the "
-                                 "end of the run (" + format_duration(sys_.schedule.duration) +
-                                 ")");
+      throw SpecError(e.loc, "expectation '" + e.name +
+                                 "': its window starts at or after the "
+                                 "end of the run (" +
+                                 format_duration(sys_.schedule.duration) + ")");
   }
 
   System& sys_;
@@ -332,13 +343,14 @@ class Elaborator {
   std::set<const InputBase*> scheduled_default_;
 };
 
-void collect_numbers(const std::string& file, const YAML::Node& n, std::vector<double>& out) {
+void collect_numbers(const std::string& file, const YAML::Node& n, const std::string& what,
+                     std::vector<double>& out) {
   if (n.IsSequence()) {
-    for (const auto& e : n) collect_numbers(file, e, out);
+    for (const auto& e : n) collect_numbers(file, e, what, out);
   } else if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) {
     out.push_back(n.Scalar() == "true" ? 1.0 : 0.0);
   } else {
-    out.push_back(yaml_number(file, n, "value"));
+    out.push_back(yaml_number(file, n, what));
   }
 }
 
@@ -350,9 +362,10 @@ int System::find(std::string_view instance) const {
   return -1;
 }
 
-std::vector<double> yaml_numbers(const std::string& file, const YAML::Node& n) {
+std::vector<double> yaml_numbers(const std::string& file, const YAML::Node& n,
+                                 const std::string& what) {
   std::vector<double> out;
-  collect_numbers(file, n, out);
+  collect_numbers(file, n, what, out);
   return out;
 }
 

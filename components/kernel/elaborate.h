@@ -48,16 +48,17 @@ struct System {
   Schedule schedule;
   std::vector<Instance> instances;  // declaration order
   std::vector<Connection> connections;
-  std::vector<int> order;  // indices into instances: evaluation order, observers last
+  std::vector<int> order;          // indices into instances: evaluation order, observers last
   std::vector<Stimulus> timeline;  // by time, then file order
-  std::vector<const OutputBase*> traced;  // the trace selection (all outputs by default)
+  std::vector<const OutputBase*> traced;      // the trace selection (all outputs by default)
   int find(std::string_view instance) const;  // index, or -1
 };
 
 System elaborate(Schedule schedule, const Registry& registry);
 
 // Numbers written in a schedule for a value: a number, true/false, or a (nested) list in
-// field order. Throws SpecError at the node.
-std::vector<double> yaml_numbers(const std::string& file, const YAML::Node& n);
+// field order. Throws SpecError at the node, starting with `what`.
+std::vector<double> yaml_numbers(const std::string& file, const YAML::Node& n,
+                                 const std::string& what);
 
 }  // namespace tactus

@@ -107,8 +107,9 @@ Executor::Executor(System& sys, ExecOptions opts)
     return TracePort{qualified ? in.name + "." + o.name() : o.name(), o.type().name,
                      o.type().schema, o.spec().unit, o.spec().frame};
   };
-  const std::string trace_file =
-      !opts_.trace_file.empty() ? opts_.trace_file : sys_.schedule.resolve(sys_.schedule.trace.file);
+  const std::string trace_file = !opts_.trace_file.empty()
+                                     ? opts_.trace_file
+                                     : sys_.schedule.resolve(sys_.schedule.trace.file);
   trace_index_.assign(id, -1);
   if (!trace_file.empty()) {
     TraceHeader h = header("trace");
@@ -333,8 +334,9 @@ void Executor::save_checkpoint(const std::string& path) const {
 
 void Executor::load_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError(SourceLoc{path}, std::string("cannot open checkpoint: ") +
-                                                std::strerror(errno));
+  if (!in)
+    throw SpecError(SourceLoc{path},
+                    std::string("cannot open checkpoint: ") + std::strerror(errno));
   const std::vector<uint8_t> b((std::istreambuf_iterator<char>(in)),
                                std::istreambuf_iterator<char>());
   ByteReader r(b);
@@ -343,11 +345,14 @@ void Executor::load_checkpoint(const std::string& path) {
         r.u32() != kCheckpointVersion)
       throw SpecError(SourceLoc{path}, "not a tactus checkpoint (or from another version)");
     if (r.u64() != sys_.schedule.digest)
-      throw SpecError(SourceLoc{path}, "checkpoint was made from a different schedule file "
-                                       "than " + sys_.schedule.file);
+      throw SpecError(SourceLoc{path},
+                      "checkpoint was made from a different schedule file "
+                      "than " +
+                          sys_.schedule.file);
     if (r.u64() != sys_.schedule.seed)
-      throw SpecError(SourceLoc{path}, "checkpoint was made with another seed; pass the same "
-                                       "--seed");
+      throw SpecError(SourceLoc{path},
+                      "checkpoint was made with another seed; pass the same "
+                      "--seed");
     const std::string profile = r.str();
     if (profile != opts_.profile)
       throw SpecError(SourceLoc{path}, "checkpoint was made by a '" + profile +

@@ -86,7 +86,7 @@ class Executor {
   std::vector<std::unique_ptr<Slot>> slots_;  // evaluation order
   std::vector<Slot*> by_instance_;
   std::vector<Slot*> due_;
-  std::vector<char> due_flags_;  // by instance
+  std::vector<char> due_flags_;   // by instance
   std::vector<int> trace_index_;  // by global output id: index in the trace, or -1
   std::unique_ptr<TraceWriter> trace_;
   std::vector<std::unique_ptr<TraceWriter>> journals_;

@@ -76,8 +76,8 @@ std::vector<ExpectResult> ExpectChecker::finish(Time end, const std::vector<Even
                      ", outside " + bounds;
         else
           r.detail = what + " stayed in [" + format_number(c.lo) + ", " + format_number(c.hi) +
-                     "] during [" + format_time(e.from) + ", " + format_time(e.to) +
-                     "], within " + bounds;
+                     "] during [" + format_time(e.from) + ", " + format_time(e.to) + "], within " +
+                     bounds;
         break;
       }
       case ExpectSpec::kEvent: {

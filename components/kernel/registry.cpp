@@ -31,8 +31,8 @@ void Registry::add_impl(Implementation impl) {
 void Registry::add_type(const TypeInfo& t) {
   const auto [it, inserted] = types_.emplace(t.name, &t);
   if (!inserted && it->second->schema != t.schema)
-    throw SpecError("two value types share the name '" + t.name + "' with different fields: " +
-                    it->second->schema + " and " + t.schema);
+    throw SpecError("two value types share the name '" + t.name +
+                    "' with different fields: " + it->second->schema + " and " + t.schema);
 }
 
 const Implementation* Registry::find(std::string_view name) const {

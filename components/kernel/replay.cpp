@@ -36,10 +36,10 @@ void Replay::open() {
 
 void Replay::evaluate(Context& ctx) {
   if (!reader_->next(rec_))
-    throw RunError("replay '" + name() + "': journal " + file_ + " has no more records at " +
-                   format_time(ctx.now()) +
-                   (reader_->fault() ? " (the recorded run stopped: " + *reader_->fault() + ")"
-                                     : ""));
+    throw RunError(
+        "replay '" + name() + "': journal " + file_ + " has no more records at " +
+        format_time(ctx.now()) +
+        (reader_->fault() ? " (the recorded run stopped: " + *reader_->fault() + ")" : ""));
   if (rec_.t != ctx.now())
     throw RunError("replay '" + name() + "': journal " + file_ + " has its next record at " +
                    format_time(rec_.t) + " but this activation is at " + format_time(ctx.now()) +
@@ -57,7 +57,9 @@ void Replay::evaluate(Context& ctx) {
   }
 }
 
-void Replay::save(ByteWriter& w) const { w.u64(consumed_); }
+void Replay::save(ByteWriter& w) const {
+  w.u64(consumed_);
+}
 
 void Replay::load(ByteReader& r) {
   const uint64_t n = r.u64();

@@ -28,7 +28,9 @@ uint64_t Rng::next_u64() {
   return mix64(key_ + counter_ * 0x9e3779b97f4a7c15ULL);
 }
 
-double Rng::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
+double Rng::uniform() {
+  return static_cast<double>(next_u64() >> 11) * 0x1.0p-53;
+}
 
 double Rng::normal() {
   for (;;) {

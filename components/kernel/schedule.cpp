@@ -27,8 +27,8 @@ class Parser {
       if (yaml_integer(f_, v, "tactus (the schedule format version)") != 1)
         fail(v, "this build reads schedule format version 1; got " + v.Scalar());
     }
-    run(need(root, "run", "the run settings (duration, seed, pacing)"));
-    const auto insts = need(root, "instances", "the list of component instances");
+    run(need(root, "the schedule", "run", "the run settings (duration, seed, pacing)"));
+    const auto insts = need(root, "the schedule", "instances", "the list of component instances");
     if (!insts.IsSequence()) fail(insts, "instances: expected a list, got " + yaml_kind(insts));
     for (const auto& n : insts) instance(n);
     if (const auto c = root["connections"]) list(c, "connections", [&](auto& n) { connection(n); });
@@ -42,9 +42,10 @@ class Parser {
     throw SpecError(loc_of(f_, n), what);
   }
 
-  YAML::Node need(const YAML::Node& map, const char* key, const std::string& what) const {
+  YAML::Node need(const YAML::Node& map, const char* where, const char* key,
+                  const std::string& what) const {
     const auto v = map[key];
-    if (!v) fail(map, std::string("missing key '") + key + "' (" + what + ")");
+    if (!v) fail(map, std::string(where) + ": missing key '" + key + "' (" + what + ")");
     return v;
   }
 
@@ -103,8 +104,7 @@ class Parser {
   }
 
   static bool identifier(const std::string& s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_'))
-      return false;
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
     for (char c : s)
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
     return true;
@@ -112,11 +112,12 @@ class Parser {
 
   void run(const YAML::Node& n) {
     keys(n, "run", {"duration", "seed", "pacing"});
-    s_.duration = duration(need(n, "duration", "how long to simulate, e.g. 10 s"), "run.duration");
+    s_.duration =
+        duration(need(n, "run", "duration", "how long to simulate, e.g. 10 s"), "run.duration");
     if (s_.duration.ns <= 0) fail(n["duration"], "run.duration: must be positive");
     if (const auto v = n["seed"]) {
       const int64_t seed = yaml_integer(f_, v, "run.seed");
-      if (seed < 0) fail(v, "run.seed: expected a non-negative integer");
+      if (seed < 0) fail(v, "run.seed: expected a non-negative integer, got " + v.Scalar());
       s_.seed = static_cast<uint64_t>(seed);
     }
     if (const auto v = n["pacing"]) {
@@ -131,16 +132,17 @@ class Parser {
     keys(n, "an instance", {"name", "impl", "rate", "offset", "params", "defaults", "journal"});
     InstanceSpec i;
     i.loc = loc_of(f_, n);
-    const auto name = need(n, "name", "the instance's name, e.g. filter");
+    const auto name = need(n, "an instance", "name", "the instance's name, e.g. filter");
     i.name = yaml_text(f_, name, "instance name");
     if (!identifier(i.name))
       fail(name, "instance name '" + i.name +
                      "' must be an identifier (letters, digits, '_'; not starting with a digit)");
     for (const auto& other : s_.instances)
       if (other.name == i.name)
-        fail(name, "instance '" + i.name + "' is declared twice (first at " + other.loc.str() +
-                       ")");
-    const auto impl = need(n, "impl", "the implementation, e.g. signal.sine; see `tactus list`");
+        fail(name,
+             "instance '" + i.name + "' is declared twice (first at " + other.loc.str() + ")");
+    const auto impl =
+        need(n, "an instance", "impl", "the implementation, e.g. signal.sine; see `tactus list`");
     i.impl = yaml_text(f_, impl, "instance '" + i.name + "': impl");
     i.impl_loc = loc_of(f_, impl);
     Duration offset{};
@@ -170,7 +172,8 @@ class Parser {
       for (auto it = v.begin(); it != v.end(); ++it)
         i.defaults.emplace_back(it->first.Scalar(), it->second);
     }
-    if (const auto v = n["journal"]) i.journal = yaml_text(f_, v, "instance '" + i.name + "': journal");
+    if (const auto v = n["journal"])
+      i.journal = yaml_text(f_, v, "instance '" + i.name + "': journal");
     s_.instances.push_back(std::move(i));
   }
 
@@ -181,8 +184,8 @@ class Parser {
       const std::string s = n.Scalar();
       const auto arrow = s.find("->");
       if (arrow == std::string::npos)
-        fail(n, "connection: expected 'a.out -> b.in' or a map {from, to, delayed}; got '" + s +
-                    "'");
+        fail(n,
+             "connection: expected 'a.out -> b.in' or a map {from, to, delayed}; got '" + s + "'");
       auto trim = [](std::string t) {
         while (!t.empty() && t.front() == ' ') t.erase(t.begin());
         while (!t.empty() && t.back() == ' ') t.pop_back();
@@ -192,8 +195,10 @@ class Parser {
       c.to = port_ref(trim(s.substr(arrow + 2)), c.loc, "connection target");
     } else {
       keys(n, "a connection", {"from", "to", "delayed"});
-      c.from = port_ref(need(n, "from", "the source output, e.g. filter.y"), "connection from");
-      c.to = port_ref(need(n, "to", "the target input, e.g. sink.u"), "connection to");
+      c.from = port_ref(need(n, "a connection", "from", "the source output, e.g. filter.y"),
+                        "connection from");
+      c.to =
+          port_ref(need(n, "a connection", "to", "the target input, e.g. sink.u"), "connection to");
       if (const auto d = n["delayed"]) c.delayed = yaml_bool(f_, d, "connection delayed");
     }
     s_.connections.push_back(std::move(c));
@@ -203,9 +208,11 @@ class Parser {
     keys(n, "a timeline entry", {"at", "set", "value"});
     StimulusSpec st;
     st.loc = loc_of(f_, n);
-    st.at = time(need(n, "at", "when, e.g. 2 s"), "timeline at");
-    st.target = port_ref(need(n, "set", "the input to set, e.g. source.amplitude"), "timeline set");
-    st.value = need(n, "value", "the value the input takes from then on");
+    st.at = time(need(n, "a timeline entry", "at", "when, e.g. 2 s"), "timeline at");
+    st.target =
+        port_ref(need(n, "a timeline entry", "set", "the input to set, e.g. source.amplitude"),
+                 "timeline set");
+    st.value = need(n, "a timeline entry", "value", "the value the input takes from then on");
     s_.timeline.push_back(std::move(st));
   }
 
@@ -219,9 +226,9 @@ class Parser {
   }
 
   void expect(const YAML::Node& n) {
-    keys(n, "an expectation", {"name", "port", "field", "at", "value", "tol", "during", "min",
-                               "max", "event", "source", "count", "min_count", "max_count",
-                               "happened"});
+    keys(n, "an expectation",
+         {"name", "port", "field", "at", "value", "tol", "during", "min", "max", "event", "source",
+          "count", "min_count", "max_count", "happened"});
     ExpectSpec e;
     e.loc = loc_of(f_, n);
     if (const auto v = n["name"]) e.name = yaml_text(f_, v, "expectation name");
@@ -244,10 +251,16 @@ class Parser {
         else
           e.min_count = e.max_count = 0;
       }
+      if (e.min_count < 0 || e.min_count > e.max_count)
+        fail(n, "event expectation: expected 0 <= min_count <= max_count, got " +
+                    std::to_string(e.min_count) + " and " +
+                    (e.max_count == INT64_MAX ? std::string("unbounded")
+                                              : std::to_string(e.max_count)));
       if (e.name.empty()) e.name = "event " + e.event;
     } else {
-      e.port = port_ref(need(n, "port", "the output to check, e.g. filter.y (or event: NAME)"),
-                        "expectation port");
+      e.port = port_ref(
+          need(n, "an expectation", "port", "the output to check, e.g. filter.y (or event: NAME)"),
+          "expectation port");
       if (const auto v = n["field"]) e.field = yaml_text(f_, v, "expectation field");
       for (const char* k : {"source", "count", "min_count", "max_count", "happened"})
         if (n[k]) fail(n[k], std::string("'") + k + "' applies only to an event expectation");
@@ -255,7 +268,8 @@ class Parser {
         e.kind = ExpectSpec::kValueAt;
         if (e.windowed) fail(at, "an expectation has either 'at' or 'during', not both");
         e.at = time(at, "expectation at");
-        e.value = yaml_number(f_, need(n, "value", "the expected value at that time"), "value");
+        e.value = yaml_number(
+            f_, need(n, "an expectation", "value", "the expected value at that time"), "value");
         if (const auto t = n["tol"]) e.tol = yaml_number(f_, t, "tol");
         if (e.tol < 0) fail(n["tol"], "tol: must not be negative");
         if (n["min"] || n["max"]) fail(n, "'min'/'max' go with 'during', not with 'at'");
@@ -264,6 +278,9 @@ class Parser {
         if (const auto v = n["min"]) e.min = yaml_number(f_, v, "min");
         if (const auto v = n["max"]) e.max = yaml_number(f_, v, "max");
         if (!n["min"] && !n["max"]) fail(n, "a 'during' expectation needs 'min', 'max' or both");
+        if (e.min > e.max)
+          fail(n, "'min' (" + n["min"].Scalar() + ") is greater than 'max' (" + n["max"].Scalar() +
+                      "); the expectation could never pass");
         if (n["value"] || n["tol"]) fail(n, "'value'/'tol' go with 'at', not with 'during'");
       } else {
         fail(n, "a port expectation needs 'at' (with value, tol) or 'during' (with min, max)");

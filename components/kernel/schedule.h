@@ -27,9 +27,9 @@ struct PortRef {
 struct InstanceSpec {
   std::string name, impl;
   std::optional<Rate> rate;
-  YAML::Node params;                                       // map or null
+  YAML::Node params;                                         // map or null
   std::vector<std::pair<std::string, YAML::Node>> defaults;  // input name -> value
-  std::string journal;                                     // file to record outputs to, or ""
+  std::string journal;                                       // file to record outputs to, or ""
   SourceLoc loc, impl_loc, rate_loc;
 };
 
@@ -65,14 +65,14 @@ struct ExpectSpec {
 };
 
 struct TraceSpec {
-  std::string file;             // "" = no trace unless --trace is given
-  std::vector<PortRef> ports;   // empty = every output
+  std::string file;            // "" = no trace unless --trace is given
+  std::vector<PortRef> ports;  // empty = every output
 };
 
 struct Schedule {
-  std::string file;       // as given
-  std::string base_dir;   // directory that relative paths in the file resolve against
-  uint64_t digest = 0;    // xxHash3 of the file's bytes
+  std::string file;      // as given
+  std::string base_dir;  // directory that relative paths in the file resolve against
+  uint64_t digest = 0;   // xxHash3 of the file's bytes
   Duration duration{};
   uint64_t seed = 0;
   bool realtime = false;

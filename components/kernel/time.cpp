@@ -25,16 +25,17 @@ Decimal parse_decimal(std::string_view s, std::string_view what) {
       digits = true;
       d.mantissa = d.mantissa * 10 + (c - '0');
       if (point) ++d.scale;
-      if (d.mantissa > (static_cast<__int128>(1) << 100) || d.scale > 18)
-        throw std::invalid_argument("number too long in '" + std::string(s) + "'");
+      // Below 10^19 with at most 18 decimals, every product formed below fits in 128 bits.
+      if (d.mantissa >= static_cast<__int128>(10'000'000'000'000'000'000ULL) || d.scale > 18)
+        throw std::invalid_argument("number too long: '" + std::string(s) +
+                                    "' (at most 19 digits, 18 after the point)");
     } else {
       throw std::invalid_argument("expected " + std::string(what) + ", got '" + std::string(s) +
                                   "'");
     }
   }
   if (!digits)
-    throw std::invalid_argument("expected " + std::string(what) + ", got '" + std::string(s) +
-                                "'");
+    throw std::invalid_argument("expected " + std::string(what) + ", got '" + std::string(s) + "'");
   return d;
 }
 
@@ -54,8 +55,8 @@ std::string_view trim(std::string_view s) {
 std::pair<std::string_view, std::string_view> split_unit(std::string_view s) {
   s = trim(s);
   size_t i = 0;
-  while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.' ||
-                          s[i] == '/'))
+  while (i < s.size() &&
+         (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.' || s[i] == '/'))
     ++i;
   return {s.substr(0, i), trim(s.substr(i))};
 }
@@ -109,8 +110,10 @@ Duration parse_duration(std::string_view text) {
   else if (unit == "ns")
     unit_ns = 1;
   else
-    throw std::invalid_argument("expected a duration such as '10 s', '5 ms', '250 us' or '100 ns', "
-                                "got '" + std::string(trim(text)) + "'");
+    throw std::invalid_argument(
+        "expected a duration such as '10 s', '5 ms', '250 us' or '100 ns', "
+        "got '" +
+        std::string(trim(text)) + "'");
   const Decimal d = parse_decimal(num, "a duration such as '10 s' or '2.5 ms'");
   const __int128 scaled = d.mantissa * unit_ns;
   const __int128 p = pow10(d.scale);
@@ -118,7 +121,9 @@ Duration parse_duration(std::string_view text) {
     throw std::invalid_argument("duration '" + std::string(trim(text)) +
                                 "' is not a whole number of nanoseconds");
   const __int128 ns = scaled / p;
-  if (ns > INT64_MAX) throw std::invalid_argument("duration '" + std::string(text) + "' too long");
+  if (ns > INT64_MAX)
+    throw std::invalid_argument("duration '" + std::string(trim(text)) +
+                                "' is too long (at most 9223372036 s)");
   return Duration{static_cast<int64_t>(ns)};
 }
 
@@ -141,9 +146,10 @@ Rate parse_rate(std::string_view text, Duration offset) {
     den *= d.mantissa;
   }
   const __int128 nm = n.mantissa * mult;
-  if (nm <= 0 || den <= 0 || nm > INT64_MAX || den > INT64_MAX)
-    throw std::invalid_argument("rate '" + std::string(trim(text)) +
-                                "' must be a positive frequency of reasonable size");
+  if (nm <= 0 || den <= 0)
+    throw std::invalid_argument("rate '" + std::string(trim(text)) + "' must be positive");
+  if (nm > INT64_MAX || den > INT64_MAX)
+    throw std::invalid_argument("rate '" + std::string(trim(text)) + "' has too many digits");
   return Rate(static_cast<int64_t>(nm), static_cast<int64_t>(den), offset);
 }
 
@@ -161,6 +167,8 @@ std::string format_duration(Duration d) {
   return s + " s";
 }
 
-std::string format_time(Time t) { return format_duration(Duration{t.ns}); }
+std::string format_time(Time t) {
+  return format_duration(Duration{t.ns});
+}
 
 }  // namespace tactus

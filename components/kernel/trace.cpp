@@ -136,8 +136,8 @@ TraceReader::~TraceReader() {
 }
 
 std::vector<uint8_t> TraceReader::read(size_t n, bool allow_eof) {
-  if (n > (size_t{1} << 28)) throw RunError(path_ + ": corrupt (a record claims " +
-                                            std::to_string(n) + " bytes)");
+  if (n > (size_t{1} << 28))
+    throw RunError(path_ + ": corrupt (a record claims " + std::to_string(n) + " bytes)");
   std::vector<uint8_t> b(n);
   const size_t got = std::fread(b.data(), 1, n, f_);
   if (got == n) return b;
@@ -145,7 +145,9 @@ std::vector<uint8_t> TraceReader::read(size_t n, bool allow_eof) {
   throw RunError(path_ + ": truncated (the file ends inside a record)");
 }
 
-uint32_t TraceReader::u32() { return ByteReader(read(4)).u32(); }
+uint32_t TraceReader::u32() {
+  return ByteReader(read(4)).u32();
+}
 
 std::string TraceReader::str() {
   const uint32_t n = u32();

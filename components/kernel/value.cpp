@@ -9,10 +9,10 @@ namespace {
 // A parsed schema: scalar, text, fixed array, list, or struct.
 struct SchemaNode {
   enum Kind { kScalar, kText, kArray, kList, kStruct } kind = kScalar;
-  std::string scalar;  // "f64", "u8", ...
-  size_t count = 0;    // kArray
+  std::string scalar;                                                       // "f64", "u8", ...
+  size_t count = 0;                                                         // kArray
   std::vector<std::pair<std::string, std::unique_ptr<SchemaNode>>> fields;  // kStruct
-  std::unique_ptr<SchemaNode> element;                                       // kArray, kList
+  std::unique_ptr<SchemaNode> element;                                      // kArray, kList
 };
 
 class SchemaParser {

@@ -52,18 +52,30 @@ namespace detail {
 
 template <class T>
 constexpr std::string_view scalar_schema() {
-  if constexpr (std::is_same_v<T, bool>) return "bool";
-  else if constexpr (std::is_same_v<T, double>) return "f64";
-  else if constexpr (std::is_same_v<T, float>) return "f32";
-  else if constexpr (std::is_same_v<T, int8_t>) return "i8";
-  else if constexpr (std::is_same_v<T, int16_t>) return "i16";
-  else if constexpr (std::is_same_v<T, int32_t>) return "i32";
-  else if constexpr (std::is_same_v<T, int64_t>) return "i64";
-  else if constexpr (std::is_same_v<T, uint8_t>) return "u8";
-  else if constexpr (std::is_same_v<T, uint16_t>) return "u16";
-  else if constexpr (std::is_same_v<T, uint32_t>) return "u32";
-  else if constexpr (std::is_same_v<T, uint64_t>) return "u64";
-  else return {};
+  if constexpr (std::is_same_v<T, bool>)
+    return "bool";
+  else if constexpr (std::is_same_v<T, double>)
+    return "f64";
+  else if constexpr (std::is_same_v<T, float>)
+    return "f32";
+  else if constexpr (std::is_same_v<T, int8_t>)
+    return "i8";
+  else if constexpr (std::is_same_v<T, int16_t>)
+    return "i16";
+  else if constexpr (std::is_same_v<T, int32_t>)
+    return "i32";
+  else if constexpr (std::is_same_v<T, int64_t>)
+    return "i64";
+  else if constexpr (std::is_same_v<T, uint8_t>)
+    return "u8";
+  else if constexpr (std::is_same_v<T, uint16_t>)
+    return "u16";
+  else if constexpr (std::is_same_v<T, uint32_t>)
+    return "u32";
+  else if constexpr (std::is_same_v<T, uint64_t>)
+    return "u64";
+  else
+    return {};
 }
 template <class T>
 constexpr bool is_scalar_v = !scalar_schema<T>().empty();
@@ -85,12 +97,16 @@ namespace detail {
 struct EncodeVisitor {
   ByteWriter& w;
   template <class F>
-  void operator()(std::string_view, F& f) { encode(w, f); }
+  void operator()(std::string_view, F& f) {
+    encode(w, f);
+  }
 };
 struct DecodeVisitor {
   ByteReader& r;
   template <class F>
-  void operator()(std::string_view, F& f) { decode(r, f); }
+  void operator()(std::string_view, F& f) {
+    decode(r, f);
+  }
 };
 struct FlattenVisitor {
   std::string& path;
@@ -108,7 +124,9 @@ struct AssignVisitor {
   std::span<const double>& vals;
   bool ok = true;
   template <class F>
-  void operator()(std::string_view, F& f) { ok = ok && assign(f, vals); }
+  void operator()(std::string_view, F& f) {
+    ok = ok && assign(f, vals);
+  }
 };
 struct SchemaVisitor {
   std::string s;
@@ -124,11 +142,16 @@ struct SchemaVisitor {
 
 template <class T>
 void encode(ByteWriter& w, const T& x) {
-  if constexpr (std::is_same_v<T, bool>) w.u8(x ? 1 : 0);
-  else if constexpr (std::is_integral_v<T>) w.le(static_cast<std::make_unsigned_t<T>>(x));
-  else if constexpr (std::is_same_v<T, double>) w.f64(x);
-  else if constexpr (std::is_same_v<T, float>) w.le(std::bit_cast<uint32_t>(x));
-  else if constexpr (std::is_same_v<T, std::string>) w.str(x);
+  if constexpr (std::is_same_v<T, bool>)
+    w.u8(x ? 1 : 0);
+  else if constexpr (std::is_integral_v<T>)
+    w.le(static_cast<std::make_unsigned_t<T>>(x));
+  else if constexpr (std::is_same_v<T, double>)
+    w.f64(x);
+  else if constexpr (std::is_same_v<T, float>)
+    w.le(std::bit_cast<uint32_t>(x));
+  else if constexpr (std::is_same_v<T, std::string>)
+    w.str(x);
   else if constexpr (is_std_array<T>::value) {
     for (const auto& e : x) encode(w, e);
   } else if constexpr (is_std_vector<T>::value) {
@@ -211,11 +234,14 @@ bool assign(T& x, std::span<const double>& vals) {
 
 template <class T>
 std::string schema_of() {
-  if constexpr (detail::is_scalar_v<T>) return std::string(detail::scalar_schema<T>());
-  else if constexpr (std::is_same_v<T, std::string>) return "str";
+  if constexpr (detail::is_scalar_v<T>)
+    return std::string(detail::scalar_schema<T>());
+  else if constexpr (std::is_same_v<T, std::string>)
+    return "str";
   else if constexpr (is_std_array<T>::value)
     return schema_of<typename T::value_type>() + "[" + std::to_string(std::tuple_size_v<T>) + "]";
-  else if constexpr (is_std_vector<T>::value) return "[" + schema_of<typename T::value_type>() + "]";
+  else if constexpr (is_std_vector<T>::value)
+    return "[" + schema_of<typename T::value_type>() + "]";
   else {
     T t{};
     detail::SchemaVisitor v;
@@ -240,8 +266,10 @@ struct TypeInfo {
 
 template <class T>
 std::string type_name_of() {
-  if constexpr (ValueStruct<T>) return std::string(T::type_name);
-  else return schema_of<T>();
+  if constexpr (ValueStruct<T>)
+    return std::string(T::type_name);
+  else
+    return schema_of<T>();
 }
 
 template <class T>

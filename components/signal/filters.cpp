@@ -10,7 +10,8 @@ Lowpass::Lowpass(Config& cfg)
       cutoff_Hz_(cfg.number("cutoff_Hz", 5.0, "Hz", "cut-off frequency (-3 dB)")),
       u_(this, {"u", cfg.text("unit", "V", "unit of input and output"), "", "signal to smooth"}),
       y_(this, {"y", u_.spec().unit, "", "smoothed signal"}) {
-  if (!(cutoff_Hz_ > 0)) cfg.fail("cutoff_Hz", "must be positive");
+  if (!(cutoff_Hz_ > 0))
+    cfg.fail("cutoff_Hz", "must be positive, got " + format_number(cutoff_Hz_));
 }
 
 void Lowpass::evaluate(Context& ctx) {

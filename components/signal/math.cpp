@@ -23,6 +23,8 @@ Gain::Gain(Config& cfg)
       u_(this, {"u", cfg.text("unit_in", "V", "unit of the input"), "", "input"}),
       y_(this, {"y", cfg.text("unit_out", "V", "unit of the output"), "", "k * u"}) {}
 
-void Gain::evaluate(Context&) { y_.set(k_ * u_.get()); }
+void Gain::evaluate(Context&) {
+  y_.set(k_ * u_.get());
+}
 
 }  // namespace tactus::signal

@@ -26,9 +26,11 @@ Noise::Noise(Config& cfg)
       sigma_(cfg.number("sigma", 1.0, "unit", "standard deviation of the noise")),
       rng_(make_rng("noise")),
       y_(this, {"y", cfg.text("unit", "V", "unit of the output"), "", "one draw per activation"}) {
-  if (sigma_ < 0) cfg.fail("sigma", "must not be negative");
+  if (sigma_ < 0) cfg.fail("sigma", "must not be negative, got " + format_number(sigma_));
 }
 
-void Noise::evaluate(Context&) { y_.set(rng_.normal(mean_, sigma_)); }
+void Noise::evaluate(Context&) {
+  y_.set(rng_.normal(mean_, sigma_));
+}
 
 }  // namespace tactus::signal

@@ -14,7 +14,9 @@ namespace {
 
 const std::string kDemo = "schedules/demo.yaml";
 
-Schedule demo_schedule() { return load_schedule(test::source_path(kDemo)); }
+Schedule demo_schedule() {
+  return load_schedule(test::source_path(kDemo));
+}
 
 InstanceSpec& instance(Schedule& s, const std::string& name) {
   for (auto& i : s.instances)
@@ -167,9 +169,10 @@ TEST(Determinism, ACheckpointFromAnotherScheduleIsRefused) {
     ex.run_until(Time{1'000'000'000});
     ex.save_checkpoint(ck);
   }
-  System other = test::make_system("run: {duration: 1 s}\n"
-                                   "instances: [{name: k, impl: test.counter, rate: 1 Hz}]\n",
-                                   "other.yaml");
+  System other = test::make_system(
+      "run: {duration: 1 s}\n"
+      "instances: [{name: k, impl: test.counter, rate: 1 Hz}]\n",
+      "other.yaml");
   Executor ex(other, {"", "test", nullptr});
   try {
     ex.load_checkpoint(ck);
@@ -186,8 +189,7 @@ std::set<std::string> downstream(const System& sys, const std::string& root) {
   for (bool grew = true; grew;) {
     grew = false;
     for (const auto& c : sys.connections)
-      if (out.count(c.from->owner().name()) && out.insert(c.to->owner().name()).second)
-        grew = true;
+      if (out.count(c.from->owner().name()) && out.insert(c.to->owner().name()).second) grew = true;
   }
   return out;
 }

@@ -79,8 +79,7 @@ connections:
   - late.y -> watch.u
 )");
   // early must precede late; free1 and free2 keep declaration order; observers go last.
-  EXPECT_EQ(order_of(sys),
-            (std::vector<std::string>{"free1", "early", "late", "free2", "watch"}));
+  EXPECT_EQ(order_of(sys), (std::vector<std::string>{"free1", "early", "late", "free2", "watch"}));
 }
 
 TEST(Order, DoesNotDependOnConnectionOrder) {

@@ -27,9 +27,9 @@ instances:
   - {name: w, impl: test.watch, rate: 100 Hz}
 connections: [a.y -> b.u, b.y -> w.u]
 )");
-  EXPECT_EQ(log, (std::vector<std::string>{"eval a 0 2", "eval b 0 2", "update a 0 2",
-                                            "update b 0 2", "observe w 0 2", "emit a 0 2",
-                                            "emit b 0 2"}));
+  EXPECT_EQ(log,
+            (std::vector<std::string>{"eval a 0 2", "eval b 0 2", "update a 0 2", "update b 0 2",
+                                      "observe w 0 2", "emit a 0 2", "emit b 0 2"}));
 }
 
 TEST(Instant, DirectSeesThisInstantDelayedSeesTheLastCommit) {
@@ -51,11 +51,11 @@ connections:
   std::vector<std::string> evals;
   for (const auto& l : probe_log())
     if (l.rfind("eval", 0) == 0) evals.push_back(l);
-  EXPECT_EQ(evals, (std::vector<std::string>{
-                       "eval now 0 0", "eval prev 0 0", "eval now 10000000 1",
-                       "eval prev 10000000 0", "eval now 20000000 2", "eval prev 20000000 1",
-                       "eval now 30000000 3", "eval prev 30000000 2", "eval now 40000000 4",
-                       "eval prev 40000000 3"}));
+  EXPECT_EQ(evals,
+            (std::vector<std::string>{
+                "eval now 0 0", "eval prev 0 0", "eval now 10000000 1", "eval prev 10000000 0",
+                "eval now 20000000 2", "eval prev 20000000 1", "eval now 30000000 3",
+                "eval prev 30000000 2", "eval now 40000000 4", "eval prev 40000000 3"}));
 }
 
 TEST(Instant, ASlowSourceIsHeldBetweenItsActivations) {
@@ -72,11 +72,11 @@ connections: [ramp.y -> fast.u]
   for (const auto& l : probe_log())
     if (l.rfind("eval", 0) == 0) evals.push_back(l);
   // ramp changes at 0, 40 and 80 ms; at 40 and 80 ms both are due and fast sees the new value.
-  EXPECT_EQ(evals, (std::vector<std::string>{
-                       "eval fast 0 0", "eval fast 10000000 0", "eval fast 20000000 0",
-                       "eval fast 30000000 0", "eval fast 40000000 1", "eval fast 50000000 1",
-                       "eval fast 60000000 1", "eval fast 70000000 1", "eval fast 80000000 2",
-                       "eval fast 90000000 2"}));
+  EXPECT_EQ(evals, (std::vector<std::string>{"eval fast 0 0", "eval fast 10000000 0",
+                                             "eval fast 20000000 0", "eval fast 30000000 0",
+                                             "eval fast 40000000 1", "eval fast 50000000 1",
+                                             "eval fast 60000000 1", "eval fast 70000000 1",
+                                             "eval fast 80000000 2", "eval fast 90000000 2"}));
 }
 
 TEST(Instant, EmitSeesCommittedValuesAndObserversSeeWhatDirectConsumersSee) {
@@ -109,8 +109,8 @@ timeline:
   std::vector<std::string> evals;
   for (const auto& l : probe_log())
     if (l.rfind("eval", 0) == 0) evals.push_back(l);
-  EXPECT_EQ(evals, (std::vector<std::string>{"eval e 0 0", "eval e 10000000 0",
-                                              "eval e 20000000 7", "eval e 30000000 -1"}));
+  EXPECT_EQ(evals, (std::vector<std::string>{"eval e 0 0", "eval e 10000000 0", "eval e 20000000 7",
+                                             "eval e 30000000 -1"}));
 }
 
 TEST(Expectations, DetectFailuresAsWellAsPasses) {
@@ -134,8 +134,7 @@ expect:
   const bool want[] = {true, false, true, false, true, false, true};
   for (size_t i = 0; i < 7; ++i)
     EXPECT_EQ(r.expects[i].passed, want[i]) << r.expects[i].name << ": " << r.expects[i].detail;
-  EXPECT_EQ(r.expects[3].detail,
-            "s.max = 1 at 0.5 s, outside [-inf, 0]");
+  EXPECT_EQ(r.expects[3].detail, "s.max = 1 at 0.5 s, outside [-inf, 0]");
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_EQ(r.events[0].t.ns, 500'000'000);
   EXPECT_EQ(r.events[0].type, "crossing");

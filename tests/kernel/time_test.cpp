@@ -68,8 +68,8 @@ expect:
 
 TEST(Rate, ActivationAndInverseAgreeIncludingOffsetsAndRationalRates) {
   for (const Rate& r : {Rate(1000, 3), Rate(90, 1, Duration{2'500'000}), Rate(7, 11), Rate(120)}) {
-    for (int64_t t : std::initializer_list<int64_t>{0, 1, 999'999, 2'500'000, 12'345'678'901,
-                                                    kHour_ns}) {
+    for (int64_t t :
+         std::initializer_list<int64_t>{0, 1, 999'999, 2'500'000, 12'345'678'901, kHour_ns}) {
       const int64_t k = r.first_at_or_after(Time{t});
       EXPECT_GE(r.activation(k).ns, t) << r.to_string();
       if (k > 0) {
@@ -113,7 +113,8 @@ TEST(ParseDuration, RejectsWithAMessage) {
     }
     return std::string();
   };
-  EXPECT_EQ(msg("10"), "expected a duration such as '10 s', '5 ms', '250 us' or '100 ns', got '10'");
+  EXPECT_EQ(msg("10"),
+            "expected a duration such as '10 s', '5 ms', '250 us' or '100 ns', got '10'");
   EXPECT_EQ(msg("1.5 ns"), "duration '1.5 ns' is not a whole number of nanoseconds");
   EXPECT_EQ(msg("x s"),
             "expected a duration such as '10 s', '5 ms', '250 us' or '100 ns', got 'x s'");

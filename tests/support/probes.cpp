@@ -27,8 +27,8 @@ void Counter::evaluate(Context& ctx) {
 Echo::Echo(Config& cfg)
     : Component(cfg),
       feedthrough_(cfg.flag("feedthrough", true, "y = u now (true) or u of the last activation")),
-      u_(this, {"u", cfg.text("unit", "V", "unit of u and y"), cfg.text("frame", "", "frame"),
-                "input"},
+      u_(this,
+         {"u", cfg.text("unit", "V", "unit of u and y"), cfg.text("frame", "", "frame"), "input"},
          0.0),
       y_(this, {"y", u_.spec().unit, u_.spec().frame, "echo of u"}) {
   if (!feedthrough_) set_no_feedthrough();

@@ -47,14 +47,15 @@ int graph(const std::string& file, const std::string& out) {
     << "  edge [fontname=\"Helvetica\", fontsize=10];\n";
   for (int i : sys.order) {
     const Instance& in = sys.instances[static_cast<size_t>(i)];
-    d << "  \"" << in.name << "\" [label=\"" << in.name << "\\n" << in.impl << "\\n"
+    d << "  \"" << in.name << "\" [label=\"" << in.name << "\\n"
+      << in.impl << "\\n"
       << in.rate.to_string() << "\"" << (in.component->is_observer() ? ", shape=note" : "")
       << "];\n";
   }
   for (const auto& c : sys.connections) {
     const auto& unit = c.from->spec().unit;
-    d << "  \"" << c.from->owner().name() << "\" -> \"" << c.to->owner().name()
-      << "\" [label=\"" << c.from->name() << " → " << c.to->name() << "\\n"
+    d << "  \"" << c.from->owner().name() << "\" -> \"" << c.to->owner().name() << "\" [label=\""
+      << c.from->name() << " → " << c.to->name() << "\\n"
       << c.from->type().name << (unit.empty() ? "" : " [" + unit + "]")
       << (c.from->spec().frame.empty() ? "" : " in " + c.from->spec().frame) << "\""
       << (c.delayed ? ", style=dashed, taillabel=\"delayed\"" : "") << "];\n";

@@ -9,10 +9,14 @@
 namespace tactus::cli {
 namespace {
 volatile std::sig_atomic_t g_interrupted = 0;
-void on_sigint(int) { g_interrupted = 1; }
+void on_sigint(int) {
+  g_interrupted = 1;
+}
 }  // namespace
 
-void install_interrupt_handler() { std::signal(SIGINT, on_sigint); }
+void install_interrupt_handler() {
+  std::signal(SIGINT, on_sigint);
+}
 
 Pacer::Pacer(bool realtime, bool progress, Time start, Time end)
     : realtime_(realtime),
@@ -27,7 +31,9 @@ double Pacer::wall_s() const {
   return std::chrono::duration<double>(Clock::now() - wall0_).count();
 }
 
-bool Pacer::interrupted() const { return g_interrupted != 0; }
+bool Pacer::interrupted() const {
+  return g_interrupted != 0;
+}
 
 bool Pacer::before_instant(Time now) {
   if (g_interrupted) return false;
@@ -47,8 +53,8 @@ bool Pacer::before_instant(Time now) {
     if (t >= next_report_) {
       const double sim = (now - start_).to_seconds(), total = (end_ - start_).to_seconds();
       const double wall = std::chrono::duration<double>(t - wall0_).count();
-      std::fprintf(stderr, "%s  t = %.3f s of %.3f s (%.0f%%), %.1fx real time%s",
-                   tty_ ? "\r" : "", now.to_seconds(), end_.to_seconds(), 100.0 * sim / total,
+      std::fprintf(stderr, "%s  t = %.3f s of %.3f s (%.0f%%), %.1fx real time%s", tty_ ? "\r" : "",
+                   now.to_seconds(), end_.to_seconds(), 100.0 * sim / total,
                    wall > 0 ? sim / wall : 0.0, tty_ ? "   " : "\n");
       std::fflush(stderr);
       next_report_ = t + std::chrono::seconds(tty_ ? 1 : 10);

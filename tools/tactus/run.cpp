@@ -146,8 +146,10 @@ int run(const RunArgs& a) {
   }
   pacer.finish_progress();
   const bool complete = finished && until == end;
-  if (!finished) ex.abort("interrupted");
-  else ex.close_files();
+  if (!finished)
+    ex.abort("interrupted");
+  else
+    ex.close_files();
   if (!a.checkpoint.empty()) ex.save_checkpoint(a.checkpoint);
   std::vector<ExpectResult> results;
   if (complete) results = ex.expectations();
@@ -159,8 +161,7 @@ int run(const RunArgs& a) {
   if (!a.quiet) {
     std::printf("tactus: %s: %s simulated in %.3f s wall (%.1fx real time), %llu instants%s\n",
                 sys.schedule.file.c_str(), format_time(ex.reached()).c_str(), wall_s,
-                wall_s > 0 ? sim_s / wall_s : 0.0,
-                static_cast<unsigned long long>(ex.instants()),
+                wall_s > 0 ? sim_s / wall_s : 0.0, static_cast<unsigned long long>(ex.instants()),
                 finished ? "" : " — interrupted");
     if (pacer.overruns() > 0)
       std::printf("  real time: %lld overruns, worst %.3f ms late\n",

@@ -38,10 +38,11 @@ int trace_diff(const std::string& a_path, const std::string& b_path) {
     if (!ha && !hb) break;
     if (ha != hb) {
       const Time t = ha ? ia.t : ib.t;
-      std::printf("first divergence at t = %s: only %s has an instant there (%s ends after %llu "
-                  "instants)\n",
-                  format_time(t).c_str(), ha ? a_path.c_str() : b_path.c_str(),
-                  ha ? b_path.c_str() : a_path.c_str(), static_cast<unsigned long long>(n));
+      std::printf(
+          "first divergence at t = %s: only %s has an instant there (%s ends after %llu "
+          "instants)\n",
+          format_time(t).c_str(), ha ? a_path.c_str() : b_path.c_str(),
+          ha ? b_path.c_str() : a_path.c_str(), static_cast<unsigned long long>(n));
       return kFailed;
     }
     if (ia.t != ib.t) {
@@ -56,12 +57,12 @@ int trace_diff(const std::string& a_path, const std::string& b_path) {
     for (const auto& [port, bytes] : ia.values) {
       const TracePort& pa = a.header().ports[port];
       const auto it = bvals.find(pa.name);
-      const auto [inst, name] = std::pair(pa.name.substr(0, pa.name.find('.')),
-                                          pa.name.substr(pa.name.find('.') + 1));
+      const auto [inst, name] =
+          std::pair(pa.name.substr(0, pa.name.find('.')), pa.name.substr(pa.name.find('.') + 1));
       if (it == bvals.end()) {
         std::printf("first divergence at t = %s: component %s, port %s: %s in %s, absent in %s\n",
-                    format_time(ia.t).c_str(), inst.c_str(), name.c_str(),
-                    shown(pa, bytes).c_str(), a_path.c_str(), b_path.c_str());
+                    format_time(ia.t).c_str(), inst.c_str(), name.c_str(), shown(pa, bytes).c_str(),
+                    a_path.c_str(), b_path.c_str());
         return kFailed;
       }
       if (*it->second != bytes) {
@@ -125,7 +126,8 @@ int trace_export(const std::string& file, const std::vector<std::string>& ports,
       const auto f = fields_of(h.ports[port], bytes);
       auto& cells = held[port];
       cells.assign(columns[port].size(), "");
-      for (size_t k = 0; k < f.size() && k < cells.size(); ++k) cells[k] = format_number(f[k].value);
+      for (size_t k = 0; k < f.size() && k < cells.size(); ++k)
+        cells[k] = format_number(f[k].value);
     }
     std::string line = seconds(inst.t);
     for (int i : selected) {
