@@ -33,6 +33,7 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 add_subdirectory(components)
 add_subdirectory(tools/tactus)
+add_subdirectory(examples)
 
 option(TACTUS_TESTS "Build the test suite" ON)
 if(TACTUS_TESTS)

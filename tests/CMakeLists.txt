@@ -22,3 +22,11 @@ gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+
+# No wall clock or global randomness in what the simulation runs.
+add_test(NAME determinism_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/determinism_lint.sh
+         ${PROJECT_SOURCE_DIR})
+
+# The examples run as documented.
+add_test(NAME example_embed COMMAND tactus_embed ${PROJECT_SOURCE_DIR}/examples/minimal.yaml)
+add_test(NAME example_minimal COMMAND tactus run ${PROJECT_SOURCE_DIR}/examples/minimal.yaml --quiet)

@@ -50,6 +50,8 @@ class ByteReader {
  public:
   ByteReader(const uint8_t* p, size_t n) : p_(p), n_(n) {}
   explicit ByteReader(const std::vector<uint8_t>& v) : ByteReader(v.data(), v.size()) {}
+  // A reader does not own its bytes: reading a temporary would dangle.
+  explicit ByteReader(std::vector<uint8_t>&&) = delete;
   template <class U>
   U le() {
     static_assert(std::is_unsigned_v<U>);

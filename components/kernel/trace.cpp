@@ -104,13 +104,15 @@ TraceReader::TraceReader(const std::string& path) : path_(path) {
   const auto magic = read(sizeof kMagic);
   if (std::memcmp(magic.data(), kMagic, sizeof kMagic) != 0)
     throw RunError(path + " is not a tactus trace or journal (bad magic)");
-  const auto v = read(4);
-  const uint32_t version = ByteReader(v).u32();
+  const uint32_t version = u32();
   if (version != kVersion)
     throw RunError(path + ": trace format version " + std::to_string(version) +
                    "; this build reads version " + std::to_string(kVersion));
   header_.kind = str();
-  auto u64 = [&] { return ByteReader(read(8)).u64(); };
+  auto u64 = [&] {
+    const auto b = read(8);
+    return ByteReader(b).u64();
+  };
   header_.schedule_digest = u64();
   header_.seed = u64();
   header_.profile = str();
@@ -146,7 +148,8 @@ std::vector<uint8_t> TraceReader::read(size_t n, bool allow_eof) {
 }
 
 uint32_t TraceReader::u32() {
-  return ByteReader(read(4)).u32();
+  const auto b = read(4);
+  return ByteReader(b).u32();
 }
 
 std::string TraceReader::str() {
@@ -161,7 +164,8 @@ bool TraceReader::next(TraceInstant& out) {
   if (tag.empty()) return false;  // ended without footer: the run was cut off
   switch (tag[0]) {
     case 'I': {
-      out.t = Time{ByteReader(read(8)).i64()};
+      const auto t = read(8);
+      out.t = Time{ByteReader(t).i64()};
       const uint32_t n = u32();
       out.values.resize(n);
       for (auto& [port, bytes] : out.values) {
@@ -174,7 +178,8 @@ bool TraceReader::next(TraceInstant& out) {
       return true;
     }
     case 'E': {
-      ByteReader r(read(16));
+      const auto b = read(16);
+      ByteReader r(b);
       const uint64_t digest = r.u64();
       footer_ = Footer{digest, r.u64()};
       return false;

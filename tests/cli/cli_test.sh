@@ -90,6 +90,21 @@ check "a replay fault says what happened" has "$tmp/r3.err" "run-time fault: rep
 run_tactus "$tmp/r4" trace export "$tmp/r3.trace" --csv
 check "the trace of a faulted run is readable" test "$(rc "$tmp/r4")" = 0
 
+# Real-time pacing only sleeps: the same digest, and at least the simulated time on the wall.
+cat >"$tmp/rt.yaml" <<'YAML'
+run: {duration: 300 ms, seed: 1}
+instances:
+  - {name: n, impl: signal.noise, rate: 100 Hz}
+  - {name: f, impl: filter.lowpass, rate: 1 kHz}
+connections: [n.y -> f.u]
+YAML
+run_tactus "$tmp/fast" run "$tmp/rt.yaml" --quiet
+start_ns=$(date +%s%N)
+run_tactus "$tmp/slow" run "$tmp/rt.yaml" --realtime --quiet
+wall_ms=$(( ($(date +%s%N) - start_ns) / 1000000 ))
+check "real time gives the same digest" test "$(digest_of "$tmp/fast")" = "$(digest_of "$tmp/slow")"
+check "real time takes at least the simulated 300 ms (took $wall_ms ms)" test "$wall_ms" -ge 300
+
 # A failing expectation exits 1.
 sed 's/value: 900$/value: 901/' "$demo" >"$tmp/fail.yaml"
 run_tactus "$tmp/f" run "$tmp/fail.yaml" --quiet
