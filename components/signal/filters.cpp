@@ -46,7 +46,7 @@ Integrator::Integrator(Config& cfg)
     : Component(cfg),
       u_(this, {"u", cfg.text("unit_in", "V", "unit of the input"), "", "integrand"}),
       y_(this, {"y", cfg.text("unit_out", "V s", "unit of the output"), "", "integral"}),
-      y_state_(cfg.number("initial", 0.0, "unit_out", "value of the integral at t = 0")) {
+      y_state_(cfg.number("initial", 0.0, "(unit_out)", "value of the integral at t = 0")) {
   set_no_feedthrough();
 }
 

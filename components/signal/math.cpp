@@ -19,7 +19,7 @@ void Sum::evaluate(Context&) {
 
 Gain::Gain(Config& cfg)
     : Component(cfg),
-      k_(cfg.number("k", 1.0, "unit_out/unit_in", "the gain")),
+      k_(cfg.number("k", 1.0, "(unit_out)/(unit_in)", "the gain")),
       u_(this, {"u", cfg.text("unit_in", "V", "unit of the input"), "", "input"}),
       y_(this, {"y", cfg.text("unit_out", "V", "unit of the output"), "", "k * u"}) {}
 

@@ -7,7 +7,7 @@ namespace tactus::signal {
 
 Stats::Stats(Config& cfg)
     : Component(cfg),
-      level_(cfg.number("level", 0.0, "unit", "level whose upward crossings are events")),
+      level_(cfg.number("level", 0.0, "(unit)", "level whose upward crossings are events")),
       u_(this, {"u", cfg.text("unit", "V", "unit of the input"), "", "the signal"}),
       mean_(this, {"mean", u_.spec().unit, "", "mean of all samples so far"}),
       min_(this, {"min", u_.spec().unit, "", "smallest sample so far"}, INFINITY),

@@ -7,10 +7,10 @@ namespace tactus::signal {
 
 Sine::Sine(Config& cfg)
     : Component(cfg),
-      amplitude_(cfg.number("amplitude", 1.0, "unit", "peak amplitude")),
+      amplitude_(cfg.number("amplitude", 1.0, "(unit)", "peak amplitude")),
       frequency_Hz_(cfg.number("frequency_Hz", 1.0, "Hz", "frequency of the sine")),
       phase_rad_(cfg.number("phase_rad", 0.0, "rad", "phase at t = 0")),
-      bias_(cfg.number("bias", 0.0, "unit", "constant added to the sine")),
+      bias_(cfg.number("bias", 0.0, "(unit)", "constant added to the sine")),
       scale_(this, {"scale", "1", "", "multiplies the amplitude"}, 1.0),
       y_(this, {"y", cfg.text("unit", "V", "unit of the output"), "", "the signal"}) {}
 
@@ -22,8 +22,8 @@ void Sine::evaluate(Context& ctx) {
 
 Noise::Noise(Config& cfg)
     : Component(cfg),
-      mean_(cfg.number("mean", 0.0, "unit", "mean of the noise")),
-      sigma_(cfg.number("sigma", 1.0, "unit", "standard deviation of the noise")),
+      mean_(cfg.number("mean", 0.0, "(unit)", "mean of the noise")),
+      sigma_(cfg.number("sigma", 1.0, "(unit)", "standard deviation of the noise")),
       rng_(make_rng("noise")),
       y_(this, {"y", cfg.text("unit", "V", "unit of the output"), "", "one draw per activation"}) {
   if (sigma_ < 0) cfg.fail("sigma", "must not be negative, got " + format_number(sigma_));
