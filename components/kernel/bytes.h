@@ -20,7 +20,13 @@ class ByteWriter {
   template <class U>
   void le(U v) {
     static_assert(std::is_unsigned_v<U>);
-    for (size_t i = 0; i < sizeof(U); ++i) out_.push_back(static_cast<uint8_t>(v >> (8 * i)));
+    const size_t n = out_.size();
+    out_.resize(n + sizeof(U));
+    if constexpr (std::endian::native == std::endian::little) {
+      std::memcpy(out_.data() + n, &v, sizeof(U));  // the same bytes, written at once
+    } else {
+      for (size_t i = 0; i < sizeof(U); ++i) out_[n + i] = static_cast<uint8_t>(v >> (8 * i));
+    }
   }
   void u8(uint8_t v) { out_.push_back(v); }
   void u32(uint32_t v) { le(v); }

@@ -73,9 +73,10 @@ Rate::Rate(int64_t num_hz, int64_t den, Duration offset) : offset_(offset) {
   den_ = den / g;
   const __int128 step = static_cast<__int128>(kNsPerS) * den_;
   fast_k_ = step > INT64_MAX ? 0 : static_cast<int64_t>(INT64_MAX / step);
+  period_ns_ = step % num_ == 0 && step / num_ <= INT64_MAX ? static_cast<int64_t>(step / num_) : 0;
 }
 
-Time Rate::activation(int64_t k) const {
+Time Rate::activation_general(int64_t k) const {
   if (k <= fast_k_) return Time{offset_.ns + k * kNsPerS * den_ / num_};
   const __int128 t = static_cast<__int128>(k) * kNsPerS * den_ / num_;
   return Time{offset_.ns + static_cast<int64_t>(t)};

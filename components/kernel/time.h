@@ -46,7 +46,10 @@ class Rate {
   int64_t den() const { return den_; }
   Duration offset() const { return offset_; }
   // Time of the k-th activation (k >= 0).
-  Time activation(int64_t k) const;
+  Time activation(int64_t k) const {
+    if (period_ns_ > 0 && k <= fast_k_) return Time{offset_.ns + k * period_ns_};
+    return activation_general(k);
+  }
   // Smallest k whose activation time is at or after t.
   int64_t first_at_or_after(Time t) const;
   double hz_value() const { return static_cast<double>(num_) / static_cast<double>(den_); }
@@ -57,7 +60,9 @@ class Rate {
  private:
   int64_t num_ = 1, den_ = 1;
   Duration offset_{};
-  int64_t fast_k_ = 0;  // for k <= fast_k_, k * 1e9 * den fits in int64
+  Time activation_general(int64_t k) const;
+  int64_t fast_k_ = 0;     // for k <= fast_k_, k * 1e9 * den fits in int64
+  int64_t period_ns_ = 0;  // 1e9 * den / num when that is a whole number, else 0
 };
 
 // Parses "10 s", "2.5 ms", "250 us", "7 ns", "1.000000001 s" exactly (no floating point).

@@ -1,1 +1,11 @@
-
+# Google Benchmark suite: `./tactus bench [filter]` runs it (Release). docs/performance.md
+# records the goals, the numbers and how to reproduce them.
+add_executable(tactus_bench
+  scheduler_bench.cpp
+  ports_bench.cpp
+  time_digest_bench.cpp)
+target_link_libraries(tactus_bench PRIVATE
+  tactus_components benchmark::benchmark benchmark::benchmark_main)
+set_target_properties(tactus_bench PROPERTIES
+  OUTPUT_NAME tactus-bench
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
