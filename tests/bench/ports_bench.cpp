@@ -107,6 +107,18 @@ void BM_PortReadSum(benchmark::State& state) {
 }
 BENCHMARK(BM_PortReadSum);
 
+// Eight Output<double>::set calls, inlined: one store into each `next`.
+inline void set_all(Ports& c, double v) {
+  c.y0.set(v);
+  c.y1.set(v);
+  c.y2.set(v);
+  c.y3.set(v);
+  c.y4.set(v);
+  c.y5.set(v);
+  c.y6.set(v);
+  c.y7.set(v);
+}
+
 // (b) Output<double>::set alone (a store into `next`).
 void BM_PortWrite(benchmark::State& state) {
   Fixture f;
@@ -114,14 +126,7 @@ void BM_PortWrite(benchmark::State& state) {
   double v = 1.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(v);
-    c.y0.set(v);
-    c.y1.set(v);
-    c.y2.set(v);
-    c.y3.set(v);
-    c.y4.set(v);
-    c.y5.set(v);
-    c.y6.set(v);
-    c.y7.set(v);
+    set_all(c, v);
     benchmark::ClobberMemory();
   }
   per_op(state, kPorts);
@@ -148,14 +153,7 @@ void BM_PortWriteCommit(benchmark::State& state) {
   double v = 1.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(v);
-    c.y0.set(v);
-    c.y1.set(v);
-    c.y2.set(v);
-    c.y3.set(v);
-    c.y4.set(v);
-    c.y5.set(v);
-    c.y6.set(v);
-    c.y7.set(v);
+    set_all(c, v);
     for (OutputBase* o : c.outputs()) o->commit();
     benchmark::ClobberMemory();
   }
