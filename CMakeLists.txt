@@ -32,6 +32,7 @@ find_package(CLI11 REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 add_subdirectory(components)
+add_subdirectory(models)
 add_subdirectory(tools/tactus)
 add_subdirectory(examples)
 

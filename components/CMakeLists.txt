@@ -1,5 +1,7 @@
 add_subdirectory(kernel)
+add_subdirectory(geometry)
+add_subdirectory(physics)
 add_subdirectory(signal)
 
 add_library(tactus_components STATIC register_all.cpp)
-target_link_libraries(tactus_components PUBLIC tactus_kernel tactus_signal)
+target_link_libraries(tactus_components PUBLIC tactus_kernel tactus_signal tactus_physics)

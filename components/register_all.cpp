@@ -1,6 +1,7 @@
 #include "register_all.h"
 
 #include "kernel/replay.h"
+#include "physics/register.h"
 #include "signal/register.h"
 
 namespace tactus {
@@ -16,6 +17,9 @@ void register_all(Registry& reg) {
   reg.add_type<uint64_t>();
   reg.add<Replay>("replay", "plays back a journal in place of the instance that recorded it");
   signal::register_components(reg);
+  physics::register_components(reg, [](const std::string& path, double) -> geometry::TriMesh {
+    throw SpecError(SourceLoc{path}, "mesh import is not built yet");
+  });
 }
 
 }  // namespace tactus

@@ -15,9 +15,16 @@ add_executable(tactus_tests
   kernel/executor_test.cpp
   kernel/determinism_test.cpp
   kernel/schedule_errors_test.cpp
+  physics/physics_test.cpp
   signal/signal_test.cpp)
 target_link_libraries(tactus_tests PRIVATE tactus_test_support GTest::gtest_main)
 gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
+
+# Geometry and model import, on real files (the bunny, Debian's assimp-testmodels).
+add_executable(tactus_model_tests geometry/trimesh_test.cpp models/import_test.cpp)
+target_link_libraries(tactus_model_tests PRIVATE tactus_test_support tactus_models
+                      GTest::gtest_main)
+gtest_discover_tests(tactus_model_tests DISCOVERY_TIMEOUT 60)
 
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
@@ -30,3 +37,9 @@ add_test(NAME determinism_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/det
 # The examples run as documented.
 add_test(NAME example_embed COMMAND tactus_embed ${PROJECT_SOURCE_DIR}/examples/minimal.yaml)
 add_test(NAME example_minimal COMMAND tactus run ${PROJECT_SOURCE_DIR}/examples/minimal.yaml --quiet)
+
+# Every runnable schedule is a regression test: its expectations must pass.
+foreach(schedule demo physics)
+  add_test(NAME schedule_${schedule}
+           COMMAND tactus run ${PROJECT_SOURCE_DIR}/schedules/${schedule}.yaml --quiet)
+endforeach()

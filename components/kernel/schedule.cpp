@@ -44,23 +44,12 @@ class Parser {
 
   YAML::Node need(const YAML::Node& map, const char* where, const char* key,
                   const std::string& what) const {
-    const auto v = map[key];
-    if (!v) fail(map, std::string(where) + ": missing key '" + key + "' (" + what + ")");
-    return v;
+    return yaml_need(f_, map, where, key, what);
   }
 
   void keys(const YAML::Node& map, const std::string& where,
             std::initializer_list<const char*> allowed) const {
-    if (!map.IsMap()) fail(map, where + ": expected a map, got " + yaml_kind(map));
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string& k = it->first.Scalar();
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || k == a;
-      if (ok) continue;
-      std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      fail(it->first, "unknown key '" + k + "' in " + where + "; expected one of: " + list);
-    }
+    yaml_check_keys(f_, map, where, allowed);
   }
 
   template <class F>

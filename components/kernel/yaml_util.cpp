@@ -35,4 +35,28 @@ std::string yaml_text(const std::string& file, const YAML::Node& n, const std::s
   throw SpecError(loc_of(file, n), what + ": expected text, got " + yaml_kind(n));
 }
 
+YAML::Node yaml_need(const std::string& file, const YAML::Node& map, const std::string& where,
+                     const char* key, const std::string& what) {
+  const auto v = map[key];
+  if (!v)
+    throw SpecError(loc_of(file, map), where + ": missing key '" + key + "' (" + what + ")");
+  return v;
+}
+
+void yaml_check_keys(const std::string& file, const YAML::Node& map, const std::string& where,
+                     std::initializer_list<const char*> allowed) {
+  if (!map.IsMap())
+    throw SpecError(loc_of(file, map), where + ": expected a map, got " + yaml_kind(map));
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string& k = it->first.Scalar();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || k == a;
+    if (ok) continue;
+    std::string list;
+    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    throw SpecError(loc_of(file, it->first),
+                    "unknown key '" + k + "' in " + where + "; expected one of: " + list);
+  }
+}
+
 }  // namespace tactus

@@ -1,6 +1,8 @@
 // Small helpers for reading YAML with exact locations and clear messages.
 #pragma once
 
+#include <array>
+#include <initializer_list>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -36,5 +38,23 @@ double yaml_number(const std::string& file, const YAML::Node& n, const std::stri
 int64_t yaml_integer(const std::string& file, const YAML::Node& n, const std::string& what);
 bool yaml_bool(const std::string& file, const YAML::Node& n, const std::string& what);
 std::string yaml_text(const std::string& file, const YAML::Node& n, const std::string& what);
+
+// The value of `key` in `map`; SpecError "<where>: missing key '<key>' (<what>)" if absent.
+YAML::Node yaml_need(const std::string& file, const YAML::Node& map, const std::string& where,
+                     const char* key, const std::string& what);
+// SpecError at the first key of `map` not in `allowed`, listing the allowed ones.
+void yaml_check_keys(const std::string& file, const YAML::Node& map, const std::string& where,
+                     std::initializer_list<const char*> allowed);
+// A list of exactly N finite numbers.
+template <size_t N>
+std::array<double, N> yaml_numbers_n(const std::string& file, const YAML::Node& n,
+                                     const std::string& what) {
+  if (!n.IsSequence() || n.size() != N)
+    throw SpecError(loc_of(file, n), what + ": expected a list of " + std::to_string(N) +
+                                         " numbers, got " + yaml_kind(n));
+  std::array<double, N> v{};
+  for (size_t i = 0; i < N; ++i) v[i] = yaml_number(file, n[i], what);
+  return v;
+}
 
 }  // namespace tactus

@@ -1,0 +1,149 @@
+#include "physics/contact_solver.h"
+
+#include <cmath>
+
+namespace tactus::physics {
+namespace {
+
+bool finite(const BodyState& s) {
+  for (double x : s.p_m)
+    if (!std::isfinite(x)) return false;
+  for (double x : s.q)
+    if (!std::isfinite(x)) return false;
+  for (double x : s.v_m_s)
+    if (!std::isfinite(x)) return false;
+  for (double x : s.w_rad_s)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+double norm(const std::array<double, 3>& v) {
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+}  // namespace
+
+ContactSolver::ContactSolver(Config& cfg, const MeshLoader& load_mesh)
+    : Component(cfg),
+      rng_(make_rng("ode")),
+      contacts_(this, {"contacts", "SI", "W", "contacts of the last step, canonical order"}),
+      diagnostics_(this, {"diagnostics", "SI", "", "contact count, kinetic energy, top speed"}) {
+  const std::string file = cfg.path("scene", "", "scene file (docs/scenes.md)");
+  step_ = cfg.duration("step", Duration::millis(5), "integration step; the instance's period");
+  params_.erp = cfg.number("erp", params_.erp, "1", "world error reduction parameter");
+  params_.cfm = cfg.number("cfm", params_.cfm, "1", "world constraint force mixing");
+  params_.iterations = static_cast<int>(
+      cfg.integer("iterations", params_.iterations, "", "QuickStep iterations per step"));
+  params_.sor = cfg.number("sor", params_.sor, "1", "QuickStep over-relaxation");
+  params_.surface_layer_m = cfg.number("surface_layer_m", params_.surface_layer_m, "m",
+                                       "penetration allowed before contacts push apart (resting "
+                                       "stacks stop jittering)");
+  max_speed_m_s_ = cfg.number("max_speed_m_s", 100.0, "m/s", "a faster body stops the run");
+  energy_jump_J_ = cfg.number("energy_jump_J", 1000.0, "J",
+                              "a larger rise of kinetic energy in one step stops the run");
+  if (file.empty()) cfg.fail("scene", "required: the scene file, e.g. scene: scenes/drop.yaml");
+  if (step_.ns <= 0) cfg.fail("step", "must be positive");
+  if (params_.iterations < 1) cfg.fail("iterations", "must be at least 1");
+  scene_ = load_scene(file, load_mesh);
+  world_ = std::make_unique<OdeWorld>(scene_, params_);
+  for (size_t i = 0; i < world_->body_count(); ++i) {
+    const Body& b = scene_.bodies[i];
+    states_.push_back(std::make_unique<Output<BodyState>>(
+        this, PortSpec{b.name, "SI", "W", "pose and velocity of " + b.name + "'s COM"},
+        world_->state(i)));
+    if (b.kinematic) {
+      BodyState rest = world_->state(i);
+      rest.v_m_s = rest.w_rad_s = {0, 0, 0};
+      targets_.push_back(std::make_unique<Input<BodyState>>(
+          this, PortSpec{b.name + "_target", "SI", "W", "pose and velocity to take"}, rest));
+      wrenches_.push_back(nullptr);
+    } else {
+      targets_.push_back(nullptr);
+      wrenches_.push_back(std::make_unique<Input<Wrench>>(
+          this, PortSpec{b.name + "_wrench", "SI", "W", "force at the COM and torque"}, Wrench{}));
+    }
+  }
+  tunnelling_.assign(world_->body_count(), 0);
+  set_default_rate(Rate(1'000'000'000, step_.ns));
+  set_no_feedthrough();
+}
+
+void ContactSolver::evaluate(Context&) {
+  Diagnostics d;
+  for (size_t i = 0; i < states_.size(); ++i) {
+    const BodyState s = world_->state(i);
+    states_[i]->set(s);
+    if (!targets_[i]) d.max_speed_m_s = std::max(d.max_speed_m_s, norm(s.v_m_s));
+  }
+  contacts_.value().contacts = world_->contacts();
+  d.contacts = static_cast<int64_t>(world_->contacts().size());
+  d.kinetic_energy_J = world_->kinetic_energy_J();
+  diagnostics_.set(d);
+}
+
+void ContactSolver::update(Context& ctx) {
+  if (stepped_ && ctx.now() - last_ != step_)
+    throw RunError("physics '" + name() + "': activations are " +
+                   format_duration(ctx.now() - last_) + " apart but the step is " +
+                   format_duration(step_) + "; leave `rate:` out (it follows `step`)");
+  for (size_t i = 0; i < states_.size(); ++i) {
+    if (targets_[i]) world_->set_state(i, targets_[i]->get());
+    if (wrenches_[i]) world_->add_wrench(i, wrenches_[i]->get());
+  }
+  const double energy_before_J = world_->kinetic_energy_J();
+  world_->step(step_.to_seconds(), static_cast<unsigned long>(rng_.next_u64() >> 32));
+  stepped_ = true;
+  last_ = ctx.now();
+  check(ctx, energy_before_J);
+}
+
+void ContactSolver::check(Context& ctx, double energy_before_J) {
+  const Time t = ctx.now() + step_;
+  const double h = step_.to_seconds();
+  for (size_t i = 0; i < states_.size(); ++i) {
+    if (targets_[i]) continue;
+    const BodyState s = world_->state(i);
+    const std::string& body = scene_.bodies[i].name;
+    if (!finite(s))
+      throw RunError("physics '" + name() + "': body '" + body + "' has a non-finite state at " +
+                     format_time(t) + " (the step diverged; reduce `step` or stiffness)");
+    const double speed = norm(s.v_m_s);
+    if (speed > max_speed_m_s_)
+      throw RunError("physics '" + name() + "': body '" + body + "' moves at " +
+                     format_number(speed) + " m/s at " + format_time(t) + ", above max_speed_m_s " +
+                     format_number(max_speed_m_s_));
+    const bool risk = speed * h > world_->min_radius_m(i);
+    if (risk && !tunnelling_[i])
+      ctx.event("tunnelling_risk", {{"body", static_cast<double>(i)}, {"speed_m_s", speed}});
+    tunnelling_[i] = risk;
+  }
+  const double rise_J = world_->kinetic_energy_J() - energy_before_J;
+  if (rise_J > energy_jump_J_)
+    throw RunError("physics '" + name() + "': kinetic energy rose by " + format_number(rise_J) +
+                   " J in the step to " + format_time(t) + ", above energy_jump_J " +
+                   format_number(energy_jump_J_));
+}
+
+void ContactSolver::save(ByteWriter& w) const {
+  for (size_t i = 0; i < states_.size(); ++i) encode(w, world_->state(i));
+  encode(w, world_->contacts());
+  for (char c : tunnelling_) w.u8(static_cast<uint8_t>(c));
+  w.u8(stepped_);
+  w.i64(last_.ns);
+}
+
+void ContactSolver::load(ByteReader& r) {
+  for (size_t i = 0; i < states_.size(); ++i) {
+    BodyState s;
+    decode(r, s);
+    world_->set_state(i, s);
+  }
+  std::vector<Contact> contacts;
+  decode(r, contacts);
+  world_->restore_contacts(std::move(contacts));
+  for (char& c : tunnelling_) c = static_cast<char>(r.u8());
+  stepped_ = r.u8();
+  last_ = Time{r.i64()};
+}
+
+}  // namespace tactus::physics

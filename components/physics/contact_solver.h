@@ -1,0 +1,60 @@
+// physics.ode — the contact solver: rigid bodies, joints and contacts on ODE (paper §3, Alg. 1).
+//
+// Rate: 1 / step (default 200 Hz for the paper's 5 ms); leave `rate:` out. The outputs show
+// the state at the activation's time; update() takes one step to the next activation, so no
+// output depends on an input within an instant (no feedthrough).
+//
+//   out contacts      physics.ContactList  unit "SI"  frame W  contacts of the last step, in
+//                                                              canonical order
+//   out diagnostics   physics.Diagnostics  unit "SI"  frame -  contact count, kinetic energy,
+//                                                              largest speed
+//   out <body>        physics.BodyState    unit "SI"  frame W  every dynamic and kinematic
+//                                                              body's COM pose and velocity
+//   in  <body>_target physics.BodyState    unit "SI"  frame W  kinematic bodies: the pose and
+//                                                              velocity to take (default:
+//                                                              the initial pose, at rest)
+//   in  <body>_wrench physics.Wrench       unit "SI"  frame W  dynamic bodies: force at the
+//                                                              COM and torque (default 0)
+//
+// Parameters: scene (file), step, erp, cfm, iterations, sor, max_speed_m_s, energy_jump_J.
+// Events: "tunnelling_risk" {body, speed_m_s} when speed × step exceeds a body's smallest
+// radius (once, until it slows down again). A non-finite state, a speed above max_speed_m_s or
+// a kinetic-energy rise above energy_jump_J in one step stops the run, naming body and time.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "kernel/component.h"
+#include "physics/ode_world.h"
+#include "physics/scene.h"
+
+namespace tactus::physics {
+
+class ContactSolver final : public Component {
+ public:
+  ContactSolver(Config& cfg, const MeshLoader& load_mesh);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  void check(Context& ctx, double energy_before_J);
+  Scene scene_;
+  WorldParams params_;
+  Duration step_;
+  double max_speed_m_s_, energy_jump_J_;
+  Rng& rng_;
+  std::unique_ptr<OdeWorld> world_;
+  Output<ContactList> contacts_;
+  Output<Diagnostics> diagnostics_;
+  std::vector<std::unique_ptr<Output<BodyState>>> states_;  // per ODE body
+  std::vector<std::unique_ptr<Input<BodyState>>> targets_;  // per ODE body; null if dynamic
+  std::vector<std::unique_ptr<Input<Wrench>>> wrenches_;    // per ODE body; null if kinematic
+  std::vector<char> tunnelling_;
+  bool stepped_ = false;
+  Time last_{};
+};
+
+}  // namespace tactus::physics

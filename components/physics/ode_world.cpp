@@ -1,0 +1,354 @@
+#include "physics/ode_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+namespace tactus::physics {
+namespace {
+
+void init_ode_once() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateMaskAll);
+  });
+}
+
+// Below this tangential speed a contact counts as resting for the friction direction.
+constexpr double kSlipSpeed_m_s = 1e-3;
+
+double dot(const dReal* a, const double* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Mass of a shape: `mass_kg` if given, else from density; the body frame is the COM.
+dMass shape_mass(const Body& b, double& min_radius) {
+  dMass m;
+  const Shape& s = b.shape;
+  const double rho = b.density_kg_m3;
+  switch (s.kind) {
+    case Shape::kSphere:
+      dMassSetSphere(&m, rho, s.radius_m);
+      min_radius = s.radius_m;
+      break;
+    case Shape::kBox:
+      dMassSetBox(&m, rho, s.size_m[0], s.size_m[1], s.size_m[2]);
+      min_radius = 0.5 * std::min({s.size_m[0], s.size_m[1], s.size_m[2]});
+      break;
+    case Shape::kCapsule:
+      dMassSetCapsule(&m, rho, 3, s.radius_m, s.length_m);
+      min_radius = s.radius_m;
+      break;
+    case Shape::kCylinder:
+      dMassSetCylinder(&m, rho, 3, s.radius_m, s.length_m);
+      min_radius = std::min(s.radius_m, 0.5 * s.length_m);
+      break;
+    case Shape::kMesh: {
+      const auto mp = geometry::mass_properties(s.mesh, rho, "body '" + b.name + "'");
+      const auto& I = mp.inertia;
+      dMassSetParameters(&m, mp.mass_kg, 0, 0, 0, I[0], I[4], I[8], I[1], I[2], I[5]);
+      // The smallest half-extent of the mesh's bounding box about its centre of mass.
+      double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+      for (const auto& v : s.mesh.vertices)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+      min_radius = 0.5 * std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+      break;
+    }
+    case Shape::kPlane:
+      break;
+  }
+  if (b.mass_kg > 0) dMassAdjust(&m, b.mass_kg);
+  return m;
+}
+
+}  // namespace
+
+OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene) {
+  init_ode_once();
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, scene.gravity_m_s2[0], scene.gravity_m_s2[1], scene.gravity_m_s2[2]);
+  dWorldSetERP(world_, params.erp);
+  dWorldSetCFM(world_, params.cfm);
+  dWorldSetQuickStepNumIterations(world_, params.iterations);
+  dWorldSetQuickStepW(world_, params.sor);
+  dWorldSetAutoDisableFlag(world_, 0);
+  dWorldSetContactSurfaceLayer(world_, params.surface_layer_m);
+  space_ = dSimpleSpaceCreate(nullptr);  // iterates in insertion order: deterministic
+  contact_group_ = dJointGroupCreate(0);
+  const size_t n = scene.bodies.size();
+  geoms_.resize(n);
+  region_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Body& b = scene.bodies[i];
+    const Shape& s = b.shape;
+    dGeomID g = nullptr;
+    switch (s.kind) {
+      case Shape::kSphere:
+        g = dCreateSphere(space_, s.radius_m);
+        break;
+      case Shape::kBox:
+        g = dCreateBox(space_, s.size_m[0], s.size_m[1], s.size_m[2]);
+        break;
+      case Shape::kCapsule:
+        g = dCreateCapsule(space_, s.radius_m, s.length_m);
+        break;
+      case Shape::kCylinder:
+        g = dCreateCylinder(space_, s.radius_m, s.length_m);
+        break;
+      case Shape::kPlane:
+        g = dCreatePlane(space_, s.normal[0], s.normal[1], s.normal[2], s.offset_m);
+        break;
+      case Shape::kMesh: {
+        // ODE needs the body frame at the centre of mass: shift the vertices by -COM.
+        const auto mp = geometry::mass_properties(s.mesh, 1.0, "body '" + b.name + "'");
+        auto& verts = mesh_vertices_.emplace_back();
+        for (const auto& v : s.mesh.vertices)
+          for (int k = 0; k < 3; ++k) verts.push_back(b.is_static ? v[k] : v[k] - mp.com_m[k]);
+        auto& idx = mesh_indices_.emplace_back();
+        for (const auto& t : s.mesh.triangles) idx.insert(idx.end(), t.begin(), t.end());
+        dTriMeshDataID data = dGeomTriMeshDataCreate();
+        dGeomTriMeshDataBuildDouble(data, verts.data(), 3 * sizeof(double),
+                                    static_cast<int>(verts.size() / 3), idx.data(),
+                                    static_cast<int>(idx.size()), 3 * sizeof(dTriIndex));
+        dGeomTriMeshDataPreprocess2(data, 1U << dTRIDATAPREPROCESS_BUILD_CONCAVE_EDGES, nullptr);
+        mesh_data_.push_back(data);
+        g = dCreateTriMesh(space_, data, nullptr, nullptr, nullptr);
+        break;
+      }
+    }
+    dGeomSetData(g, reinterpret_cast<void*>(static_cast<intptr_t>(i)));
+    geoms_[i] = g;
+    region_[i] = b.region;
+    if (b.is_static) {
+      if (s.kind != Shape::kPlane) {
+        dGeomSetPosition(g, b.pose.p_m[0], b.pose.p_m[1], b.pose.p_m[2]);
+        const dQuaternion q = {b.pose.q[0], b.pose.q[1], b.pose.q[2], b.pose.q[3]};
+        dGeomSetQuaternion(g, q);
+      }
+      continue;
+    }
+    double min_radius = 0;
+    dMass m = shape_mass(b, min_radius);
+    dBodyID body = dBodyCreate(world_);
+    dBodySetMass(body, &m);
+    // A mesh's pose is that of its file frame; the body sits at the centre of mass.
+    double com_w[3] = {0, 0, 0};
+    dMatrix3 R;
+    const dQuaternion q = {b.pose.q[0], b.pose.q[1], b.pose.q[2], b.pose.q[3]};
+    dQtoR(q, R);
+    if (s.kind == Shape::kMesh) {
+      const auto mp = geometry::mass_properties(s.mesh, 1.0, "body '" + b.name + "'");
+      for (int r = 0; r < 3; ++r)
+        com_w[r] = R[4 * r] * mp.com_m[0] + R[4 * r + 1] * mp.com_m[1] + R[4 * r + 2] * mp.com_m[2];
+    }
+    dBodySetPosition(body, b.pose.p_m[0] + com_w[0], b.pose.p_m[1] + com_w[1],
+                     b.pose.p_m[2] + com_w[2]);
+    dBodySetQuaternion(body, q);
+    dBodySetLinearVel(body, b.v_m_s[0], b.v_m_s[1], b.v_m_s[2]);
+    dBodySetAngularVel(body, b.w_rad_s[0], b.w_rad_s[1], b.w_rad_s[2]);
+    if (b.kinematic) dBodySetKinematic(body);
+    dGeomSetBody(g, body);
+    bodies_.push_back(body);
+    min_radius_.push_back(min_radius);
+    mass_.push_back(b.kinematic ? 0.0 : m.mass);
+  }
+  for (const Joint& j : scene.joints) {
+    dBodyID b1 = bodies_[static_cast<size_t>(j.body1)];
+    dBodyID b2 = j.body2 >= 0 ? bodies_[static_cast<size_t>(j.body2)] : nullptr;
+    dJointID id = nullptr;
+    switch (j.kind) {
+      case Joint::kSlider:
+        id = dJointCreateSlider(world_, nullptr);
+        dJointAttach(id, b1, b2);
+        dJointSetSliderAxis(id, j.axis[0], j.axis[1], j.axis[2]);
+        if (j.limited) {
+          dJointSetSliderParam(id, dParamLoStop, j.lo);
+          dJointSetSliderParam(id, dParamHiStop, j.hi);
+        }
+        if (j.motor_max_force > 0) {
+          dJointSetSliderParam(id, dParamVel, j.motor_velocity);
+          dJointSetSliderParam(id, dParamFMax, j.motor_max_force);
+        }
+        break;
+      case Joint::kHinge:
+        id = dJointCreateHinge(world_, nullptr);
+        dJointAttach(id, b1, b2);
+        dJointSetHingeAnchor(id, j.anchor_m[0], j.anchor_m[1], j.anchor_m[2]);
+        dJointSetHingeAxis(id, j.axis[0], j.axis[1], j.axis[2]);
+        if (j.limited) {
+          dJointSetHingeParam(id, dParamLoStop, j.lo);
+          dJointSetHingeParam(id, dParamHiStop, j.hi);
+        }
+        if (j.motor_max_force > 0) {
+          dJointSetHingeParam(id, dParamVel, j.motor_velocity);
+          dJointSetHingeParam(id, dParamFMax, j.motor_max_force);
+        }
+        break;
+      case Joint::kBall:
+        id = dJointCreateBall(world_, nullptr);
+        dJointAttach(id, b1, b2);
+        dJointSetBallAnchor(id, j.anchor_m[0], j.anchor_m[1], j.anchor_m[2]);
+        break;
+      case Joint::kFixed:
+        id = dJointCreateFixed(world_, nullptr);
+        dJointAttach(id, b1, b2);
+        dJointSetFixed(id);
+        break;
+    }
+    joints_.push_back(id);
+  }
+}
+
+OdeWorld::~OdeWorld() {
+  dJointGroupDestroy(contact_group_);
+  dSpaceDestroy(space_);  // destroys its geoms
+  for (auto d : mesh_data_) dGeomTriMeshDataDestroy(d);
+  dWorldDestroy(world_);  // destroys bodies and joints
+}
+
+BodyState OdeWorld::state(size_t i) const {
+  const dBodyID b = bodies_[i];
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* q = dBodyGetQuaternion(b);
+  const dReal* v = dBodyGetLinearVel(b);
+  const dReal* w = dBodyGetAngularVel(b);
+  return {{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}, {v[0], v[1], v[2]}, {w[0], w[1], w[2]}};
+}
+
+void OdeWorld::set_state(size_t i, const BodyState& s) {
+  const dBodyID b = bodies_[i];
+  dBodySetPosition(b, s.p_m[0], s.p_m[1], s.p_m[2]);
+  const dQuaternion q = {s.q[0], s.q[1], s.q[2], s.q[3]};
+  dBodySetQuaternion(b, q);
+  dBodySetLinearVel(b, s.v_m_s[0], s.v_m_s[1], s.v_m_s[2]);
+  dBodySetAngularVel(b, s.w_rad_s[0], s.w_rad_s[1], s.w_rad_s[2]);
+}
+
+void OdeWorld::add_wrench(size_t i, const Wrench& w) {
+  dBodyAddForce(bodies_[i], w.f_N[0], w.f_N[1], w.f_N[2]);
+  dBodyAddTorque(bodies_[i], w.tau_N_m[0], w.tau_N_m[1], w.tau_N_m[2]);
+}
+
+void OdeWorld::apply_springs() {
+  for (const AxialSpring& sp : scene_.springs) {
+    const dBodyID b = bodies_[static_cast<size_t>(sp.body)];
+    const double x = dot(dBodyGetPosition(b), sp.axis.data());
+    const double v = dot(dBodyGetLinearVel(b), sp.axis.data());
+    const double f = sp.force0_N + sp.k_N_m * (sp.x0_m - x) - sp.c_N_s_m * v;
+    dBodyAddForce(b, f * sp.axis[0], f * sp.axis[1], f * sp.axis[2]);
+  }
+}
+
+void OdeWorld::near_callback(void* self, dGeomID a, dGeomID b) {
+  static_cast<OdeWorld*>(self)->collide(a, b);
+}
+
+void OdeWorld::collide(dGeomID a, dGeomID b) {
+  const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+  if (!ba && !bb) return;  // static against static
+  const bool ka = !ba || dBodyIsKinematic(ba), kb = !bb || dBodyIsKinematic(bb);
+  if (ka && kb) return;  // nothing dynamic: no force can result
+  if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+  const int ia = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(a)));
+  const int ib = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(b)));
+  const Material m = scene_.combine(scene_.bodies[static_cast<size_t>(ia)].material,
+                                    scene_.bodies[static_cast<size_t>(ib)].material);
+  scratch_.resize(static_cast<size_t>(m.max_contacts));
+  const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));
+  for (int k = 0; k < n; ++k) raw_.push_back({ia, ib, scratch_[static_cast<size_t>(k)]});
+}
+
+void OdeWorld::step(double h, unsigned long seed) {
+  apply_springs();
+  raw_.clear();
+  dSpaceCollide(space_, this, &OdeWorld::near_callback);
+  // Canonical order: lower scene index first (normal flipped to match), then position.
+  for (auto& c : raw_)
+    if (c.g1 > c.g2) {
+      std::swap(c.g1, c.g2);
+      std::swap(c.geom.g1, c.geom.g2);
+      std::swap(c.geom.side1, c.geom.side2);
+      for (int k = 0; k < 3; ++k) c.geom.normal[k] = -c.geom.normal[k];
+    }
+  std::sort(raw_.begin(), raw_.end(), [](const RawContact& x, const RawContact& y) {
+    if (x.g1 != y.g1) return x.g1 < y.g1;
+    if (x.g2 != y.g2) return x.g2 < y.g2;
+    for (int k = 0; k < 3; ++k)
+      if (x.geom.pos[k] != y.geom.pos[k]) return x.geom.pos[k] < y.geom.pos[k];
+    return x.geom.depth < y.geom.depth;
+  });
+  contacts_.clear();
+  const dReal* g = scene_.gravity_m_s2.data();
+  for (const auto& c : raw_) {
+    const Material m = scene_.combine(scene_.bodies[static_cast<size_t>(c.g1)].material,
+                                      scene_.bodies[static_cast<size_t>(c.g2)].material);
+    dContact ct{};
+    ct.geom = c.geom;
+    ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM | dContactFDir1;
+    ct.surface.mu = m.mu;
+    ct.surface.soft_erp = m.soft_erp;
+    ct.surface.soft_cfm = m.soft_cfm;
+    if (m.restitution > 0) {
+      ct.surface.mode |= dContactBounce;
+      ct.surface.bounce = m.restitution;
+      ct.surface.bounce_vel = m.bounce_threshold_m_s;
+    }
+    // Align the first friction direction with the sliding velocity, or with gravity's pull
+    // along the surface at rest, so that the friction pyramid bounds the actual slide by
+    // mu × normal force (ODE's box-shaped friction would otherwise be up to √2 too strong).
+    const dReal* n = c.geom.normal;
+    const dBodyID b1 = dGeomGetBody(c.geom.g1), b2 = dGeomGetBody(c.geom.g2);
+    dVector3 v1 = {0, 0, 0}, v2 = {0, 0, 0};
+    if (b1) dBodyGetPointVel(b1, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v1);
+    if (b2) dBodyGetPointVel(b2, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v2);
+    double t[3] = {v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]};
+    double tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
+    for (int k = 0; k < 3; ++k) t[k] -= tn * n[k];
+    double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    if (len < kSlipSpeed_m_s) {  // resting: jitter must not turn the pyramid every step
+      tn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+      for (int k = 0; k < 3; ++k) t[k] = g[k] - tn * n[k];
+      len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    }
+    if (len >= 1e-9) {
+      for (int k = 0; k < 3; ++k) ct.fdir1[k] = t[k] / len;
+    } else {
+      ct.surface.mode &= ~dContactFDir1;
+    }
+    dJointID j = dJointCreateContact(world_, contact_group_, &ct);
+    dJointAttach(j, b1, b2);
+    Contact out;
+    out.body1 = c.g1;
+    out.body2 = c.g2;
+    out.region = std::max(region_[static_cast<size_t>(c.g1)], region_[static_cast<size_t>(c.g2)]);
+    for (int k = 0; k < 3; ++k) out.p_m[k] = c.geom.pos[k], out.n[k] = c.geom.normal[k];
+    out.depth_m = c.geom.depth;
+    contacts_.push_back(out);
+  }
+  dRandSetSeed(seed);
+  dWorldQuickStep(world_, h);
+  dJointGroupEmpty(contact_group_);
+}
+
+double OdeWorld::kinetic_energy_J() const {
+  double e = 0;
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    if (mass_[i] == 0) continue;
+    const dReal* v = dBodyGetLinearVel(bodies_[i]);
+    const dReal* w = dBodyGetAngularVel(bodies_[i]);
+    dMass m;
+    dBodyGetMass(bodies_[i], &m);
+    // Rotational energy ½ ωᵀ R I Rᵀ ω with the body-frame inertia.
+    const dReal* R = dBodyGetRotation(bodies_[i]);
+    double wb[3];
+    for (int k = 0; k < 3; ++k) wb[k] = R[k] * w[0] + R[4 + k] * w[1] + R[8 + k] * w[2];
+    double rot = 0;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) rot += wb[r] * m.I[4 * r + c] * wb[c];
+    e += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 0.5 * rot;
+  }
+  return e;
+}
+
+}  // namespace tactus::physics

@@ -1,0 +1,76 @@
+// The ODE world behind the contact solver: one world, one simple space, one contact group.
+//
+// Each step (the paper's Algorithm 1, lines 9 and 21-23): apply spring and input forces, move
+// kinematic bodies to their targets, collide every geom pair, sort the contacts canonically,
+// create one temporary contact joint per contact, take one QuickStep, empty the contact group.
+// QuickStep draws from ODE's process-global generator, so every step seeds it first.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "physics/scene.h"
+#include "physics/types.h"
+
+namespace tactus::physics {
+
+struct WorldParams {
+  double erp = 0.2;              // ODE default: the paper gives none
+  double cfm = 1e-10;            // ODE default in double precision
+  int iterations = 20;           // QuickStep iterations
+  double sor = 1.3;              // QuickStep over-relaxation
+  double surface_layer_m = 0.0;  // penetration allowed before contacts push apart (ODE: 0)
+};
+
+class OdeWorld {
+ public:
+  OdeWorld(const Scene& scene, const WorldParams& params);
+  ~OdeWorld();
+  OdeWorld(const OdeWorld&) = delete;
+  OdeWorld& operator=(const OdeWorld&) = delete;
+
+  // Bodies with an ODE body (dynamic and kinematic), in scene order: indices 0..n-1.
+  size_t body_count() const { return bodies_.size(); }
+  BodyState state(size_t i) const;
+  void set_state(size_t i, const BodyState& s);
+  void add_wrench(size_t i, const Wrench& w);
+  // Smallest distance from the body's frame to its collision surface (for tunnelling checks).
+  double min_radius_m(size_t i) const { return min_radius_[i]; }
+  double mass_kg(size_t i) const { return mass_[i]; }
+
+  // One step of h seconds with ODE's generator seeded from `seed`.
+  void step(double h, unsigned long seed);
+  // The contacts of the last step, canonical order.
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  void restore_contacts(std::vector<Contact> c) { contacts_ = std::move(c); }
+  double kinetic_energy_J() const;
+
+ private:
+  static void near_callback(void* self, dGeomID a, dGeomID b);
+  void collide(dGeomID a, dGeomID b);
+  void apply_springs();
+
+  const Scene& scene_;
+  dWorldID world_;
+  dSpaceID space_;
+  dJointGroupID contact_group_;
+  std::vector<dBodyID> bodies_;  // scene index -> body (non-static only)
+  std::vector<dGeomID> geoms_;   // scene index -> geom
+  std::vector<dTriMeshDataID> mesh_data_;
+  std::vector<std::vector<double>> mesh_vertices_;  // kept alive for ODE
+  std::vector<std::vector<dTriIndex>> mesh_indices_;
+  std::vector<double> min_radius_, mass_;
+  std::vector<int> region_;  // scene index -> region index or -1
+  std::vector<dJointID> joints_;
+  struct RawContact {
+    int g1, g2;
+    dContactGeom geom;
+  };
+  std::vector<RawContact> raw_;
+  std::vector<Contact> contacts_;
+  std::vector<dContactGeom> scratch_;
+};
+
+}  // namespace tactus::physics

@@ -1,0 +1,366 @@
+#include "physics/scene.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "kernel/yaml_util.h"
+#include "physics/types.h"
+
+namespace tactus::physics {
+namespace {
+
+Quat quat_from_rpy(const Vec3& rpy_rad) {  // q = Rz(yaw) Ry(pitch) Rx(roll)
+  const double cr = std::cos(rpy_rad[0] / 2), sr = std::sin(rpy_rad[0] / 2);
+  const double cp = std::cos(rpy_rad[1] / 2), sp = std::sin(rpy_rad[1] / 2);
+  const double cy = std::cos(rpy_rad[2] / 2), sy = std::sin(rpy_rad[2] / 2);
+  return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+          cr * cp * sy - sr * sp * cy};
+}
+
+bool identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+class Parser {
+ public:
+  Parser(Scene& s, const MeshLoader& load_mesh)
+      : s_(s), f_(s.file), dir_(std::filesystem::path(s.file).parent_path()), load_(load_mesh) {}
+
+  void parse(const YAML::Node& root) {
+    yaml_check_keys(
+        f_, root, "the scene",
+        {"gravity_m_s2", "materials", "pairs", "bodies", "static", "joints", "springs"});
+    if (const auto g = root["gravity_m_s2"]) s_.gravity_m_s2 = vec3(g, "gravity_m_s2");
+    s_.materials.push_back(Material{"default"});
+    if (const auto m = root["materials"]) each(m, "materials", [&](auto& n) { material(n); });
+    if (const auto p = root["pairs"]) each(p, "pairs", [&](auto& n) { pair(n); });
+    if (const auto b = root["bodies"]) each(b, "bodies", [&](auto& n) { body(n, false); });
+    if (const auto b = root["static"]) each(b, "static", [&](auto& n) { body(n, true); });
+    if (const auto j = root["joints"]) each(j, "joints", [&](auto& n) { joint(n); });
+    if (const auto sp = root["springs"]) each(sp, "springs", [&](auto& n) { spring(n); });
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw SpecError(loc_of(f_, n), what);
+  }
+  template <class F>
+  void each(const YAML::Node& n, const char* what, F&& fn) {
+    if (!n.IsSequence()) fail(n, std::string(what) + ": expected a list, got " + yaml_kind(n));
+    for (const auto& e : n) fn(e);
+  }
+  double number(const YAML::Node& map, const char* key, double def, const std::string& where) {
+    const auto v = map[key];
+    return v ? yaml_number(f_, v, where + ": " + key) : def;
+  }
+  double positive(const YAML::Node& map, const char* key, const std::string& where) {
+    const auto v = yaml_need(f_, map, where, key, "a positive number");
+    const double x = yaml_number(f_, v, where + ": " + key);
+    if (!(x > 0)) fail(v, where + ": " + key + " must be positive, got " + v.Scalar());
+    return x;
+  }
+  Vec3 vec3(const YAML::Node& n, const std::string& what) { return yaml_numbers_n<3>(f_, n, what); }
+  Vec3 unit(const YAML::Node& n, const std::string& what) {
+    Vec3 a = vec3(n, what);
+    const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if (!(l > 1e-12)) fail(n, what + ": the axis must not be zero");
+    return {a[0] / l, a[1] / l, a[2] / l};
+  }
+  int material_index(const YAML::Node& n, const std::string& where) {
+    const std::string name = yaml_text(f_, n, where + ": material");
+    for (size_t i = 0; i < s_.materials.size(); ++i)
+      if (s_.materials[i].name == name) return static_cast<int>(i);
+    std::string known;
+    for (const auto& m : s_.materials) known += (known.empty() ? "" : ", ") + m.name;
+    fail(n, where + ": unknown material '" + name + "'; materials are: " + known);
+  }
+  int body_index(const YAML::Node& n, const std::string& where) {
+    const std::string name = yaml_text(f_, n, where);
+    if (name == "world") return -1;
+    const int i = s_.find_body(name);
+    if (i < 0) fail(n, where + ": unknown body '" + name + "' (or `world`)");
+    return i;
+  }
+
+  void material_params(const YAML::Node& n, Material& m, const std::string& where) {
+    m.mu = number(n, "mu", m.mu, where);
+    m.restitution = number(n, "restitution", m.restitution, where);
+    m.bounce_threshold_m_s = number(n, "bounce_threshold_m_s", m.bounce_threshold_m_s, where);
+    m.soft_erp = number(n, "soft_erp", m.soft_erp, where);
+    m.soft_cfm = number(n, "soft_cfm", m.soft_cfm, where);
+    if (const auto v = n["max_contacts"]) {
+      const int64_t k = yaml_integer(f_, v, where + ": max_contacts");
+      if (k < 1 || k > 64) fail(v, where + ": max_contacts must be in 1..64, got " + v.Scalar());
+      m.max_contacts = static_cast<int>(k);
+    }
+    if (m.mu < 0) fail(n["mu"], where + ": mu must not be negative");
+    if (m.restitution < 0 || m.restitution > 1)
+      fail(n["restitution"], where + ": restitution must be in [0, 1]");
+  }
+
+  void material(const YAML::Node& n) {
+    yaml_check_keys(f_, n, "a material",
+                    {"name", "mu", "restitution", "bounce_threshold_m_s", "soft_erp", "soft_cfm",
+                     "max_contacts"});
+    const std::string name =
+        yaml_text(f_, yaml_need(f_, n, "a material", "name", "its name"), "material name");
+    Material* m = nullptr;
+    for (auto& existing : s_.materials)
+      if (existing.name == name) m = &existing;  // "default" may be redefined
+    if (!m) {
+      s_.materials.push_back(Material{name});
+      m = &s_.materials.back();
+    }
+    material_params(n, *m, "material '" + name + "'");
+  }
+
+  void pair(const YAML::Node& n) {
+    yaml_check_keys(f_, n, "a material pair",
+                    {"materials", "mu", "restitution", "bounce_threshold_m_s", "soft_erp",
+                     "soft_cfm", "max_contacts"});
+    const auto ms = yaml_need(f_, n, "a material pair", "materials", "[material, material]");
+    if (!ms.IsSequence() || ms.size() != 2)
+      fail(ms, "a material pair: materials: expected [material, material]");
+    PairOverride p;
+    p.material1 = material_index(ms[0], "a material pair");
+    p.material2 = material_index(ms[1], "a material pair");
+    p.params = s_.combine(p.material1, p.material2);
+    material_params(n, p.params, "the pair " + ms[0].Scalar() + "/" + ms[1].Scalar());
+    s_.pairs.push_back(p);
+  }
+
+  void body(const YAML::Node& n, bool is_static) {
+    const char* where_kind = is_static ? "a static geometry" : "a body";
+    if (is_static)
+      yaml_check_keys(f_, n, where_kind,
+                      {"name", "shape", "radius_m", "size_m", "length_m", "mesh", "mesh_scale",
+                       "normal", "offset_m", "p_m", "q", "rpy_deg", "material", "region"});
+    else
+      yaml_check_keys(f_, n, where_kind,
+                      {"name", "shape", "radius_m", "size_m", "length_m", "mesh", "mesh_scale",
+                       "mass_kg", "density_kg_m3", "p_m", "q", "rpy_deg", "v_m_s", "w_rad_s",
+                       "material", "kinematic", "region"});
+    Body b;
+    b.loc = loc_of(f_, n);
+    b.is_static = is_static;
+    const auto name = yaml_need(f_, n, where_kind, "name", "an identifier, e.g. ball");
+    b.name = yaml_text(f_, name, "body name");
+    if (!identifier(b.name) || b.name == "world")
+      fail(name, "body name '" + b.name +
+                     "' must be an identifier (letters, digits, '_') other than 'world'");
+    if (s_.find_body(b.name) >= 0) fail(name, "body '" + b.name + "' is declared twice");
+    const std::string where = "body '" + b.name + "'";
+    shape(n, b, where);
+    if (const auto v = n["p_m"]) b.pose.p_m = vec3(v, where + ": p_m");
+    if (n["q"] && n["rpy_deg"]) fail(n["q"], where + ": give q or rpy_deg, not both");
+    if (const auto v = n["q"]) {
+      const auto q = yaml_numbers_n<4>(f_, v, where + ": q (w, x, y, z)");
+      const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(l > 1e-12)) fail(v, where + ": q must not be zero");
+      b.pose.q = {q[0] / l, q[1] / l, q[2] / l, q[3] / l};
+    }
+    if (const auto v = n["rpy_deg"]) {
+      const Vec3 d = vec3(v, where + ": rpy_deg");
+      const double k = M_PI / 180.0;
+      b.pose.q = quat_from_rpy({d[0] * k, d[1] * k, d[2] * k});
+    }
+    if (const auto v = n["material"]) b.material = material_index(v, where);
+    if (const auto v = n["region"]) {
+      const std::string r = yaml_text(f_, v, where + ": region");
+      for (size_t i = 0; i < kRegions.size(); ++i)
+        if (kRegions[i] == r) b.region = static_cast<int>(i);
+      if (b.region < 0)
+        fail(v, where + ": unknown region '" + r +
+                    "'; expected thumb, index, middle, ring, little or palm");
+    }
+    if (!is_static) {
+      if (n["mass_kg"] && n["density_kg_m3"])
+        fail(n["mass_kg"], where + ": give mass_kg or density_kg_m3, not both");
+      if (n["mass_kg"]) b.mass_kg = positive(n, "mass_kg", where);
+      if (n["density_kg_m3"]) b.density_kg_m3 = positive(n, "density_kg_m3", where);
+      if (const auto v = n["v_m_s"]) b.v_m_s = vec3(v, where + ": v_m_s");
+      if (const auto v = n["w_rad_s"]) b.w_rad_s = vec3(v, where + ": w_rad_s");
+      if (const auto v = n["kinematic"]) b.kinematic = yaml_bool(f_, v, where + ": kinematic");
+    }
+    s_.bodies.push_back(std::move(b));
+  }
+
+  void shape(const YAML::Node& n, Body& b, const std::string& where) {
+    const auto kind = yaml_need(
+        f_, n, where, "shape",
+        "sphere, box, capsule, cylinder, mesh" + std::string(b.is_static ? " or plane" : ""));
+    const std::string k = yaml_text(f_, kind, where + ": shape");
+    Shape& s = b.shape;
+    if (k == "sphere") {
+      s.kind = Shape::kSphere;
+      s.radius_m = positive(n, "radius_m", where);
+    } else if (k == "box") {
+      s.kind = Shape::kBox;
+      s.size_m = vec3(yaml_need(f_, n, where, "size_m", "[x, y, z] edge lengths in m"),
+                      where + ": size_m");
+      for (double e : s.size_m)
+        if (!(e > 0)) fail(n["size_m"], where + ": size_m must be positive");
+    } else if (k == "capsule" || k == "cylinder") {
+      s.kind = k == "capsule" ? Shape::kCapsule : Shape::kCylinder;
+      s.radius_m = positive(n, "radius_m", where);
+      s.length_m = positive(n, "length_m", where);
+    } else if (k == "mesh") {
+      s.kind = Shape::kMesh;
+      const auto file = yaml_need(f_, n, where, "mesh", "the model file");
+      const double scale = n["mesh_scale"] ? positive(n, "mesh_scale", where) : 1.0;
+      std::filesystem::path p = yaml_text(f_, file, where + ": mesh");
+      if (p.is_relative()) p = (dir_ / p).lexically_normal();
+      try {
+        s.mesh = load_(p.string(), scale);
+      } catch (const SpecError& e) {
+        fail(file, where + ": " + e.what());
+      }
+      s.mesh.name = b.name;
+    } else if (k == "plane" && b.is_static) {
+      s.kind = Shape::kPlane;
+      s.normal = unit(yaml_need(f_, n, where, "normal", "[x, y, z]"), where + ": normal");
+      s.offset_m = number(n, "offset_m", 0.0, where);
+    } else {
+      fail(kind, where + ": unknown shape '" + k +
+                     "'; expected sphere, box, capsule, cylinder, "
+                     "mesh" +
+                     (b.is_static ? ", plane" : ""));
+    }
+  }
+
+  void joint(const YAML::Node& n) {
+    yaml_check_keys(f_, n, "a joint",
+                    {"name", "type", "bodies", "axis", "anchor_m", "limits", "motor"});
+    Joint j;
+    j.loc = loc_of(f_, n);
+    j.name = yaml_text(f_, yaml_need(f_, n, "a joint", "name", "its name"), "joint name");
+    const std::string where = "joint '" + j.name + "'";
+    const auto type = yaml_need(f_, n, where, "type", "slider, hinge, ball or fixed");
+    const std::string t = yaml_text(f_, type, where + ": type");
+    if (t == "slider")
+      j.kind = Joint::kSlider;
+    else if (t == "hinge")
+      j.kind = Joint::kHinge;
+    else if (t == "ball")
+      j.kind = Joint::kBall;
+    else if (t == "fixed")
+      j.kind = Joint::kFixed;
+    else
+      fail(type, where + ": unknown type '" + t + "'; expected slider, hinge, ball or fixed");
+    const auto bodies = yaml_need(f_, n, where, "bodies", "[body, body or world]");
+    if (!bodies.IsSequence() || bodies.size() < 1 || bodies.size() > 2)
+      fail(bodies, where + ": bodies: expected [body] or [body, body or world]");
+    j.body1 = body_index(bodies[0], where + ": bodies");
+    if (bodies.size() == 2) j.body2 = body_index(bodies[1], where + ": bodies");
+    if (j.body1 < 0) std::swap(j.body1, j.body2);
+    if (j.body1 < 0) fail(bodies, where + ": a joint needs at least one body");
+    for (int b : {j.body1, j.body2})
+      if (b >= 0 && s_.bodies[static_cast<size_t>(b)].is_static)
+        fail(bodies, where + ": '" + s_.bodies[static_cast<size_t>(b)].name +
+                         "' is static geometry; attach joints to bodies or `world`");
+    if (j.kind == Joint::kSlider || j.kind == Joint::kHinge)
+      j.axis = unit(yaml_need(f_, n, where, "axis", "[x, y, z] in W"), where + ": axis");
+    if (j.kind == Joint::kHinge || j.kind == Joint::kBall)
+      j.anchor_m =
+          vec3(yaml_need(f_, n, where, "anchor_m", "[x, y, z] in W"), where + ": anchor_m");
+    if (const auto l = n["limits"]) {
+      const auto lim = yaml_numbers_n<2>(f_, l, where + ": limits [lo, hi]");
+      if (lim[0] > lim[1]) fail(l, where + ": limits: lo must not exceed hi");
+      j.limited = true;
+      j.lo = lim[0];
+      j.hi = lim[1];
+    }
+    if (const auto m = n["motor"]) {
+      yaml_check_keys(f_, m, where + ": motor", {"velocity", "max_force"});
+      j.motor_velocity = number(m, "velocity", 0.0, where + ": motor");
+      j.motor_max_force = number(m, "max_force", 0.0, where + ": motor");
+    }
+    s_.joints.push_back(j);
+  }
+
+  void spring(const YAML::Node& n) {
+    yaml_check_keys(f_, n, "a spring",
+                    {"body", "axis", "force0_N", "counterbalance_kg", "k_N_m", "x0_m", "c_N_s_m"});
+    AxialSpring sp;
+    sp.loc = loc_of(f_, n);
+    sp.body = body_index(yaml_need(f_, n, "a spring", "body", "the body it acts on"), "a spring");
+    if (sp.body < 0) fail(n["body"], "a spring acts on a body, not on the world");
+    const std::string where =
+        "the spring on '" + s_.bodies[static_cast<size_t>(sp.body)].name + "'";
+    sp.axis = unit(yaml_need(f_, n, where, "axis", "[x, y, z] in W"), where + ": axis");
+    if (n["force0_N"] && n["counterbalance_kg"])
+      fail(n["force0_N"], where + ": give force0_N or counterbalance_kg, not both");
+    sp.force0_N = number(n, "force0_N", 0.0, where);
+    if (const auto cb = n["counterbalance_kg"]) {
+      const Vec3& g = s_.gravity_m_s2;
+      sp.force0_N = yaml_number(f_, cb, where + ": counterbalance_kg") *
+                    std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    }
+    sp.k_N_m = number(n, "k_N_m", 0.0, where);
+    sp.x0_m = number(n, "x0_m", 0.0, where);
+    sp.c_N_s_m = number(n, "c_N_s_m", 0.0, where);
+    s_.springs.push_back(sp);
+  }
+
+  Scene& s_;
+  const std::string& f_;
+  std::filesystem::path dir_;
+  const MeshLoader& load_;
+};
+
+}  // namespace
+
+Material Scene::combine(int m1, int m2) const {
+  for (const auto& p : pairs)
+    if ((p.material1 == m1 && p.material2 == m2) || (p.material1 == m2 && p.material2 == m1))
+      return p.params;
+  const Material& a = materials[static_cast<size_t>(m1)];
+  const Material& b = materials[static_cast<size_t>(m2)];
+  Material c;
+  c.name = a.name + "/" + b.name;
+  c.mu = 0.5 * (a.mu + b.mu);
+  c.restitution = std::max(a.restitution, b.restitution);
+  c.bounce_threshold_m_s = std::min(a.bounce_threshold_m_s, b.bounce_threshold_m_s);
+  c.soft_erp = 0.5 * (a.soft_erp + b.soft_erp);
+  c.soft_cfm = 0.5 * (a.soft_cfm + b.soft_cfm);
+  c.max_contacts = std::min(a.max_contacts, b.max_contacts);
+  return c;
+}
+
+int Scene::find_body(const std::string& name) const {
+  for (size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+Scene parse_scene(const std::string& text, const std::string& file, const MeshLoader& load_mesh) {
+  Scene s;
+  s.file = file;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SpecError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1},
+                    "not valid YAML: " + e.msg);
+  }
+  Parser(s, load_mesh).parse(root);
+  return s;
+}
+
+Scene load_scene(const std::string& path, const MeshLoader& load_mesh) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw SpecError(SourceLoc{path}, std::string("cannot open scene: ") + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path, load_mesh);
+}
+
+}  // namespace tactus::physics

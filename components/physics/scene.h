@@ -1,0 +1,107 @@
+// A physics scene: bodies, static geometry, materials, joints and forces, as read from a scene
+// file (YAML, documented in docs/scenes.md) that a schedule names with `params: {scene: F}`.
+//
+// Plain data in SI units, world frame W with z up. Parsing checks every key and value and
+// stops at the first problem with a SpecError naming file:line:column; meshes are loaded
+// through a MeshLoader so that this file does not depend on the importers in models/.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "geometry/trimesh.h"
+#include "kernel/error.h"
+
+namespace tactus::physics {
+
+using Vec3 = std::array<double, 3>;
+using Quat = std::array<double, 4>;  // w, x, y, z
+
+struct Pose {
+  Vec3 p_m{0, 0, 0};
+  Quat q{1, 0, 0, 0};
+};
+
+struct Shape {
+  enum Kind { kSphere, kBox, kCapsule, kCylinder, kMesh, kPlane } kind = kSphere;
+  double radius_m = 0;     // sphere, capsule, cylinder
+  double length_m = 0;     // capsule, cylinder: along the local z axis (capsule: without caps)
+  Vec3 size_m{0, 0, 0};    // box: full edge lengths
+  geometry::TriMesh mesh;  // mesh: vertices in the body frame before COM shift
+  Vec3 normal{0, 0, 1};    // plane (static only): n · x = offset
+  double offset_m = 0;
+};
+
+struct Material {
+  std::string name;
+  double mu = 0.5;                    // Coulomb friction (dContactApprox1: bound = mu × normal)
+  double restitution = 0.0;           // ODE bounce in [0, 1]
+  double bounce_threshold_m_s = 0.1;  // minimum incoming normal speed for a bounce
+  double soft_erp = 0.2;
+  double soft_cfm = 1e-5;
+  int max_contacts = 8;  // per geom pair
+};
+
+struct Body {
+  std::string name;
+  Shape shape;
+  bool kinematic = false;
+  bool is_static = false;  // static geometry: no body, only a geom
+  double mass_kg = 0;      // > 0: given; else from density
+  double density_kg_m3 = 1000;
+  Pose pose;
+  Vec3 v_m_s{0, 0, 0}, w_rad_s{0, 0, 0};
+  int material = 0;  // index into Scene::materials
+  int region = -1;   // index into kRegions (types.h), carried into contacts; -1 none
+  SourceLoc loc;
+};
+
+struct Joint {
+  enum Kind { kSlider, kHinge, kBall, kFixed } kind = kSlider;
+  std::string name;
+  int body1 = -1, body2 = -1;  // indices into Scene::bodies; -1 = the world
+  Vec3 axis{0, 0, 1};          // slider, hinge: in W at the initial pose
+  Vec3 anchor_m{0, 0, 0};      // hinge, ball: in W
+  bool limited = false;
+  double lo = 0, hi = 0;  // slider: m, hinge: rad (relative to the initial pose)
+  double motor_velocity = 0, motor_max_force = 0;  // m/s or rad/s; N or N m (0 = no motor)
+  SourceLoc loc;
+};
+
+// F = force0_N + k_N_m * (x0_m - x) - c_N_s_m * v along `axis`, applied at the body's centre of
+// mass, with x = axis · p and v = axis · velocity. A counterbalance is force0_N = m g.
+struct AxialSpring {
+  int body = -1;
+  Vec3 axis{0, 0, 1};
+  double force0_N = 0, k_N_m = 0, x0_m = 0, c_N_s_m = 0;
+  SourceLoc loc;
+};
+
+struct PairOverride {
+  int material1 = 0, material2 = 0;
+  Material params;
+};
+
+struct Scene {
+  std::string file;
+  Vec3 gravity_m_s2{0, 0, -9.81};
+  std::vector<Material> materials;  // [0] is "default"
+  std::vector<PairOverride> pairs;
+  std::vector<Body> bodies;  // dynamic and kinematic first, in file order, then static
+  std::vector<Joint> joints;
+  std::vector<AxialSpring> springs;
+  // The contact parameters for two materials: a pair override, else the mean of mu and of
+  // the soft parameters, the larger restitution, the smaller threshold and max_contacts.
+  Material combine(int m1, int m2) const;
+  int find_body(const std::string& name) const;  // -1 if absent
+};
+
+using MeshLoader = std::function<geometry::TriMesh(const std::string& path, double scale)>;
+
+// Reads a scene file; relative paths in it resolve against its directory.
+Scene load_scene(const std::string& path, const MeshLoader& load_mesh);
+Scene parse_scene(const std::string& text, const std::string& file, const MeshLoader& load_mesh);
+
+}  // namespace tactus::physics
