@@ -4,4 +4,5 @@ add_subdirectory(physics)
 add_subdirectory(signal)
 
 add_library(tactus_components STATIC register_all.cpp)
-target_link_libraries(tactus_components PUBLIC tactus_kernel tactus_signal tactus_physics)
+target_link_libraries(tactus_components PUBLIC tactus_kernel tactus_signal tactus_physics
+                      tactus_models)

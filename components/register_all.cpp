@@ -2,6 +2,7 @@
 
 #include "kernel/replay.h"
 #include "physics/register.h"
+#include "scene/import.h"
 #include "signal/register.h"
 
 namespace tactus {
@@ -17,8 +18,8 @@ void register_all(Registry& reg) {
   reg.add_type<uint64_t>();
   reg.add<Replay>("replay", "plays back a journal in place of the instance that recorded it");
   signal::register_components(reg);
-  physics::register_components(reg, [](const std::string& path, double) -> geometry::TriMesh {
-    throw SpecError(SourceLoc{path}, "mesh import is not built yet");
+  physics::register_components(reg, [](const std::string& path, double scale) {
+    return models::merged_mesh(models::import_model(path, scale));
   });
 }
 

@@ -1,4 +1,4 @@
-# The contact solver on its own: a sphere dropped on the ground, a second one thrown at a wall
+# The contact solver on its own: a sphere and the Stanford bunny dropped on the ground, a second one thrown at a wall
 # of 55 boxes, which takes the hit. Run with `./tactus run schedules/physics.yaml --trace out/physics.trace`, then
 # `./tactus trace export out/physics.trace --csv --ports world.ball,world.b9_2`.
 tactus: 1
@@ -10,7 +10,7 @@ instances:
     impl: physics.ode
     params: {scene: scenes/drop_wall.yaml}
 trace:
-  ports: [world.drop, world.ball, world.b9_2, world.b5_2, world.diagnostics]
+  ports: [world.drop, world.bunny, world.ball, world.b9_2, world.b5_2, world.diagnostics]
 expect:
   - name: the dropped sphere comes to rest on the ground
     port: world.drop
@@ -18,6 +18,12 @@ expect:
     during: [3 s, 3.99 s]
     min: 0.095
     max: 0.105
+  - name: the bunny lands on its side and rests on the ground (no tunnelling)
+    port: world.bunny
+    field: "p_m[2]"
+    during: [1 s, 3.99 s]
+    min: 0.05
+    max: 0.058
   - name: the thrown sphere bounces back off the wall
     port: world.ball
     field: "v_m_s[0]"

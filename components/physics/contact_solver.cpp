@@ -125,7 +125,7 @@ void ContactSolver::check(Context& ctx, double energy_before_J) {
 }
 
 void ContactSolver::save(ByteWriter& w) const {
-  for (size_t i = 0; i < states_.size(); ++i) encode(w, world_->state(i));
+  world_->save(w);
   encode(w, world_->contacts());
   for (char c : tunnelling_) w.u8(static_cast<uint8_t>(c));
   w.u8(stepped_);
@@ -133,11 +133,7 @@ void ContactSolver::save(ByteWriter& w) const {
 }
 
 void ContactSolver::load(ByteReader& r) {
-  for (size_t i = 0; i < states_.size(); ++i) {
-    BodyState s;
-    decode(r, s);
-    world_->set_state(i, s);
-  }
+  world_->load(r);
   std::vector<Contact> contacts;
   decode(r, contacts);
   world_->restore_contacts(std::move(contacts));

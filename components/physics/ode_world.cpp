@@ -331,6 +331,33 @@ void OdeWorld::step(double h, unsigned long seed) {
   dJointGroupEmpty(contact_group_);
 }
 
+void OdeWorld::save(ByteWriter& w) const {
+  for (const dBodyID b : bodies_) {
+    for (const dReal* v : {dBodyGetPosition(b), dBodyGetLinearVel(b), dBodyGetAngularVel(b)})
+      for (int k = 0; k < 3; ++k) w.f64(v[k]);
+    for (int k = 0; k < 4; ++k) w.f64(dBodyGetQuaternion(b)[k]);
+    for (int k = 0; k < 12; ++k) w.f64(dBodyGetRotation(b)[k]);
+  }
+}
+
+void OdeWorld::load(ByteReader& r) {
+  for (const dBodyID b : bodies_) {
+    double p[3], v[3], w[3], q[4], R[12];
+    for (double* x : {p, v, w})
+      for (int k = 0; k < 3; ++k) x[k] = r.f64();
+    for (double& x : q) x = r.f64();
+    for (double& x : R) x = r.f64();
+    dBodySetPosition(b, p[0], p[1], p[2]);
+    dBodySetQuaternion(b, q);  // marks the body and its geoms as moved
+    // dBodyGetQuaternion/dBodyGetRotation point at the body's own storage; writing the saved
+    // bits back undoes the setter's renormalisation.
+    std::copy(q, q + 4, const_cast<dReal*>(dBodyGetQuaternion(b)));
+    std::copy(R, R + 12, const_cast<dReal*>(dBodyGetRotation(b)));
+    dBodySetLinearVel(b, v[0], v[1], v[2]);
+    dBodySetAngularVel(b, w[0], w[1], w[2]);
+  }
+}
+
 double OdeWorld::kinetic_energy_J() const {
   double e = 0;
   for (size_t i = 0; i < bodies_.size(); ++i) {

@@ -11,6 +11,7 @@
 
 #include <ode/ode.h>
 
+#include "kernel/bytes.h"
 #include "physics/scene.h"
 #include "physics/types.h"
 
@@ -45,6 +46,11 @@ class OdeWorld {
   // The contacts of the last step, canonical order.
   const std::vector<Contact>& contacts() const { return contacts_; }
   void restore_contacts(std::vector<Contact> c) { contacts_ = std::move(c); }
+  // The bodies' exact internal state (position, quaternion and rotation matrix bit for bit,
+  // velocities), for checkpoints: restoring through the public setters would renormalise the
+  // quaternion and change its last bits.
+  void save(ByteWriter& w) const;
+  void load(ByteReader& r);
   double kinetic_energy_J() const;
 
  private:

@@ -56,15 +56,31 @@ Material convert_material(const aiMaterial& m) {
 
 ImportedModel read_with_assimp(const std::string& path) {
   Assimp::Importer importer;
-  // Triangulate polygons and share identical vertices; keep the node hierarchy (no
-  // PreTransformVertices). ValidateDataStructure rejects inconsistent scenes (bad indices).
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (!scene) {
+  const auto parse_error = [&] {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "unknown error";
-    throw SpecError(SourceLoc{path}, "cannot parse model: " + why);
+    return SpecError(SourceLoc{path}, "cannot parse model: " + why);
+  };
+  // Triangulate polygons; keep the node hierarchy (no PreTransformVertices).
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+  if (!scene) throw parse_error();
+  // Non-finite coordinates must be found before vertices are joined: joining compares
+  // positions, and a NaN compares in ways that merge it into a finite neighbour.
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    if (!scene->mMeshes[i]) continue;
+    const geometry::TriMesh raw = convert_mesh(*scene->mMeshes[i], i);
+    std::vector<std::string> bad;
+    for (const auto& p : geometry::mesh_problems(raw))
+      if (p.find("non-finite") != std::string::npos) bad.push_back(p);
+    if (!bad.empty()) {
+      std::string s = "mesh \"" + raw.name + "\": ";
+      for (size_t k = 0; k < bad.size(); ++k) s += (k ? "; " : "") + bad[k];
+      throw SpecError(SourceLoc{path}, s);
+    }
   }
+  // Then share identical vertices.
+  scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+  if (!scene) throw parse_error();
   ImportedModel model;
   model.file = path;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i)

@@ -1,4 +1,4 @@
-# A falling sphere and a thrown sphere, a running-bond wall of 55 boxes, on the ground.
+# A falling sphere, the Stanford bunny (a triangle mesh) dropped on its side, a thrown sphere, a running-bond wall of 55 boxes, on the ground.
 # Used by schedules/physics.yaml; every key is explained in docs/scenes.md.
 materials:
   - {name: default, mu: 0.5}
@@ -7,6 +7,8 @@ static:
   - {name: ground, shape: plane, normal: [0, 0, 1]}
 bodies:
   - {name: drop, shape: sphere, radius_m: 0.1, mass_kg: 1, material: rubber, p_m: [-1, 1, 1.5]}
+  - {name: bunny, shape: mesh, mesh: ../../models/assets/bunny/bun_zipper_res3.ply,
+     density_kg_m3: 500, p_m: [-1, -1, 0.5], rpy_deg: [90, 0, 0]}
   - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 2, material: rubber, p_m: [-3, 0, 0.6],
      v_m_s: [7, 0, 1.5]}
   - {name: b0_0, shape: box, size_m: [0.2, 0.1, 0.1], density_kg_m3: 500, p_m: [0, 0, 0.05]}

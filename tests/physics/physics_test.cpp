@@ -365,3 +365,72 @@ TEST(Scenes, BadInputNamesThePlace) {
 
 }  // namespace
 }  // namespace tactus
+
+namespace tactus {
+namespace {
+
+TEST(Determinism, PhysicsCheckpointAtHalfTimeRestoresTheSameFinalDigest) {
+  // The wall, a thrown ball and a sprung platform. (Joints are left out: ODE keeps solver
+  // state inside persistent joints that its API cannot restore; see docs/scenes.md.)
+  const std::string scene_file = write(
+      "scene.yaml",
+      wall_scene() +
+          R"(  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 5, p_m: [-2, 0, 0.3], v_m_s: [8, 0, 1]}
+  - {name: platform, shape: box, size_m: [0.5, 0.5, 0.05], mass_kg: 2, p_m: [3, 0, 0.5]}
+  - {name: cube, shape: box, size_m: [0.1, 0.1, 0.1], mass_kg: 1, p_m: [3, 0, 0.6]}
+springs:
+  - {body: platform, axis: [0, 0, 1], counterbalance_kg: 2, k_N_m: 500, x0_m: 0.5, c_N_s_m: 20}
+)");
+  const std::string yaml =
+      "run: {duration: 2 s, seed: 4}\ninstances:\n  - {name: world, impl: "
+      "physics.ode, params: {scene: " +
+      scene_file + "}}\n";
+  System whole = test::make_system(yaml);
+  const auto full = test::run_system(whole);
+  const std::string ck = test::temp_path("half.ckpt");
+  {
+    System sys = test::make_system(yaml);
+    Executor ex(sys, {"", "test", nullptr});
+    ex.initialize();
+    ex.run_until(Time{1'000'000'000});
+    ex.save_checkpoint(ck);
+  }
+  System sys = test::make_system(yaml);
+  Executor ex(sys, {"", "test", nullptr});
+  ex.initialize();
+  ex.load_checkpoint(ck);
+  ex.run_until(Time{2'000'000'000});
+  EXPECT_EQ(ex.digest(), full.digest);
+}
+
+}  // namespace
+}  // namespace tactus
+
+namespace tactus {
+namespace {
+
+TEST(Bunny, TheTriangleMeshDroppedOnTheGroundComesToRestWithoutTunnellingOrExploding) {
+  const auto run = run_scene(
+      "static:\n  - {name: ground, shape: plane, normal: [0, 0, 1]}\n"
+      "bodies:\n  - {name: bunny, shape: mesh, mesh: " +
+          test::source_path("models/assets/bunny/bun_zipper_res3.ply") +
+          ", density_kg_m3: 500, p_m: [0, 0, 0.5], rpy_deg: [90, 0, 0]}\n",
+      "3 s", "bunny");
+  // At rest after 2 s: above the ground (its COM is 5.4 cm up on its side) and within 1 mm
+  // of where it settled; the mesh-plane contacts still jitter (seen: up to 1.7 cm/s), so the
+  // speed bound is 5 cm/s. A tunnelling mesh would fall below z = 0; an exploding one fly.
+  double lo = INFINITY, hi = -INFINITY, top_speed = 0;
+  for (const auto& [t, s] : run.states) {
+    if (t.ns < 2'000'000'000) continue;
+    lo = std::min(lo, s.p_m[2]);
+    hi = std::max(hi, s.p_m[2]);
+    top_speed = std::max(top_speed, std::sqrt(s.v_m_s[0] * s.v_m_s[0] + s.v_m_s[1] * s.v_m_s[1] +
+                                              s.v_m_s[2] * s.v_m_s[2]));
+  }
+  EXPECT_GT(lo, 0.03);
+  EXPECT_LT(hi - lo, 1e-3);
+  EXPECT_LT(top_speed, 0.05);
+}
+
+}  // namespace
+}  // namespace tactus
