@@ -23,13 +23,17 @@
 namespace tactus::geometry {
 namespace {
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 sub(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 bool finite(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
@@ -42,7 +46,9 @@ std::string num(double x) {
   return s.str();
 }
 
-std::string vec(const Vec3& v) { return "(" + num(v[0]) + ", " + num(v[1]) + ", " + num(v[2]) + ")"; }
+std::string vec(const Vec3& v) {
+  return "(" + num(v[0]) + ", " + num(v[1]) + ", " + num(v[2]) + ")";
+}
 
 bool index_ok(const TriMesh& m, const std::array<uint32_t, 3>& t) {
   return t[0] < m.vertices.size() && t[1] < m.vertices.size() && t[2] < m.vertices.size();
@@ -77,8 +83,8 @@ void add_listed(std::vector<std::string>& out, const std::vector<std::string>& i
   out.insert(out.end(), items.begin(), items.begin() + static_cast<std::ptrdiff_t>(n));
   if (items.size() > n) {
     const size_t rest = items.size() - n;
-    out.push_back((n > 0 ? "... and " + std::to_string(rest) + " more "
-                         : std::to_string(rest) + " ") + what);
+    out.push_back(
+        (n > 0 ? "... and " + std::to_string(rest) + " more " : std::to_string(rest) + " ") + what);
   }
 }
 
@@ -90,8 +96,7 @@ std::vector<std::string> mesh_problems(const TriMesh& mesh, size_t max_listed) {
 
   std::vector<std::string> bad_vertex, bad_index, zero_area;
   for (size_t i = 0; i < mesh.vertices.size(); ++i)
-    if (!finite(mesh.vertices[i]))
-      bad_vertex.push_back(vertex_problem(mesh, i));
+    if (!finite(mesh.vertices[i])) bad_vertex.push_back(vertex_problem(mesh, i));
   for (size_t i = 0; i < mesh.triangles.size(); ++i) {
     const auto& t = mesh.triangles[i];
     if (!index_ok(mesh, t)) {
@@ -111,8 +116,7 @@ std::vector<std::string> mesh_problems(const TriMesh& mesh, size_t max_listed) {
   return out;
 }
 
-MassProperties mass_properties(const TriMesh& mesh, double density_kg_m3,
-                               const std::string& what) {
+MassProperties mass_properties(const TriMesh& mesh, double density_kg_m3, const std::string& what) {
   const auto fail = [&](const std::string& problem) {
     throw std::invalid_argument(what + ": " + problem);
   };
@@ -139,9 +143,9 @@ MassProperties mass_properties(const TriMesh& mesh, double density_kg_m3,
     for (int j = 0; j < 3; ++j) r0[j] /= static_cast<double>(n);
   }
 
-  double six_v = 0;              // Σ D
-  Vec3 m1{0, 0, 0};              // Σ D (a + b + c)
-  std::array<double, 9> m2{};    // Σ D (s sᵀ + a aᵀ + b bᵀ + c cᵀ)
+  double six_v = 0;            // Σ D
+  Vec3 m1{0, 0, 0};            // Σ D (a + b + c)
+  std::array<double, 9> m2{};  // Σ D (s sᵀ + a aᵀ + b bᵀ + c cᵀ)
   for (const auto& t : mesh.triangles) {
     const Vec3 a = sub(mesh.vertices[t[0]], r0), b = sub(mesh.vertices[t[1]], r0),
                c = sub(mesh.vertices[t[2]], r0);

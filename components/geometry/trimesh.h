@@ -15,8 +15,8 @@ namespace tactus::geometry {
 using Vec3 = std::array<double, 3>;
 
 struct TriMesh {
-  std::string name;                             // node or file name, for messages
-  std::vector<Vec3> vertices;                   // m, in the mesh frame
+  std::string name;                                // node or file name, for messages
+  std::vector<Vec3> vertices;                      // m, in the mesh frame
   std::vector<std::array<uint32_t, 3>> triangles;  // indices into vertices
 };
 
@@ -26,7 +26,7 @@ struct TriMesh {
 struct MassProperties {
   double volume_m3 = 0;
   double mass_kg = 0;
-  Vec3 com_m{};                    // centre of mass in the mesh frame
+  Vec3 com_m{};                     // centre of mass in the mesh frame
   std::array<double, 9> inertia{};  // kg m², about the centre of mass, mesh axes, row-major
 };
 

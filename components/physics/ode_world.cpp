@@ -76,6 +76,10 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
   dWorldSetContactSurfaceLayer(world_, params.surface_layer_m);
   space_ = dSimpleSpaceCreate(nullptr);  // iterates in insertion order: deterministic
   contact_group_ = dJointGroupCreate(0);
+  const size_t nm = scene.materials.size();
+  for (size_t a = 0; a < nm; ++a)
+    for (size_t b = 0; b < nm; ++b)
+      pair_.push_back(scene.combine(static_cast<int>(a), static_cast<int>(b)));
   const size_t n = scene.bodies.size();
   geoms_.resize(n);
   region_.resize(n);
@@ -240,6 +244,12 @@ void OdeWorld::apply_springs() {
   }
 }
 
+const Material& OdeWorld::pair(int g1, int g2) const {
+  const auto m1 = static_cast<size_t>(scene_.bodies[static_cast<size_t>(g1)].material);
+  const auto m2 = static_cast<size_t>(scene_.bodies[static_cast<size_t>(g2)].material);
+  return pair_[m1 * scene_.materials.size() + m2];
+}
+
 void OdeWorld::near_callback(void* self, dGeomID a, dGeomID b) {
   static_cast<OdeWorld*>(self)->collide(a, b);
 }
@@ -252,8 +262,7 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   const int ia = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(a)));
   const int ib = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(b)));
-  const Material m = scene_.combine(scene_.bodies[static_cast<size_t>(ia)].material,
-                                    scene_.bodies[static_cast<size_t>(ib)].material);
+  const Material& m = pair(ia, ib);
   scratch_.resize(static_cast<size_t>(m.max_contacts));
   const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));
   for (int k = 0; k < n; ++k) raw_.push_back({ia, ib, scratch_[static_cast<size_t>(k)]});
@@ -281,8 +290,7 @@ void OdeWorld::step(double h, unsigned long seed) {
   contacts_.clear();
   const dReal* g = scene_.gravity_m_s2.data();
   for (const auto& c : raw_) {
-    const Material m = scene_.combine(scene_.bodies[static_cast<size_t>(c.g1)].material,
-                                      scene_.bodies[static_cast<size_t>(c.g2)].material);
+    const Material& m = pair(c.g1, c.g2);
     dContact ct{};
     ct.geom = c.geom;
     ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM | dContactFDir1;

@@ -69,6 +69,8 @@ class OdeWorld {
   std::vector<std::vector<dTriIndex>> mesh_indices_;
   std::vector<double> min_radius_, mass_;
   std::vector<int> region_;  // scene index -> region index or -1
+  std::vector<Material> pair_;  // combined contact parameters, [material1 * M + material2]
+  const Material& pair(int g1, int g2) const;
   std::vector<dJointID> joints_;
   struct RawContact {
     int g1, g2;

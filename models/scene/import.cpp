@@ -18,7 +18,9 @@
 namespace tactus::models {
 namespace detail {
 
-Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+Mat4 identity() {
+  return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+}
 
 Mat4 mul(const Mat4& a, const Mat4& b) {
   Mat4 r{};
@@ -58,7 +60,8 @@ Mat4 affine_inverse(const Mat4& m) {
   Mat4 r = identity();
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) r[i * 4 + j] = inv[i * 3 + j];
-    r[i * 4 + 3] = -(inv[i * 3 + 0] * a(0, 3) + inv[i * 3 + 1] * a(1, 3) + inv[i * 3 + 2] * a(2, 3));
+    r[i * 4 + 3] =
+        -(inv[i * 3 + 0] * a(0, 3) + inv[i * 3 + 1] * a(1, 3) + inv[i * 3 + 2] * a(2, 3));
   }
   return r;
 }
@@ -188,7 +191,8 @@ void merge(const ImportedModel& model, const SceneNode& node, const Mat4& parent
 }  // namespace
 
 const std::vector<std::string>& supported_extensions() {
-  static const std::vector<std::string> ext{".gltf", ".glb", ".obj", ".ply", ".stl", ".x3d", ".wrl"};
+  static const std::vector<std::string> ext{".gltf", ".glb", ".obj", ".ply",
+                                            ".stl",  ".x3d", ".wrl"};
   return ext;
 }
 

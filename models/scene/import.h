@@ -27,8 +27,8 @@ struct SceneNode {
 struct ImportedModel {
   std::string file;
   SceneNode root;
-  std::vector<geometry::TriMesh> meshes;   // in the frame of the node that holds them
-  std::vector<int> mesh_material;          // per mesh: index into materials, or -1
+  std::vector<geometry::TriMesh> meshes;  // in the frame of the node that holds them
+  std::vector<int> mesh_material;         // per mesh: index into materials, or -1
   std::vector<Material> materials;
   // Zero-area triangles removed on import (docs/import.md: "Degenerate triangles").
   size_t dropped_triangles = 0;

@@ -1,9 +1,13 @@
 // glTF/GLB, OBJ, PLY, STL and X3D through assimp: nodes with their names and transforms,
 // triangulated meshes in their node's frame, materials' diffuse colour.
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
 
 #include "kernel/error.h"
 #include "scene/import_detail.h"
@@ -52,9 +56,23 @@ Material convert_material(const aiMaterial& m) {
   return out;
 }
 
+// assimp 5.2's PLY reader loops forever on a header without "end_header": look for it first
+// (in the first 1 MiB, more than any real header needs).
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1 << 20, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (head.rfind("ply", 0) == 0 && head.find("\nend_header") == std::string::npos)
+    throw SpecError(SourceLoc{path}, "cannot parse model: PLY header without end_header");
+}
+
 }  // namespace
 
 ImportedModel read_with_assimp(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".ply") check_ply_header(path);
   Assimp::Importer importer;
   const auto parse_error = [&] {
     std::string why = importer.GetErrorString();

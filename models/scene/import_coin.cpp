@@ -71,10 +71,22 @@ Mat4 rotation(const SbRotation& q, bool inverse = false) {
   const double n = std::sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
   if (n > 0) qx /= n, qy /= n, qz /= n, qw /= n;
   if (inverse) qx = -qx, qy = -qy, qz = -qz;
-  return {1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw),     2 * (qx * qz + qy * qw),     0,
-          2 * (qx * qy + qz * qw),     1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw),     0,
-          2 * (qx * qz - qy * qw),     2 * (qy * qz + qx * qw),     1 - 2 * (qx * qx + qy * qy), 0,
-          0,                           0,                           0,                           1};
+  return {1 - 2 * (qy * qy + qz * qz),
+          2 * (qx * qy - qz * qw),
+          2 * (qx * qz + qy * qw),
+          0,
+          2 * (qx * qy + qz * qw),
+          1 - 2 * (qx * qx + qz * qz),
+          2 * (qy * qz - qx * qw),
+          0,
+          2 * (qx * qz - qy * qw),
+          2 * (qy * qz + qx * qw),
+          1 - 2 * (qx * qx + qy * qy),
+          0,
+          0,
+          0,
+          0,
+          1};
 }
 
 // T · C · R · SR · S · SR⁻¹ · C⁻¹, as VRML97 defines Transform.
@@ -110,8 +122,8 @@ struct Reader {
   ImportedModel model;
   std::string error;
   // The shape being traversed.
-  int mesh = -1;          // created at its first triangle
-  int owner = -1;         // SceneNode index
+  int mesh = -1;   // created at its first triangle
+  int owner = -1;  // SceneNode index
   int material = -1;
   bool flip = false, rel_identity = true;
   std::string shape_name;
@@ -161,8 +173,7 @@ void start_shape(Reader& r, SoCallbackAction* action, SoNode* node) {
     auto* ifs = static_cast<SoVRMLIndexedFaceSet*>(node);
     r.flip = !ifs->ccw.getValue();
     check_indices(r, *ifs);
-  }
-  else if (node->isOfType(SoVRMLElevationGrid::getClassTypeId()))
+  } else if (node->isOfType(SoVRMLElevationGrid::getClassTypeId()))
     r.flip = !static_cast<SoVRMLElevationGrid*>(node)->ccw.getValue();
   else if (node->isOfType(SoVRMLExtrusion::getClassTypeId()))
     r.flip = !static_cast<SoVRMLExtrusion*>(node)->ccw.getValue();
@@ -182,17 +193,17 @@ void start_shape(Reader& r, SoCallbackAction* action, SoNode* node) {
       if (mat && mat->isOfType(SoVRMLMaterial::getClassTypeId())) {
         const auto* vm = static_cast<SoVRMLMaterial*>(mat);
         const SbColor c = vm->diffuseColor.getValue();
-        r.material = material_index(
-            r, Material{mat->getName().getString(),
-                        {c[0], c[1], c[2], 1.0 - vm->transparency.getValue()}});
+        r.material =
+            material_index(r, Material{mat->getName().getString(),
+                                       {c[0], c[1], c[2], 1.0 - vm->transparency.getValue()}});
       }
     }
   } else {
     SbColor ambient, diffuse, specular, emission;
     float shininess = 0, transparency = 0;
     action->getMaterial(ambient, diffuse, specular, emission, shininess, transparency, 0);
-    r.material = material_index(
-        r, Material{"", {diffuse[0], diffuse[1], diffuse[2], 1.0 - transparency}});
+    r.material =
+        material_index(r, Material{"", {diffuse[0], diffuse[1], diffuse[2], 1.0 - transparency}});
   }
 }
 
@@ -223,8 +234,8 @@ SoCallbackAction::Response pre_node(void* data, SoCallbackAction* action, const 
     const std::string name = node->getName().getString();
     if (!is_transform && name.empty()) return SoCallbackAction::CONTINUE;
     const Mat4 here = from_sb(action->getModelMatrix());
-    const Mat4 local = is_transform ? vrml_transform(*static_cast<SoVRMLTransform*>(node))
-                                    : identity();
+    const Mat4 local =
+        is_transform ? vrml_transform(*static_cast<SoVRMLTransform*>(node)) : identity();
     TmpNode n;
     n.name = name;
     n.to_parent = here == top.world ? local : mul(mul(affine_inverse(top.world), here), local);
@@ -234,8 +245,7 @@ SoCallbackAction::Response pre_node(void* data, SoCallbackAction* action, const 
     // Until a child shows Coin's own matrix, the frame is computed from the fields.
     r.stack.push_back({depth, id, mul(here, local), !is_transform});
   } catch (const std::exception&) {
-    r.error = "a transform above \"" + std::string(node->getName().getString()) +
-              "\" is singular";
+    r.error = "a transform above \"" + std::string(node->getName().getString()) + "\" is singular";
     return SoCallbackAction::ABORT;
   }
   return SoCallbackAction::CONTINUE;

@@ -20,7 +20,8 @@ TriMesh box(const Vec3& lo, const Vec3& hi) {
   TriMesh m;
   m.name = "box";
   for (int i = 0; i < 8; ++i)
-    m.vertices.push_back({(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
+    m.vertices.push_back(
+        {(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
   // Face with outward normal ±k: the other axes u = k+1, v = k+2 (u × v = k); corners in the
   // order (0,0) (1,0) (1,1) (0,1) in (u, v) turn counter-clockwise about +k.
   for (int k = 0; k < 3; ++k)
@@ -45,9 +46,8 @@ Mat3 rotation(Vec3 axis, double angle) {
   const double n = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
   const double x = axis[0] / n, y = axis[1] / n, z = axis[2] / n;
   const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
-  return {t * x * x + c,     t * x * y - s * z, t * x * z + s * y,
-          t * x * y + s * z, t * y * y + c,     t * y * z - s * x,
-          t * x * z - s * y, t * y * z + s * x, t * z * z + c};
+  return {t * x * x + c,     t * x * y - s * z, t * x * z + s * y, t * x * y + s * z, t * y * y + c,
+          t * y * z - s * x, t * x * z - s * y, t * y * z + s * x, t * z * z + c};
 }
 
 Mat3 mul(const Mat3& a, const Mat3& b) {
@@ -84,8 +84,8 @@ TriMesh icosphere(int levels, double r) {
   const double p = (1 + std::sqrt(5.0)) / 2;
   TriMesh m;
   m.name = "sphere";
-  m.vertices = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0}, {0, -1, p}, {0, 1, p},
-                {0, -1, -p}, {0, 1, -p}, {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
+  m.vertices = {{-1, p, 0},  {1, p, 0},  {-1, -p, 0}, {1, -p, 0}, {0, -1, p},  {0, 1, p},
+                {0, -1, -p}, {0, 1, -p}, {p, 0, -1},  {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};
   m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                  {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                  {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
@@ -142,8 +142,8 @@ TEST(MassProperties, RotatedTranslatedBox) {
   EXPECT_NEAR(p.volume_m3, a * b * c, 1e-10 * a * b * c);
   EXPECT_NEAR(p.mass_kg, mass, 1e-10 * mass);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(p.com_m[i], t[i], 1e-10);
-  const Mat3 d{mass / 12 * (b * b + c * c), 0, 0, 0, mass / 12 * (a * a + c * c), 0,
-               0, 0, mass / 12 * (a * a + b * b)};
+  const Mat3 d{mass / 12 * (b * b + c * c), 0, 0, 0, mass / 12 * (a * a + c * c), 0, 0, 0,
+               mass / 12 * (a * a + b * b)};
   const Mat3 expected = mul(mul(r, d), transpose(r));
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(p.inertia[i], expected[i], 1e-10 * d[0]) << i;
 }
@@ -220,7 +220,8 @@ TEST(MassProperties, Errors) {
 
   TriMesh bad_index = m;
   bad_index.triangles[3][1] = 8;
-  EXPECT_EQ(message(bad_index, 1.0), "box: triangle 3 has vertex index 8 out of range (8 vertices)");
+  EXPECT_EQ(message(bad_index, 1.0),
+            "box: triangle 3 has vertex index 8 out of range (8 vertices)");
 
   TriMesh nan = m;
   nan.vertices[2][1] = std::numeric_limits<double>::quiet_NaN();
@@ -291,7 +292,8 @@ TEST(MeshProblems, ZeroAreaIsRelativeToSize) {
   m.triangles = {{0, 1, 2}, {0, 1, 3}};
   EXPECT_FALSE(zero_area(m, 0));
   EXPECT_TRUE(zero_area(m, 1));
-  EXPECT_EQ(mesh_problems(m), std::vector<std::string>{"triangle 1 has zero area (vertices 0, 1, 3)"});
+  EXPECT_EQ(mesh_problems(m),
+            std::vector<std::string>{"triangle 1 has zero area (vertices 0, 1, 3)"});
 }
 
 TEST(MaxDistance, FarthestVertex) {

@@ -5,10 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -276,14 +274,15 @@ TEST(ImportVrml, TransformFieldsGroupAndMaterial) {
 }
 
 TEST(ImportVrml, ClockwiseFacesAreTurnedOutward) {
-  const std::string face = " coord Coordinate { point [0 0 0, 1 0 0, 0 1 0] } coordIndex [0 1 2 -1]";
+  const std::string face =
+      " coord Coordinate { point [0 0 0, 1 0 0, 0 1 0] } coordIndex [0 1 2 -1]";
   const auto normal_z = [](const TriMesh& m) {
     const auto& t = m.triangles.at(0);
     const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
     return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   };
-  const auto ccw = merged_mesh(import_model(write(
-      "ccw.wrl", "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {" + face + " } }\n")));
+  const auto ccw = merged_mesh(import_model(
+      write("ccw.wrl", "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {" + face + " } }\n")));
   const auto cw = merged_mesh(import_model(write(
       "cw.wrl", "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { ccw FALSE" + face + " } }\n")));
   EXPECT_GT(normal_z(ccw), 0);
@@ -443,7 +442,8 @@ TEST(ImportErrors, MissingFileDirectoryAndScale) {
       import_model(bunny, s);
       ADD_FAILURE() << s;
     } catch (const SpecError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind(bunny + ": scale must be positive and finite, got ", 0), 0u)
+      EXPECT_EQ(std::string(e.what()).rfind(bunny + ": scale must be positive and finite, got ", 0),
+                0u)
           << e.what();
     }
   }
@@ -467,19 +467,27 @@ TEST(ImportErrors, EmptyAndGarbageFiles) {
   EXPECT_EQ(import_error(wrl),
             wrl + ": cannot parse model: not a VRML or Open Inventor file (bad header)");
   const std::string gply = write("garbage.ply", "this is not a model\n");
-  EXPECT_EQ(import_error(gply), gply + ": cannot parse model: Invalid .ply file: Incorrect magic "
-                                       "number (expected 'ply' or 'PLY').");
+  EXPECT_EQ(import_error(gply), gply +
+                                    ": cannot parse model: Invalid .ply file: Incorrect magic "
+                                    "number (expected 'ply' or 'PLY').");
   const std::string gwrl = write("garbage.wrl", "this is not a model\n");
   EXPECT_EQ(import_error(gwrl),
             gwrl + ": cannot parse model: not a VRML or Open Inventor file (bad header)");
   const std::string gglb = write("garbage.glb", "this is not a model\n");
-  EXPECT_EQ(import_error(gglb), gglb + ": cannot parse model: No suitable reader found for the "
-                                       "file format of file \"" + gglb + "\".");
+  EXPECT_EQ(import_error(gglb), gglb +
+                                    ": cannot parse model: No suitable reader found for the "
+                                    "file format of file \"" +
+                                    gglb + "\".");
   std::string noise;
   for (int i = 0; i < 300; ++i) noise += static_cast<char>((i * 7919 + 13) % 256);
   const std::string gstl = write("noise.stl", noise);
-  EXPECT_EQ(import_error(gstl), gstl + ": cannot parse model: Failed to determine STL storage "
-                                       "representation for " + gstl + ".");
+  EXPECT_EQ(import_error(gstl), gstl +
+                                    ": cannot parse model: Failed to determine STL storage "
+                                    "representation for " +
+                                    gstl + ".");
+  // A PLY header that never ends (assimp 5.2 would loop forever on it).
+  const std::string hply = write("endless.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");
+  EXPECT_EQ(import_error(hply), hply + ": cannot parse model: PLY header without end_header");
   // assimp's OBJ reader takes unknown lines as comments: nothing is left.
   const std::string gobj = write("garbage.obj", std::string(20, 'x') + "\nnot an obj file\n");
   EXPECT_EQ(import_error(gobj), gobj + ": no triangles in the model");
@@ -489,9 +497,11 @@ TEST(ImportErrors, BrokenVrmlReportsCoinsMessage) {
   const std::string p = write("broken.wrl",
                               "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord "
                               "Coordinate { point [0 0 0, 1 0 0 }\n");
-  EXPECT_EQ(import_error(p), p + ": cannot parse model: Coin3D could not read the scene: Coin "
+  EXPECT_EQ(import_error(p), p +
+                                 ": cannot parse model: Coin3D could not read the scene: Coin "
                                  "read error: Premature end of array, got '}' Occurred at line 2 "
-                                 "in " + p);
+                                 "in " +
+                                 p);
 }
 
 TEST(ImportErrors, NoTriangles) {
@@ -524,9 +534,11 @@ TEST(ImportErrors, NanCoordinates) {
                                 "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord "
                                 "Coordinate { point [nan 0 0, 1 0 0, 0 1 0] } coordIndex [0 1 2 "
                                 "-1] } }\n");
-  EXPECT_EQ(import_error(wrl), wrl + ": cannot parse model: Coin3D could not read the scene: Coin "
-                                     "read error: Couldn't read value for field \"point\" of "
-                                     "VRMLCoordinate Occurred at line 2 in " + wrl);
+  EXPECT_EQ(import_error(wrl), wrl +
+                                   ": cannot parse model: Coin3D could not read the scene: Coin "
+                                   "read error: Couldn't read value for field \"point\" of "
+                                   "VRMLCoordinate Occurred at line 2 in " +
+                                   wrl);
 }
 
 TEST(ImportErrors, IndexOutOfRange) {
@@ -550,8 +562,9 @@ TEST(ImportErrors, BrokenTestModelsFailCleanly) {
     EXPECT_EQ(msg.rfind(kAssimp + f + ": ", 0), 0u) << f << ": " << msg;
   }
   EXPECT_EQ(import_error(kAssimp + "glTF2/RecursiveNodes/RecursiveNodes.gltf"),
-            kAssimp + "glTF2/RecursiveNodes/RecursiveNodes.gltf: cannot parse model: GLTF: Object "
-                      "at index 0 in array \"nodes\" has recursive reference to itself");
+            kAssimp +
+                "glTF2/RecursiveNodes/RecursiveNodes.gltf: cannot parse model: GLTF: Object "
+                "at index 0 in array \"nodes\" has recursive reference to itself");
 }
 
 }  // namespace
