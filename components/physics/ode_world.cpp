@@ -22,6 +22,18 @@ double dot(const dReal* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+// Stops and motor of a one-axis joint, through its parameter setter.
+void set_limits_and_motor(dJointID id, const Joint& j, void (*set)(dJointID, int, dReal)) {
+  if (j.limited) {
+    set(id, dParamLoStop, j.lo);
+    set(id, dParamHiStop, j.hi);
+  }
+  if (j.motor_max_force > 0) {
+    set(id, dParamVel, j.motor_velocity);
+    set(id, dParamFMax, j.motor_max_force);
+  }
+}
+
 // Mass of a shape: `mass_kg` if given, else from density; the body frame is the COM.
 dMass shape_mass(const Body& b, double& min_radius) {
   dMass m;
@@ -166,28 +178,14 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
         id = dJointCreateSlider(world_, nullptr);
         dJointAttach(id, b1, b2);
         dJointSetSliderAxis(id, j.axis[0], j.axis[1], j.axis[2]);
-        if (j.limited) {
-          dJointSetSliderParam(id, dParamLoStop, j.lo);
-          dJointSetSliderParam(id, dParamHiStop, j.hi);
-        }
-        if (j.motor_max_force > 0) {
-          dJointSetSliderParam(id, dParamVel, j.motor_velocity);
-          dJointSetSliderParam(id, dParamFMax, j.motor_max_force);
-        }
+        set_limits_and_motor(id, j, dJointSetSliderParam);
         break;
       case Joint::kHinge:
         id = dJointCreateHinge(world_, nullptr);
         dJointAttach(id, b1, b2);
         dJointSetHingeAnchor(id, j.anchor_m[0], j.anchor_m[1], j.anchor_m[2]);
         dJointSetHingeAxis(id, j.axis[0], j.axis[1], j.axis[2]);
-        if (j.limited) {
-          dJointSetHingeParam(id, dParamLoStop, j.lo);
-          dJointSetHingeParam(id, dParamHiStop, j.hi);
-        }
-        if (j.motor_max_force > 0) {
-          dJointSetHingeParam(id, dParamVel, j.motor_velocity);
-          dJointSetHingeParam(id, dParamFMax, j.motor_max_force);
-        }
+        set_limits_and_motor(id, j, dJointSetHingeParam);
         break;
       case Joint::kBall:
         id = dJointCreateBall(world_, nullptr);

@@ -434,3 +434,71 @@ TEST(Bunny, TheTriangleMeshDroppedOnTheGroundComesToRestWithoutTunnellingOrExplo
 
 }  // namespace
 }  // namespace tactus
+
+namespace tactus {
+namespace {
+
+TEST(Joints, AHingedPendulumSwingsWithItsPhysicalPeriod) {
+  // A 1 kg sphere (r = 2 cm) on a massless-rod hinge 0.5 m below the anchor, released at 5°.
+  // T = 2π √(I / (m g L)) with I = m L² + (2/5) m r², × (1 + θ0²/16) for the amplitude:
+  // 1.4196 s. Successive passes through the bottom in the same direction (x from − to +)
+  // are one period apart; tolerance 1 % (semi-implicit Euler at 5 ms, passes found to a step).
+  const double L = 0.5, r = 0.02, th0 = 5.0 * std::numbers::pi / 180.0;
+  const auto run = run_scene(
+      "bodies:\n  - {name: bob, shape: sphere, radius_m: 0.02, mass_kg: 1, p_m: [" +
+          std::to_string(L * std::sin(th0)) + ", 0, " + std::to_string(-L * std::cos(th0)) +
+          "]}\njoints:\n  - {name: pivot, type: hinge, bodies: [bob, world], "
+          "anchor_m: [0, 0, 0], axis: [0, 1, 0]}\n",
+      "3 s", "bob");
+  std::vector<double> crossings;  // times where x changes sign from - to +
+  for (size_t i = 1; i < run.states.size(); ++i)
+    if (run.states[i - 1].second.p_m[0] < 0 && run.states[i].second.p_m[0] >= 0)
+      crossings.push_back(run.states[i].first.to_seconds());
+  ASSERT_GE(crossings.size(), 2u);
+  const double I = L * L + 0.4 * r * r;
+  const double T = 2 * std::numbers::pi * std::sqrt(I / (kG * L)) * (1 + th0 * th0 / 16);
+  EXPECT_NEAR(crossings[1] - crossings[0], T, 0.01 * T);
+}
+
+TEST(Joints, ASliderStopsAtItsLimit) {
+  // A box on a vertical slider with its lower stop 0.2 m below the start falls and rests there
+  // (within 1 mm: the stop is a soft constraint).
+  const auto run = run_scene(R"(
+bodies:
+  - {name: carriage, shape: box, size_m: [0.1, 0.1, 0.1], mass_kg: 1, p_m: [0, 0, 1]}
+joints:
+  - {name: rail, type: slider, bodies: [carriage, world], axis: [0, 0, 1], limits: [-0.2, 0.5]}
+)",
+                             "2 s", "carriage");
+  EXPECT_NEAR(run.states.back().second.p_m[2], 0.8, 1e-3);
+  for (const auto& [t, s] : run.states) EXPECT_NEAR(s.p_m[0], 0.0, 1e-9);  // stays on the rail
+}
+
+}  // namespace
+}  // namespace tactus
+
+namespace tactus {
+namespace {
+
+TEST(Kinematic, ABodyDrivenFromOutsidePushesADynamicOne) {
+  // A kinematic paddle moves along +x at 1 m/s (its target from test.mover); it meets a
+  // 0.2 kg box resting 0.3 m ahead after about 0.2 s and pushes it, so the box ends at least
+  // 0.5 m further on, moving with the paddle; the paddle itself follows its target exactly.
+  const auto run = run_scene(R"(
+static:
+  - {name: ground, shape: plane, normal: [0, 0, 1]}
+bodies:
+  - {name: paddle, shape: box, size_m: [0.05, 0.5, 0.2], kinematic: true, p_m: [0, 0, 0.1]}
+  - {name: box, shape: box, size_m: [0.1, 0.1, 0.1], mass_kg: 0.2, p_m: [0.3, 0, 0.05]}
+)",
+                             "1 s", "box",
+                             R"(  - {name: hand, impl: test.mover, rate: 200 Hz, params: {z_m: 0.1}}
+connections: [hand.pose -> world.paddle_target]
+)");
+  const BodyState& end = run.states.back().second;
+  EXPECT_GT(end.p_m[0], 0.8);
+  EXPECT_NEAR(end.v_m_s[0], 1.0, 0.1);
+}
+
+}  // namespace
+}  // namespace tactus

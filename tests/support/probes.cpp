@@ -58,7 +58,22 @@ void Watch::evaluate(Context& ctx) {
   probe_log().push_back(fmt("observe", name(), ctx.now(), u_.get()));
 }
 
+Mover::Mover(Config& cfg)
+    : Component(cfg),
+      x0_m_(cfg.number("x0_m", 0.0, "m", "start x")),
+      z_m_(cfg.number("z_m", 0.0, "m", "height")),
+      vx_m_s_(cfg.number("vx_m_s", 1.0, "m/s", "speed along x")),
+      pose_(this, {"pose", "SI", "W", "moving pose"}) {}
+
+void Mover::evaluate(Context& ctx) {
+  physics::BodyState s;
+  s.p_m = {x0_m_ + vx_m_s_ * ctx.now().to_seconds(), 0, z_m_};
+  s.v_m_s = {vx_m_s_, 0, 0};
+  pose_.set(s);
+}
+
 void register_probes(Registry& reg) {
+  reg.add<Mover>("test.mover", "a pose moving along x at constant speed");
   reg.add<Counter>("test.counter", "activation index and time");
   reg.add<Echo>("test.echo", "echo with switchable feedthrough; logs its phases");
   reg.add<Watch>("test.watch", "observer that logs its input");

@@ -6,6 +6,7 @@
 
 #include "kernel/component.h"
 #include "kernel/registry.h"
+#include "physics/types.h"
 
 namespace tactus::test {
 
@@ -48,6 +49,18 @@ class Watch final : public Component {
 
  private:
   Input<double> u_;
+};
+
+// test.mover — out pose (physics.BodyState, unit "SI", frame W): moves along +x from
+// (x0_m, 0, z_m) at vx_m_s, identity orientation: a kinematic target that changes with time.
+class Mover final : public Component {
+ public:
+  explicit Mover(Config& cfg);
+  void evaluate(Context& ctx) override;
+
+ private:
+  double x0_m_, z_m_, vx_m_s_;
+  Output<physics::BodyState> pose_;
 };
 
 void register_probes(Registry& reg);
