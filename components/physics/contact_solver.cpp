@@ -27,7 +27,8 @@ ContactSolver::ContactSolver(Config& cfg, const MeshLoader& load_mesh)
     : Component(cfg),
       rng_(make_rng("ode")),
       contacts_(this, {"contacts", "SI", "W", "contacts of the last step, canonical order"}),
-      diagnostics_(this, {"diagnostics", "SI", "", "contact count, kinetic energy, top speed"}) {
+      diagnostics_(this, {"diagnostics", "SI", "", "contact count, kinetic energy, top speed"}),
+      collisions_off_(this, {"collisions_off", "", "", "body pairs that do not collide"}, {}) {
   const std::string file = cfg.path("scene", "", "scene file (docs/scenes.md)");
   step_ = cfg.duration("step", Duration::millis(5), "integration step; the instance's period");
   params_.erp = cfg.number("erp", params_.erp, "1", "world error reduction parameter");
@@ -86,6 +87,16 @@ void ContactSolver::update(Context& ctx) {
     throw RunError("physics '" + name() + "': activations are " +
                    format_duration(ctx.now() - last_) + " apart but the step is " +
                    format_duration(step_) + "; leave `rate:` out (it follows `step`)");
+  const auto& off = collisions_off_.get().pairs;
+  if (off != applied_off_.pairs) {
+    try {
+      world_->set_disabled_pairs(off);
+    } catch (const std::out_of_range& e) {
+      throw RunError("physics '" + name() + "': collisions_off at " + format_time(ctx.now()) +
+                     ": " + e.what());
+    }
+    applied_off_.pairs = off;
+  }
   for (size_t i = 0; i < states_.size(); ++i) {
     if (targets_[i]) world_->set_state(i, targets_[i]->get());
     if (wrenches_[i]) world_->add_wrench(i, wrenches_[i]->get());
@@ -126,6 +137,7 @@ void ContactSolver::check(Context& ctx, double energy_before_J) {
 
 void ContactSolver::save(ByteWriter& w) const {
   world_->save(w);
+  encode(w, applied_off_);
   encode(w, world_->contacts());
   for (char c : tunnelling_) w.u8(static_cast<uint8_t>(c));
   w.u8(stepped_);
@@ -134,6 +146,8 @@ void ContactSolver::save(ByteWriter& w) const {
 
 void ContactSolver::load(ByteReader& r) {
   world_->load(r);
+  decode(r, applied_off_);
+  world_->set_disabled_pairs(applied_off_.pairs);
   std::vector<Contact> contacts;
   decode(r, contacts);
   world_->restore_contacts(std::move(contacts));

@@ -10,6 +10,10 @@
 //                                                              largest speed
 //   out <body>        physics.BodyState    unit "SI"  frame W  every dynamic and kinematic
 //                                                              body's COM pose and velocity
+//   in  collisions_off physics.BodyPairs  unit ""    frame -  body pairs (scene indices) that do
+//                                                              not collide in the next step
+//                                                              (default none), besides the
+//                                                              scene's no_collide
 //   in  <body>_target physics.BodyState    unit "SI"  frame W  kinematic bodies: the pose and
 //                                                              velocity to take (default:
 //                                                              the initial pose, at rest)
@@ -49,6 +53,8 @@ class ContactSolver final : public Component {
   std::unique_ptr<OdeWorld> world_;
   Output<ContactList> contacts_;
   Output<Diagnostics> diagnostics_;
+  Input<BodyPairs> collisions_off_;
+  BodyPairs applied_off_;                                   // the pairs last given to the world
   std::vector<std::unique_ptr<Output<BodyState>>> states_;  // per ODE body
   std::vector<std::unique_ptr<Input<BodyState>>> targets_;  // per ODE body; null if dynamic
   std::vector<std::unique_ptr<Input<Wrench>>> wrenches_;    // per ODE body; null if kinematic

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
 namespace tactus::physics {
 namespace {
@@ -200,6 +202,21 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
     }
     joints_.push_back(id);
   }
+  set_disabled_pairs({});
+}
+
+void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pairs) {
+  const size_t n = geoms_.size();
+  disabled_.assign(n * n, 0);
+  auto off = [&](int a, int b) {
+    if (a < 0 || b < 0 || static_cast<size_t>(a) >= n || static_cast<size_t>(b) >= n)
+      throw std::out_of_range("body pair [" + std::to_string(a) + ", " + std::to_string(b) +
+                              "] is outside the scene's " + std::to_string(n) + " bodies");
+    disabled_[static_cast<size_t>(a) * n + static_cast<size_t>(b)] = 1;
+    disabled_[static_cast<size_t>(b) * n + static_cast<size_t>(a)] = 1;
+  };
+  for (const auto& p : scene_.no_collide) off(p[0], p[1]);
+  for (const auto& p : pairs) off(p[0], p[1]);
 }
 
 OdeWorld::~OdeWorld() {
@@ -260,6 +277,7 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   const int ia = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(a)));
   const int ib = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(b)));
+  if (disabled_[static_cast<size_t>(ia) * geoms_.size() + static_cast<size_t>(ib)]) return;
   const Material& m = pair(ia, ib);
   scratch_.resize(static_cast<size_t>(m.max_contacts));
   const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));

@@ -41,6 +41,9 @@ class OdeWorld {
   double min_radius_m(size_t i) const { return min_radius_[i]; }
   double mass_kg(size_t i) const { return mass_[i]; }
 
+  // Collisions between these body pairs (and the scene's no_collide pairs) are ignored from the
+  // next step on. Throws std::out_of_range naming a bad index.
+  void set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pairs);
   // One step of h seconds with ODE's generator seeded from `seed`.
   void step(double h, unsigned long seed);
   // The contacts of the last step, canonical order.
@@ -68,7 +71,8 @@ class OdeWorld {
   std::vector<std::vector<double>> mesh_vertices_;  // kept alive for ODE
   std::vector<std::vector<dTriIndex>> mesh_indices_;
   std::vector<double> min_radius_, mass_;
-  std::vector<int> region_;  // scene index -> region index or -1
+  std::vector<int> region_;     // scene index -> region index or -1
+  std::vector<char> disabled_;  // [g1 * n + g2], both orders
   std::vector<Material> pair_;  // combined contact parameters, [material1 * M + material2]
   const Material& pair(int g1, int g2) const;
   std::vector<dJointID> joints_;

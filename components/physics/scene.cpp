@@ -34,9 +34,9 @@ class Parser {
       : s_(s), f_(s.file), dir_(std::filesystem::path(s.file).parent_path()), load_(load_mesh) {}
 
   void parse(const YAML::Node& root) {
-    yaml_check_keys(
-        f_, root, "the scene",
-        {"gravity_m_s2", "materials", "pairs", "bodies", "static", "joints", "springs"});
+    yaml_check_keys(f_, root, "the scene",
+                    {"gravity_m_s2", "materials", "pairs", "bodies", "static", "joints", "springs",
+                     "no_collide"});
     if (const auto g = root["gravity_m_s2"]) s_.gravity_m_s2 = vec3(g, "gravity_m_s2");
     s_.materials.push_back(Material{"default"});
     if (const auto m = root["materials"]) each(m, "materials", [&](auto& n) { material(n); });
@@ -45,6 +45,14 @@ class Parser {
     if (const auto b = root["static"]) each(b, "static", [&](auto& n) { body(n, true); });
     if (const auto j = root["joints"]) each(j, "joints", [&](auto& n) { joint(n); });
     if (const auto sp = root["springs"]) each(sp, "springs", [&](auto& n) { spring(n); });
+    if (const auto nc = root["no_collide"])
+      each(nc, "no_collide", [&](auto& n) {
+        if (!n.IsSequence() || n.size() != 2)
+          fail(n, "no_collide: expected a pair [body, body], got " + yaml_kind(n));
+        const int a = body_index(n[0], "no_collide"), b = body_index(n[1], "no_collide");
+        if (a < 0 || b < 0) fail(n, "no_collide: name two bodies (the world has no geometry)");
+        s_.no_collide.push_back({a, b});
+      });
   }
 
  private:

@@ -92,6 +92,7 @@ struct Scene {
   std::vector<Body> bodies;  // dynamic and kinematic first, in file order, then static
   std::vector<Joint> joints;
   std::vector<AxialSpring> springs;
+  std::vector<std::array<int, 2>> no_collide;  // body index pairs that never collide
   // The contact parameters for two materials: a pair override, else the mean of mu and of
   // the soft parameters, the larger restitution, the smaller threshold and max_contacts.
   Material combine(int m1, int m2) const;

@@ -65,6 +65,17 @@ struct ContactList {
   }
 };
 
+// Pairs of bodies (scene indices) whose collisions are ignored, e.g. a held object and the
+// hand that holds it.
+struct BodyPairs {
+  static constexpr std::string_view type_name = "physics.BodyPairs";
+  std::vector<std::array<int32_t, 2>> pairs;
+  template <class V>
+  void visit(V& v) {
+    v("pairs", pairs);
+  }
+};
+
 struct Diagnostics {
   static constexpr std::string_view type_name = "physics.Diagnostics";
   int64_t contacts = 0;

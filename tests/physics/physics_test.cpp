@@ -502,3 +502,37 @@ connections: [hand.pose -> world.paddle_target]
 
 }  // namespace
 }  // namespace tactus
+
+namespace tactus {
+namespace {
+
+const char* kStack = R"(
+static:
+  - {name: ground, shape: plane, normal: [0, 0, 1]}
+bodies:
+  - {name: low, shape: box, size_m: [0.2, 0.2, 0.1], mass_kg: 1, p_m: [0, 0, 0.05]}
+  - {name: high, shape: box, size_m: [0.1, 0.1, 0.1], mass_kg: 1, p_m: [0, 0, 0.3]}
+)";
+
+TEST(Collisions, APairCanBeExcludedInTheSceneOrThroughTheInput) {
+  // With collisions on, `high` rests on `low` (centre at 0.15 m); excluded, it falls through
+  // `low` and rests on the ground (0.05 m). Tolerance 2 mm (contact softness).
+  EXPECT_NEAR(run_scene(kStack, "1 s", "high").states.back().second.p_m[2], 0.15, 2e-3);
+  EXPECT_NEAR(run_scene(std::string(kStack) + "no_collide: [[low, high]]\n", "1 s", "high")
+                  .states.back()
+                  .second.p_m[2],
+              0.05, 2e-3);
+  // Through the input, from 0.5 s on: first it lands on `low`, then drops through it.
+  const auto run = run_scene(kStack, "1.5 s", "high",
+                             "  - {name: cmd, impl: test.pairs, rate: 200 Hz, params: {a: 0, b: 1, "
+                             "from: 0.5 s}}\nconnections: [cmd.pairs -> world.collisions_off]\n");
+  for (const auto& [t, s] : run.states) {
+    if (t.ns == 495'000'000) {
+      EXPECT_NEAR(s.p_m[2], 0.15, 2e-3);
+    }
+  }
+  EXPECT_NEAR(run.states.back().second.p_m[2], 0.05, 2e-3);
+}
+
+}  // namespace
+}  // namespace tactus

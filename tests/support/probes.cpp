@@ -72,7 +72,20 @@ void Mover::evaluate(Context& ctx) {
   pose_.set(s);
 }
 
+Pairs::Pairs(Config& cfg)
+    : Component(cfg),
+      a_(static_cast<int32_t>(cfg.integer("a", 0, "", "first body index"))),
+      b_(static_cast<int32_t>(cfg.integer("b", 1, "", "second body index"))),
+      from_(cfg.duration("from", Duration{}, "when the pair stops colliding")),
+      pairs_(this, {"pairs", "", "", "pairs that do not collide"}) {}
+
+void Pairs::evaluate(Context& ctx) {
+  pairs_.value().pairs.clear();
+  if (ctx.now().ns >= from_.ns) pairs_.value().pairs.push_back({a_, b_});
+}
+
 void register_probes(Registry& reg) {
+  reg.add<Pairs>("test.pairs", "one body pair that stops colliding at a time");
   reg.add<Mover>("test.mover", "a pose moving along x at constant speed");
   reg.add<Counter>("test.counter", "activation index and time");
   reg.add<Echo>("test.echo", "echo with switchable feedthrough; logs its phases");

@@ -63,6 +63,18 @@ class Mover final : public Component {
   Output<physics::BodyState> pose_;
 };
 
+// test.pairs — out pairs (physics.BodyPairs): [[a, b]] from time `from`, none before.
+class Pairs final : public Component {
+ public:
+  explicit Pairs(Config& cfg);
+  void evaluate(Context& ctx) override;
+
+ private:
+  int32_t a_, b_;
+  Duration from_;
+  Output<physics::BodyPairs> pairs_;
+};
+
 void register_probes(Registry& reg);
 
 }  // namespace tactus::test
