@@ -19,7 +19,7 @@ void register_all(Registry& reg) {
   reg.add<Replay>("replay", "plays back a journal in place of the instance that recorded it");
   signal::register_components(reg);
   physics::register_components(reg, [](const std::string& path, double scale) {
-    return models::merged_mesh(models::import_model(path, scale));
+    return models::node_meshes(models::import_model(path, scale));
   });
 }
 

@@ -17,7 +17,7 @@ add_executable(tactus_tests
   kernel/schedule_errors_test.cpp
   physics/physics_test.cpp
   signal/signal_test.cpp)
-target_link_libraries(tactus_tests PRIVATE tactus_test_support GTest::gtest_main)
+target_link_libraries(tactus_tests PRIVATE tactus_test_support tactus_models GTest::gtest_main)
 gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
 
 # Geometry and model import, on real files (the bunny, Debian's assimp-testmodels).

@@ -199,4 +199,16 @@ double max_distance(const TriMesh& mesh, const Vec3& p) {
   return best;
 }
 
+TriMesh concatenate(const std::vector<TriMesh>& parts) {
+  TriMesh out;
+  if (!parts.empty()) out.name = parts.front().name;
+  for (const auto& p : parts) {
+    const auto base = static_cast<uint32_t>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), p.vertices.begin(), p.vertices.end());
+    for (const auto& t : p.triangles)
+      out.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+  }
+  return out;
+}
+
 }  // namespace tactus::geometry

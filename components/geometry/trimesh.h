@@ -46,6 +46,9 @@ std::vector<std::string> mesh_problems(const TriMesh& mesh, size_t max_listed = 
 // True if triangle `i` (valid indices, finite vertices) has zero area in mesh_problems' sense.
 bool zero_area(const TriMesh& mesh, size_t i);
 
+// The meshes as one (vertices appended, indices shifted); named after the first.
+TriMesh concatenate(const std::vector<TriMesh>& parts);
+
 // Largest distance from `p` to a vertex (r in the grasp wrench's torque multiplier 1/r); 0 for
 // a mesh without vertices.
 double max_distance(const TriMesh& mesh, const Vec3& p);

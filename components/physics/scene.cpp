@@ -197,7 +197,21 @@ class Parser {
       if (const auto v = n["w_rad_s"]) b.w_rad_s = vec3(v, where + ": w_rad_s");
       if (const auto v = n["kinematic"]) b.kinematic = yaml_bool(f_, v, where + ": kinematic");
     }
-    s_.bodies.push_back(std::move(b));
+    if (model_parts_.empty()) {
+      s_.bodies.push_back(std::move(b));
+      return;
+    }
+    // A static model: one static trimesh per node of the file, named "<name>/<node path>",
+    // all placed by the entry's pose.
+    for (auto& part : model_parts_) {
+      Body p = b;
+      p.name = b.name + "/" + part.name;
+      p.shape.kind = Shape::kMesh;
+      p.shape.mesh = std::move(part);
+      p.shape.mesh.name = p.name;
+      s_.bodies.push_back(std::move(p));
+    }
+    model_parts_.clear();
   }
 
   void shape(const YAML::Node& n, Body& b, const std::string& where) {
@@ -226,11 +240,22 @@ class Parser {
       std::filesystem::path p = yaml_text(f_, file, where + ": mesh");
       if (p.is_relative()) p = (dir_ / p).lexically_normal();
       try {
-        s.mesh = load_(p.string(), scale);
+        s.mesh = geometry::concatenate(load_(p.string(), scale));
       } catch (const SpecError& e) {
         fail(file, where + ": " + e.what());
       }
       s.mesh.name = b.name;
+    } else if (k == "model" && b.is_static) {
+      const auto file = yaml_need(f_, n, where, "mesh", "the model file");
+      const double scale = n["mesh_scale"] ? positive(n, "mesh_scale", where) : 1.0;
+      std::filesystem::path p = yaml_text(f_, file, where + ": mesh");
+      if (p.is_relative()) p = (dir_ / p).lexically_normal();
+      try {
+        model_parts_ = load_(p.string(), scale);
+      } catch (const SpecError& e) {
+        fail(file, where + ": " + e.what());
+      }
+      if (model_parts_.empty()) fail(file, where + ": the model holds no mesh");
     } else if (k == "plane" && b.is_static) {
       s.kind = Shape::kPlane;
       s.normal = unit(yaml_need(f_, n, where, "normal", "[x, y, z]"), where + ": normal");
@@ -239,7 +264,7 @@ class Parser {
       fail(kind, where + ": unknown shape '" + k +
                      "'; expected sphere, box, capsule, cylinder, "
                      "mesh" +
-                     (b.is_static ? ", plane" : ""));
+                     (b.is_static ? ", model, plane" : ""));
     }
   }
 
@@ -321,6 +346,7 @@ class Parser {
   const std::string& f_;
   std::filesystem::path dir_;
   const MeshLoader& load_;
+  std::vector<geometry::TriMesh> model_parts_;  // the nodes of a static model being read
 };
 
 }  // namespace

@@ -99,7 +99,9 @@ struct Scene {
   int find_body(const std::string& name) const;  // -1 if absent
 };
 
-using MeshLoader = std::function<geometry::TriMesh(const std::string& path, double scale)>;
+// Reads a model file into one mesh per node (root frame, named by node path), scaled.
+using MeshLoader =
+    std::function<std::vector<geometry::TriMesh>(const std::string& path, double scale)>;
 
 // Reads a scene file; relative paths in it resolve against its directory.
 Scene load_scene(const std::string& path, const MeshLoader& load_mesh);

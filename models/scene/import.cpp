@@ -168,24 +168,29 @@ void finish(ImportedModel& model, double scale, const SourceLoc& where) {
   remap_nodes(model.root, new_index);
 }
 
-void merge(const ImportedModel& model, const SceneNode& node, const Mat4& parent,
-           geometry::TriMesh& out) {
+// Appends one mesh per node that holds meshes, in the root frame, named by its node path.
+void collect(const ImportedModel& model, const SceneNode& node, const Mat4& parent,
+             const std::string& path, std::vector<geometry::TriMesh>& out) {
   const Mat4 world = detail::mul(parent, node.to_parent);
   const bool mirrored = det3(world) < 0;
+  const std::string here = path.empty() ? node.name : path + "/" + node.name;
+  geometry::TriMesh part;
+  part.name = here;
   for (int mi : node.meshes) {
     if (mi < 0 || mi >= static_cast<int>(model.meshes.size())) continue;
     const auto& mesh = model.meshes[mi];
-    const auto base = static_cast<uint32_t>(out.vertices.size());
-    for (const auto& v : mesh.vertices) out.vertices.push_back(detail::transform_point(world, v));
+    const auto base = static_cast<uint32_t>(part.vertices.size());
+    for (const auto& v : mesh.vertices) part.vertices.push_back(detail::transform_point(world, v));
     for (const auto& t : mesh.triangles) {
       // A mirroring transform turns outward winding inward: swap two corners back.
       if (mirrored)
-        out.triangles.push_back({base + t[0], base + t[2], base + t[1]});
+        part.triangles.push_back({base + t[0], base + t[2], base + t[1]});
       else
-        out.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+        part.triangles.push_back({base + t[0], base + t[1], base + t[2]});
     }
   }
-  for (const auto& c : node.children) merge(model, c, world, out);
+  if (!part.triangles.empty()) out.push_back(std::move(part));
+  for (const auto& c : node.children) collect(model, c, world, here, out);
 }
 
 }  // namespace
@@ -233,10 +238,15 @@ ImportedModel import_model(const std::string& path, double scale) {
   return model;
 }
 
+std::vector<geometry::TriMesh> node_meshes(const ImportedModel& model) {
+  std::vector<geometry::TriMesh> out;
+  collect(model, model.root, detail::identity(), "", out);
+  return out;
+}
+
 geometry::TriMesh merged_mesh(const ImportedModel& model) {
-  geometry::TriMesh out;
+  geometry::TriMesh out = geometry::concatenate(node_meshes(model));
   out.name = model.file;
-  merge(model, model.root, detail::identity(), out);
   return out;
 }
 

@@ -50,6 +50,10 @@ ImportedModel import_model(const std::string& path, double scale = 1.0);
 // The extensions import_model accepts, lower case with the dot, in the order messages list them.
 const std::vector<std::string>& supported_extensions();
 
+// One mesh per node that holds meshes, transformed into the root frame and named by the node
+// path from the root ("root/arm/hand"), in depth-first file order.
+std::vector<geometry::TriMesh> node_meshes(const ImportedModel& model);
+
 // Every mesh of the model transformed into the root frame and merged into one (a mesh that
 // several nodes use appears once per node; under a mirroring transform the winding is swapped
 // back to outward). Its name is the model's file.

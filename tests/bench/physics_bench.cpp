@@ -26,7 +26,7 @@ constexpr int kStepsPerIteration = 20;  // 100 ms of simulated time
 
 physics::Scene load() {
   return physics::load_scene(kScene, [](const std::string& p, double s) {
-    return models::merged_mesh(models::import_model(p, s));
+    return models::node_meshes(models::import_model(p, s));
   });
 }
 

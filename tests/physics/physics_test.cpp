@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "kernel/trace.h"
+#include "physics/scene.h"
 #include "physics/types.h"
+#include "scene/import.h"
 #include "support/run_helpers.h"
 
 namespace tactus {
@@ -532,6 +534,41 @@ TEST(Collisions, APairCanBeExcludedInTheSceneOrThroughTheInput) {
     }
   }
   EXPECT_NEAR(run.states.back().second.p_m[2], 0.05, 2e-3);
+}
+
+}  // namespace
+}  // namespace tactus
+
+namespace tactus {
+namespace {
+
+TEST(Models, AStaticModelBecomesOneTrimeshPerNodeAndHoldsWhatFallsOnIt) {
+  // glTF TwoBoxes (Debian assimp-testmodels): two box nodes. The scene turns each into a
+  // static trimesh "room/<node path>"; a ball dropped over the first box's centre rests on
+  // its top face (the highest z of that part): z = top + r, within 2 mm (contact softness).
+  const std::string file = "/usr/share/assimp/models/glTF/TwoBoxes/TwoBoxes.gltf";
+  const auto parts = models::node_meshes(models::import_model(file));
+  ASSERT_EQ(parts.size(), 2u);
+  double cx = 0, cy = 0, top = -INFINITY;
+  for (const auto& v : parts[0].vertices) {
+    cx += v[0] / static_cast<double>(parts[0].vertices.size());
+    cy += v[1] / static_cast<double>(parts[0].vertices.size());
+    top = std::max(top, v[2]);
+  }
+  const std::string scene = "static:\n  - {name: room, shape: model, mesh: " + file +
+                            "}\nbodies:\n  - {name: ball, shape: sphere, radius_m: 0.05, "
+                            "mass_kg: 0.1, p_m: [" +
+                            std::to_string(cx) + ", " + std::to_string(cy) + ", " +
+                            std::to_string(top + 0.3) + "]}\n";
+  const auto run = run_scene(scene, "2 s", "ball");
+  EXPECT_NEAR(run.states.back().second.p_m[2], top + 0.05, 2e-3);
+  const physics::Scene parsed =
+      physics::parse_scene(scene, "x.yaml", [](const std::string& p, double s) {
+        return models::node_meshes(models::import_model(p, s));
+      });
+  ASSERT_EQ(parsed.bodies.size(), 3u);
+  EXPECT_EQ(parsed.bodies[1].name, "room/" + parts[0].name);
+  EXPECT_EQ(parsed.bodies[2].name, "room/" + parts[1].name);
 }
 
 }  // namespace
