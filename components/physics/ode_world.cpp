@@ -250,6 +250,18 @@ void OdeWorld::add_wrench(size_t i, const Wrench& w) {
 }
 
 void OdeWorld::apply_springs() {
+  for (size_t i = 0; i < scene_.joints.size(); ++i) {
+    const Joint& j = scene_.joints[i];
+    if (j.spring_k == 0 && j.spring_c == 0) continue;
+    const dJointID id = joints_[i];
+    if (j.kind == Joint::kSlider) {
+      const double x = dJointGetSliderPosition(id), v = dJointGetSliderPositionRate(id);
+      dJointAddSliderForce(id, -j.spring_k * (x - j.spring_x0) - j.spring_c * v);
+    } else if (j.kind == Joint::kHinge) {
+      const double a = dJointGetHingeAngle(id), w = dJointGetHingeAngleRate(id);
+      dJointAddHingeTorque(id, -j.spring_k * (a - j.spring_x0) - j.spring_c * w);
+    }
+  }
   for (const AxialSpring& sp : scene_.springs) {
     const dBodyID b = bodies_[static_cast<size_t>(sp.body)];
     const double x = dot(dBodyGetPosition(b), sp.axis.data());

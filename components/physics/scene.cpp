@@ -270,7 +270,7 @@ class Parser {
 
   void joint(const YAML::Node& n) {
     yaml_check_keys(f_, n, "a joint",
-                    {"name", "type", "bodies", "axis", "anchor_m", "limits", "motor"});
+                    {"name", "type", "bodies", "axis", "anchor_m", "limits", "motor", "spring"});
     Joint j;
     j.loc = loc_of(f_, n);
     j.name = yaml_text(f_, yaml_need(f_, n, "a joint", "name", "its name"), "joint name");
@@ -314,6 +314,14 @@ class Parser {
       yaml_check_keys(f_, m, where + ": motor", {"velocity", "max_force"});
       j.motor_velocity = number(m, "velocity", 0.0, where + ": motor");
       j.motor_max_force = number(m, "max_force", 0.0, where + ": motor");
+    }
+    if (const auto sp = n["spring"]) {
+      if (j.kind != Joint::kSlider && j.kind != Joint::kHinge)
+        fail(sp, where + ": only slider and hinge joints take a spring");
+      yaml_check_keys(f_, sp, where + ": spring", {"k", "c", "x0"});
+      j.spring_k = number(sp, "k", 0.0, where + ": spring");
+      j.spring_c = number(sp, "c", 0.0, where + ": spring");
+      j.spring_x0 = number(sp, "x0", 0.0, where + ": spring");
     }
     s_.joints.push_back(j);
   }

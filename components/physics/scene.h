@@ -67,6 +67,9 @@ struct Joint {
   bool limited = false;
   double lo = 0, hi = 0;  // slider: m, hinge: rad (relative to the initial pose)
   double motor_velocity = 0, motor_max_force = 0;  // m/s or rad/s; N or N m (0 = no motor)
+  // Slider, hinge: F = -k (x - x0) - c ẋ along the axis (N/m, N s/m; N m/rad, N m s/rad), x the
+  // joint position from the initial pose.
+  double spring_k = 0, spring_c = 0, spring_x0 = 0;
   SourceLoc loc;
 };
 

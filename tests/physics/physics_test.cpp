@@ -573,3 +573,32 @@ TEST(Models, AStaticModelBecomesOneTrimeshPerNodeAndHoldsWhatFallsOnIt) {
 
 }  // namespace
 }  // namespace tactus
+
+namespace tactus {
+namespace {
+
+TEST(Joints, AHingeSpringOscillatesWithPeriodTwoPiRootIOverK) {
+  // No gravity; a 0.4 × 0.1 × 0.1 m, 2 kg box on a hinge through its centre about z, with a
+  // torsional spring k = 0.5 N m/rad, released at 0.2 rad (as w = 0, angle from an initial
+  // spin): I_zz = m (a² + b²) / 12 = 0.02833 kg m², T = 2π √(I/k) = 1.4957 s. Tolerance 1 %.
+  const auto run = run_scene(R"(
+gravity_m_s2: [0, 0, 0]
+bodies:
+  - {name: bar, shape: box, size_m: [0.4, 0.1, 0.1], mass_kg: 2, w_rad_s: [0, 0, 1]}
+joints:
+  - {name: pin, type: hinge, bodies: [bar, world], anchor_m: [0, 0, 0], axis: [0, 0, 1],
+     spring: {k: 0.5}}
+)",
+                             "4 s", "bar");
+  std::vector<double> ups;  // w_z from - to +: once per period
+  for (size_t i = 1; i < run.states.size(); ++i)
+    if (run.states[i - 1].second.w_rad_s[2] < 0 && run.states[i].second.w_rad_s[2] >= 0)
+      ups.push_back(run.states[i].first.to_seconds());
+  ASSERT_GE(ups.size(), 2u);
+  const double I = 2.0 * (0.4 * 0.4 + 0.1 * 0.1) / 12.0;
+  const double T = 2 * std::numbers::pi * std::sqrt(I / 0.5);
+  EXPECT_NEAR(ups[1] - ups[0], T, 0.01 * T);
+}
+
+}  // namespace
+}  // namespace tactus
