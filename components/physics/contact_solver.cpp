@@ -37,8 +37,8 @@ ContactSolver::ContactSolver(Config& cfg, const MeshLoader& load_mesh)
       cfg.integer("iterations", params_.iterations, "", "QuickStep iterations per step"));
   params_.sor = cfg.number("sor", params_.sor, "1", "QuickStep over-relaxation");
   params_.surface_layer_m = cfg.number("surface_layer_m", params_.surface_layer_m, "m",
-                                       "penetration allowed before contacts push apart (resting "
-                                       "stacks stop jittering)");
+                                       "ODE's contact surface layer: depth allowed before "
+                                       "contacts push apart");
   max_speed_m_s_ = cfg.number("max_speed_m_s", 100.0, "m/s", "a faster body stops the run");
   energy_jump_J_ = cfg.number("energy_jump_J", 1000.0, "J",
                               "a larger rise of kinetic energy in one step stops the run");

@@ -163,6 +163,9 @@ class Parser {
     if (!identifier(b.name) || b.name == "world")
       fail(name, "body name '" + b.name +
                      "' must be an identifier (letters, digits, '_') other than 'world'");
+    for (const char* port : {"contacts", "diagnostics", "collisions_off"})
+      if (b.name == port)
+        fail(name, "body name '" + b.name + "' is taken by a port of the contact solver");
     if (s_.find_body(b.name) >= 0) fail(name, "body '" + b.name + "' is declared twice");
     const std::string where = "body '" + b.name + "'";
     shape(n, b, where);
