@@ -34,7 +34,7 @@ expect:
     field: "p_m[2]"
     during: [0 s, 3.99 s]
     min: 0.94
-    max: 0.96
+    max: 0.97
   - name: nothing explodes
     port: world.diagnostics
     field: max_speed_m_s

@@ -39,12 +39,21 @@ ContactSolver::ContactSolver(Config& cfg, const MeshLoader& load_mesh)
   params_.surface_layer_m = cfg.number("surface_layer_m", params_.surface_layer_m, "m",
                                        "ODE's contact surface layer: depth allowed before "
                                        "contacts push apart");
+  params_.sleep_distance_m =
+      cfg.number("sleep_distance_m", params_.sleep_distance_m, "m",
+                 "a free body that moves less than this and sleep_angle_rad ...");
+  params_.sleep_angle_rad =
+      cfg.number("sleep_angle_rad", params_.sleep_angle_rad, "rad", "... and turns less than this");
+  params_.sleep_steps = static_cast<int>(
+      cfg.integer("sleep_steps", params_.sleep_steps, "",
+                  "... over this many steps sleeps until touched or pushed (0: never sleep)"));
   max_speed_m_s_ = cfg.number("max_speed_m_s", 100.0, "m/s", "a faster body stops the run");
   energy_jump_J_ = cfg.number("energy_jump_J", 1000.0, "J",
                               "a larger rise of kinetic energy in one step stops the run");
   if (file.empty()) cfg.fail("scene", "required: the scene file, e.g. scene: scenes/drop.yaml");
   if (step_.ns <= 0) cfg.fail("step", "must be positive");
   if (params_.iterations < 1) cfg.fail("iterations", "must be at least 1");
+  if (params_.sleep_steps < 0) cfg.fail("sleep_steps", "must not be negative");
   scene_ = load_scene(file, load_mesh);
   world_ = std::make_unique<OdeWorld>(scene_, params_);
   for (size_t i = 0; i < world_->body_count(); ++i) {
@@ -79,6 +88,7 @@ void ContactSolver::evaluate(Context&) {
   contacts_.value().contacts = world_->contacts();
   d.contacts = static_cast<int64_t>(world_->contacts().size());
   d.kinetic_energy_J = world_->kinetic_energy_J();
+  d.sleeping = static_cast<int64_t>(world_->sleeping());
   diagnostics_.set(d);
 }
 

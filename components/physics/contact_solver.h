@@ -20,7 +20,8 @@
 //   in  <body>_wrench physics.Wrench       unit "SI"  frame W  dynamic bodies: force at the
 //                                                              COM and torque (default 0)
 //
-// Parameters: scene (file), step, erp, cfm, iterations, sor, max_speed_m_s, energy_jump_J.
+// Parameters: scene (file), step, erp, cfm, iterations, sor, surface_layer_m, sleep_distance_m,
+// sleep_angle_rad, sleep_steps, max_speed_m_s, energy_jump_J (docs/scenes.md).
 // Events: "tunnelling_risk" {body, speed_m_s} when speed × step exceeds a body's smallest
 // radius (once, until it slows down again). A non-finite state, a speed above max_speed_m_s or
 // a kinetic-energy rise above energy_jump_J in one step stops the run, naming body and time.

@@ -78,7 +78,7 @@ dMass shape_mass(const Body& b, double& min_radius) {
 
 }  // namespace
 
-OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene) {
+OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene), params_(params) {
   init_ode_once();
   world_ = dWorldCreate();
   dWorldSetGravity(world_, scene.gravity_m_s2[0], scene.gravity_m_s2[1], scene.gravity_m_s2[2]);
@@ -203,10 +203,27 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
     joints_.push_back(id);
   }
   set_disabled_pairs({});
+  may_sleep_.assign(bodies_.size(), params.sleep_steps > 0);
+  still_.resize(bodies_.size());
+  for (size_t i = 0; i < bodies_.size(); ++i) restart_window(i);
+  for (size_t i = 0; i < bodies_.size(); ++i)
+    if (scene.bodies[i].kinematic) may_sleep_[i] = 0;
+  for (const Joint& j : scene.joints)
+    for (int b : {j.body1, j.body2})
+      if (b >= 0) may_sleep_[static_cast<size_t>(b)] = 0;
+  for (const AxialSpring& sp : scene.springs) may_sleep_[static_cast<size_t>(sp.body)] = 0;
 }
 
 void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pairs) {
   const size_t n = geoms_.size();
+  // Bodies whose pair changes state may now fall or be pushed: wake them.
+  auto wake = [&](int i) {
+    if (i >= 0 && static_cast<size_t>(i) < bodies_.size()) {
+      dBodyEnable(bodies_[static_cast<size_t>(i)]);
+      if (!still_.empty()) restart_window(static_cast<size_t>(i));
+    }
+  };
+  for (const auto& p : runtime_pairs_) wake(p[0]), wake(p[1]);
   disabled_.assign(n * n, 0);
   auto off = [&](int a, int b) {
     if (a < 0 || b < 0 || static_cast<size_t>(a) >= n || static_cast<size_t>(b) >= n)
@@ -216,7 +233,8 @@ void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pai
     disabled_[static_cast<size_t>(b) * n + static_cast<size_t>(a)] = 1;
   };
   for (const auto& p : scene_.no_collide) off(p[0], p[1]);
-  for (const auto& p : pairs) off(p[0], p[1]);
+  for (const auto& p : pairs) off(p[0], p[1]), wake(p[0]), wake(p[1]);
+  runtime_pairs_ = pairs;
 }
 
 OdeWorld::~OdeWorld() {
@@ -245,6 +263,10 @@ void OdeWorld::set_state(size_t i, const BodyState& s) {
 }
 
 void OdeWorld::add_wrench(size_t i, const Wrench& w) {
+  const bool zero = w.f_N == std::array<double, 3>{} && w.tau_N_m == std::array<double, 3>{};
+  if (zero) return;
+  dBodyEnable(bodies_[i]);  // a pushed body wakes up
+  restart_window(i);
   dBodyAddForce(bodies_[i], w.f_N[0], w.f_N[1], w.f_N[2]);
   dBodyAddTorque(bodies_[i], w.tau_N_m[0], w.tau_N_m[1], w.tau_N_m[2]);
 }
@@ -277,10 +299,6 @@ const Material& OdeWorld::pair(int g1, int g2) const {
   return pair_[m1 * scene_.materials.size() + m2];
 }
 
-void OdeWorld::near_callback(void* self, dGeomID a, dGeomID b) {
-  static_cast<OdeWorld*>(self)->collide(a, b);
-}
-
 void OdeWorld::collide(dGeomID a, dGeomID b) {
   const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
   if (!ba && !bb) return;  // static against static
@@ -294,12 +312,30 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   scratch_.resize(static_cast<size_t>(m.max_contacts));
   const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));
   for (int k = 0; k < n; ++k) raw_.push_back({ia, ib, scratch_[static_cast<size_t>(k)]});
+  // ODE wakes bodies that touch awake dynamic bodies; a kinematic one must be done here.
+  if (n > 0 && ba && bb && (dBodyIsKinematic(ba) || dBodyIsKinematic(bb))) {
+    dBodyEnable(dBodyIsKinematic(ba) ? bb : ba);
+    restart_window(static_cast<size_t>(dBodyIsKinematic(ba) ? ib : ia));
+  }
 }
 
 void OdeWorld::step(double h, unsigned long seed) {
   apply_springs();
   raw_.clear();
-  dSpaceCollide(space_, this, &OdeWorld::near_callback);
+  // Broad phase in scene order, lower index first: ODE's spaces reorder their geoms as they
+  // move, and dCollide(a, b) and dCollide(b, a) can differ in the last bits, so the pair order
+  // must not depend on the space's history (a restored checkpoint moves every body at once).
+  const size_t n = geoms_.size();
+  aabb_.resize(n);
+  for (size_t i = 0; i < n; ++i) dGeomGetAABB(geoms_[i], aabb_[i].data());
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      const auto& a = aabb_[i];
+      const auto& b = aabb_[j];
+      if (a[0] > b[1] || b[0] > a[1] || a[2] > b[3] || b[2] > a[3] || a[4] > b[5] || b[4] > a[5])
+        continue;
+      collide(geoms_[i], geoms_[j]);
+    }
   // Canonical order: lower scene index first (normal flipped to match), then position.
   for (auto& c : raw_)
     if (c.g1 > c.g2) {
@@ -365,6 +401,71 @@ void OdeWorld::step(double h, unsigned long seed) {
   dRandSetSeed(seed);
   dWorldQuickStep(world_, h);
   dJointGroupEmpty(contact_group_);
+  update_sleep();
+}
+
+void OdeWorld::restart_window(size_t i) {
+  const dReal* p = dBodyGetPosition(bodies_[i]);
+  const dReal* q = dBodyGetQuaternion(bodies_[i]);
+  still_[i] = {0, false, {p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
+}
+
+void OdeWorld::update_sleep() {
+  // |q0* q| = cos(angle / 2): the window's rotation stays under sleep_angle_rad.
+  const double cos_half = std::cos(0.5 * params_.sleep_angle_rad);
+  const double d2 = params_.sleep_distance_m * params_.sleep_distance_m;
+  const size_t nb = bodies_.size();
+  std::vector<char> still(nb, 0);
+  for (size_t i = 0; i < nb; ++i) {
+    const dBodyID b = bodies_[i];
+    if (!may_sleep_[i] || !dBodyIsEnabled(b)) continue;
+    Stillness& s = still_[i];
+    if (s.asleep) {  // woken by ODE: something awake touched it; judge it afresh
+      restart_window(i);
+      continue;
+    }
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);
+    const double dx = p[0] - s.p[0], dy = p[1] - s.p[1], dz = p[2] - s.p[2];
+    const double dot_q = s.q[0] * q[0] + s.q[1] * q[1] + s.q[2] * q[2] + s.q[3] * q[3];
+    if (dx * dx + dy * dy + dz * dz > d2 || std::fabs(dot_q) < cos_half) {
+      restart_window(i);
+      continue;
+    }
+    if (s.steps < params_.sleep_steps) ++s.steps;
+    still[i] = s.steps >= params_.sleep_steps;
+  }
+  // Bodies touching or joined to each other sleep together or not at all: ODE wakes a whole
+  // touching group as soon as one of its bodies is awake.
+  std::vector<size_t> root(nb);
+  for (size_t i = 0; i < nb; ++i) root[i] = i;
+  auto find = [&](size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  auto join = [&](int a, int b) {
+    if (a < 0 || b < 0 || static_cast<size_t>(a) >= nb || static_cast<size_t>(b) >= nb) return;
+    root[find(static_cast<size_t>(a))] = find(static_cast<size_t>(b));
+  };
+  for (const Contact& c : contacts_) join(c.body1, c.body2);
+  for (const Joint& j : scene_.joints) join(j.body1, j.body2);
+  std::vector<char> group_still(nb, 1);
+  for (size_t i = 0; i < nb; ++i)
+    if (dBodyIsEnabled(bodies_[i]) && !still[i]) group_still[find(i)] = 0;
+  for (size_t i = 0; i < nb; ++i) {
+    if (!still[i] || !group_still[find(i)]) continue;
+    dBodySetLinearVel(bodies_[i], 0, 0, 0);
+    dBodySetAngularVel(bodies_[i], 0, 0, 0);
+    dBodyDisable(bodies_[i]);
+    restart_window(i);
+    still_[i].asleep = true;
+  }
+}
+
+size_t OdeWorld::sleeping() const {
+  size_t n = 0;
+  for (const dBodyID b : bodies_) n += !dBodyIsEnabled(b);
+  return n;
 }
 
 void OdeWorld::save(ByteWriter& w) const {
@@ -373,6 +474,13 @@ void OdeWorld::save(ByteWriter& w) const {
       for (int k = 0; k < 3; ++k) w.f64(v[k]);
     for (int k = 0; k < 4; ++k) w.f64(dBodyGetQuaternion(b)[k]);
     for (int k = 0; k < 12; ++k) w.f64(dBodyGetRotation(b)[k]);
+  }
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    w.u8(dBodyIsEnabled(bodies_[i]) ? 1 : 0);
+    w.u32(static_cast<uint32_t>(still_[i].steps));
+    w.u8(still_[i].asleep ? 1 : 0);
+    for (double x : still_[i].p) w.f64(x);
+    for (double x : still_[i].q) w.f64(x);
   }
 }
 
@@ -391,6 +499,16 @@ void OdeWorld::load(ByteReader& r) {
     std::copy(R, R + 12, const_cast<dReal*>(dBodyGetRotation(b)));
     dBodySetLinearVel(b, v[0], v[1], v[2]);
     dBodySetAngularVel(b, w[0], w[1], w[2]);
+  }
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    if (r.u8())
+      dBodyEnable(bodies_[i]);
+    else
+      dBodyDisable(bodies_[i]);
+    still_[i].steps = static_cast<int32_t>(r.u32());
+    still_[i].asleep = r.u8() != 0;
+    for (double& x : still_[i].p) x = r.f64();
+    for (double& x : still_[i].q) x = r.f64();
   }
 }
 

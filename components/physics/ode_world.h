@@ -1,7 +1,8 @@
 // The ODE world behind the contact solver: one world, one simple space, one contact group.
 //
 // Each step (the paper's Algorithm 1, lines 9 and 21-23): apply spring and input forces, move
-// kinematic bodies to their targets, collide every geom pair, sort the contacts canonically,
+// kinematic bodies to their targets, collide every geom pair whose bounding boxes overlap, in
+// scene order, sort the contacts canonically,
 // create one temporary contact joint per contact, take one QuickStep, empty the contact group.
 // QuickStep draws from ODE's process-global generator, so every step seeds it first.
 #pragma once
@@ -23,6 +24,12 @@ struct WorldParams {
   int iterations = 20;           // QuickStep iterations
   double sor = 1.3;              // QuickStep over-relaxation
   double surface_layer_m = 0.0;  // penetration allowed before contacts push apart (ODE: 0)
+  // Sleeping: a free body (no joint, spring or kinematic drive) that stays within
+  // sleep_distance_m and sleep_angle_rad of where it was `sleep_steps` steps ago is disabled
+  // until something touches, pushes or uncovers it. 0 steps: never. Judging displacement over
+  // a window rather than speed lets a jittering stack sleep but not a body that accelerates.
+  double sleep_distance_m = 0.003, sleep_angle_rad = 0.01;
+  int sleep_steps = 40;
 };
 
 class OdeWorld {
@@ -55,13 +62,16 @@ class OdeWorld {
   void save(ByteWriter& w) const;
   void load(ByteReader& r);
   double kinetic_energy_J() const;
+  size_t sleeping() const;
 
  private:
-  static void near_callback(void* self, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b);
   void apply_springs();
+  void update_sleep();
+  void restart_window(size_t i);
 
   const Scene& scene_;
+  WorldParams params_;
   dWorldID world_;
   dSpaceID space_;
   dJointGroupID contact_group_;
@@ -71,8 +81,17 @@ class OdeWorld {
   std::vector<std::vector<double>> mesh_vertices_;  // kept alive for ODE
   std::vector<std::vector<dTriIndex>> mesh_indices_;
   std::vector<double> min_radius_, mass_;
-  std::vector<int> region_;     // scene index -> region index or -1
-  std::vector<char> disabled_;  // [g1 * n + g2], both orders
+  std::vector<char> may_sleep_;  // per ODE body
+  struct Stillness {
+    int32_t steps = 0;    // steps since the window started
+    bool asleep = false;  // put to sleep by update_sleep (ODE may wake it in a step)
+    std::array<double, 3> p{};
+    std::array<double, 4> q{1, 0, 0, 0};
+  };
+  std::vector<Stillness> still_;                       // per ODE body: the current sleep window
+  std::vector<int> region_;                            // scene index -> region index or -1
+  std::vector<char> disabled_;                         // [g1 * n + g2], both orders
+  std::vector<std::array<int32_t, 2>> runtime_pairs_;  // the last set_disabled_pairs list
   std::vector<Material> pair_;  // combined contact parameters, [material1 * M + material2]
   const Material& pair(int g1, int g2) const;
   std::vector<dJointID> joints_;
@@ -83,6 +102,7 @@ class OdeWorld {
   std::vector<RawContact> raw_;
   std::vector<Contact> contacts_;
   std::vector<dContactGeom> scratch_;
+  std::vector<std::array<dReal, 6>> aabb_;
 };
 
 }  // namespace tactus::physics

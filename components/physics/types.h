@@ -81,11 +81,13 @@ struct Diagnostics {
   int64_t contacts = 0;
   double kinetic_energy_J = 0;
   double max_speed_m_s = 0;
+  int64_t sleeping = 0;  // bodies asleep (disabled until touched or pushed)
   template <class V>
   void visit(V& v) {
     v("contacts", contacts);
     v("kinetic_energy_J", kinetic_energy_J);
     v("max_speed_m_s", max_speed_m_s);
+    v("sleeping", sleeping);
   }
 };
 

@@ -1,6 +1,7 @@
 // The contact solver against closed-form answers. Each test states its tolerance and why.
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -227,17 +228,52 @@ std::string wall_scene() {
   return s;
 }
 
-TEST(Wall, StandsForTenSeconds) {
-  // Goal (issue 3): under 1 mm of drift in 10 s. Measured at ODE's 20 QuickStep iterations:
-  // the bricks creep by up to about 3 cm (the top row's half bricks), so this test only
-  // holds the line at "stands": no brick moves 5 cm. Closing the gap is open work.
-  const auto run = run_scene(wall_scene(), "10 s", "b9_5");
+TEST(Wall, FiftyFiveBoxesStandTenSecondsWithUnderAMillimetreOfDrift) {
+  // Every brick, from its pose at 0.5 s (settled into its soft contacts, under 1.3 mm) to its
+  // pose at 10 s, moves less than 1 mm. Resting bricks would creep centimetres at QuickStep's
+  // 20 iterations (docs/scenes.md, Sleeping); the wall falls asleep instead.
+  const std::string scene_file = write("scene.yaml", wall_scene());
+  System sys = test::make_system(
+      "run: {duration: 10 s}\ninstances:\n  - {name: world, impl: "
+      "physics.ode, params: {scene: " +
+      scene_file + "}}\n");
+  const std::string trace = test::temp_path("wall.trace");
+  test::run_system(sys, trace);
+  TraceReader r(trace);
+  std::map<uint32_t, std::pair<BodyState, BodyState>> first_last;
+  TraceInstant in;
+  while (r.next(in))
+    for (const auto& [p, bytes] : in.values) {
+      if (r.header().ports[p].type != "physics.BodyState") continue;
+      ByteReader br(bytes);
+      BodyState s;
+      decode(br, s);
+      if (in.t.ns < 500'000'000) continue;
+      auto [it, fresh] = first_last.try_emplace(p, s, s);
+      it->second.second = s;
+    }
+  ASSERT_EQ(first_last.size(), 55u);
+  double worst = 0;
+  for (const auto& [p, fl] : first_last) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k)
+      d2 += (fl.second.p_m[k] - fl.first.p_m[k]) * (fl.second.p_m[k] - fl.first.p_m[k]);
+    worst = std::max(worst, std::sqrt(d2));
+  }
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Wall, SleepingBricksWakeWhenHit) {
+  // The same wall, asleep by then, hit at 1.47 s by a 5 kg ball lobbed from 7 m: the brick it
+  // strikes (row 5) must be knocked out of place.
+  const auto run =
+      run_scene(wall_scene() + R"(  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 5,
+     p_m: [-7, 0, 0.8], v_m_s: [4.7, 0, 7]}
+)",
+                "3 s", "b5_2");
   const BodyState& a = run.states.front().second;
   const BodyState& b = run.states.back().second;
-  double d2 = 0;
-  for (int k = 0; k < 3; ++k) d2 += (b.p_m[k] - a.p_m[k]) * (b.p_m[k] - a.p_m[k]);
-  EXPECT_LT(std::sqrt(d2), 0.05);
-  EXPECT_NEAR(b.p_m[2], a.p_m[2], 0.005);  // still on top of the wall
+  EXPECT_GT(std::fabs(b.p_m[0] - a.p_m[0]) + std::fabs(b.p_m[2] - a.p_m[2]), 0.05);
 }
 
 TEST(Determinism, PhysicsGivesTheSameDigestForTheSameSeed) {
@@ -372,14 +408,16 @@ namespace tactus {
 namespace {
 
 TEST(Determinism, PhysicsCheckpointAtHalfTimeRestoresTheSameFinalDigest) {
-  // The wall, a thrown ball and a sprung platform. (Joints are left out: ODE keeps solver
-  // state inside persistent joints that its API cannot restore; see docs/scenes.md.)
+  // The wall, a thrown ball and a lift (slider joint and spring); by the cut at 1 s some
+  // bricks sleep, so contacts, the joint, the spring and the sleep state all cross it.
   const std::string scene_file = write(
       "scene.yaml",
       wall_scene() +
           R"(  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 5, p_m: [-2, 0, 0.3], v_m_s: [8, 0, 1]}
   - {name: platform, shape: box, size_m: [0.5, 0.5, 0.05], mass_kg: 2, p_m: [3, 0, 0.5]}
   - {name: cube, shape: box, size_m: [0.1, 0.1, 0.1], mass_kg: 1, p_m: [3, 0, 0.6]}
+joints:
+  - {name: lift, type: slider, bodies: [platform, world], axis: [0, 0, 1]}
 springs:
   - {body: platform, axis: [0, 0, 1], counterbalance_kg: 2, k_N_m: 500, x0_m: 0.5, c_N_s_m: 20}
 )");
