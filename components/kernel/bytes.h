@@ -6,6 +6,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -14,29 +15,70 @@
 
 namespace tactus {
 
+// A growable byte buffer for the hot path: appends are one capacity check and a memcpy, and
+// growing never initialises bytes that are about to be written (std::vector would).
+class Bytes {
+ public:
+  Bytes() = default;
+  Bytes(const Bytes& o) { append(o.data(), o.size()); }
+  Bytes& operator=(const Bytes& o) {
+    if (this != &o) {
+      clear();
+      append(o.data(), o.size());
+    }
+    return *this;
+  }
+  Bytes(Bytes&&) noexcept = default;
+  Bytes& operator=(Bytes&&) noexcept = default;
+
+  void append(const void* p, size_t n) {
+    if (n > cap_ - size_) grow(size_ + n);
+    std::memcpy(buf_.get() + size_, p, n);
+    size_ += n;
+  }
+  const uint8_t* data() const { return buf_.get(); }
+  uint8_t* data() { return buf_.get(); }
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  void clear() { size_ = 0; }
+  std::vector<uint8_t> to_vector() const { return {data(), data() + size_}; }
+  friend bool operator==(const Bytes& a, const Bytes& b) {
+    return a.size_ == b.size_ && (a.size_ == 0 || std::memcmp(a.data(), b.data(), a.size_) == 0);
+  }
+
+ private:
+  void grow(size_t need) {
+    size_t cap = cap_ < 64 ? 64 : cap_;
+    while (cap < need) cap *= 2;
+    auto fresh = std::make_unique_for_overwrite<uint8_t[]>(cap);
+    if (size_ > 0) std::memcpy(fresh.get(), buf_.get(), size_);
+    buf_ = std::move(fresh);
+    cap_ = cap;
+  }
+  std::unique_ptr<uint8_t[]> buf_;
+  size_t size_ = 0, cap_ = 0;
+};
+
 class ByteWriter {
  public:
-  explicit ByteWriter(std::vector<uint8_t>& out) : out_(out) {}
+  explicit ByteWriter(Bytes& out) : out_(out) {}
   template <class U>
   void le(U v) {
     static_assert(std::is_unsigned_v<U>);
-    const size_t n = out_.size();
-    out_.resize(n + sizeof(U));
     if constexpr (std::endian::native == std::endian::little) {
-      std::memcpy(out_.data() + n, &v, sizeof(U));  // the same bytes, written at once
+      out_.append(&v, sizeof(U));  // the same bytes, written at once
     } else {
-      for (size_t i = 0; i < sizeof(U); ++i) out_[n + i] = static_cast<uint8_t>(v >> (8 * i));
+      uint8_t b[sizeof(U)];
+      for (size_t i = 0; i < sizeof(U); ++i) b[i] = static_cast<uint8_t>(v >> (8 * i));
+      out_.append(b, sizeof(U));
     }
   }
-  void u8(uint8_t v) { out_.push_back(v); }
+  void u8(uint8_t v) { out_.append(&v, 1); }
   void u32(uint32_t v) { le(v); }
   void u64(uint64_t v) { le(v); }
   void i64(int64_t v) { le(static_cast<uint64_t>(v)); }
   void f64(double v) { le(std::bit_cast<uint64_t>(v)); }
-  void bytes(const void* p, size_t n) {
-    const auto* b = static_cast<const uint8_t*>(p);
-    out_.insert(out_.end(), b, b + n);
-  }
+  void bytes(const void* p, size_t n) { out_.append(p, n); }
   void str(std::string_view s) {
     u32(static_cast<uint32_t>(s.size()));
     bytes(s.data(), s.size());
@@ -44,7 +86,7 @@ class ByteWriter {
   size_t size() const { return out_.size(); }
 
  private:
-  std::vector<uint8_t>& out_;
+  Bytes& out_;
 };
 
 // Thrown when a byte stream ends early or holds an impossible value.
@@ -56,6 +98,8 @@ class ByteReader {
  public:
   ByteReader(const uint8_t* p, size_t n) : p_(p), n_(n) {}
   explicit ByteReader(const std::vector<uint8_t>& v) : ByteReader(v.data(), v.size()) {}
+  explicit ByteReader(const Bytes& b) : ByteReader(b.data(), b.size()) {}
+  explicit ByteReader(Bytes&&) = delete;
   // A reader does not own its bytes: reading a temporary would dangle.
   explicit ByteReader(std::vector<uint8_t>&&) = delete;
   template <class U>

@@ -40,7 +40,7 @@ struct Connection {
 struct Stimulus {
   Time at;
   InputBase* target;
-  std::vector<uint8_t> value;  // canonical encoding of the new value
+  Bytes value;  // canonical encoding of the new value
   SourceLoc loc;
 };
 

@@ -13,7 +13,7 @@ namespace {
 constexpr char kCheckpointMagic[8] = {'T', 'A', 'C', 'T', 'U', 'S', 'C', 'P'};
 constexpr uint32_t kCheckpointVersion = 1;
 
-uint64_t hash(const std::vector<uint8_t>& b, uint64_t seed, size_t from = 0) {
+uint64_t hash(const Bytes& b, uint64_t seed, size_t from = 0) {
   return XXH3_64bits_withSeed(b.data() + from, b.size() - from, seed);
 }
 
@@ -59,7 +59,7 @@ struct Executor::Slot {
 Executor::Executor(System& sys, ExecOptions opts)
     : sys_(sys), opts_(std::move(opts)), checker_(sys) {
   // Global output ids, in instance then port order; the wiring hash seeds the run digest.
-  std::vector<uint8_t> wiring;
+  Bytes wiring;
   ByteWriter ww(wiring);
   std::vector<uint32_t> first_id;
   uint32_t id = 0;
@@ -247,7 +247,7 @@ void Executor::record(Time now) {
 }
 
 void Executor::digest_events(size_t first) {
-  std::vector<uint8_t> b;
+  Bytes b;
   for (size_t i = first; i < events_.size(); ++i) {
     b.clear();
     ByteWriter w(b);
@@ -289,7 +289,7 @@ std::vector<std::string> Executor::output_files() const {
 }
 
 void Executor::save_checkpoint(const std::string& path) const {
-  std::vector<uint8_t> b;
+  Bytes b;
   ByteWriter w(b);
   w.bytes(kCheckpointMagic, sizeof kCheckpointMagic);
   w.u32(kCheckpointVersion);
@@ -301,7 +301,7 @@ void Executor::save_checkpoint(const std::string& path) const {
   w.u64(digest_);
   w.u64(next_stimulus_);
   w.u32(static_cast<uint32_t>(by_instance_.size()));
-  std::vector<uint8_t> state;
+  Bytes state;
   for (const Slot* s : by_instance_) {
     w.i64(s->k);
     w.u64(s->digest);

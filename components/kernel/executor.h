@@ -91,7 +91,7 @@ class Executor {
   std::unique_ptr<TraceWriter> trace_;
   std::vector<std::unique_ptr<TraceWriter>> journals_;
   ExpectChecker checker_;
-  std::vector<uint8_t> rec_;
+  Bytes rec_;
   struct Span {
     uint32_t id, offset, len;
   };

@@ -23,7 +23,7 @@ TraceWriter::TraceWriter(const std::string& path, const TraceHeader& h) : path_(
   if (!f_)
     throw SpecError(SourceLoc{path},
                     std::string("cannot create ") + h.kind + " file: " + std::strerror(errno));
-  std::vector<uint8_t> b;
+  Bytes b;
   ByteWriter w(b);
   w.bytes(kMagic, sizeof kMagic);
   w.u32(kVersion);
@@ -51,7 +51,7 @@ TraceWriter::~TraceWriter() {
   if (f_) std::fclose(f_);
 }
 
-void TraceWriter::write(const std::vector<uint8_t>& b) {
+void TraceWriter::write(const Bytes& b) {
   if (std::fwrite(b.data(), 1, b.size(), f_) != b.size())
     throw RunError("writing " + path_ + " failed: " + std::strerror(errno));
 }
@@ -75,7 +75,7 @@ void TraceWriter::value(uint32_t port, const uint8_t* bytes, uint32_t len) {
 }
 
 void TraceWriter::end() {
-  for (int i = 0; i < 4; ++i) rec_[count_at_ + i] = static_cast<uint8_t>(count_ >> (8 * i));
+  for (int i = 0; i < 4; ++i) rec_.data()[count_at_ + i] = static_cast<uint8_t>(count_ >> (8 * i));
   write(rec_);
 }
 

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "kernel/bytes.h"
 #include "kernel/time.h"
 
 namespace tactus {
@@ -52,10 +53,10 @@ class TraceWriter {
   const std::string& path() const { return path_; }
 
  private:
-  void write(const std::vector<uint8_t>& b);
+  void write(const Bytes& b);
   std::string path_;
   std::FILE* f_ = nullptr;
-  std::vector<uint8_t> rec_;
+  Bytes rec_;
   uint32_t count_ = 0;
   size_t count_at_ = 0;
 };

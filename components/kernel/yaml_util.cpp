@@ -38,8 +38,7 @@ std::string yaml_text(const std::string& file, const YAML::Node& n, const std::s
 YAML::Node yaml_need(const std::string& file, const YAML::Node& map, const std::string& where,
                      const char* key, const std::string& what) {
   const auto v = map[key];
-  if (!v)
-    throw SpecError(loc_of(file, map), where + ": missing key '" + key + "' (" + what + ")");
+  if (!v) throw SpecError(loc_of(file, map), where + ": missing key '" + key + "' (" + what + ")");
   return v;
 }
 

@@ -311,7 +311,24 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   const Material& m = pair(ia, ib);
   scratch_.resize(static_cast<size_t>(m.max_contacts));
   const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));
-  for (int k = 0; k < n; ++k) raw_.push_back({ia, ib, scratch_[static_cast<size_t>(k)]});
+  // Pairs arrive in canonical order (lower scene index first); within a pair, order the few
+  // contacts by position, then depth.
+  const size_t first = raw_.size();
+  for (int k = 0; k < n; ++k) {
+    dContactGeom cg = scratch_[static_cast<size_t>(k)];
+    if (cg.g1 != a) {  // keep the normal pointing from b into a
+      std::swap(cg.g1, cg.g2);
+      std::swap(cg.side1, cg.side2);
+      for (int d = 0; d < 3; ++d) cg.normal[d] = -cg.normal[d];
+    }
+    raw_.push_back({ia, ib, cg});
+  }
+  std::sort(raw_.begin() + static_cast<std::ptrdiff_t>(first), raw_.end(),
+            [](const RawContact& x, const RawContact& y) {
+              for (int k = 0; k < 3; ++k)
+                if (x.geom.pos[k] != y.geom.pos[k]) return x.geom.pos[k] < y.geom.pos[k];
+              return x.geom.depth < y.geom.depth;
+            });
   // ODE wakes bodies that touch awake dynamic bodies; a kinematic one must be done here.
   if (n > 0 && ba && bb && (dBodyIsKinematic(ba) || dBodyIsKinematic(bb))) {
     dBodyEnable(dBodyIsKinematic(ba) ? bb : ba);
@@ -336,21 +353,6 @@ void OdeWorld::step(double h, unsigned long seed) {
         continue;
       collide(geoms_[i], geoms_[j]);
     }
-  // Canonical order: lower scene index first (normal flipped to match), then position.
-  for (auto& c : raw_)
-    if (c.g1 > c.g2) {
-      std::swap(c.g1, c.g2);
-      std::swap(c.geom.g1, c.geom.g2);
-      std::swap(c.geom.side1, c.geom.side2);
-      for (int k = 0; k < 3; ++k) c.geom.normal[k] = -c.geom.normal[k];
-    }
-  std::sort(raw_.begin(), raw_.end(), [](const RawContact& x, const RawContact& y) {
-    if (x.g1 != y.g1) return x.g1 < y.g1;
-    if (x.g2 != y.g2) return x.g2 < y.g2;
-    for (int k = 0; k < 3; ++k)
-      if (x.geom.pos[k] != y.geom.pos[k]) return x.geom.pos[k] < y.geom.pos[k];
-    return x.geom.depth < y.geom.depth;
-  });
   contacts_.clear();
   const dReal* g = scene_.gravity_m_s2.data();
   for (const auto& c : raw_) {
@@ -414,8 +416,10 @@ void OdeWorld::update_sleep() {
   // |q0* q| = cos(angle / 2): the window's rotation stays under sleep_angle_rad.
   const double cos_half = std::cos(0.5 * params_.sleep_angle_rad);
   const double d2 = params_.sleep_distance_m * params_.sleep_distance_m;
+  if (params_.sleep_steps <= 0) return;
   const size_t nb = bodies_.size();
-  std::vector<char> still(nb, 0);
+  std::vector<char>& still = scratch_still_;
+  still.assign(nb, 0);
   for (size_t i = 0; i < nb; ++i) {
     const dBodyID b = bodies_[i];
     if (!may_sleep_[i] || !dBodyIsEnabled(b)) continue;
@@ -437,7 +441,8 @@ void OdeWorld::update_sleep() {
   }
   // Bodies touching or joined to each other sleep together or not at all: ODE wakes a whole
   // touching group as soon as one of its bodies is awake.
-  std::vector<size_t> root(nb);
+  std::vector<size_t>& root = scratch_root_;
+  root.resize(nb);
   for (size_t i = 0; i < nb; ++i) root[i] = i;
   auto find = [&](size_t i) {
     while (root[i] != i) i = root[i] = root[root[i]];
@@ -449,7 +454,8 @@ void OdeWorld::update_sleep() {
   };
   for (const Contact& c : contacts_) join(c.body1, c.body2);
   for (const Joint& j : scene_.joints) join(j.body1, j.body2);
-  std::vector<char> group_still(nb, 1);
+  std::vector<char>& group_still = scratch_group_;
+  group_still.assign(nb, 1);
   for (size_t i = 0; i < nb; ++i)
     if (dBodyIsEnabled(bodies_[i]) && !still[i]) group_still[find(i)] = 0;
   for (size_t i = 0; i < nb; ++i) {

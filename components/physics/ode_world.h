@@ -88,7 +88,9 @@ class OdeWorld {
     std::array<double, 3> p{};
     std::array<double, 4> q{1, 0, 0, 0};
   };
-  std::vector<Stillness> still_;                       // per ODE body: the current sleep window
+  std::vector<Stillness> still_;                     // per ODE body: the current sleep window
+  std::vector<char> scratch_still_, scratch_group_;  // update_sleep's work space
+  std::vector<size_t> scratch_root_;
   std::vector<int> region_;                            // scene index -> region index or -1
   std::vector<char> disabled_;                         // [g1 * n + g2], both orders
   std::vector<std::array<int32_t, 2>> runtime_pairs_;  // the last set_disabled_pairs list

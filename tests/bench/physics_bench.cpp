@@ -130,13 +130,14 @@ void BM_Physics_BareOde(benchmark::State& state) {
 }
 BENCHMARK(BM_Physics_BareOde)->Unit(benchmark::kMillisecond);
 
+// Arg: sleep_steps (0: never sleep, doing the bare loop's work; 40: the default).
 void BM_Physics_Component(benchmark::State& state) {
   Registry reg;
   register_all(reg);
   System sys = elaborate(
       parse_schedule("run: {duration: 100000 s}\ninstances:\n  - {name: world, impl: physics.ode, "
                      "params: {scene: " +
-                         kScene + "}}\n",
+                         kScene + ", sleep_steps: " + std::to_string(state.range(0)) + "}}\n",
                      "bench.yaml"),
       reg);
   Executor ex(sys, {"", "bench", nullptr});
@@ -144,7 +145,11 @@ void BM_Physics_Component(benchmark::State& state) {
   for (auto _ : state) ex.run_until(ex.reached() + Duration::millis(5 * kStepsPerIteration));
   per_step(state);
 }
-BENCHMARK(BM_Physics_Component)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Physics_Component)
+    ->ArgName("sleep_steps")
+    ->Arg(0)
+    ->Arg(40)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tactus

@@ -24,7 +24,9 @@ struct BadCase {
   const char* message;  // the full SpecError text; '@' stands for the file's path
 };
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.file;
+}
 
 // In the order of docs/schedules.md: syntax, run, instances, parameters, connections,
 // wiring checks, timeline, expectations.
@@ -34,7 +36,8 @@ const BadCase kCases[] = {
      "@:9:1: unknown key 'connection' in the schedule; expected one of: tactus, run, "
      "instances, connections, timeline, trace, expect"},
     {"version_unsupported.yaml", "@:2:9: this build reads schedule format version 1; got 2"},
-    {"missing_duration.yaml", "@:4:3: run: missing key 'duration' (how long to simulate, e.g. 10 s)"},
+    {"missing_duration.yaml",
+     "@:4:3: run: missing key 'duration' (how long to simulate, e.g. 10 s)"},
     {"duration_not_a_duration.yaml",
      "@:4:13: run.duration: expected a duration such as '10 s', '5 ms', '250 us' or '100 "
      "ns', got 'ten'"},
@@ -50,8 +53,7 @@ const BadCase kCases[] = {
     {"rate_bad_unit.yaml",
      "@:8:11: instance 'src': rate: expected a rate such as '90 Hz', '1000/3 Hz' or '2 "
      "kHz', got '90 Hertz'"},
-    {"rate_zero.yaml",
-     "@:8:11: instance 'src': rate: rate '0 Hz' must be positive"},
+    {"rate_zero.yaml", "@:8:11: instance 'src': rate: rate '0 Hz' must be positive"},
     {"missing_rate.yaml",
      "@:6:5: instance 'src' (signal.sine) has no rate; add e.g. `rate: 100 Hz`"},
     {"duplicate_instance.yaml", "@:9:11: instance 'src' is declared twice (first at @:6:5)"},

@@ -33,10 +33,10 @@ struct Nested {
 };
 
 std::vector<uint8_t> bytes_of(const auto& v) {
-  std::vector<uint8_t> b;
+  Bytes b;
   ByteWriter w(b);
   encode(w, v);
-  return b;
+  return b.to_vector();
 }
 
 TEST(Encoding, DoubleIsItsLittleEndianIeeeBitPattern) {
