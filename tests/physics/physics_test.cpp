@@ -170,12 +170,6 @@ TEST(Coulomb, ABoxHoldsBelowTheFrictionAngleAndSlidesAboveIt) {
   }
 }
 
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
-
 const char* kLift = R"(
 static:
   - {name: ground, shape: plane, normal: [0, 0, 1]}
@@ -287,12 +281,6 @@ TEST(Determinism, PhysicsGivesTheSameDigestForTheSameSeed) {
   EXPECT_LT(a.states.back().second.v_m_s[0], 6.0);
 }
 
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
-
 TEST(Contacts, AreReportedInCanonicalOrderWithUnitNormals) {
   const std::string scene_file = write("scene.yaml", R"(
 static:
@@ -401,12 +389,6 @@ TEST(Scenes, BadInputNamesThePlace) {
             "bad.yaml:4:41: joint 'j': bodies: unknown body 'floor' (or `world`)");
 }
 
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
-
 TEST(Determinism, PhysicsCheckpointAtHalfTimeRestoresTheSameFinalDigest) {
   // The wall, a thrown ball and a lift (slider joint and spring); by the cut at 1 s some
   // bricks sleep, so contacts, the joint, the spring and the sleep state all cross it.
@@ -443,12 +425,6 @@ springs:
   EXPECT_EQ(ex.digest(), full.digest);
 }
 
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
-
 TEST(Bunny, TheTriangleMeshDroppedOnTheGroundComesToRestWithoutTunnellingOrExploding) {
   const auto run = run_scene(
       "static:\n  - {name: ground, shape: plane, normal: [0, 0, 1]}\n"
@@ -471,12 +447,6 @@ TEST(Bunny, TheTriangleMeshDroppedOnTheGroundComesToRestWithoutTunnellingOrExplo
   EXPECT_LT(hi - lo, 1e-3);
   EXPECT_LT(top_speed, 0.05);
 }
-
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
 
 TEST(Joints, AHingedPendulumSwingsWithItsPhysicalPeriod) {
   // A 1 kg sphere (r = 2 cm) on a massless-rod hinge 0.5 m below the anchor, released at 5°.
@@ -514,12 +484,6 @@ joints:
   for (const auto& [t, s] : run.states) EXPECT_NEAR(s.p_m[0], 0.0, 1e-9);  // stays on the rail
 }
 
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
-
 TEST(Kinematic, ABodyDrivenFromOutsidePushesADynamicOne) {
   // A kinematic paddle moves along +x at 1 m/s (its target from test.mover); it meets a
   // 0.2 kg box resting 0.3 m ahead after about 0.2 s and pushes it, so the box ends at least
@@ -539,12 +503,6 @@ connections: [hand.pose -> world.paddle_target]
   EXPECT_GT(end.p_m[0], 0.8);
   EXPECT_NEAR(end.v_m_s[0], 1.0, 0.1);
 }
-
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
 
 const char* kStack = R"(
 static:
@@ -573,12 +531,6 @@ TEST(Collisions, APairCanBeExcludedInTheSceneOrThroughTheInput) {
   }
   EXPECT_NEAR(run.states.back().second.p_m[2], 0.05, 2e-3);
 }
-
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
 
 TEST(Models, AStaticModelBecomesOneTrimeshPerNodeAndHoldsWhatFallsOnIt) {
   // glTF TwoBoxes (Debian assimp-testmodels): two box nodes. The scene turns each into a
@@ -609,12 +561,6 @@ TEST(Models, AStaticModelBecomesOneTrimeshPerNodeAndHoldsWhatFallsOnIt) {
   EXPECT_EQ(parsed.bodies[2].name, "room/" + parts[1].name);
 }
 
-}  // namespace
-}  // namespace tactus
-
-namespace tactus {
-namespace {
-
 TEST(Joints, AHingeSpringOscillatesWithPeriodTwoPiRootIOverK) {
   // No gravity; a 0.4 × 0.1 × 0.1 m, 2 kg box on a hinge through its centre about z, with a
   // torsional spring k = 0.5 N m/rad, released at 0.2 rad (as w = 0, angle from an initial
@@ -636,6 +582,28 @@ joints:
   const double I = 2.0 * (0.4 * 0.4 + 0.1 * 0.1) / 12.0;
   const double T = 2 * std::numbers::pi * std::sqrt(I / 0.5);
   EXPECT_NEAR(ups[1] - ups[0], T, 0.01 * T);
+}
+
+TEST(Diagnostics, AnEnergyJumpStopsTheRun) {
+  // A 1 kN push from 0.1 s on a resting 1 kg ball adds (F h)² / (2 m) = 12.5 J in its first
+  // step, above energy_jump_J = 10 (the speed limit is raised out of the way).
+  const std::string scene_file =
+      write("scene.yaml",
+            "bodies:\n  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 1}\n"
+            "gravity_m_s2: [0, 0, 0]\n");
+  System sys = test::make_system(
+      "run: {duration: 1 s}\ninstances:\n  - {name: world, impl: physics.ode, params: {scene: " +
+      scene_file +
+      ", energy_jump_J: 10, max_speed_m_s: 1e9}}\ntimeline:\n  - {at: 0.1 s, set: "
+      "world.ball_wrench, value: [1000, 0, 0, 0, 0, 0]}\n");
+  try {
+    test::run_system(sys);
+    FAIL() << "the jump went unnoticed";
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "physics 'world': kinetic energy rose by 12.5 J in the step to 0.105 s, above "
+              "energy_jump_J 10");
+  }
 }
 
 }  // namespace
