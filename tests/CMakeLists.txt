@@ -15,7 +15,8 @@ add_executable(tactus_tests
   kernel/executor_test.cpp
   kernel/determinism_test.cpp
   kernel/schedule_errors_test.cpp
-  physics/physics_test.cpp
+  physics/dynamics_test.cpp
+  physics/solver_test.cpp
   signal/signal_test.cpp)
 target_link_libraries(tactus_tests PRIVATE tactus_test_support tactus_models GTest::gtest_main)
 gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
