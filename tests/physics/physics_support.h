@@ -32,13 +32,20 @@ struct Run {
   RunResult result;
 };
 
+// A schedule with one physics.ode instance "world" on `scene` (written to a file), extra
+// parameters such as ", max_speed_m_s: 10", and `extra` schedule text (more instances, a
+// timeline) after the instance.
+inline System scene_system(const std::string& scene, const std::string& duration,
+                           const std::string& params = "", const std::string& extra = "") {
+  const std::string scene_file = write("scene.yaml", scene);
+  return make_system("run: {duration: " + duration + "}\n" +
+                     "instances:\n  - {name: world, impl: physics.ode, params: {scene: " +
+                     scene_file + params + "}}\n" + extra);
+}
+
 inline Run run_scene(const std::string& scene, const std::string& duration, const std::string& body,
                      const std::string& extra = "") {
-  const std::string scene_file = write("scene.yaml", scene);
-  System sys = make_system("run: {duration: " + duration + "}\n" +
-                           "instances:\n  - {name: world, impl: physics.ode, params: "
-                           "{scene: " +
-                           scene_file + "}}\n" + extra);
+  System sys = scene_system(scene, duration, "", extra);
   const std::string trace = temp_path("run.trace");
   Run out;
   out.result = run_system(sys, trace);

@@ -39,17 +39,14 @@ TEST(Determinism, PhysicsGivesTheSameDigestForTheSameSeed) {
 }
 
 TEST(Contacts, AreReportedInCanonicalOrderWithUnitNormals) {
-  const std::string scene_file = write("scene.yaml", R"(
+  System sys = test::scene_system(R"(
 static:
   - {name: ground, shape: plane, normal: [0, 0, 1]}
 bodies:
   - {name: a, shape: box, size_m: [0.2, 0.2, 0.2], mass_kg: 1, p_m: [0, 0, 0.1]}
   - {name: b, shape: sphere, radius_m: 0.1, mass_kg: 1, p_m: [0.5, 0, 0.1]}
-)");
-  System sys = test::make_system(
-      "run: {duration: 0.5 s}\ninstances:\n  - {name: world, impl: "
-      "physics.ode, params: {scene: " +
-      scene_file + "}}\n");
+)",
+                                  "0.5 s");
   const std::string trace = test::temp_path("c.trace");
   test::run_system(sys, trace);
   TraceReader r(trace);
@@ -77,14 +74,10 @@ bodies:
 }
 
 TEST(Diagnostics, ASpeedAboveTheLimitStopsTheRunNamingBodyAndTime) {
-  const std::string scene_file =
-      write("scene.yaml",
-            "bodies:\n  - {name: rocket, shape: sphere, radius_m: 0.1, mass_kg: 1, "
-            "v_m_s: [0, 0, -9]}\n");
-  System sys = test::make_system(
-      "run: {duration: 1 s}\ninstances:\n  - {name: world, impl: "
-      "physics.ode, params: {scene: " +
-      scene_file + ", max_speed_m_s: 10}}\n");
+  System sys = test::scene_system(
+      "bodies:\n  - {name: rocket, shape: sphere, radius_m: 0.1, mass_kg: 1, "
+      "v_m_s: [0, 0, -9]}\n",
+      "1 s", ", max_speed_m_s: 10");
   try {
     test::run_system(sys);
     FAIL() << "ran past the speed limit";
@@ -101,14 +94,10 @@ TEST(Diagnostics, ASpeedAboveTheLimitStopsTheRunNamingBodyAndTime) {
 }
 
 TEST(Diagnostics, TunnellingRiskIsReportedOnce) {
-  const std::string scene_file =
-      write("scene.yaml",
-            "bodies:\n  - {name: pellet, shape: sphere, radius_m: 0.01, mass_kg: "
-            "0.01, v_m_s: [3, 0, 0]}\ngravity_m_s2: [0, 0, 0]\n");
-  System sys = test::make_system(
-      "run: {duration: 0.2 s}\ninstances:\n  - {name: world, impl: "
-      "physics.ode, params: {scene: " +
-      scene_file + "}}\n");
+  System sys = test::scene_system(
+      "bodies:\n  - {name: pellet, shape: sphere, radius_m: 0.01, mass_kg: "
+      "0.01, v_m_s: [3, 0, 0]}\ngravity_m_s2: [0, 0, 0]\n",
+      "0.2 s");
   const auto r = test::run_system(sys);
   // 3 m/s × 5 ms = 15 mm per step, more than the 10 mm radius.
   ASSERT_EQ(r.events.size(), 1u);
@@ -265,15 +254,11 @@ TEST(Models, AStaticModelBecomesOneTrimeshPerNodeAndHoldsWhatFallsOnIt) {
 TEST(Diagnostics, AnEnergyJumpStopsTheRun) {
   // A 1 kN push from 0.1 s on a resting 1 kg ball adds (F h)² / (2 m) = 12.5 J in its first
   // step, above energy_jump_J = 10 (the speed limit is raised out of the way).
-  const std::string scene_file =
-      write("scene.yaml",
-            "bodies:\n  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 1}\n"
-            "gravity_m_s2: [0, 0, 0]\n");
-  System sys = test::make_system(
-      "run: {duration: 1 s}\ninstances:\n  - {name: world, impl: physics.ode, params: {scene: " +
-      scene_file +
-      ", energy_jump_J: 10, max_speed_m_s: 1e9}}\ntimeline:\n  - {at: 0.1 s, set: "
-      "world.ball_wrench, value: [1000, 0, 0, 0, 0, 0]}\n");
+  System sys = test::scene_system(
+      "bodies:\n  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 1}\n"
+      "gravity_m_s2: [0, 0, 0]\n",
+      "1 s", ", energy_jump_J: 10, max_speed_m_s: 1e9",
+      "timeline:\n  - {at: 0.1 s, set: world.ball_wrench, value: [1000, 0, 0, 0, 0, 0]}\n");
   try {
     test::run_system(sys);
     FAIL() << "the jump went unnoticed";
