@@ -74,6 +74,7 @@ ContactSolver::ContactSolver(Config& cfg, const MeshLoader& load_mesh)
     }
   }
   tunnelling_.assign(world_->body_count(), 0);
+  energy_J_ = world_->kinetic_energy_J();
   set_default_rate(Rate(1'000'000'000, step_.ns));
   set_no_feedthrough();
 }
@@ -87,7 +88,7 @@ void ContactSolver::evaluate(Context&) {
   }
   contacts_.value().contacts = world_->contacts();
   d.contacts = static_cast<int64_t>(world_->contacts().size());
-  d.kinetic_energy_J = world_->kinetic_energy_J();
+  d.kinetic_energy_J = energy_J_;
   d.sleeping = static_cast<int64_t>(world_->sleeping());
   diagnostics_.set(d);
 }
@@ -111,8 +112,11 @@ void ContactSolver::update(Context& ctx) {
     if (targets_[i]) world_->set_state(i, targets_[i]->get());
     if (wrenches_[i]) world_->add_wrench(i, wrenches_[i]->get());
   }
-  const double energy_before_J = world_->kinetic_energy_J();
+  // Targets move only kinematic bodies, which carry no kinetic energy here: the energy
+  // before the step is the one computed after the last.
+  const double energy_before_J = energy_J_;
   world_->step(step_.to_seconds(), static_cast<unsigned long>(rng_.next_u64() >> 32));
+  energy_J_ = world_->kinetic_energy_J();
   stepped_ = true;
   last_ = ctx.now();
   check(ctx, energy_before_J);
@@ -138,7 +142,7 @@ void ContactSolver::check(Context& ctx, double energy_before_J) {
       ctx.event("tunnelling_risk", {{"body", static_cast<double>(i)}, {"speed_m_s", speed}});
     tunnelling_[i] = risk;
   }
-  const double rise_J = world_->kinetic_energy_J() - energy_before_J;
+  const double rise_J = energy_J_ - energy_before_J;
   if (rise_J > energy_jump_J_)
     throw RunError("physics '" + name() + "': kinetic energy rose by " + format_number(rise_J) +
                    " J in the step to " + format_time(t) + ", above energy_jump_J " +
@@ -164,6 +168,7 @@ void ContactSolver::load(ByteReader& r) {
   for (char& c : tunnelling_) c = static_cast<char>(r.u8());
   stepped_ = r.u8();
   last_ = Time{r.i64()};
+  energy_J_ = world_->kinetic_energy_J();
 }
 
 }  // namespace tactus::physics

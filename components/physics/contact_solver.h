@@ -61,6 +61,7 @@ class ContactSolver final : public Component {
   std::vector<std::unique_ptr<Input<Wrench>>> wrenches_;    // per ODE body; null if kinematic
   std::vector<char> tunnelling_;
   bool stepped_ = false;
+  double energy_J_ = 0;  // kinetic energy of the current state (derived, not saved)
   Time last_{};
 };
 

@@ -36,8 +36,9 @@ void set_limits_and_motor(dJointID id, const Joint& j, void (*set)(dJointID, int
   }
 }
 
-// Mass of a shape: `mass_kg` if given, else from density; the body frame is the COM.
-dMass shape_mass(const Body& b, double& min_radius) {
+// Mass of a shape: `mass_kg` if given, else from density; the body frame is the COM. `mesh`
+// holds a mesh body's mass properties at its density.
+dMass shape_mass(const Body& b, const geometry::MassProperties& mesh, double& min_radius) {
   dMass m;
   const Shape& s = b.shape;
   const double rho = b.density_kg_m3;
@@ -59,9 +60,8 @@ dMass shape_mass(const Body& b, double& min_radius) {
       min_radius = std::min(s.radius_m, 0.5 * s.length_m);
       break;
     case Shape::kMesh: {
-      const auto mp = geometry::mass_properties(s.mesh, rho, "body '" + b.name + "'");
-      const auto& I = mp.inertia;
-      dMassSetParameters(&m, mp.mass_kg, 0, 0, 0, I[0], I[4], I[8], I[1], I[2], I[5]);
+      const auto& I = mesh.inertia;
+      dMassSetParameters(&m, mesh.mass_kg, 0, 0, 0, I[0], I[4], I[8], I[1], I[2], I[5]);
       // The smallest half-extent of the mesh's bounding box about its centre of mass.
       double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
       for (const auto& v : s.mesh.vertices)
@@ -100,6 +100,11 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
   for (size_t i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     const Shape& s = b.shape;
+    // A dynamic mesh's centre of mass becomes its body frame; static meshes need no mass (and
+    // may be open surfaces).
+    geometry::MassProperties mp;
+    if (s.kind == Shape::kMesh && !b.is_static)
+      mp = geometry::mass_properties(s.mesh, b.density_kg_m3, "body '" + b.name + "'");
     dGeomID g = nullptr;
     switch (s.kind) {
       case Shape::kSphere:
@@ -119,7 +124,6 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
         break;
       case Shape::kMesh: {
         // ODE needs the body frame at the centre of mass: shift the vertices by -COM.
-        const auto mp = geometry::mass_properties(s.mesh, 1.0, "body '" + b.name + "'");
         auto& verts = mesh_vertices_.emplace_back();
         for (const auto& v : s.mesh.vertices)
           for (int k = 0; k < 3; ++k) verts.push_back(b.is_static ? v[k] : v[k] - mp.com_m[k]);
@@ -147,7 +151,7 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
       continue;
     }
     double min_radius = 0;
-    dMass m = shape_mass(b, min_radius);
+    dMass m = shape_mass(b, mp, min_radius);
     dBodyID body = dBodyCreate(world_);
     dBodySetMass(body, &m);
     // A mesh's pose is that of its file frame; the body sits at the centre of mass.
@@ -156,7 +160,6 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
     const dQuaternion q = {b.pose.q[0], b.pose.q[1], b.pose.q[2], b.pose.q[3]};
     dQtoR(q, R);
     if (s.kind == Shape::kMesh) {
-      const auto mp = geometry::mass_properties(s.mesh, 1.0, "body '" + b.name + "'");
       for (int r = 0; r < 3; ++r)
         com_w[r] = R[4 * r] * mp.com_m[0] + R[4 * r + 1] * mp.com_m[1] + R[4 * r + 2] * mp.com_m[2];
     }

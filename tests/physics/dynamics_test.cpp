@@ -41,6 +41,7 @@ bodies:
   }
 }
 
+// Height of the first apex after the first bounce of a ball dropped from `drop_m`.
 double first_rebound_apex(double e, double drop_m) {
   const auto run = run_scene(R"(
 materials:
@@ -92,6 +93,7 @@ std::string incline_scene(double theta_deg, double mu) {
          num(up * tz + lift * nz) + "]}\n";
 }
 
+// Distance slid along the slope from t = 0.5 s (settled on the surface) to t = 2.5 s.
 double slide_distance(double theta_deg, double mu) {
   const auto run = run_scene(incline_scene(theta_deg, mu), "2.51 s", "box");
   auto at = [&](double t_s) {

@@ -64,6 +64,8 @@ inline Run run_scene(const std::string& scene, const std::string& duration, cons
   return out;
 }
 
+// A running-bond wall of 10 rows, 20 × 10 × 10 cm bricks with half bricks closing the odd
+// rows (55 boxes), on the ground.
 inline std::string wall_scene() {
   std::string s = "static:\n  - {name: ground, shape: plane, normal: [0, 0, 1]}\nbodies:\n";
   for (int r = 0; r < 10; ++r) {

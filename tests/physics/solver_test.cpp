@@ -19,14 +19,6 @@ using test::run_scene;
 using test::wall_scene;
 using test::write;
 
-// Height of the first apex after the first bounce of a ball dropped from `drop_m`.
-
-// Distance slid along the slope from t = 0.5 s (settled on the surface) to t = 2.5 s.
-
-// A running-bond wall of 10 rows, 20 × 10 × 10 cm bricks with half bricks closing the odd
-
-// rows (55 boxes), on the ground.
-
 TEST(Determinism, PhysicsGivesTheSameDigestForTheSameSeed) {
   const std::string scene =
       wall_scene() + R"(  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 5,
