@@ -261,5 +261,20 @@ TEST(Diagnostics, AnEnergyJumpStopsTheRun) {
   }
 }
 
+TEST(Models, AnOpenStaticSurfaceNeedsNoVolume) {
+  // A single 2 × 2 m quad (two triangles, no volume) as static geometry holds a ball dropped
+  // on it: z = r within 2 mm. Only dynamic meshes need mass properties.
+  const std::string ply = write("floor.ply",
+                                "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                                "property float y\nproperty float z\nelement face 2\n"
+                                "property list uchar int vertex_indices\nend_header\n"
+                                "-1 -1 0\n1 -1 0\n1 1 0\n-1 1 0\n3 0 1 2\n3 0 2 3\n");
+  const auto run = run_scene("static:\n  - {name: floor, shape: model, mesh: " + ply +
+                                 "}\nbodies:\n  - {name: ball, shape: sphere, radius_m: 0.05, "
+                                 "mass_kg: 0.1, p_m: [0, 0, 0.3]}\n",
+                             "1.5 s", "ball");
+  EXPECT_NEAR(run.states.back().second.p_m[2], 0.05, 2e-3);
+}
+
 }  // namespace
 }  // namespace tactus
