@@ -29,10 +29,12 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 add_subdirectory(components)
 add_subdirectory(models)
+add_subdirectory(hw)
 add_subdirectory(tools/tactus)
 add_subdirectory(examples)
 

@@ -1,5 +1,8 @@
 #include "register_all.h"
 
+#include "devices/contracts.h"
+#include "devices/register.h"
+#include "hw/register.h"
 #include "kernel/replay.h"
 #include "physics/register.h"
 #include "scene/import.h"
@@ -18,6 +21,9 @@ void register_all(Registry& reg) {
   reg.add_type<uint64_t>();
   reg.add<Replay>("replay", "plays back a journal in place of the instance that recorded it");
   signal::register_components(reg);
+  devices::register_contracts(reg);
+  devices::register_device_models(reg);
+  hw::register_adapters(reg);
   physics::register_components(reg, [](const std::string& path, double scale) {
     return models::node_meshes(models::import_model(path, scale));
   });

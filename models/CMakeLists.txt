@@ -5,3 +5,13 @@ add_library(tactus_models STATIC scene/import.cpp scene/import_assimp.cpp scene/
 target_include_directories(tactus_models PUBLIC ${PROJECT_SOURCE_DIR}/models)
 target_link_libraries(tactus_models PUBLIC tactus_geometry tactus_kernel
                       PRIVATE assimp::assimp Coin::Coin)
+
+# Simulated devices: the scripted virtual user, sensor and motor models, byte-level emulators.
+find_package(SUNDIALS CONFIG REQUIRED)
+add_library(tactus_device_models STATIC
+  devices/virtual_user.cpp devices/postures.cpp devices/glove_model.cpp devices/tracker_model.cpp
+  devices/vibration_motor.cpp devices/cyberglove_emulator.cpp devices/fastrak_emulator.cpp
+  devices/register.cpp)
+target_include_directories(tactus_device_models PUBLIC ${PROJECT_SOURCE_DIR}/models)
+target_link_libraries(tactus_device_models PUBLIC tactus_devices tactus_kernel
+                      PRIVATE SUNDIALS::cvode_shared)

@@ -27,6 +27,16 @@ target_link_libraries(tactus_model_tests PRIVATE tactus_test_support tactus_mode
                       GTest::gtest_main)
 gtest_discover_tests(tactus_model_tests DISCOVERY_TIMEOUT 60)
 
+# Devices: protocols, emulators, simulated models, adapters over real pseudo-terminals.
+add_executable(tactus_device_tests
+  devices/cyberglove_protocol_test.cpp devices/cyberglove_emulator_test.cpp
+  devices/fastrak_protocol_test.cpp devices/fastrak_emulator_test.cpp
+  devices/virtual_user_test.cpp devices/sensor_models_test.cpp devices/vibration_motor_test.cpp
+  devices/calibration_test.cpp)
+target_link_libraries(tactus_device_tests PRIVATE tactus_test_support tactus_hw
+                      tactus_device_models GTest::gtest_main)
+gtest_discover_tests(tactus_device_tests DISCOVERY_TIMEOUT 60)
+
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "kernel/config.h"
 
+#include <deque>
 #include <filesystem>
 
 #include "kernel/value.h"
@@ -10,6 +11,7 @@ namespace tactus {
 struct Config::Yaml {
   YAML::Node params;
   YAML::Node found;
+  std::deque<YAML::Node> trees;  // stable addresses for tree()
 };
 
 Config::Config(std::string instance, uint64_t seed, const void* yaml_params, SourceLoc where,
@@ -71,6 +73,14 @@ int64_t Config::integer(std::string_view name, int64_t def, std::string_view uni
 bool Config::flag(std::string_view name, bool def, std::string_view help) {
   const bool given = lookup(name, "bool", def ? "true" : "false", "", help);
   return given ? yaml_bool(where_.file, yaml_->found, what_of(instance_, name)) : def;
+}
+
+const YAML::Node* Config::tree(std::string_view name, std::string_view type,
+                               std::string_view help) {
+  if (!lookup(name, type, "none", "", help)) return nullptr;
+  yaml_->trees.emplace_back();
+  yaml_->trees.back().reset(yaml_->found);
+  return &yaml_->trees.back();
 }
 
 std::string Config::text(std::string_view name, std::string def, std::string_view help) {

@@ -15,6 +15,10 @@
 #include "kernel/error.h"
 #include "kernel/time.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace tactus {
 
 class Registry;
@@ -47,6 +51,11 @@ class Config {
   std::string path(std::string_view name, std::string def, std::string_view help);
   std::vector<double> numbers(std::string_view name, std::vector<double> def, std::string_view unit,
                               std::string_view help);
+  // A structured parameter (a list or map, e.g. keyframes), or nullptr if not given. The
+  // component checks it itself; file() and loc_of() give exact places for its messages.
+  const YAML::Node* tree(std::string_view name, std::string_view type, std::string_view help);
+  // The schedule file the parameters come from.
+  const std::string& file() const { return where_.file; }
 
   // A SpecError at the parameter's place in the schedule (or the instance's, if not given).
   [[noreturn]] void fail(std::string_view name, const std::string& what) const;

@@ -83,14 +83,38 @@ class Elaborator {
                                "; inputs are: " + port_list(as_bases(i.component->inputs())));
   }
 
+  // `params` with the entries of `variants[impl]` added or replacing theirs.
+  YAML::Node merged_params(const InstanceSpec& spec) const {
+    if (!spec.variants.IsMap()) return spec.params;
+    YAML::Node chosen;
+    for (auto it = spec.variants.begin(); it != spec.variants.end(); ++it) {
+      const std::string impl = it->first.Scalar();
+      if (!reg_.find(impl))
+        throw SpecError(loc_of(f_, it->first), "instance '" + spec.name +
+                                                   "': variants: unknown implementation '" +
+                                                   impl + "'; " + reg_.suggest(impl));
+      if (impl == spec.impl) chosen.reset(it->second);
+    }
+    if (!chosen.IsMap()) return spec.params;
+    if (!spec.params.IsMap()) return chosen;
+    YAML::Node merged(YAML::NodeType::Map);
+    const YAML::Node& over = chosen;  // const: lookups must not insert keys
+    for (auto it = spec.params.begin(); it != spec.params.end(); ++it)
+      if (!over[it->first.Scalar()]) merged[it->first] = it->second;
+    for (auto it = chosen.begin(); it != chosen.end(); ++it) merged[it->first] = it->second;
+    return merged;
+  }
+
   void instantiate(InstanceSpec& spec) {
     const Implementation* impl = reg_.find(spec.impl);
     if (!impl)
       throw SpecError(spec.impl_loc, "instance '" + spec.name + "': unknown implementation '" +
                                          spec.impl + "'; " + reg_.suggest(spec.impl));
-    const bool has_params = spec.params.IsMap();
-    const SourceLoc params_loc = has_params ? loc_of(f_, spec.params) : spec.loc;
-    Config cfg(spec.name, sys_.schedule.seed, has_params ? &spec.params : nullptr, params_loc,
+    const YAML::Node params = merged_params(spec);
+    const bool has_params = params.IsMap();
+    const SourceLoc params_loc =
+        has_params ? loc_of(f_, spec.params.IsMap() ? spec.params : params) : spec.loc;
+    Config cfg(spec.name, sys_.schedule.seed, has_params ? &params : nullptr, params_loc,
                sys_.schedule.base_dir, reg_);
     Instance in;
     in.name = spec.name;
@@ -99,6 +123,13 @@ class Elaborator {
     in.component = impl->make(cfg);
     cfg.check_all_used(spec.impl);
     Component& c = *in.component;
+    if (!impl->contract.empty() && reg_.contract_check()) {
+      const std::string problem = reg_.contract_check()(c, impl->contract);
+      if (!problem.empty())
+        throw SpecError(spec.impl_loc, "instance '" + spec.name + "': implementation '" +
+                                           spec.impl + "' does not fulfil the '" +
+                                           impl->contract + "' contract: " + problem);
+    }
     if (spec.rate) {
       in.rate = *spec.rate;
     } else if (c.default_rate()) {

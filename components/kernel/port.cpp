@@ -38,4 +38,11 @@ ErasedOutput::ErasedOutput(Component* owner, PortSpec spec, const TypeInfo& type
       storage_next_(std::move(n)),
       storage_committed_(std::move(c)) {}
 
+ErasedInput::ErasedInput(Component* owner, PortSpec spec, const TypeInfo& type)
+    : ErasedInput(owner, std::move(spec), type, std::make_unique<ErasedValue>(type)) {}
+
+ErasedInput::ErasedInput(Component* owner, PortSpec spec, const TypeInfo& type,
+                         std::unique_ptr<ErasedValue> def)
+    : InputBase(owner, std::move(spec), type, def->get(), true), storage_(std::move(def)) {}
+
 }  // namespace tactus

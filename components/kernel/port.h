@@ -135,4 +135,16 @@ class ErasedOutput final : public OutputBase {
                std::unique_ptr<ErasedValue> n, std::unique_ptr<ErasedValue> c);
 };
 
+// An input whose type is chosen at run time, reading the type's zero value when unconnected
+// (the contract-generic replay and null devices, which accept the contract's inputs).
+class ErasedInput final : public InputBase {
+ public:
+  ErasedInput(Component* owner, PortSpec spec, const TypeInfo& type);
+
+ private:
+  std::unique_ptr<ErasedValue> storage_;
+  ErasedInput(Component* owner, PortSpec spec, const TypeInfo& type,
+              std::unique_ptr<ErasedValue> def);
+};
+
 }  // namespace tactus

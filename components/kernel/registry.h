@@ -22,14 +22,19 @@ struct Implementation {
   std::string name;
   std::string summary;  // one line for `tactus list`
   std::function<std::unique_ptr<Component>(Config&)> make;
+  std::string contract;  // the device contract it fulfils ("glove", ...), "" for none
 };
+
+// Checks a built component against the named contract: "" if it fulfils it, else the problem.
+using ContractCheck = std::function<std::string(const Component&, const std::string& contract)>;
 
 class Registry {
  public:
   template <class C>
-  void add(std::string name, std::string summary) {
+  void add(std::string name, std::string summary, std::string contract = "") {
     add_impl({std::move(name), std::move(summary),
-              [](Config& cfg) -> std::unique_ptr<Component> { return std::make_unique<C>(cfg); }});
+              [](Config& cfg) -> std::unique_ptr<Component> { return std::make_unique<C>(cfg); },
+              std::move(contract)});
   }
   void add_impl(Implementation impl);
   template <class T>
@@ -37,6 +42,10 @@ class Registry {
     add_type(type_of<T>());
   }
   void add_type(const TypeInfo& t);
+
+  // Elaboration calls it for every instance of an implementation with a contract.
+  void set_contract_check(ContractCheck check) { contract_check_ = std::move(check); }
+  const ContractCheck& contract_check() const { return contract_check_; }
 
   const Implementation* find(std::string_view name) const;
   const TypeInfo* find_type(std::string_view name) const;
@@ -48,6 +57,7 @@ class Registry {
  private:
   std::map<std::string, Implementation, std::less<>> impls_;
   std::map<std::string, const TypeInfo*, std::less<>> types_;
+  ContractCheck contract_check_;
 };
 
 }  // namespace tactus

@@ -4,7 +4,7 @@
 
 namespace tactus {
 
-Replay::Replay(Config& cfg) : Component(cfg) {
+Replay::Replay(Config& cfg, const std::vector<IgnoredInput>& accepted) : Component(cfg) {
   file_ = cfg.path("file", "", "journal to play back (written by an instance with `journal:`)");
   if (file_.empty()) cfg.fail("file", "required: the journal file to replay");
   try {
@@ -26,6 +26,9 @@ Replay::Replay(Config& cfg) : Component(cfg) {
     outs_.push_back(std::make_unique<ErasedOutput>(
         this, PortSpec{p.name, p.unit, p.frame, "replayed from " + file_}, *t));
   }
+  for (const auto& in : accepted)
+    ignored_.push_back(std::make_unique<ErasedInput>(this, in.spec, *in.type));
+  set_no_feedthrough();
   set_default_rate(Rate(h.rate_num, h.rate_den, Duration{h.rate_offset_ns}));
 }
 

@@ -5,6 +5,8 @@
 // At each activation it delivers the values journaled for that instant; if the journal has no
 // record at this instant, or ends early, the run stops with a RunError naming both times.
 // Parameters: file (the journal). A journal is written by any instance with `journal: FILE`.
+// A device contract's replay (glove.replay, ...) also accepts the contract's inputs, so the
+// recorded instance's connections stay valid; it ignores them.
 #pragma once
 
 #include <memory>
@@ -15,9 +17,15 @@
 
 namespace tactus {
 
+// An input a replay accepts and ignores.
+struct IgnoredInput {
+  PortSpec spec;
+  const TypeInfo* type;
+};
+
 class Replay final : public Component {
  public:
-  explicit Replay(Config& cfg);
+  explicit Replay(Config& cfg, const std::vector<IgnoredInput>& accepted = {});
   void evaluate(Context& ctx) override;
   void save(ByteWriter& w) const override;
   void load(ByteReader& r) override;
@@ -27,6 +35,7 @@ class Replay final : public Component {
   std::string file_;
   std::unique_ptr<TraceReader> reader_;
   std::vector<std::unique_ptr<ErasedOutput>> outs_;
+  std::vector<std::unique_ptr<ErasedInput>> ignored_;
   uint64_t consumed_ = 0;  // records delivered so far
   TraceInstant rec_;
 };

@@ -118,7 +118,8 @@ class Parser {
   }
 
   void instance(const YAML::Node& n) {
-    keys(n, "an instance", {"name", "impl", "rate", "offset", "params", "defaults", "journal"});
+    keys(n, "an instance",
+         {"name", "impl", "rate", "offset", "params", "variants", "defaults", "journal"});
     InstanceSpec i;
     i.loc = loc_of(f_, n);
     const auto name = need(n, "an instance", "name", "the instance's name, e.g. filter");
@@ -153,6 +154,16 @@ class Parser {
       if (!v.IsMap() && !v.IsNull())
         fail(v, "instance '" + i.name + "': params: expected a map, got " + yaml_kind(v));
       i.params = v;
+    }
+    if (const auto v = n["variants"]) {
+      if (!v.IsMap())
+        fail(v, "instance '" + i.name + "': variants: expected a map of implementation: params, "
+                "got " + yaml_kind(v));
+      for (auto it = v.begin(); it != v.end(); ++it)
+        if (!it->second.IsMap() && !it->second.IsNull())
+          fail(it->second, "instance '" + i.name + "': variants: " + it->first.Scalar() +
+                               ": expected a map of parameters, got " + yaml_kind(it->second));
+      i.variants.reset(v);
     }
     if (const auto v = n["defaults"]) {
       if (!v.IsMap())

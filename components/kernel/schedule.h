@@ -28,6 +28,9 @@ struct InstanceSpec {
   std::string name, impl;
   std::optional<Rate> rate;
   YAML::Node params;                                         // map or null
+  // Per-implementation parameters: impl name -> map, merged over `params` for the chosen
+  // impl, so one file serves the simulated device, the hardware and the replay.
+  YAML::Node variants;                                       // map or null
   std::vector<std::pair<std::string, YAML::Node>> defaults;  // input name -> value
   std::string journal;                                       // file to record outputs to, or ""
   SourceLoc loc, impl_loc, rate_loc;

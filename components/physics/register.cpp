@@ -13,7 +13,8 @@ void register_components(Registry& reg, MeshLoader load_mesh) {
   reg.add_impl({"physics.ode", "rigid bodies, joints and contacts on ODE (the contact solver)",
                 [load_mesh](Config& cfg) -> std::unique_ptr<Component> {
                   return std::make_unique<ContactSolver>(cfg, load_mesh);
-                }});
+                },
+                ""});
 }
 
 }  // namespace tactus::physics

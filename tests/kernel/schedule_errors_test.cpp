@@ -48,7 +48,7 @@ const BadCase kCases[] = {
     {"pacing_unknown.yaml", "@:5:11: run.pacing: expected 'fast' or 'realtime', got 'slow'"},
     {"instance_unknown_key.yaml",
      "@:8:5: unknown key 'rat' in an instance; expected one of: name, impl, rate, offset, "
-     "params, defaults, journal"},
+     "params, variants, defaults, journal"},
     {"params_list.yaml", "@:9:13: instance 'src': params: expected a map, got a list"},
     {"rate_bad_unit.yaml",
      "@:8:11: instance 'src': rate: expected a rate such as '90 Hz', '1000/3 Hz' or '2 "

@@ -19,13 +19,19 @@ struct RunArgs {
   std::optional<uint64_t> seed;
   std::string trace, summary, checkpoint, resume;
   std::vector<std::string> journals;  // "instance=FILE"
+  std::vector<std::string> impls;     // "instance=IMPL"
   bool realtime = false, quiet = false, progress = true;
 };
 
 const Registry& registry();
-// Parses and elaborates; `seed` overrides run.seed; `journals` adds `journal:` entries.
-System load_system(const std::string& file, std::optional<uint64_t> seed = {},
-                   const std::vector<std::string>& journals = {});
+// What the command line changes in a schedule before it is elaborated.
+struct Overrides {
+  std::optional<uint64_t> seed;       // replaces run.seed
+  std::vector<std::string> journals;  // "INSTANCE=FILE": adds a `journal:` entry
+  std::vector<std::string> impls;     // "INSTANCE=IMPL": replaces the instance's `impl:`
+};
+// Parses the schedule, applies the overrides, elaborates.
+System load_system(const std::string& file, const Overrides& o = {});
 
 int run(const RunArgs& args);
 int validate(const std::vector<std::string>& files);

@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--trace", ra.trace, "Write the trace to FILE (overrides trace.file)");
   run_cmd->add_option("--summary", ra.summary, "Write a JSON summary to FILE");
   run_cmd->add_option("--journal", ra.journals, "Record INSTANCE's outputs: INSTANCE=FILE");
+  run_cmd->add_option("--impl", ra.impls,
+                      "Use another implementation for INSTANCE: INSTANCE=IMPL (its `variants:` "
+                      "entry supplies the parameters)");
   run_cmd->add_option("--checkpoint", ra.checkpoint, "Save the run state to FILE at the end");
   run_cmd->add_option("--resume", ra.resume, "Continue from a checkpoint FILE");
   run_cmd->add_flag("--realtime", ra.realtime, "Pace simulated time to the wall clock");

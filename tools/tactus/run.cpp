@@ -24,23 +24,35 @@ const Registry& registry() {
   return reg;
 }
 
-System load_system(const std::string& file, std::optional<uint64_t> seed,
-                   const std::vector<std::string>& journals) {
+namespace {
+
+// Applies `fn` to the instance named before '=' in "INSTANCE=VALUE", with the value.
+template <class F>
+void for_instance(Schedule& s, const std::string& arg, const char* flag, const char* value,
+                  F fn) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+    throw SpecError(std::string(flag) + ": expected INSTANCE=" + value + ", got '" + arg + "'");
+  const std::string name = arg.substr(0, eq);
+  for (auto& in : s.instances)
+    if (in.name == name) return fn(in, arg.substr(eq + 1));
+  throw SpecError(std::string(flag) + ": no instance named '" + name + "' in " + s.file);
+}
+
+}  // namespace
+
+System load_system(const std::string& file, const Overrides& o) {
   Schedule s = load_schedule(file);
-  if (seed) s.seed = *seed;
-  for (const auto& j : journals) {
-    const auto eq = j.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == j.size())
-      throw SpecError("--journal: expected INSTANCE=FILE, got '" + j + "'");
-    const std::string name = j.substr(0, eq);
-    bool found = false;
-    for (auto& in : s.instances)
-      if (in.name == name) {
-        in.journal = std::filesystem::absolute(j.substr(eq + 1)).string();
-        found = true;
-      }
-    if (!found) throw SpecError("--journal: no instance named '" + name + "' in " + file);
-  }
+  if (o.seed) s.seed = *o.seed;
+  for (const auto& j : o.journals)
+    for_instance(s, j, "--journal", "FILE", [](InstanceSpec& in, const std::string& v) {
+      in.journal = std::filesystem::absolute(v).string();
+    });
+  for (const auto& i : o.impls)
+    for_instance(s, i, "--impl", "IMPL", [](InstanceSpec& in, const std::string& v) {
+      in.impl = v;
+      in.impl_loc = SourceLoc{"--impl " + in.name + "=" + v, 0, 0};
+    });
   return elaborate(std::move(s), registry());
 }
 
@@ -109,7 +121,7 @@ void write_summary(const std::string& path, const System& sys, Executor& ex, con
 }  // namespace
 
 int run(const RunArgs& a) {
-  System sys = load_system(a.schedule, a.seed, a.journals);
+  System sys = load_system(a.schedule, {a.seed, a.journals, a.impls});
   const Time end{sys.schedule.duration.ns};
   Time until = end;
   if (!a.until.empty()) {

@@ -1,0 +1,5 @@
+# Device contracts, their value types, glove calibration and the two serial protocols
+# (shared by the real adapters in hw/ and the emulators in models/devices/).
+add_library(tactus_devices STATIC
+  contracts.cpp calibration.cpp cyberglove_protocol.cpp fastrak_protocol.cpp)
+target_link_libraries(tactus_devices PUBLIC tactus_kernel)

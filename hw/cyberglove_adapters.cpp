@@ -1,0 +1,150 @@
+#include "hw/cyberglove_adapters.h"
+
+#include <cmath>
+
+namespace tactus::hw {
+
+namespace cg = devices::cyberglove;
+
+namespace {
+
+std::shared_ptr<CyberGloveLink> open_link(Config& cfg, const LineParams& line, bool reboot) {
+  try {
+    return CyberGloveLink::open(line, reboot);
+  } catch (const DeviceError& e) {
+    cfg.fail("port", e.what());
+  }
+}
+
+}  // namespace
+
+GloveAdapter::GloveAdapter(Config& cfg)
+    : Component(cfg),
+      hand_rad_(this, {"hand_rad", "rad", "", "the hand an emulator started by the run reads"},
+                devices::JointAngles{}),
+      raw_counts_(this, {"raw_counts", "", "", "the delivered record's sensor bytes"}),
+      angles_rad_(this, {"angles_rad", "rad", "", "calibrated sensor angles"}),
+      status_(this, {"status", "", "", "from the record's status byte"}),
+      sample_time_ns_(this, {"sample_time_ns", "ns", "", "arrival, wall clock since start"}),
+      health_(this, {"health", "", "", "state, sample age, counters"}),
+      fresh_("glove '" + cfg.instance() + "'", read_policy(cfg, Duration::millis(100))) {
+  const LineParams line = read_line(cfg, 115200);
+  const std::string mode = cfg.text("mode", "poll", "poll ('G' per activation) or stream ('S')");
+  if (mode != "poll" && mode != "stream") cfg.fail("mode", "expected poll or stream");
+  stream_ = mode == "stream";
+  wait_ = cfg.flag("wait", true, "poll mode: wait (up to timeout) for each polled record");
+  const bool reboot = cfg.flag("reboot", false, "reboot the interface unit (^R) first");
+  const bool stamps = cfg.flag("timestamps", false, "ask for the unit's time stamp (D 1)");
+  const Duration period =
+      cfg.duration("period", Duration::millis(10), "stream mode: the unit's sample period");
+  const std::string file = cfg.path("calibration", "", "calibration file (docs/devices.md)");
+  const std::string hand = cfg.text("hand", "right", "right or left, without a calibration file");
+  if (hand != "right" && hand != "left") cfg.fail("hand", "expected right or left");
+  link_ = open_link(cfg, line, reboot);
+  const int sensors = link_->info().sensors;
+  cal_ = std::make_unique<devices::GloveCalibration>(
+      file.empty() ? devices::GloveCalibration(
+                         sensors, hand == "left" ? devices::Hand::kLeft : devices::Hand::kRight)
+                   : devices::GloveCalibration::load(file));
+  if (cal_->sensors() != sensors)
+    cfg.fail("calibration", file + " is for " + std::to_string(cal_->sensors()) +
+                                " sensors but the glove on " + line.port + " has " +
+                                std::to_string(sensors));
+  try {
+    link_->configure(stamps, stream_, period.ns);
+  } catch (const DeviceError& e) {
+    cfg.fail("port", e.what());
+  }
+  raw_counts_.value().assign(static_cast<size_t>(sensors), 1);
+  angles_rad_.value() = cal_->angles(raw_counts_.value());
+}
+
+void GloveAdapter::initialize(Context& ctx) {
+  start_ns_ = monotonic_ns();
+  link_->feed_time(ctx.now());
+  link_->start();
+  link_->poll();
+}
+
+void GloveAdapter::evaluate(Context&) {
+  bool fresh = link_->take(rec_);
+  if (!fresh && !stream_ && wait_)
+    fresh = wait_for([&] { return link_->take(rec_) || link_->unplugged(); }, *link_,
+                     fresh_.timeout_ns()) &&
+            !link_->unplugged();
+  const bool zero = fresh_.check(fresh, rec_.rx_ns, link_->closed(), link_->closed_reason());
+  devices::Health& h = fresh_.health();
+  h.corrupt = link_->corrupt();
+  h.resyncs = link_->resyncs();
+  health_.set(h);
+  if (fresh) {
+    raw_counts_.set(rec_.record.values);
+    angles_rad_.set(cal_->angles(rec_.record.values));
+    status_.set(cg::decode_status(rec_.record.status.value_or(0)));
+    sample_time_ns_.set(rec_.rx_ns - start_ns_);
+  }
+  if (link_->unplugged()) status_.value().connected = false;
+  if (zero) {
+    std::fill(raw_counts_.value().begin(), raw_counts_.value().end(), uint8_t{0});
+    std::fill(angles_rad_.value().begin(), angles_rad_.value().end(), 0.0);
+  }
+}
+
+void GloveAdapter::emit(Context& ctx) {
+  if (link_->emulated()) link_->feed(cal_->counts(hand_rad_.get()));
+  link_->feed_time(ctx.now());
+  link_->poll();
+}
+
+TouchAdapter::TouchAdapter(Config& cfg)
+    : Component(cfg),
+      amplitude_(this, {"amplitude", "1", "", "commanded amplitude 0..1 per actuator"},
+                 devices::Amplitudes{}),
+      acknowledged_(this, {"acknowledged", "1", "", "the amplitudes the unit acknowledged"}),
+      health_(this, {"health", "", "", "stale when a command is not acknowledged"}),
+      fresh_("CyberTouch '" + cfg.instance() + "'", read_policy(cfg, Duration::millis(100))) {
+  const LineParams line = read_line(cfg, 115200);
+  link_ = open_link(cfg, line, false);
+  if (!link_->info().flags.cybertouch)
+    cfg.fail("port", "the glove on " + line.port +
+                         " has no CyberTouch actuators (?P byte 2 bit 1 is clear); use "
+                         "haptic.null or haptic.sim instead");
+  set_no_feedthrough();
+}
+
+void TouchAdapter::initialize(Context& ctx) {
+  link_->feed_time(ctx.now());
+  link_->start();
+}
+
+void TouchAdapter::evaluate(Context&) {
+  const uint64_t acks = link_->acks();
+  bool fresh = false;
+  for (; acks_seen_ < acks && !unacked_.empty(); ++acks_seen_) {
+    for (int i = 0; i < devices::kActuators; ++i)
+      acknowledged_.value()[i] = unacked_.front().first[i] / 255.0;
+    unacked_.pop_front();
+    fresh = true;
+  }
+  acks_seen_ = acks;
+  const int64_t now = monotonic_ns();
+  // Nothing outstanding counts as fresh: the device owes us nothing.
+  const bool owed = !unacked_.empty();
+  const bool zero = fresh_.check(fresh || !owed, owed ? unacked_.front().second : now,
+                                 link_->closed(), link_->closed_reason());
+  health_.set(fresh_.health());
+  if (zero) acknowledged_.value().fill(0);
+}
+
+void TouchAdapter::emit(Context& ctx) {
+  std::array<uint8_t, 6> bytes{};
+  for (int i = 0; i < devices::kActuators; ++i)
+    bytes[i] = static_cast<uint8_t>(std::lround(std::clamp(amplitude_.get()[i], 0.0, 1.0) * 255));
+  link_->feed_time(ctx.now());
+  if (sent_ && *sent_ == bytes) return;
+  link_->set_actuators(bytes);
+  sent_ = bytes;
+  unacked_.push_back({bytes, monotonic_ns()});
+}
+
+}  // namespace tactus::hw

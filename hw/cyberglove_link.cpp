@@ -1,0 +1,175 @@
+#include "hw/cyberglove_link.h"
+
+#include <map>
+
+namespace tactus::hw {
+
+namespace cg = devices::cyberglove;
+
+namespace {
+
+std::mutex links_mutex;
+std::map<std::string, std::weak_ptr<CyberGloveLink>> links;
+
+// A command as text for messages: printable bytes as they are, others as \xNN.
+std::string show(const std::vector<uint8_t>& cmd) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string s = "'";
+  for (uint8_t b : cmd) {
+    if (b >= 0x20 && b < 0x7F) {
+      s += static_cast<char>(b);
+    } else {
+      s += "\\x";
+      s += kHex[b >> 4];
+      s += kHex[b & 15];
+    }
+  }
+  return s + "'";
+}
+
+}  // namespace
+
+std::shared_ptr<CyberGloveLink> CyberGloveLink::open(const LineParams& line, bool reboot) {
+  std::lock_guard lock(links_mutex);
+  if (auto l = links[line.port].lock()) return l;
+  std::shared_ptr<CyberGloveLink> l(new CyberGloveLink(line, reboot));
+  l->key_ = line.port;
+  links[line.port] = l;
+  return l;
+}
+
+CyberGloveLink::CyberGloveLink(const LineParams& line, bool reboot) {
+  std::string path = line.port;
+  if (line.emulated()) {
+    devices::CyberGloveEmulator::Options o;
+    o.sensors = line.emulator.sensors;
+    o.reboot_time = Duration::millis(20);
+    fed_now_.counts.assign(static_cast<size_t>(o.sensors), 128);
+    emulator_ = std::make_unique<devices::CyberGloveEmulator>(o, [this](Time) {
+      fed_.take(fed_now_);
+      return fed_now_;
+    });
+    host(byte_device(*emulator_), line.emulator);
+    path = port();
+  }
+  open_port(path, line.baud);
+  init(reboot);
+}
+
+CyberGloveLink::~CyberGloveLink() {
+  stop();
+  if (streaming_) write(std::vector<uint8_t>{cg::kAbort});
+  std::lock_guard lock(links_mutex);
+  if (auto it = links.find(key_); it != links.end() && it->second.expired()) links.erase(it);
+}
+
+cg::Frame CyberGloveLink::transact(const std::vector<uint8_t>& cmd, char query,
+                                   int64_t timeout_ns) {
+  if (query) parser_.expect_query(query);
+  write(cmd);
+  if (closed()) throw DeviceError("CyberGlove on " + port() + ": " + closed_reason());
+  const int64_t deadline = monotonic_ns() + timeout_ns;
+  std::vector<cg::Frame> frames;
+  for (;;) {
+    if (!pending_.empty()) {
+      parser_.feed(std::span(reinterpret_cast<const uint8_t*>(pending_.data()), pending_.size()),
+                   frames);
+      pending_.clear();
+    }
+    if (!frames.empty()) return frames.front();
+    const int64_t left = deadline - monotonic_ns();
+    if (left <= 0 || !read_some(pending_, left))
+      throw DeviceError("CyberGlove on " + port() + ": no reply to " + show(cmd) +
+                        " within " + format_duration(Duration{timeout_ns}) +
+                        "; check that the interface unit is on, the cable and the baud rate");
+  }
+}
+
+void CyberGloveLink::init(bool reboot) {
+  const auto fail = [this](const std::string& what) {
+    throw DeviceError("CyberGlove on " + port() + ": " + what);
+  };
+  const auto expect_ack = [&](const std::vector<uint8_t>& cmd) {
+    const cg::Frame f = transact(cmd);
+    if (f.kind != cg::Frame::kAck)
+      fail("command " + show(cmd) + " was not acknowledged" +
+           (f.kind == cg::Frame::kError ? " (error 'e" + f.letters + "')" : ""));
+  };
+  const auto ask = [&](char letter) {
+    const cg::Frame f = transact(cg::query(letter), letter);
+    if (f.kind != cg::Frame::kQuery || f.letters != std::string(1, letter))
+      fail(std::string("no valid reply to ?") + letter + " (is this a CyberGlove interface?)");
+    return f.data;
+  };
+  if (reboot) {
+    const cg::Frame f = transact({cg::kReboot}, 0, 4'000'000'000);
+    if (f.kind != cg::Frame::kRebooted) fail("the reboot (^R) was not confirmed");
+  }
+  // Stop a stream a previous program may have left running, and drop what it sent.
+  write(std::vector<uint8_t>{cg::kAbort});
+  std::string junk;
+  while (read_some(junk, 50'000'000)) junk.clear();
+  const std::vector<uint8_t> g = ask('G');
+  if (g.size() != 1 || !(g[0] & 2))
+    fail("the glove is not plugged into its interface unit (?G = " +
+         std::to_string(g.empty() ? 0 : g[0]) + "); plug it in and run again");
+  info_.status.connected = true;
+  const std::vector<uint8_t> s = ask('S');
+  if (s.size() != 1 || (s[0] != 18 && s[0] != 22))
+    fail("unexpected sensor count " + std::to_string(s.empty() ? 0 : s[0]) +
+         " (expected 18 or 22)");
+  info_.sensors = s[0];
+  const std::vector<uint8_t> p = ask('P');
+  info_.flags = cg::decode_flags(std::span<const uint8_t, 3>(p.data(), 3));
+  const std::vector<uint8_t> k = ask('K');
+  info_.hardware_mask = cg::decode_mask(std::span<const uint8_t, 3>(k.data(), 3));
+  info_.version = ask('V');
+  expect_ack(cg::set_mask(info_.hardware_mask));
+  expect_ack(cg::set('N', static_cast<uint8_t>(info_.sensors)));
+  expect_ack(cg::set('U', 1));
+}
+
+void CyberGloveLink::configure(bool timestamp, bool stream, int64_t period_ns) {
+  transact(cg::set('D', timestamp ? 1 : 0));
+  parser_.set_format({info_.sensors, true, timestamp});
+  if (stream) {
+    // Period in ticks of 1/115200 s as w1 * w2 with w1 < 65536.
+    const int64_t ticks = std::max<int64_t>(1, period_ns * 115200 / 1'000'000'000);
+    uint16_t w2 = 1;
+    while (ticks / w2 > 65535) ++w2;
+    const cg::Frame f = transact(cg::set_period(static_cast<uint16_t>(ticks / w2), w2));
+    if (f.kind != cg::Frame::kAck)
+      throw DeviceError("CyberGlove on " + port() + ": the sample period was not accepted");
+    write(std::vector<uint8_t>{'S'});
+    streaming_ = true;
+  }
+}
+
+void CyberGloveLink::poll() {
+  if (!streaming_) write(std::vector<uint8_t>{'G'});
+}
+
+void CyberGloveLink::set_actuators(const std::array<uint8_t, 6>& a) { write(cg::actuators_all(a)); }
+
+void CyberGloveLink::feed(const std::vector<uint8_t>& counts) {
+  if (emulated()) fed_.publish({counts, false});
+}
+
+void CyberGloveLink::on_bytes(std::span<const uint8_t> bytes, int64_t rx_ns) {
+  frames_.clear();
+  parser_.feed(bytes, frames_);
+  for (cg::Frame& f : frames_) {
+    if (f.kind == cg::Frame::kRecord) {
+      unplugged_ = false;
+      latest_.publish({std::move(f.record), rx_ns});
+    } else if (f.kind == cg::Frame::kAck && f.letters == "A") {
+      ++acks_;
+    } else if (f.kind == cg::Frame::kError && f.letters.find('g') != std::string::npos) {
+      unplugged_ = true;
+    }
+  }
+  corrupt_ = parser_.corrupt();
+  resyncs_ = parser_.resyncs();
+}
+
+}  // namespace tactus::hw

@@ -1,0 +1,11 @@
+// Registers the real hardware adapters (glove.hw.cyberglove, haptic.hw.cybertouch,
+// tracker.hw.fastrak) with their contracts.
+#pragma once
+
+#include "kernel/registry.h"
+
+namespace tactus::hw {
+
+void register_adapters(Registry& reg);
+
+}  // namespace tactus::hw

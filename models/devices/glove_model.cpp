@@ -1,0 +1,94 @@
+#include "devices/glove_model.h"
+
+#include <cmath>
+
+#include "devices/postures.h"
+#include "kernel/value.h"
+
+namespace tactus::devices {
+namespace {
+
+GloveCalibration calibration_of(Config& cfg) {
+  const int64_t sensors =
+      cfg.integer("sensors", 18, "", "sensor count: 18 (CyberTouch, no DIP sensors) or 22");
+  if (sensors != 18 && sensors != 22)
+    cfg.fail("sensors", "expected 18 or 22, got " + std::to_string(sensors));
+  const std::string file = cfg.path(
+      "calibration", "", "calibration file (format: devices/calibration.h); \"\": the default");
+  const std::string hand = cfg.text("hand", "right", "right or left; used without a calibration");
+  if (hand != "right" && hand != "left")
+    cfg.fail("hand", "expected right or left, got '" + hand + "'");
+  if (file.empty())
+    return GloveCalibration(static_cast<int>(sensors), hand == "left" ? Hand::kLeft : Hand::kRight);
+  GloveCalibration cal = GloveCalibration::load(file);
+  if (cal.sensors() != sensors)
+    cfg.fail("sensors", "is " + std::to_string(sensors) + " but " + file + " calibrates a " +
+                            std::to_string(cal.sensors()) +
+                            "-sensor glove; make them agree");
+  return cal;
+}
+
+}  // namespace
+
+GloveSim::GloveSim(Config& cfg)
+    : Component(cfg),
+      cal_(calibration_of(cfg)),
+      lag_s_(cfg.number("lag_s", 0.005, "s", "time constant of each sensor's first-order lag")),
+      noise_counts_(cfg.number("noise_counts", 0.5, "counts", "sensor noise (σ) before rounding")),
+      wrist_switch_(cfg.flag("wrist_switch", false, "the wrist switch is on (and so the light)")),
+      rng_(make_rng("noise")),
+      hand_rad_(this, {"hand_rad", "rad", "", "the hand wearing the glove"},
+                find_posture("open")->rad),
+      raw_counts_(this, {"raw_counts", "", "", "sensor bytes, 1..255, record order"},
+                  std::vector<uint8_t>(cal_.sensors(), 1)),
+      angles_rad_(this, {"angles_rad", "rad", "", "calibrated sensor angles, record order"},
+                  std::vector<double>(cal_.sensors(), 0.0)),
+      status_(this, {"status", "", "", "connected, wrist switch, light"}),
+      sample_time_ns_(this, {"sample_time_ns", "ns", "", "when the delivered sample was taken"}),
+      health_(this, {"health", "", "", "ok; samples counts the activations"}),
+      lagged_(cal_.sensors()),
+      lagged_next_(cal_.sensors()) {
+  if (!(lag_s_ >= 0)) cfg.fail("lag_s", "must not be negative, got " + format_number(lag_s_));
+  if (!(noise_counts_ >= 0))
+    cfg.fail("noise_counts", "must not be negative, got " + format_number(noise_counts_));
+}
+
+void GloveSim::evaluate(Context& ctx) {
+  const JointAngles& u = hand_rad_.get();
+  const double dt_s = (ctx.now() - t_prev_).to_seconds();
+  const double alpha = !started_ || lag_s_ == 0 ? 1.0 : 1.0 - std::exp(-dt_s / lag_s_);
+  auto& raw = raw_counts_.value();
+  auto& angles = angles_rad_.value();
+  for (int i = 0; i < cal_.sensors(); ++i) {
+    const double target = u[cal_.sensor_joints()[i]];
+    lagged_next_[i] = alpha == 1.0 ? target : lagged_[i] + alpha * (target - lagged_[i]);
+    const double noise = noise_counts_ > 0 ? noise_counts_ * rng_.normal() : 0.0;
+    raw[i] = quantise_counts(cal_.raw(i, lagged_next_[i]) + noise);
+    angles[i] = cal_.angle(i, raw[i]);
+  }
+  status_.set({true, wrist_switch_, wrist_switch_});
+  sample_time_ns_.set(ctx.now().ns);
+  Health h;
+  h.samples = static_cast<uint64_t>(ctx.activation()) + 1;
+  health_.set(h);
+}
+
+void GloveSim::update(Context& ctx) {
+  lagged_.swap(lagged_next_);
+  t_prev_ = ctx.now();
+  started_ = true;
+}
+
+void GloveSim::save(ByteWriter& w) const {
+  w.u8(started_);
+  w.i64(t_prev_.ns);
+  for (const double y : lagged_) w.f64(y);
+}
+
+void GloveSim::load(ByteReader& r) {
+  started_ = r.u8();
+  t_prev_ = Time{r.i64()};
+  for (double& y : lagged_) y = r.f64();
+}
+
+}  // namespace tactus::devices

@@ -1,0 +1,20 @@
+#include "devices/register.h"
+
+#include "devices/glove_model.h"
+#include "devices/tracker_model.h"
+#include "devices/vibration_motor.h"
+#include "devices/virtual_user.h"
+
+namespace tactus::devices {
+
+void register_device_models(Registry& reg) {
+  reg.add<ScriptedUser>("user.scripted",
+                        "scripted virtual user: keyframed postures and wrist poses, minimum jerk");
+  reg.add<GloveSim>("glove.sim", "simulated CyberGlove: lag, noise, 8-bit counts, calibration",
+                    "glove");
+  reg.add<TrackerSim>("tracker.sim", "simulated FASTRAK: round-robin stations, noise, range",
+                      "tracker");
+  reg.add<HapticSim>("haptic.sim", "six ERM vibration motors integrated with CVODE", "haptic");
+}
+
+}  // namespace tactus::devices

@@ -1,0 +1,12 @@
+// Registration of the simulated devices and the scripted virtual user.
+#pragma once
+
+#include "kernel/registry.h"
+
+namespace tactus::devices {
+
+// user.scripted, glove.sim ("glove"), tracker.sim ("tracker"), haptic.sim ("haptic"). The
+// value types of devices/types.h are registered by register_contracts().
+void register_device_models(Registry& reg);
+
+}  // namespace tactus::devices

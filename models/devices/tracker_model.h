@@ -1,0 +1,62 @@
+// tracker.sim — a simulated Polhemus FASTRAK (contract "tracker", devices/contracts.h).
+//
+// The device measures one station per update slot: slot j is at floor(j · 1e9 / update_Hz) ns
+// (the integer lattice of Rate(update_Hz)) and measures station (j mod stations) + 1, so each
+// station updates at update_Hz / stations. (The brief marks this round-robin division as
+// UNCERTAIN: the FASTRAK manual gives 120 Hz for the system; 120/N per station is the common
+// reading.) At an activation at t, a station whose latest slot j_s ≤ t is newer than its last
+// sample takes a new one from its input as seen now, stamped with the slot's time; otherwise
+// its output holds. Run the tracker at update_Hz (or a rate whose lattice contains the slots)
+// for samples taken exactly at their slots. Until its first slot a station outputs the initial
+// sample: origin, identity, sample_time_ns −1.
+//
+// A new sample of the true pose (p, q):
+//   p_m       p + noise_m · N(0, 1) per axis
+//   q         q ⊗ exp(δ/2), δ = noise_rad · N(0, 1) per axis (a small rotation, receiver axes)
+//   euler_rad (azimuth, elevation, roll) of q with R = Rz(az)·Ry(el)·Rx(roll)
+//   error     'x' (out of the motion box) if |p| > range_m, else ' '; the sample is still
+//             delivered, as the device does
+//
+//   in  pose1..poseN        devices.Pose           m  T  station s's receiver (default: identity
+//                                                        at kDefaultWrist_m, virtual_user.h)
+//   out station1..stationN  devices.TrackerSample  m  T  station s's latest sample
+//   out health              devices.Health         -  -  ok; samples = slots so far; age_ns =
+//                                                        now − the latest slot
+// Feedthrough: station s from pose s only; health from none. Parameters: stations (1..4),
+// update_Hz, noise_m, noise_rad, range_m. State: each station's latest slot index.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "devices/types.h"
+#include "devices/virtual_user.h"
+#include "kernel/component.h"
+
+namespace tactus::devices {
+
+// (azimuth, elevation, roll) of q for R = Rz(az)·Ry(el)·Rx(roll); elevation in [−π/2, π/2].
+std::array<double, 3> euler_from_quat(const Quat& q);
+
+class TrackerSim final : public Component {
+ public:
+  explicit TrackerSim(Config& cfg);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  TrackerSample measure(const Pose& truth, Time slot);
+  int stations_;
+  Rate slots_;
+  double noise_m_, noise_rad_, range_m_;
+  Rng& rng_;
+  std::vector<std::unique_ptr<Input<Pose>>> poses_;
+  std::vector<std::unique_ptr<Output<TrackerSample>>> samples_;
+  std::unique_ptr<Output<Health>> health_;
+  std::vector<int64_t> last_slot_, last_slot_next_;
+};
+
+}  // namespace tactus::devices

@@ -1,0 +1,103 @@
+// The CyberTouch's vibrotactile actuators as eccentric-rotating-mass (ERM) DC motors, and
+// haptic.sim (contract "haptic", devices/contracts.h).
+//
+// Each motor: L di/dt = V − R i − k ω,  J dω/dt = k i − b ω  (k_t = k_e = k), with
+// V = a · V_rated and a the commanded amplitude, clamped to 0..1 and quantised to n/255 like the
+// CyberTouch's amplitude byte. The eccentric mass's centripetal force grows as ω², so the
+// vibration output is (ω/ω_rated)², ω_rated = k V_rated / (R b + k²) the steady speed at V_rated.
+//
+// Default parameters: a generic 10 mm ERM (no datasheet is given in the brief; the numbers are
+// chosen to be typical): V_rated 3 V, R 10 Ω, L 0.1 mH (τ_e = L/R = 10 µs), k 2.5 mV·s/rad,
+// b 7e-8 N·m·s/rad, J 2.7e-8 kg·m². Then ω_rated = 1079 rad/s (172 Hz, 10 300 rpm), the
+// mechanical time constant J R / (R b + k²) = 39 ms, the no-load current 30 mA and the stall
+// current 300 mA.
+//
+// haptic.sim — at each activation t_k the six motors (one CVODE instance, 12 states) are
+// integrated over (t_{k−1}, t_k] with the voltages acknowledged at t_{k−1} (zero-order hold),
+// stopping exactly at t_k (CVodeSetStopTime). CVODE is re-initialised at every activation from
+// the saved state, so each interval is a pure function of (state, voltages, Δt): a checkpoint
+// (state: i and ω per motor, the held command, t_{k−1}) resumes bit-identically.
+//   in  amplitude     Amplitudes (f64[6])  1      -  commanded, 0..1 (kActuatorNames order)
+//   out acknowledged  Amplitudes (f64[6])  1      -  the quantised command, applied from now on
+//   out vibration     Amplitudes (f64[6])  1      -  (ω/ω_rated)², normalised centripetal force
+//   out speed_rad_s   f64[6]               rad/s  -  motor speeds
+//   out health        Health               -      -  ok; samples = activations so far
+// Rate: from the schedule (haptics usually 1 kHz). Feedthrough: acknowledged from amplitude;
+// vibration, speed and health from state only.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "devices/types.h"
+#include "kernel/component.h"
+
+namespace tactus::devices {
+
+struct ErmParams {
+  double V_rated_V = 3.0;
+  double R_ohm = 10.0;
+  double L_H = 1e-4;
+  double k_V_s_per_rad = 2.5e-3;
+  double b_N_m_s_per_rad = 7e-8;
+  double J_kg_m2 = 2.7e-8;
+  // The steady speed at V_rated.
+  double omega_rated_rad_s() const {
+    return k_V_s_per_rad * V_rated_V / (R_ohm * b_N_m_s_per_rad + k_V_s_per_rad * k_V_s_per_rad);
+  }
+};
+
+struct SolverOptions {
+  bool bdf = true;  // false: Adams–Moulton
+  double rtol = 1e-8;
+  double atol_A = 1e-9;
+  double atol_rad_s = 1e-6;
+};
+
+// State of the six motors: (i_A, ω_rad_s) per motor, motor m at 2m and 2m + 1.
+using MotorState = std::array<double, 2 * kActuators>;
+
+struct ErmCvode;  // the CVODE memory of an ErmBank (vibration_motor.cpp)
+
+// Six ERM motors integrated by one CVODE instance.
+class ErmBank {
+ public:
+  ErmBank(const ErmParams& p, const SolverOptions& opt);
+  ~ErmBank();
+  ErmBank(const ErmBank&) = delete;
+  ErmBank& operator=(const ErmBank&) = delete;
+  // Advances x by dt_s > 0 with constant voltages, restarting CVODE from x and stopping
+  // exactly at dt_s. Throws RunError if CVODE fails.
+  void advance(MotorState& x, const std::array<double, kActuators>& volts, double dt_s);
+
+ private:
+  std::unique_ptr<ErmCvode> cv_;
+};
+
+// The CyberTouch's byte quantisation of a commanded amplitude: round(255 · clamp(a, 0, 1))/255.
+double quantise_amplitude(double a);
+
+class HapticSim final : public Component {
+ public:
+  explicit HapticSim(Config& cfg);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  ErmParams p_;
+  std::unique_ptr<ErmBank> bank_;
+  Input<Amplitudes> amplitude_;
+  Output<Amplitudes> acknowledged_;
+  Output<Amplitudes> vibration_;
+  Output<std::array<double, kActuators>> speed_rad_s_;
+  Output<Health> health_;
+  bool started_ = false;
+  MotorState x_{}, x_next_{};
+  Amplitudes held_{};  // the command acknowledged at the last activation
+  Time t_prev_{};
+};
+
+}  // namespace tactus::devices
