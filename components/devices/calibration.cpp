@@ -10,7 +10,9 @@
 namespace tactus::devices {
 namespace {
 
-bool is_abduction(int joint) { return joint == 3 || joint == 10 || joint == 14 || joint == 18; }
+bool is_abduction(int joint) {
+  return joint == 3 || joint == 10 || joint == 14 || joint == 18;
+}
 
 SensorMap default_map(SensorKind kind) {
   switch (kind) {
@@ -72,8 +74,9 @@ SensorMap parse_sensor(const std::string& file, const YAML::Node& n, const std::
   yaml_check_keys(file, n, what, {"gain_rad_per_count", "offset_counts", "points"});
   if (n["points"]) {
     if (n["gain_rad_per_count"] || n["offset_counts"])
-      throw SpecError(loc_of(file, n), what + ": give either points or gain_rad_per_count and "
-                                              "offset_counts, not both");
+      throw SpecError(loc_of(file, n), what +
+                                           ": give either points or gain_rad_per_count and "
+                                           "offset_counts, not both");
     return through(file, n["points"], what);
   }
   const double gain = yaml_number(
@@ -181,19 +184,20 @@ GloveCalibration GloveCalibration::parse(const std::string& text, const std::str
   const YAML::Node map = root["map"];
   if (!map) return cal;
   if (!map.IsMap())
-    throw SpecError(loc_of(file, map), "map: expected a map from sensor names to their maps, got " +
-                                           yaml_kind(map));
+    throw SpecError(loc_of(file, map),
+                    "map: expected a map from sensor names to their maps, got " + yaml_kind(map));
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string name = it->first.Scalar();
     const int joint = joint_index(name);
     if (joint < 0)
-      throw SpecError(loc_of(file, it->first), "unknown sensor '" + name + "'; " + joint_hint(name));
+      throw SpecError(loc_of(file, it->first),
+                      "unknown sensor '" + name + "'; " + joint_hint(name));
     const auto& js = cal.joints_;
     const auto pos = std::find(js.begin(), js.end(), joint);
     if (pos == js.end())
-      throw SpecError(loc_of(file, it->first),
-                      "sensor '" + name + "' does not exist on an 18-sensor glove (no DIP "
-                      "sensors); remove it or set sensors: 22");
+      throw SpecError(loc_of(file, it->first), "sensor '" + name +
+                                                   "' does not exist on an 18-sensor glove (no DIP "
+                                                   "sensors); remove it or set sensors: 22");
     cal.maps_[pos - js.begin()] = parse_sensor(file, it->second, "sensor " + name);
   }
   return cal;
@@ -221,8 +225,9 @@ GloveCalibration GloveCalibration::from_range(Hand hand, std::span<const uint8_t
 }
 
 std::string GloveCalibration::to_yaml() const {
-  std::string s = "# tactus glove calibration: angle_rad = sign * gain_rad_per_count * (raw - "
-                  "offset_counts)\n";
+  std::string s =
+      "# tactus glove calibration: angle_rad = sign * gain_rad_per_count * (raw - "
+      "offset_counts)\n";
   s += "sensors: " + std::to_string(sensors()) + "\n";
   s += std::string("hand: ") + (hand_ == Hand::kLeft ? "left" : "right") + "\n";
   s += "map:\n";

@@ -5,7 +5,9 @@
 namespace tactus::devices::cyberglove {
 namespace {
 
-bool is_error_code(uint8_t c) { return c != 0 && kErrorCodes.find(char(c)) != kErrorCodes.npos; }
+bool is_error_code(uint8_t c) {
+  return c != 0 && kErrorCodes.find(char(c)) != kErrorCodes.npos;
+}
 
 // True when p is one or more 'e' x pairs; appends the codes.
 bool error_pairs(std::span<const uint8_t> p, std::string& codes) {
@@ -142,9 +144,13 @@ std::vector<int> mask_joints(uint32_t mask, int n) {
   return joints;
 }
 
-std::vector<uint8_t> query(char letter) { return {'?', uint8_t(letter)}; }
+std::vector<uint8_t> query(char letter) {
+  return {'?', uint8_t(letter)};
+}
 
-std::vector<uint8_t> set(char letter, uint8_t value) { return {uint8_t(letter), value}; }
+std::vector<uint8_t> set(char letter, uint8_t value) {
+  return {uint8_t(letter), value};
+}
 
 std::vector<uint8_t> set_mask(uint32_t mask) {
   const auto m = encode_mask(mask);
@@ -156,7 +162,9 @@ std::vector<uint8_t> set_flags(const ParamFlags& f) {
   return {'P', b[0], b[1], b[2]};
 }
 
-std::vector<uint8_t> set_period(uint16_t w1, uint16_t w2) { return ascii('t', {w1, w2}); }
+std::vector<uint8_t> set_period(uint16_t w1, uint16_t w2) {
+  return ascii('t', {w1, w2});
+}
 
 std::vector<uint8_t> set_period_binary(uint16_t w1, uint16_t w2) {
   return {'T', uint8_t(w1 >> 8), uint8_t(w1), uint8_t(w2 >> 8), uint8_t(w2)};
@@ -188,7 +196,9 @@ std::vector<uint8_t> hw_offset(uint8_t sensor, uint8_t offset) {
   return {'C', 'O', sensor, offset};
 }
 
-std::vector<uint8_t> hw_gain(uint8_t sensor, uint8_t gain) { return {'C', 'G', sensor, gain}; }
+std::vector<uint8_t> hw_gain(uint8_t sensor, uint8_t gain) {
+  return {'C', 'G', sensor, gain};
+}
 
 std::vector<uint8_t> hw_calibration(std::span<const uint8_t> offsets,
                                     std::span<const uint8_t> gains) {
@@ -229,7 +239,9 @@ int query_length(char letter) {
 
 Parser::Parser(RecordFormat f, int max_extra) : format_(clamped(f)), max_extra_(max_extra) {}
 
-void Parser::set_format(RecordFormat f) { format_ = clamped(f); }
+void Parser::set_format(RecordFormat f) {
+  format_ = clamped(f);
+}
 
 void Parser::expect_query(char letter, int data_bytes) {
   if (expected_.size() == 16) expected_.pop_front();
@@ -321,7 +333,8 @@ bool Parser::classify(std::span<const uint8_t> p, Frame& f) const {
     return error_pairs(p, f.letters);
   }
   const bool crlf_tail = p.size() >= 3 && p[p.size() - 2] == kCR && p.back() == kLF;
-  if (crlf_tail && ((h == kReboot && p.size() == 3) || (h == '^' && p.size() == 4 && p[1] == 'R'))) {
+  if (crlf_tail &&
+      ((h == kReboot && p.size() == 3) || (h == '^' && p.size() == 4 && p[1] == 'R'))) {
     f.kind = Frame::kRebooted;
     return true;
   }

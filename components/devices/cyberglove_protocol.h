@@ -42,9 +42,9 @@
 //                 fields, values 1..255.
 //   '?'           query reply. Announced (expect_query): by length, kQuery (or kText for 'i').
 //                 Not announced: read to the NUL and delivered only when the letter's data
-//                 length is variable ('V', 'i') or the data has exactly the table length
-//                 (kQueryLengths) - so a stray '?' byte met while resynchronising can never
-//                 swallow a record's terminator.
+//                 length is variable or unknown ('V', 'i', 'C', ...) or the data has exactly
+//                 query_length(letter) bytes - so a stray '?' met while resynchronising can
+//                 never swallow a record's terminator.
 //   'e'           error reply: one or more 'e' x pairs -> kError, letters = the codes.
 //   letter        ack: one of kAckLetters (upper-case binary or lower-case ASCII echo), or
 //                 'C' plus 'A'/'O'/'G' -> kAck with the echoed letter(s).
@@ -80,8 +80,8 @@ inline constexpr uint8_t kAbort = 0x03, kReinit = 0x09, kReboot = 0x12;
 inline constexpr uint8_t kCR = 0x0D, kLF = 0x0A;
 // The hardware sensor masks (24 bits: bit = 4 * group + slot, see mask_joints).
 inline constexpr uint32_t kMask18 = 0x7BBB3F, kMask22 = 0x7FFF7F;
-inline constexpr uint8_t kStampFlagConstant = 0x80;  // the flag byte's always-set bit
-inline constexpr uint8_t kStatusConstant = 0x80;     // the status byte's always-set bit
+inline constexpr uint8_t kStampFlagConstant = 0x80;       // the flag byte's always-set bit
+inline constexpr uint8_t kStatusConstant = 0x80;          // the status byte's always-set bit
 inline constexpr std::string_view kErrorCodes = "?nygs";  // unknown, number, sync, glove, rate
 // Letters a set command is acknowledged with ('C' is acknowledged with two letters).
 inline constexpr std::string_view kAckLetters = "ABDFJLMNPQTUWYabdfjlmnqtuwy";
@@ -124,8 +124,8 @@ struct ParamFlags {
   bool glove_in = false, switch_on = false, light_on = false;  // byte 0 bits 0..2
   bool ext_sync_binary = false, ext_sync_ascii = false, status_byte = false,
        switch_controls_light = false, filter = false, timestamp = false, right_handed = false,
-       glove_valid = false;                                   // byte 1 bits 0..7
-  bool quantized = false, cybertouch = false;                 // byte 2 bits 0..1
+       glove_valid = false;                    // byte 1 bits 0..7
+  bool quantized = false, cybertouch = false;  // byte 2 bits 0..1
   friend bool operator==(const ParamFlags&, const ParamFlags&) = default;
 };
 std::array<uint8_t, 3> encode_flags(const ParamFlags& f);
@@ -168,9 +168,9 @@ int query_length(char letter);
 // One parsed unit of the stream.
 struct Frame {
   enum Kind { kRecord, kAck, kQuery, kError, kRebooted, kText } kind = kRecord;
-  Record record;               // kRecord
-  std::string letters;         // kAck: echoed letter(s); kQuery: the letter; kError: codes
-  std::vector<uint8_t> data;   // kQuery: reply data (no '?', letter, NUL); kText: ?i text
+  Record record;              // kRecord
+  std::string letters;        // kAck: echoed letter(s); kQuery: the letter; kError: codes
+  std::vector<uint8_t> data;  // kQuery: reply data (no '?', letter, NUL); kText: ?i text
 };
 
 // The host-side stream parser (rules in the file comment). Never throws on any input.
@@ -202,9 +202,9 @@ class Parser {
   int max_extra_;
   std::deque<std::pair<char, int>> expected_;
   std::vector<uint8_t> buf_;
-  int reply_length_ = -1;  // data bytes of the announced reply being read; -1: to the NUL
+  int reply_length_ = -1;   // data bytes of the announced reply being read; -1: to the NUL
   bool announced_ = false;  // the '?' reply being read was announced
-  bool skipping_ = false;  // discarding up to the next NUL
+  bool skipping_ = false;   // discarding up to the next NUL
   uint64_t corrupt_ = 0, resyncs_ = 0;
 };
 

@@ -25,20 +25,32 @@ void ack(std::string_view letters, std::vector<uint8_t>& out) {
 template <class S>
 auto* flag_of(S& s, char letter) {
   switch (letter) {
-    case 'U': return &s.status;
-    case 'D': return &s.timestamp;
-    case 'F': return &s.filter;
-    case 'L': return &s.light;
-    case 'J': return &s.switch_controls_light;
-    case 'W': return &s.wrist_switch;
-    case 'Q': return &s.quantized;
-    case 'Y': return &s.sync_binary;
-    case 'y': return &s.sync_ascii;
-    default: return static_cast<decltype(&s.status)>(nullptr);
+    case 'U':
+      return &s.status;
+    case 'D':
+      return &s.timestamp;
+    case 'F':
+      return &s.filter;
+    case 'L':
+      return &s.light;
+    case 'J':
+      return &s.switch_controls_light;
+    case 'W':
+      return &s.wrist_switch;
+    case 'Q':
+      return &s.quantized;
+    case 'Y':
+      return &s.sync_binary;
+    case 'y':
+      return &s.sync_ascii;
+    default:
+      return static_cast<decltype(&s.status)>(nullptr);
   }
 }
 
-char upper(char c) { return c >= 'a' && c <= 'z' ? char(c - 'a' + 'A') : c; }
+char upper(char c) {
+  return c >= 'a' && c <= 'z' ? char(c - 'a' + 'A') : c;
+}
 
 }  // namespace
 
@@ -54,7 +66,9 @@ uint32_t CyberGloveEmulator::hardware_mask() const {
   return o_.sensors == 22 ? cg::kMask22 : cg::kMask18;
 }
 
-uint32_t CyberGloveEmulator::period_ticks() const { return uint32_t(s_.w1) * s_.w2; }
+uint32_t CyberGloveEmulator::period_ticks() const {
+  return uint32_t(s_.w1) * s_.w2;
+}
 
 cg::RecordFormat CyberGloveEmulator::format() const {
   return {.values = std::min(s_.n, std::popcount(s_.mask & hardware_mask())),
@@ -120,8 +134,7 @@ void CyberGloveEmulator::advance(Time t, std::vector<uint8_t>& out) {
   }
 }
 
-void CyberGloveEmulator::receive(std::span<const uint8_t> in, Time t,
-                                 std::vector<uint8_t>& out) {
+void CyberGloveEmulator::receive(std::span<const uint8_t> in, Time t, std::vector<uint8_t>& out) {
   advance(t, out);
   if (rebooting()) return;  // the CGIU is not listening
   in_.insert(in_.end(), in.begin(), in.end());
@@ -134,8 +147,7 @@ void CyberGloveEmulator::receive(std::span<const uint8_t> in, Time t,
   in_.erase(in_.begin(), in_.begin() + std::ptrdiff_t(pos));
 }
 
-size_t CyberGloveEmulator::command(std::span<const uint8_t> in, Time t,
-                                   std::vector<uint8_t>& out) {
+size_t CyberGloveEmulator::command(std::span<const uint8_t> in, Time t, std::vector<uint8_t>& out) {
   const uint8_t c = in[0];
   if (c == cg::kAbort || c == cg::kReinit) {
     streaming_ = false;
@@ -264,9 +276,8 @@ void CyberGloveEmulator::set_command(char letter, std::span<const uint32_t> args
       if (ok) s_.mask = a;
       break;
     case 'P': {
-      ok = args.size() == 3 && std::all_of(args.begin(), args.end(), [](uint32_t b) {
-             return b <= 255;
-           });
+      ok = args.size() == 3 &&
+           std::all_of(args.begin(), args.end(), [](uint32_t b) { return b <= 255; });
       if (!ok) break;
       const uint8_t bytes[] = {uint8_t(args[0]), uint8_t(args[1]), uint8_t(args[2])};
       const cg::ParamFlags f = cg::decode_flags(bytes);
@@ -409,8 +420,8 @@ void CyberGloveEmulator::start_stream(bool ascii, Time t, std::vector<uint8_t>& 
   const int64_t transmission = int64_t(cg::record_size(format())) * 10;
   streaming_ = true;
   stream_ascii_ = ascii;
-  stream_rate_ = Rate(kTicksPerSecond, std::max<int64_t>(period_ticks(), transmission),
-                      Duration{t.ns});
+  stream_rate_ =
+      Rate(kTicksPerSecond, std::max<int64_t>(period_ticks(), transmission), Duration{t.ns});
   stream_k_ = 1;
 }
 

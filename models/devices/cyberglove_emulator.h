@@ -20,18 +20,19 @@
 //   P b0 b1 b2     sets the writable flags (switch, light, sync, status, switch-controls-light,
 //                  filter, time stamp, quantized); glove-in, right-handed, valid and CyberTouch
 //                  are read only.
-//   C A o.. g..    hardware offset and gain per glove sensor (sensors of each), C O i o,
-//   C G i g        C G i g; reply 'C' letter NUL; bad index 'e' 'n'. An output count is
+//   C A o.. g..    hardware offset and gain per glove sensor: C A + one offset per sensor
+//   C O i o        (18 or 22) + one gain per sensor; C O sensor offset; C G sensor gain. Reply
+//   C G i g        'C' letter NUL; bad index 'e' 'n'. An output count is
 //                  clamp((raw - offset) * gain / 128, 1, 255) in integers; power-up offset 0,
 //                  gain 128 (identity).
 //   A n (i a)*n    CyberTouch set some / A 0xFF a0..a5 set all; reply 'A' NUL; an index > 5
 //                  or n > 6 (but not 0xFF) is 'e' 'n' (parameters still consumed). Without the
 //                  CyberTouch option: 'e' '?' after consuming the parameters.
-//   B b            accepted, 'B' NUL, nothing changes (the line speed stays).
+//   B b            accepted, 'B' NUL, nothing changes (the line speed stays; ?B answers 0).
 //   ? X            query: A (6 amplitudes), B, C (offsets then gains), D F J L Q U W Y (0/1),
 //                  G (3 = initialised + glove connected, 1 unplugged), K (hardware mask), M, N,
 //                  P, R (1 right), S (sensors), T (w1 w2 MSB first), V (Options::version),
-//                  i (Options::info); others 'e' '?'.
+//                  i (Options::info, answered at once); others 'e' '?'.
 //   set commands   acknowledged with the letter as received (upper or lower case) then NUL.
 //   0x03, "^c"     stop streaming; no reply.
 //   0x09, "^i"     re-initialise glove information: stops streaming; no reply, no change.
@@ -41,7 +42,8 @@
 //   CR LF space    between commands: ignored. Any other byte: 'e' '?' NUL.
 // While streaming (assumption): 0x03 / ^c, 0x09 / ^i, 0x12 / ^R and complete 'A' commands
 // are handled, the 'A' reply appended after the record in progress (never inside one); every
-// other byte is discarded without reply.
+// other byte is discarded without reply, one at a time (so the parameter bytes of a discarded
+// command are themselves read as commands: a 0x03 among them stops the stream).
 // Power-up: mask = hardware mask (kMask18 / kMask22), N = sensors, U = D = 0, filter on,
 // switch controls light, light and switch off, T = 1152,1 (100 Hz), actuators 0.
 // Records: values in ascending enabled-bit order of (M & hardware mask), the first N; glove
@@ -106,8 +108,8 @@ class CyberGloveEmulator {
     uint32_t mask = 0;
     int n = 0;
     bool status = false, timestamp = false, filter = true, light = false,
-         switch_controls_light = true, wrist_switch = false, quantized = false,
-         sync_binary = false, sync_ascii = false;
+         switch_controls_light = true, wrist_switch = false, quantized = false, sync_binary = false,
+         sync_ascii = false;
     uint16_t w1 = 1152, w2 = 1;
     std::vector<uint8_t> offsets, gains;
     std::array<uint8_t, 6> actuators{};

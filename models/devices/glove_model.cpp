@@ -23,8 +23,7 @@ GloveCalibration calibration_of(Config& cfg) {
   GloveCalibration cal = GloveCalibration::load(file);
   if (cal.sensors() != sensors)
     cfg.fail("sensors", "is " + std::to_string(sensors) + " but " + file + " calibrates a " +
-                            std::to_string(cal.sensors()) +
-                            "-sensor glove; make them agree");
+                            std::to_string(cal.sensors()) + "-sensor glove; make them agree");
   return cal;
 }
 

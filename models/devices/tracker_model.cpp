@@ -103,7 +103,9 @@ void TrackerSim::evaluate(Context& ctx) {
   health_->set(h);
 }
 
-void TrackerSim::update(Context&) { last_slot_ = last_slot_next_; }
+void TrackerSim::update(Context&) {
+  last_slot_ = last_slot_next_;
+}
 
 void TrackerSim::save(ByteWriter& w) const {
   for (const int64_t j : last_slot_) w.i64(j);

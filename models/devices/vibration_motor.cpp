@@ -47,8 +47,7 @@ int rhs(realtype, N_Vector y, N_Vector dy, void* data) {
 }
 
 // The Jacobian is constant and block diagonal (one 2×2 block per motor).
-int jacobian(realtype, N_Vector, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector,
-             N_Vector) {
+int jacobian(realtype, N_Vector, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
   const ErmParams& p = static_cast<const ErmCvode*>(data)->p;
   SUNMatZero(J);
   for (sunindextype m = 0; m < kActuators; ++m) {
@@ -66,8 +65,9 @@ void keep_error(int, const char*, const char* function, char* msg, void* data) {
 }
 
 void check(int flag, const char* call) {
-  if (flag < 0) throw RunError(std::string("haptic.sim: ") + call + " failed with flag " +
-                               std::to_string(flag));
+  if (flag < 0)
+    throw RunError(std::string("haptic.sim: ") + call + " failed with flag " +
+                   std::to_string(flag));
 }
 
 }  // namespace
@@ -133,9 +133,11 @@ ErmParams params_of(Config& cfg) {
   p.b_N_m_s_per_rad =
       cfg.number("b_N_m_s_per_rad", p.b_N_m_s_per_rad, "N m s/rad", "viscous friction");
   p.J_kg_m2 = cfg.number("J_kg_m2", p.J_kg_m2, "kg m^2", "rotor and eccentric mass inertia");
-  const std::pair<const char*, double> positive[] = {
-      {"V_rated_V", p.V_rated_V}, {"R_ohm", p.R_ohm},   {"L_H", p.L_H},
-      {"k_V_s_per_rad", p.k_V_s_per_rad}, {"J_kg_m2", p.J_kg_m2}};
+  const std::pair<const char*, double> positive[] = {{"V_rated_V", p.V_rated_V},
+                                                     {"R_ohm", p.R_ohm},
+                                                     {"L_H", p.L_H},
+                                                     {"k_V_s_per_rad", p.k_V_s_per_rad},
+                                                     {"J_kg_m2", p.J_kg_m2}};
   for (const auto& [name, v] : positive)
     if (!(v > 0)) cfg.fail(name, "must be positive, got " + format_number(v));
   if (!(p.b_N_m_s_per_rad >= 0))

@@ -22,8 +22,8 @@ UserState start_state() {
 void read_joints(const std::string& file, const YAML::Node& n, const std::string& what,
                  JointAngles& hand) {
   if (!n.IsMap())
-    throw SpecError(loc_of(file, n), what + ": expected a map of joint names to angles (rad), got " +
-                                         yaml_kind(n));
+    throw SpecError(loc_of(file, n),
+                    what + ": expected a map of joint names to angles (rad), got " + yaml_kind(n));
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string name = it->first.Scalar();
     const int j = joint_index(name);
@@ -54,8 +54,9 @@ void read_wrist(const std::string& file, const YAML::Node& n, const std::string&
     const auto q = yaml_numbers_n<4>(file, n["q"], what + " q");
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (norm < 1e-6)
-      throw SpecError(loc_of(file, n["q"]), what + ": q is (nearly) zero; give a unit quaternion "
-                                                   "[w, x, y, z]");
+      throw SpecError(loc_of(file, n["q"]), what +
+                                                ": q is (nearly) zero; give a unit quaternion "
+                                                "[w, x, y, z]");
     wrist.q = quat_normalised(q);
   }
 }
@@ -133,10 +134,9 @@ Script Script::parse(const YAML::Node& list, const std::string& file) {
       throw SpecError(loc_of(file, n_at), what + " at: " + e.what());
     }
     if (!out.empty() && at <= out.back().at)
-      throw SpecError(loc_of(file, n_at), what + ": at " + format_time(at) +
-                                              " is not after the previous keyframe's " +
-                                              format_time(out.back().at) +
-                                              "; times must strictly increase");
+      throw SpecError(loc_of(file, n_at),
+                      what + ": at " + format_time(at) + " is not after the previous keyframe's " +
+                          format_time(out.back().at) + "; times must strictly increase");
     if (const YAML::Node n = k["posture"]) {
       const std::string name = yaml_text(file, n, what + " posture");
       const Posture* p = find_posture(name);
@@ -173,7 +173,8 @@ UserState Script::at(Time t) const {
                                      [](Time x, const Keyframe& k) { return x < k.at; });
   const Keyframe& a = *(next - 1);
   const Keyframe& b = *next;
-  const double s = min_jerk(static_cast<double>((t - a.at).ns) / static_cast<double>((b.at - a.at).ns));
+  const double s =
+      min_jerk(static_cast<double>((t - a.at).ns) / static_cast<double>((b.at - a.at).ns));
   UserState u;
   for (int j = 0; j < kHandJoints; ++j)
     u.hand_rad[j] = a.state.hand_rad[j] + s * (b.state.hand_rad[j] - a.state.hand_rad[j]);
@@ -186,8 +187,9 @@ UserState Script::at(Time t) const {
 namespace {
 
 Script script_of(Config& cfg) {
-  const YAML::Node* keyframes = cfg.tree(
-      "keyframes", "list", "keyframes {at, posture, joints, wrist} (see models/devices/virtual_user.h)");
+  const YAML::Node* keyframes =
+      cfg.tree("keyframes", "list",
+               "keyframes {at, posture, joints, wrist} (see models/devices/virtual_user.h)");
   const std::string file =
       cfg.path("script", "", "YAML file whose top-level `keyframes:` holds the keyframes");
   if (keyframes && !file.empty()) cfg.fail("script", "give keyframes or script, not both");

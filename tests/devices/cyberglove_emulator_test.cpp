@@ -12,13 +12,17 @@ namespace {
 namespace cg = cyberglove;
 using B = std::vector<uint8_t>;
 
-B bytes(std::string_view s) { return {s.begin(), s.end()}; }
+B bytes(std::string_view s) {
+  return {s.begin(), s.end()};
+}
 B nul(std::string_view s) {
   B b = bytes(s);
   b.push_back(0);
   return b;
 }
-constexpr Time ms(int64_t m) { return Time{m * 1'000'000}; }
+constexpr Time ms(int64_t m) {
+  return Time{m * 1'000'000};
+}
 
 // Sensor i reads 10 + i; the wrist switch is whatever `switch_on` says.
 struct Glove {
@@ -218,10 +222,10 @@ TEST(CyberGloveEmulator, MaskAndCountSelectValuesInBitOrder22) {
 
 TEST(CyberGloveEmulator, HardwareOffsetAndGain) {
   Glove g;
-  EXPECT_EQ(g.send(cg::hw_offset(0, 4)), (B{'C', 'O', 0}));  // 10 - 4 = 6
-  EXPECT_EQ(g.send(cg::hw_gain(1, 64)), (B{'C', 'G', 0}));   // 11 * 64 / 128 = 5
+  EXPECT_EQ(g.send(cg::hw_offset(0, 4)), (B{'C', 'O', 0}));   // 10 - 4 = 6
+  EXPECT_EQ(g.send(cg::hw_gain(1, 64)), (B{'C', 'G', 0}));    // 11 * 64 / 128 = 5
   EXPECT_EQ(g.send(cg::hw_offset(2, 50)), (B{'C', 'O', 0}));  // 12 - 50 < 1 -> 1
-  EXPECT_EQ(g.send(cg::hw_gain(3, 255)), (B{'C', 'G', 0}));  // 13 * 255 / 128 = 25
+  EXPECT_EQ(g.send(cg::hw_gain(3, 255)), (B{'C', 'G', 0}));   // 13 * 255 / 128 = 25
   EXPECT_EQ(g.send(cg::hw_gain(18, 1)), (B{'e', 'n', 0}));
   EXPECT_EQ(g.send({'C', 'X'}), (B{'e', '?', 0}));
   const B r = g.send({'G'});
@@ -238,7 +242,7 @@ TEST(CyberGloveEmulator, HardwareOffsetAndGain) {
   EXPECT_EQ(g.send(cg::hw_calibration(offsets, gains)), (B{'C', 'A', 0}));
   const B r2 = g.send({'G'});
   EXPECT_EQ(r2[1], 10);
-  EXPECT_EQ(r2[17], 1);       // gain 0 -> clamped to 1
+  EXPECT_EQ(r2[17], 1);  // gain 0 -> clamped to 1
   EXPECT_EQ(r2[18], 27 - 7);
 }
 
@@ -288,7 +292,7 @@ TEST(CyberGloveEmulator, WhileStreamingOnlyActuatorsAndControlBytesAreHandled) {
   Glove g;
   g.send({'S'});
   EXPECT_TRUE(g.send({'?', 'G', 'G', 'U', 0x01}, ms(5)).empty());  // dropped
-  B out = g.send({'A', 0x01, 0x00}, ms(15));                      // split 'A'
+  B out = g.send({'A', 0x01, 0x00}, ms(15));                       // split 'A'
   EXPECT_EQ(out, record('S', 18));
   out = g.send({0xFF}, ms(15));
   EXPECT_EQ(out, (B{'A', 0}));
@@ -414,8 +418,7 @@ TEST(CyberGloveEmulator, VistaInitSequenceAndStream) {
   p.feed(out, f);
   ASSERT_EQ(f.size(), 3u + 7u + 5u);
   EXPECT_EQ(f[0].kind, cg::Frame::kText);
-  EXPECT_NE(std::string(f[0].data.begin(), f[0].data.end()).find("CyberGlove"),
-            std::string::npos);
+  EXPECT_NE(std::string(f[0].data.begin(), f[0].data.end()).find("CyberGlove"), std::string::npos);
   EXPECT_EQ(f[1].data, (B{3}));
   EXPECT_EQ(f[2].data, (B{18}));
   std::string acks;

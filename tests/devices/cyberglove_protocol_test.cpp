@@ -12,7 +12,9 @@ namespace {
 
 using B = std::vector<uint8_t>;
 
-B bytes(std::string_view s) { return {s.begin(), s.end()}; }
+B bytes(std::string_view s) {
+  return {s.begin(), s.end()};
+}
 
 // 'G' 1 2 .. n [stamp] [status] NUL, built by hand.
 B raw_record(uint8_t header, int n, uint8_t first = 1) {
@@ -112,16 +114,22 @@ TEST(CyberGloveProtocol, ParameterFlags) {
   EXPECT_EQ(encode_flags(f), power_up);
 
   struct One {
-    bool ParamFlags::* field;
+    bool ParamFlags::*field;
     int byte, bit;
   };
-  const One table[] = {{&ParamFlags::glove_in, 0, 0},        {&ParamFlags::switch_on, 0, 1},
-                       {&ParamFlags::light_on, 0, 2},        {&ParamFlags::ext_sync_binary, 1, 0},
-                       {&ParamFlags::ext_sync_ascii, 1, 1},  {&ParamFlags::status_byte, 1, 2},
+  const One table[] = {{&ParamFlags::glove_in, 0, 0},
+                       {&ParamFlags::switch_on, 0, 1},
+                       {&ParamFlags::light_on, 0, 2},
+                       {&ParamFlags::ext_sync_binary, 1, 0},
+                       {&ParamFlags::ext_sync_ascii, 1, 1},
+                       {&ParamFlags::status_byte, 1, 2},
                        {&ParamFlags::switch_controls_light, 1, 3},
-                       {&ParamFlags::filter, 1, 4},          {&ParamFlags::timestamp, 1, 5},
-                       {&ParamFlags::right_handed, 1, 6},    {&ParamFlags::glove_valid, 1, 7},
-                       {&ParamFlags::quantized, 2, 0},       {&ParamFlags::cybertouch, 2, 1}};
+                       {&ParamFlags::filter, 1, 4},
+                       {&ParamFlags::timestamp, 1, 5},
+                       {&ParamFlags::right_handed, 1, 6},
+                       {&ParamFlags::glove_valid, 1, 7},
+                       {&ParamFlags::quantized, 2, 0},
+                       {&ParamFlags::cybertouch, 2, 1}};
   for (const One& o : table) {
     ParamFlags one;
     one.*o.field = true;
@@ -144,7 +152,7 @@ TEST(CyberGloveProtocol, MasksAndJointOrder) {
   EXPECT_EQ(mask_joints(0xFFFFFF, 30), all);  // bits 7 and 23 never map to a joint
   EXPECT_EQ(mask_joints(kMask22, 3), (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(joint_of_bit(7), -1);
-  EXPECT_EQ(joint_of_bit(8), 7);   // middle MCP
+  EXPECT_EQ(joint_of_bit(8), 7);    // middle MCP
   EXPECT_EQ(joint_of_bit(22), 21);  // wrist yaw
 }
 
@@ -207,7 +215,7 @@ TEST(CyberGloveProtocol, ParserErrorPairs) {
 TEST(CyberGloveProtocol, ParserToleratesTwoUnexplainedBytes) {
   Parser p({.values = 18, .status = true});
   B in = raw_record('S', 18);
-  in.back() = 0x81;                     // status
+  in.back() = 0x81;                      // status
   in.insert(in.end(), {0x7E, 0x33, 0});  // CyberGlove II: two unexplained bytes
   B three = in;
   three.insert(three.end() - 1, 0x44);
@@ -245,8 +253,8 @@ TEST(CyberGloveProtocol, ParserQueryRepliesWithZeroData) {
   p.expect_query('A');
   p.expect_query('P');
   p.expect_query('C', 4);
-  const B in{'?', 'A', 0, 200, 0, 0, 0, 64, 0,  '?', 'P', 0x01, 0xD8, 0x00, 0,
-             '?', 'C', 0, 0,   128, 128, 0, '?', 'S', 18, 0};
+  const B in{'?',  'A', 0,   200, 0, 0, 0,   64,  0, '?', 'P', 0x01, 0xD8,
+             0x00, 0,   '?', 'C', 0, 0, 128, 128, 0, '?', 'S', 18,   0};
   const auto f = parse(p, in);
   ASSERT_EQ(f.size(), 4u);
   EXPECT_EQ(f[0].kind, Frame::kQuery);

@@ -77,7 +77,8 @@ TEST(GloveSim, EighteenSensorsMeasureNoDip) {
   const std::string yaml = R"(run: {duration: 10 ms}
 instances:
   - {name: g, impl: glove.sim, rate: 100 Hz, params: {sensors: SENSORS, noise_counts: 0},
-     defaults: {hand_rad: )" + list(hand) + "}}\n";
+     defaults: {hand_rad: )" +
+                           list(hand) + "}}\n";
   auto run = [&](const std::string& n) {
     System sys = test::make_system(std::regex_replace(yaml, std::regex("SENSORS"), n));
     test::run_system(sys);
@@ -100,9 +101,11 @@ TEST(GloveSim, LagStepResponseIsOneMinusExp) {
   System sys = test::make_system(R"(run: {duration: 0.5 s}
 instances:
   - {name: g, impl: glove.sim, rate: 100 Hz, params: {lag_s: 0.03, noise_counts: 0},
-     defaults: {hand_rad: )" + list(JointAngles{}) + R"(}}
+     defaults: {hand_rad: )" + list(JointAngles{}) +
+                                 R"(}}
 timeline:
-  - {at: 0.1 s, set: g.hand_rad, value: )" + list(step) + "}\n");
+  - {at: 0.1 s, set: g.hand_rad, value: )" +
+                                 list(step) + "}\n");
   int checked = 0;
   each_activation(sys, Rate::hz(100), Time{500'000'000}, [&](Time t) {
     const double since_s = (t - Time{90'000'000}).to_seconds();
@@ -159,9 +162,15 @@ Mat mul(const Mat& a, const Mat& b) {
       for (int k = 0; k < 3; ++k) c[i][j] += a[i][k] * b[k][j];
   return c;
 }
-Mat rz(double a) { return {{{std::cos(a), -std::sin(a), 0}, {std::sin(a), std::cos(a), 0}, {0, 0, 1}}}; }
-Mat ry(double a) { return {{{std::cos(a), 0, std::sin(a)}, {0, 1, 0}, {-std::sin(a), 0, std::cos(a)}}}; }
-Mat rx(double a) { return {{{1, 0, 0}, {0, std::cos(a), -std::sin(a)}, {0, std::sin(a), std::cos(a)}}}; }
+Mat rz(double a) {
+  return {{{std::cos(a), -std::sin(a), 0}, {std::sin(a), std::cos(a), 0}, {0, 0, 1}}};
+}
+Mat ry(double a) {
+  return {{{std::cos(a), 0, std::sin(a)}, {0, 1, 0}, {-std::sin(a), 0, std::cos(a)}}};
+}
+Mat rx(double a) {
+  return {{{1, 0, 0}, {0, std::cos(a), -std::sin(a)}, {0, std::sin(a), std::cos(a)}}};
+}
 // The matrix of a unit quaternion, by rotating the basis vectors: v' = q v q*.
 Mat of_quat(const Quat& q) {
   Mat m{};
@@ -201,8 +210,8 @@ std::string tracker(int stations, const std::string& rate, const std::string& ex
   return R"(run: {duration: 1 s}
 instances:
   - {name: t, impl: tracker.sim, rate: )" +
-         rate + ", params: {stations: " + std::to_string(stations) +
-         ", noise_m: 0, noise_rad: 0" + extra + "}}\n";
+         rate + ", params: {stations: " + std::to_string(stations) + ", noise_m: 0, noise_rad: 0" +
+         extra + "}}\n";
 }
 
 TEST(TrackerSim, StationsShareTheUpdateSlotsRoundRobin) {

@@ -15,9 +15,13 @@
 namespace tactus::devices {
 namespace {
 
-Time sec(double s) { return Time{static_cast<int64_t>(std::llround(s * 1e9))}; }
+Time sec(double s) {
+  return Time{static_cast<int64_t>(std::llround(s * 1e9))};
+}
 
-Script script(const std::string& yaml) { return Script::parse(YAML::Load(yaml), "k.yaml"); }
+Script script(const std::string& yaml) {
+  return Script::parse(YAML::Load(yaml), "k.yaml");
+}
 
 // The angle between two orientations (rad).
 double angle_between(const Quat& a, const Quat& b) {
@@ -184,11 +188,12 @@ instances:
     EXPECT_EQ(wrist.p_m, want.wrist.p_m) << k;
     EXPECT_EQ(wrist.q, want.wrist.q) << k;
   }
-  EXPECT_EQ(test::spec_error(R"(run: {duration: 1 s}
+  EXPECT_EQ(
+      test::spec_error(R"(run: {duration: 1 s}
 instances:
   - {name: user, impl: user.scripted, rate: 90 Hz, params: {script: a.yaml, keyframes: []}}
 )"),
-            "test.yaml:3:69: instance 'user', parameter 'script': give keyframes or script, not both");
+      "test.yaml:3:69: instance 'user', parameter 'script': give keyframes or script, not both");
 }
 
 TEST(Postures, LieInsideTheDocumentedJointRanges) {

@@ -12,6 +12,7 @@
 // Build: clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -Icomponents
 //   tests/fuzz/cyberglove_fuzz.cpp components/devices/cyberglove_protocol.cpp -o cyberglove_fuzz
 // Run:   ./cyberglove_fuzz tests/fuzz/corpus/cyberglove
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <span>

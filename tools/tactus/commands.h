@@ -34,6 +34,28 @@ struct Overrides {
 System load_system(const std::string& file, const Overrides& o = {});
 
 int run(const RunArgs& args);
+
+struct EmulateArgs {
+  std::string device;       // cyberglove | fastrak
+  std::string script;       // keyframes file; "" holds the open hand
+  std::string calibration;  // cyberglove: angles -> counts; "" = the default calibration
+  std::string settings;     // hw/emulator_host.h words: sensors=, stations=, faults
+  double for_s = 0;         // 0: until Ctrl-C
+};
+int emulate(const EmulateArgs& args);
+
+struct ProbeArgs {
+  std::string port, type;
+  int baud = 0;  // 0: the device's usual rate
+};
+int devices_probe(const ProbeArgs& args);
+
+struct CalibrateArgs {
+  std::string port, output, hand = "right";
+  int baud = 115200;
+  double seconds = 10;
+};
+int devices_calibrate(const CalibrateArgs& args);
 int validate(const std::vector<std::string>& files);
 int graph(const std::string& file, const std::string& out);
 int list(const std::vector<std::string>& names);

@@ -58,6 +58,39 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--ports", export_ports, "Comma-separated instance.port list");
   export_cmd->add_option("-o,--output", export_out, "Write to FILE instead of standard output");
 
+  EmulateArgs ea;
+  auto* emulate_cmd = app.add_subcommand(
+      "emulate", "Run a byte-level device emulator on a pseudo-terminal; print its path");
+  emulate_cmd->add_option("device", ea.device, "cyberglove or fastrak")
+      ->required()
+      ->check(CLI::IsMember({"cyberglove", "fastrak"}));
+  emulate_cmd->add_option("--script", ea.script, "Keyframes file that moves the virtual hand");
+  emulate_cmd->add_option("--calibration", ea.calibration,
+                          "CyberGlove: calibration that turns angles into counts");
+  emulate_cmd->add_option("--emulator", ea.settings,
+                          "What to emulate and which faults, e.g. 'sensors=22 corrupt=0.01' "
+                          "(docs/devices.md)");
+  emulate_cmd->add_option("--for", ea.for_s, "Stop after this many seconds (default: Ctrl-C)");
+
+  auto* devices_cmd = app.add_subcommand("devices", "Probe and calibrate real devices");
+  devices_cmd->require_subcommand(1);
+  ProbeArgs pa;
+  auto* probe_cmd = devices_cmd->add_subcommand("probe", "Print what a device reports");
+  probe_cmd->add_option("port", pa.port, "Serial port, e.g. /dev/ttyUSB0")->required();
+  probe_cmd->add_option("--type", pa.type, "cyberglove or fastrak")
+      ->required()
+      ->check(CLI::IsMember({"cyberglove", "fastrak"}));
+  probe_cmd->add_option("--baud", pa.baud, "Line speed (default 115200 glove, 9600 tracker)");
+  CalibrateArgs ca;
+  auto* calibrate_cmd = devices_cmd->add_subcommand(
+      "calibrate", "Record a glove's sensor ranges and write a calibration file");
+  calibrate_cmd->add_option("port", ca.port, "Serial port of the glove")->required();
+  calibrate_cmd->add_option("-o,--output", ca.output, "Calibration file to write")->required();
+  calibrate_cmd->add_option("--seconds", ca.seconds, "How long to record (default 10)");
+  calibrate_cmd->add_option("--hand", ca.hand, "right or left")
+      ->check(CLI::IsMember({"right", "left"}));
+  calibrate_cmd->add_option("--baud", ca.baud, "Line speed (default 115200)");
+
   CLI11_PARSE(app, argc, argv);
   ra.progress = !no_progress;
   try {
@@ -65,6 +98,9 @@ int main(int argc, char** argv) {
     if (validate_cmd->parsed()) return validate(validate_files);
     if (graph_cmd->parsed()) return graph(graph_file, graph_out);
     if (list_cmd->parsed()) return list(list_names);
+    if (emulate_cmd->parsed()) return emulate(ea);
+    if (probe_cmd->parsed()) return devices_probe(pa);
+    if (calibrate_cmd->parsed()) return devices_calibrate(ca);
     if (diff_cmd->parsed()) return trace_diff(diff_a, diff_b);
     if (export_cmd->parsed()) {
       std::vector<std::string> ports;

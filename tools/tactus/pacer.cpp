@@ -16,6 +16,11 @@ void on_sigint(int) {
 
 void install_interrupt_handler() {
   std::signal(SIGINT, on_sigint);
+  std::signal(SIGTERM, on_sigint);
+}
+
+bool interrupted() {
+  return g_interrupted != 0;
 }
 
 Pacer::Pacer(bool realtime, bool progress, Time start, Time end)

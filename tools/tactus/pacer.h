@@ -1,5 +1,6 @@
-// Run hooks of the command line: real-time pacing, progress lines and Ctrl-C. The only
-// place that reads the wall clock; it sleeps and counts, and never changes a result.
+// Run hooks of the command line: real-time pacing, progress lines and Ctrl-C. With hw/ (device
+// time stamps and timeouts) the only place that reads the wall clock; it sleeps and counts, and
+// never changes a result.
 #pragma once
 
 #include <chrono>
@@ -31,7 +32,9 @@ class Pacer final : public RunHooks {
   double max_lateness_s_ = 0;
 };
 
-// Installs a SIGINT handler that asks running pacers to stop at the next instant.
+// Installs a SIGINT/SIGTERM handler that asks running pacers (and `tactus emulate`) to stop.
 void install_interrupt_handler();
+// True once SIGINT or SIGTERM arrived.
+bool interrupted();
 
 }  // namespace tactus::cli
