@@ -96,6 +96,7 @@ class GloveCalibration {
   double sign(int sensor) const;
 
   double angle(int sensor, double raw) const;
+  // One raw count per sensor, record order.
   std::vector<double> angles(std::span<const uint8_t> raw) const;
   // The exact inverse of angle(): the (fractional) raw value that reads `angle_rad`.
   double raw(int sensor, double angle_rad) const;

@@ -72,7 +72,7 @@ TrackerSim::TrackerSim(Config& cfg)
 TrackerSample TrackerSim::measure(const Pose& truth, Time slot) {
   TrackerSample m;
   m.p_m = truth.p_m;
-  m.q = truth.q;
+  m.q = quat_normalised(truth.q);
   if (noise_m_ > 0)
     for (double& c : m.p_m) c += noise_m_ * rng_.normal();
   if (noise_rad_ > 0) {

@@ -12,7 +12,8 @@
 //
 // A new sample of the true pose (p, q):
 //   p_m       p + noise_m · N(0, 1) per axis
-//   q         q ⊗ exp(δ/2), δ = noise_rad · N(0, 1) per axis (a small rotation, receiver axes)
+//   q         q/|q| ⊗ exp(δ/2), δ = noise_rad · N(0, 1) per axis (a small rotation about the
+//             receiver's axes)
 //   euler_rad (azimuth, elevation, roll) of q with R = Rz(az)·Ry(el)·Rx(roll)
 //   error     'x' (out of the motion box) if |p| > range_m, else ' '; the sample is still
 //             delivered, as the device does

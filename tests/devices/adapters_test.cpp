@@ -1,0 +1,159 @@
+// The real adapters against the byte-level emulators over real pseudo-terminals, and the same
+// schedule with the simulated devices and with the replay of the adapter run's journal.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "devices/calibration.h"
+#include "devices/device_support.h"
+#include "devices/virtual_user.h"
+
+namespace tactus::test {
+namespace {
+
+using devices::JointAngles;
+
+// A virtual user who moves the hand and the wrist; the glove, the tracker and the CyberTouch
+// are chosen with `--impl`-style substitution of the three implementation names.
+std::string schedule(const std::string& glove, const std::string& tracker,
+                     const std::string& haptic, const std::string& journal_dir,
+                     const std::string& extra_glove = "") {
+  return R"(
+run: {duration: 1.5 s}
+instances:
+  - name: user
+    impl: user.scripted
+    rate: 100 Hz
+    params:
+      keyframes:
+        - {at: 0.1 s, posture: open}
+        - {at: 0.5 s, posture: power, wrist: {p_m: [0.30, 0.10, -0.20], rpy_rad: [0.1, 0.2, 0.3]}}
+        - {at: 0.8 s, posture: power}
+        - {at: 1.1 s, posture: pinch, wrist: {p_m: [0.40, -0.05, -0.10], rpy_rad: [0, -0.3, 1.0]}}
+  - name: glove
+    impl: )" + glove + R"(
+    rate: 100 Hz
+    params: {)" + extra_glove + R"(}
+    variants:
+      glove.sim: {noise_counts: 0, lag_s: 0}
+      glove.hw.cyberglove: {port: emulator}
+      glove.replay: {file: )" + journal_dir + R"(/glove.journal}
+  - name: tracker
+    impl: )" + tracker + R"(
+    rate: 60 Hz
+    variants:
+      tracker.sim: {noise_m: 0, noise_rad: 0}
+      tracker.hw.fastrak: {port: emulator}
+      tracker.replay: {file: )" + journal_dir + R"(/tracker.journal}
+  - name: touch
+    impl: )" + haptic + R"(
+    rate: 100 Hz
+    variants:
+      haptic.hw.cybertouch: {port: emulator}
+      haptic.replay: {file: )" + journal_dir + R"(/touch.journal}
+connections:
+  - user.hand_rad -> glove.hand_rad
+  - user.wrist -> tracker.pose1
+timeline:
+  - {at: 0.3 s, set: touch.amplitude, value: [0, 0.5, 0, 0, 0, 1]}
+  - {at: 1.0 s, set: touch.amplitude, value: [0, 0, 0, 0, 0, 0]}
+expect:
+  # The hand held still at a keyframe reads the same whichever glove measures it.
+  - {name: power, port: glove.angles_rad, field: "[4]", during: [0.55 s, 0.8 s], min: 0.89, max: 0.91}
+  - {name: pinch, port: glove.angles_rad, field: "[4]", during: [1.2 s, 1.45 s], min: 0.74, max: 0.76}
+  - {name: wrist x, port: tracker.station1, field: "p_m[0]", during: [1.2 s, 1.45 s], min: 0.395, max: 0.405}
+  - {name: palm on, port: touch.acknowledged, field: "[5]", during: [0.5 s, 0.95 s], min: 0.99, max: 1.0}
+  - {name: palm off, port: touch.acknowledged, field: "[5]", during: [1.2 s, 1.45 s], min: 0, max: 0.001}
+)";
+}
+
+// The test's own temporary directory (temp_path creates it).
+std::string journal_dir() { return std::filesystem::path(temp_path("x")).parent_path().string(); }
+
+void expect_all_pass(const RunResult& r, const std::string& what) {
+  ASSERT_EQ(r.expects.size(), 5u) << what;
+  for (const auto& e : r.expects) EXPECT_TRUE(e.passed) << what << ": " << e.name << ": " << e.detail;
+}
+
+TEST(Adapters, SameScheduleWithSimulatedDevicesAdaptersOverPtysAndReplay) {
+  const std::string dir = journal_dir();
+  System sim = make_system(schedule("glove.sim", "tracker.sim", "haptic.sim", dir));
+  expect_all_pass(run_system(sim), "simulated devices");
+
+  // The adapters against emulators the run starts, journaling what they delivered.
+  std::string hil = schedule("glove.hw.cyberglove", "tracker.hw.fastrak",
+                             "haptic.hw.cybertouch", dir);
+  for (const char* inst : {"glove", "tracker", "touch"}) {
+    const std::string key = "  - name: " + std::string(inst) + "\n";
+    hil.replace(hil.find(key), key.size(),
+                key + "    journal: " + dir + "/" + inst + ".journal\n");
+  }
+  RunResult adapters;
+  {
+    System sys = make_system(hil);
+    adapters = run_system(sys);
+  }
+  expect_all_pass(adapters, "adapters against emulators");
+
+  System replay = make_system(schedule("glove.replay", "tracker.replay", "haptic.replay", dir));
+  const RunResult replayed = run_system(replay);
+  expect_all_pass(replayed, "replay of the journals");
+  EXPECT_EQ(replayed.digest, adapters.digest) << "the replay reproduces the recorded run";
+}
+
+// Poll mode with `wait`: every activation delivers the record polled after the previous one,
+// so raw_counts[k] is exactly the calibration's counts of the hand fed at activation k-1.
+TEST(Adapters, GloveDeliversExactlyTheCountsOfTheHandFedToTheEmulator) {
+  const std::string trace = temp_path("glove.trace");
+  System sys = make_system(schedule("glove.hw.cyberglove", "tracker.null", "haptic.null",
+                                    journal_dir()));
+  run_system(sys, trace);
+  const TraceData d = read_trace(trace);
+  const Series& hand = d.ports.at("user.hand_rad");
+  const Series& raw = d.ports.at("glove.raw_counts");
+  const Series& angles = d.ports.at("glove.angles_rad");
+  const devices::GloveCalibration cal(18, devices::Hand::kRight);
+  ASSERT_EQ(hand.t.size(), 150u);
+  ASSERT_EQ(raw.t.size(), 150u);
+  for (size_t k = 1; k < raw.t.size(); ++k) {
+    const auto fed = hand.at<JointAngles>(k - 1);
+    const auto got = raw.at<std::vector<uint8_t>>(k);
+    ASSERT_EQ(got, cal.counts(fed)) << "activation " << k;
+    // And the angles are the fed ones to within half a count of each sensor's gain.
+    const auto a = angles.at<std::vector<double>>(k);
+    for (int i = 0; i < cal.sensors(); ++i) {
+      const double truth = fed[cal.sensor_joints()[i]];
+      const double half = 0.5 * cal.map(i).gain_rad_per_count + 1e-12;
+      if (got[i] > 1 && got[i] < 255) EXPECT_NEAR(a[i], truth, half) << "sensor " << i;
+    }
+  }
+}
+
+// Binary float records in centimetres: the delivered position is the fed one rounded to
+// float32 in cm (relative 2^-24), and the quaternion the fed one to float32.
+TEST(Adapters, TrackerDeliversThePoseFedToTheEmulatorToFloat32) {
+  const std::string trace = temp_path("tracker.trace");
+  System sys = make_system(schedule("glove.null", "tracker.hw.fastrak", "haptic.null",
+                                    journal_dir()));
+  run_system(sys, trace);
+  const TraceData d = read_trace(trace);
+  const Series& wrist = d.ports.at("user.wrist");
+  const Series& st = d.ports.at("tracker.station1");
+  ASSERT_EQ(st.t.size(), 90u);
+  for (size_t k = 1; k < st.t.size(); ++k) {
+    // The user runs at 100 Hz, the tracker at 60 Hz: find the user's value at t_{k-1}.
+    size_t j = 0;
+    while (j + 1 < wrist.t.size() && wrist.t[j + 1] <= st.t[k - 1]) ++j;
+    const auto fed = wrist.at<devices::Pose>(j);
+    const auto got = st.at<devices::TrackerSample>(k);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(got.p_m[a], fed.p_m[a], 1e-7) << "k " << k;
+    const double dot = got.q[0] * fed.q[0] + got.q[1] * fed.q[1] + got.q[2] * fed.q[2] +
+                       got.q[3] * fed.q[3];
+    EXPECT_NEAR(std::abs(dot), 1.0, 1e-6) << "k " << k;
+    EXPECT_EQ(got.error, ' ');
+  }
+}
+
+}  // namespace
+}  // namespace tactus::test
