@@ -72,7 +72,9 @@ void GloveAdapter::evaluate(Context&) {
     fresh = wait_for([&] { return link_->take(rec_) || link_->unplugged(); }, *link_,
                      fresh_.timeout_ns()) &&
             !link_->unplugged();
-  const bool zero = fresh_.check(fresh, rec_.rx_ns, link_->closed(), link_->closed_reason());
+  const bool zero =
+      fresh_.check(fresh, rec_.rx_ns, link_->closed(), link_->closed_reason(),
+                   link_->unplugged() ? "the glove is unplugged from its interface unit" : "");
   devices::Health& h = fresh_.health();
   h.corrupt = link_->corrupt();
   h.resyncs = link_->resyncs();

@@ -47,7 +47,8 @@ Policy read_policy(Config& cfg, Duration default_timeout) {
   return p;
 }
 
-bool Freshness::check(bool fresh, int64_t rx_ns, bool closed, const std::string& why_closed) {
+bool Freshness::check(bool fresh, int64_t rx_ns, bool closed, const std::string& why_closed,
+                      const std::string& refused) {
   const int64_t now = monotonic_ns();
   if (start_ns_ < 0) start_ns_ = now;
   if (fresh) {
@@ -63,13 +64,16 @@ bool Freshness::check(bool fresh, int64_t rx_ns, bool closed, const std::string&
                      "; reconnect the device and run again, or set on_disconnect: hold");
     return policy_.on_disconnect == Policy::kZero;
   }
-  if (!fresh && since > policy_.timeout.ns) {
+  if (!fresh && (since > policy_.timeout.ns || !refused.empty())) {
     ++health_.timeouts;
     health_.state = devices::Health::kStale;
     if (policy_.on_timeout == Policy::kStop)
-      throw RunError(device_ + ": no sample for " + format_duration(Duration{since}) +
-                     " (timeout " + format_duration(policy_.timeout) +
-                     "); check power, cable and baud rate, or set on_timeout: hold");
+      throw RunError(device_ + ": " +
+                     (refused.empty() ? "no sample for " + format_duration(Duration{since}) +
+                                            " (timeout " + format_duration(policy_.timeout) +
+                                            "); check power, cable and baud rate"
+                                      : refused) +
+                     ", or set on_timeout: hold");
     return policy_.on_timeout == Policy::kZero;
   }
   if (fresh) health_.state = devices::Health::kOk;

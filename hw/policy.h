@@ -42,9 +42,11 @@ class Freshness {
  public:
   Freshness(std::string device, Policy p) : device_(std::move(device)), policy_(p) {}
   // Called every activation: `fresh` is whether a new sample arrived, `rx_ns` (monotonic)
-  // when the delivered sample arrived, `closed` whether the line is gone. Returns whether the
-  // outputs should be zeroed; throws RunError when the policy says stop.
-  bool check(bool fresh, int64_t rx_ns, bool closed, const std::string& why_closed);
+  // when the delivered sample arrived, `closed` whether the line is gone, `refused` a reason
+  // the device itself gave for having no sample (it is stale at once), or "". Returns whether
+  // the outputs should be zeroed; throws RunError when the policy says stop.
+  bool check(bool fresh, int64_t rx_ns, bool closed, const std::string& why_closed,
+             const std::string& refused = "");
   devices::Health& health() { return health_; }
   int64_t timeout_ns() const { return policy_.timeout.ns; }
 
