@@ -45,6 +45,11 @@ if(TACTUS_TESTS)
   add_subdirectory(tests)
 endif()
 
+option(TACTUS_FUZZ "Build the libFuzzer targets of the record parsers (clang)" OFF)
+if(TACTUS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 option(TACTUS_BENCH "Build the benchmarks" ON)
 if(TACTUS_BENCH)
   find_package(benchmark REQUIRED)

@@ -38,6 +38,10 @@ target_link_libraries(tactus_device_tests PRIVATE tactus_test_support tactus_hw
                       tactus_device_models GTest::gtest_main)
 gtest_discover_tests(tactus_device_tests DISCOVERY_TIMEOUT 60)
 
+# Both record parsers under libFuzzer (clang) for a few seconds each.
+add_test(NAME fuzz_parsers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 5)
+
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

@@ -126,12 +126,12 @@ void register_contracts(Registry& reg) {
                   [inputs](Config& cfg) -> std::unique_ptr<Component> {
                     return std::make_unique<Replay>(cfg, inputs);
                   },
-                  c.name});
+                  c.name, ""});
     reg.add_impl({c.name + ".null", "no " + c.name + ": zero outputs, health 'absent'",
                   [&c](Config& cfg) -> std::unique_ptr<Component> {
                     return std::make_unique<NullDevice>(cfg, c);
                   },
-                  c.name});
+                  c.name, ""});
   }
 }
 

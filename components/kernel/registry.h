@@ -23,6 +23,9 @@ struct Implementation {
   std::string summary;  // one line for `tactus list`
   std::function<std::unique_ptr<Component>(Config&)> make;
   std::string contract;  // the device contract it fulfils ("glove", ...), "" for none
+  // Parameters (a YAML map) `tactus list` builds it with instead of the defaults, e.g.
+  // "{port: emulator}" so that listing a hardware adapter never opens a real device.
+  std::string list_params;
 };
 
 // Checks a built component against the named contract: "" if it fulfils it, else the problem.
@@ -31,10 +34,11 @@ using ContractCheck = std::function<std::string(const Component&, const std::str
 class Registry {
  public:
   template <class C>
-  void add(std::string name, std::string summary, std::string contract = "") {
+  void add(std::string name, std::string summary, std::string contract = "",
+           std::string list_params = "") {
     add_impl({std::move(name), std::move(summary),
               [](Config& cfg) -> std::unique_ptr<Component> { return std::make_unique<C>(cfg); },
-              std::move(contract)});
+              std::move(contract), std::move(list_params)});
   }
   void add_impl(Implementation impl);
   template <class T>

@@ -14,7 +14,7 @@ void register_components(Registry& reg, MeshLoader load_mesh) {
                 [load_mesh](Config& cfg) -> std::unique_ptr<Component> {
                   return std::make_unique<ContactSolver>(cfg, load_mesh);
                 },
-                ""});
+                "", ""});
 }
 
 }  // namespace tactus::physics

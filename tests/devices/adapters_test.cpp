@@ -125,7 +125,9 @@ TEST(Adapters, GloveDeliversExactlyTheCountsOfTheHandFedToTheEmulator) {
     for (int i = 0; i < cal.sensors(); ++i) {
       const double truth = fed[cal.sensor_joints()[i]];
       const double half = 0.5 * cal.map(i).gain_rad_per_count + 1e-12;
-      if (got[i] > 1 && got[i] < 255) EXPECT_NEAR(a[i], truth, half) << "sensor " << i;
+      if (got[i] > 1 && got[i] < 255) {
+        EXPECT_NEAR(a[i], truth, half) << "sensor " << i;
+      }
     }
   }
 }

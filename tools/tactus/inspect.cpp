@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "commands.h"
 
 namespace tactus::cli {
@@ -77,7 +79,16 @@ int list(const std::vector<std::string>& names) {
     if (!names.empty() && std::find(names.begin(), names.end(), impl->name) == names.end())
       continue;
     std::printf("%s — %s\n", impl->name.c_str(), impl->summary.c_str());
-    Config cfg(impl->name, 0, nullptr, SourceLoc{}, ".", reg);
+    if (!impl->contract.empty())
+      std::printf("  contract: %s (interchangeable with the other %s.* implementations)\n",
+                  impl->contract.c_str(), impl->contract.c_str());
+    YAML::Node shown;
+    if (!impl->list_params.empty()) {
+      shown = YAML::Load(impl->list_params);
+      std::printf("  (ports as built with %s)\n", impl->list_params.c_str());
+    }
+    Config cfg(impl->name, 0, impl->list_params.empty() ? nullptr : &shown, SourceLoc{}, ".",
+               reg);
     std::unique_ptr<Component> c;
     std::string why;
     try {
