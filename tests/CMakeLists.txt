@@ -45,6 +45,8 @@ add_test(NAME fuzz_parsers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuz
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_devices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/devices_cli_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 
 # No wall clock or global randomness in what the simulation runs.
 add_test(NAME determinism_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/determinism_lint.sh
@@ -55,7 +57,7 @@ add_test(NAME example_embed COMMAND tactus_embed ${PROJECT_SOURCE_DIR}/examples/
 add_test(NAME example_minimal COMMAND tactus run ${PROJECT_SOURCE_DIR}/examples/minimal.yaml --quiet)
 
 # Every runnable schedule is a regression test: its expectations must pass.
-foreach(schedule demo physics)
+foreach(schedule demo physics devices)
   add_test(NAME schedule_${schedule}
            COMMAND tactus run ${PROJECT_SOURCE_DIR}/schedules/${schedule}.yaml --quiet)
 endforeach()

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "kernel/bytes.h"
 #include "kernel/error.h"
@@ -19,6 +20,10 @@ int TraceHeader::find(std::string_view port_name) const {
 }
 
 TraceWriter::TraceWriter(const std::string& path, const TraceHeader& h) : path_(path) {
+  // A missing folder is created, so `--journal glove=recordings/today/glove.journal` works.
+  std::error_code ec;
+  const auto dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
   f_ = std::fopen(path.c_str(), "wb");
   if (!f_)
     throw SpecError(SourceLoc{path},

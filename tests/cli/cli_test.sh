@@ -4,24 +4,8 @@
 set -u
 bin="$1"
 src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
-}
-# run_tactus OUT_PREFIX ARGS...: runs the binary, keeps stdout, stderr and the exit code.
-run_tactus() {
-  local out="$1"; shift
-  "$bin" "$@" >"$out.out" 2>"$out.err"
-  echo $? >"$out.rc"
-}
-rc() { cat "$1.rc"; }
-has() { grep -q -- "$2" "$1"; }
-digest_of() { sed -n 's/^digest \([0-9a-f]\{16\}\)$/\1/p' "$1.out"; }
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "$0")/lib.sh"
 
 demo="$src/schedules/demo.yaml"
 
@@ -114,10 +98,12 @@ check "a failed expectation exits 1" test "$(rc "$tmp/f")" = 1
 run_tactus "$tmp/u" run "$demo" --until "20 s"
 check "--until past the end exits 2" test "$(rc "$tmp/u")" = 2
 check "--until message" has "$tmp/u.err" "is past the end of the run (10 s)"
-run_tactus "$tmp/w" run "$demo" --trace "$tmp/no/such/dir/x.trace"
+run_tactus "$tmp/w" run "$demo" --trace "$tmp/a.json/x.trace"
 check "unwritable trace exits 2" test "$(rc "$tmp/w")" = 2
 check "unwritable trace: nothing ran" test ! -s "$tmp/w.out"
-check "unwritable trace message" has "$tmp/w.err" "cannot create trace file: No such file or directory"
+check "unwritable trace message" has "$tmp/w.err" "cannot create trace file: Not a directory"
+run_tactus "$tmp/w2" run "$demo" --trace "$tmp/new/folder/x.trace" --quiet
+check "a trace's missing folders are created" test -s "$tmp/new/folder/x.trace"
 run_tactus "$tmp/m" validate "$tmp/missing.yaml"
 check "missing schedule exits 2" test "$(rc "$tmp/m")" = 2
 for f in "$src"/tests/data/bad/*.yaml; do
@@ -154,5 +140,4 @@ for sub in run validate graph list "trace diff" "trace export"; do
   check "$sub --help exits 0" test $? = 0
 done
 
-echo "$passed passed, $failed failed"
-[ "$failed" = 0 ]
+finish

@@ -170,7 +170,7 @@ int devices_calibrate(const CalibrateArgs& a) {
     const size_t n = static_cast<size_t>(link->info().sensors);
     std::vector<uint8_t> lo(n, 255), hi(n, 1);
     std::fprintf(stderr,
-                 "tactus devices calibrate: for %.0f s, open the hand flat, make a fist, "
+                 "tactus devices calibrate: for %g s, open the hand flat, make a fist, "
                  "spread the fingers, bend the wrist both ways\n",
                  a.seconds);
     const int64_t start = hw::monotonic_ns();
@@ -191,6 +191,23 @@ int devices_calibrate(const CalibrateArgs& a) {
     }
     if (link->closed()) throw hw::DeviceError(link->closed_reason());
     const devices::Hand hand = a.hand == "left" ? devices::Hand::kLeft : devices::Hand::kRight;
+    // A sensor that never moved keeps the default map: its joint range's counts by default.
+    const devices::GloveCalibration def(static_cast<int>(n), hand);
+    std::string kept;
+    for (size_t i = 0; i < n; ++i) {
+      if (lo[i] != hi[i]) continue;
+      const int s = static_cast<int>(i), joint = def.sensor_joints()[i];
+      const devices::JointRange range = devices::joint_range(joint);
+      const double sign = def.sign(s);
+      lo[i] = def.counts(s, sign * range.min_rad);
+      hi[i] = def.counts(s, sign * range.max_rad);
+      if (lo[i] > hi[i]) std::swap(lo[i], hi[i]);
+      kept += std::string(kept.empty() ? "" : ", ") +
+              std::string(devices::kGloveJointNames[static_cast<size_t>(joint)]);
+    }
+    if (!kept.empty())
+      std::fprintf(stderr, "tactus devices calibrate: these sensors did not move and keep the "
+                           "default calibration: %s\n", kept.c_str());
     devices::GloveCalibration::from_range(hand, lo, hi).save(a.output);
     std::fprintf(stderr, "tactus devices calibrate: wrote %s\n", a.output.c_str());
   } catch (const hw::DeviceError& e) {
