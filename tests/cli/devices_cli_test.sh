@@ -39,8 +39,9 @@ sed 's/glove.hw.cyberglove: {port: emulator}/glove.hw.cyberglove: {port: emulato
 run_tactus "$tmp/dc" run "$tmp/unplugged.yaml" "${hw[@]}" --trace "$tmp/dc.trace" \
   --journal glove="$tmp/dc.journal" --no-progress
 check "a disconnect exits 3" test "$(rc "$tmp/dc")" = 3
+# The glove and the CyberTouch share the line: whichever notices first reports it.
 check "a disconnect names the device and the fix" \
-  has "$tmp/dc.err" "glove 'glove': the line /dev/pts/[0-9]* hung up .*or set on_disconnect: hold"
+  has "$tmp/dc.err" "'\(glove\|touch\)': the line /dev/pts/[0-9]* hung up .*or set on_disconnect: hold"
 run_tactus "$tmp/dcx" trace export "$tmp/dc.trace" --csv --ports glove.sample_time_ns
 check "the trace up to the disconnect is readable" test "$(wc -l <"$tmp/dcx.out")" -ge 90
 run_tactus "$tmp/dcj" trace export "$tmp/dc.journal" --csv
