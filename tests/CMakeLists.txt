@@ -33,7 +33,7 @@ add_executable(tactus_device_tests
   devices/fastrak_protocol_test.cpp devices/fastrak_emulator_test.cpp
   devices/virtual_user_test.cpp devices/sensor_models_test.cpp devices/vibration_motor_test.cpp
   devices/calibration_test.cpp devices/device_support.cpp devices/adapters_test.cpp
-  devices/faults_test.cpp)
+  devices/faults_test.cpp devices/contracts_test.cpp)
 target_link_libraries(tactus_device_tests PRIVATE tactus_test_support tactus_hw
                       tactus_device_models GTest::gtest_main)
 gtest_discover_tests(tactus_device_tests DISCOVERY_TIMEOUT 60)

@@ -49,6 +49,15 @@ const BadCase kCases[] = {
     {"instance_unknown_key.yaml",
      "@:8:5: unknown key 'rat' in an instance; expected one of: name, impl, rate, offset, "
      "params, variants, defaults, journal"},
+    {"variants_unknown_impl.yaml",
+     "@:10:7: instance 'glove': variants: unknown implementation 'glove.hw.cyberglov'; did "
+     "you mean 'glove.hw.cyberglove'? (`tactus list` shows all)"},
+    {"variants_not_map.yaml",
+     "@:10:28: instance 'glove': variants: glove.hw.cyberglove: expected a map of parameters, "
+     "got a list"},
+    {"variant_param_unknown.yaml",
+     "@:10:19: instance 'glove': unknown parameter 'noise' for 'glove.sim'; expected one of: "
+     "sensors, calibration, hand, lag_s, noise_counts, wrist_switch"},
     {"params_list.yaml", "@:9:13: instance 'src': params: expected a map, got a list"},
     {"rate_bad_unit.yaml",
      "@:8:11: instance 'src': rate: expected a rate such as '90 Hz', '1000/3 Hz' or '2 "
