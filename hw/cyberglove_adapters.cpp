@@ -37,19 +37,10 @@ GloveAdapter::GloveAdapter(Config& cfg)
   const bool stamps = cfg.flag("timestamps", false, "ask for the unit's time stamp (D 1)");
   const Duration period =
       cfg.duration("period", Duration::millis(10), "stream mode: the unit's sample period");
-  const std::string file = cfg.path("calibration", "", "calibration file (docs/devices.md)");
-  const std::string hand = cfg.text("hand", "right", "right or left, without a calibration file");
-  if (hand != "right" && hand != "left") cfg.fail("hand", "expected right or left");
   link_ = open_link(cfg, line, reboot);
   const int sensors = link_->info().sensors;
   cal_ = std::make_unique<devices::GloveCalibration>(
-      file.empty() ? devices::GloveCalibration(
-                         sensors, hand == "left" ? devices::Hand::kLeft : devices::Hand::kRight)
-                   : devices::GloveCalibration::load(file));
-  if (cal_->sensors() != sensors)
-    cfg.fail("calibration", file + " is for " + std::to_string(cal_->sensors()) +
-                                " sensors but the glove on " + line.port + " has " +
-                                std::to_string(sensors));
+      devices::calibration_param(cfg, sensors, "the glove on " + line.port));
   try {
     link_->configure(stamps, stream_, period.ns);
   } catch (const DeviceError& e) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "kernel/suggest.h"
 #include "kernel/value.h"
 #include "kernel/yaml_util.h"
 
@@ -35,21 +36,6 @@ std::vector<int> joints_for(int sensors) {
   std::vector<int> all(kHandJoints);
   for (int j = 0; j < kHandJoints; ++j) all[j] = j;
   return all;
-}
-
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 // The map through two (raw, angle) points.
@@ -106,13 +92,8 @@ int joint_index(std::string_view name) {
 }
 
 std::string joint_hint(std::string_view unknown) {
-  std::string_view best;
-  size_t best_d = 4;
-  for (const auto name : kGloveJointNames) {
-    const size_t d = edit_distance(unknown, name);
-    if (d < best_d) best_d = d, best = name;
-  }
-  if (!best.empty()) return "did you mean '" + std::string(best) + "'?";
+  const std::string best = closest_name(unknown, kGloveJointNames);
+  if (!best.empty()) return "did you mean '" + best + "'?";
   std::string list;
   for (const auto name : kGloveJointNames) list += (list.empty() ? "" : ", ") + std::string(name);
   return "known joints: " + list;
@@ -279,6 +260,20 @@ uint8_t quantise_counts(double raw) {
   if (!(raw > 1.0)) return 1;  // also NaN
   if (raw >= 255.0) return 255;
   return static_cast<uint8_t>(std::lround(raw));
+}
+
+GloveCalibration calibration_param(Config& cfg, int sensors, const std::string& glove) {
+  const std::string file = cfg.path(
+      "calibration", "", "calibration file (format: docs/devices.md); \"\": the default");
+  const std::string hand = cfg.text("hand", "right", "right or left; used without a calibration");
+  if (hand != "right" && hand != "left")
+    cfg.fail("hand", "expected right or left, got '" + hand + "'");
+  if (file.empty()) return GloveCalibration(sensors, hand == "left" ? Hand::kLeft : Hand::kRight);
+  GloveCalibration cal = GloveCalibration::load(file);
+  if (cal.sensors() != sensors)
+    cfg.fail("calibration", file + " is for " + std::to_string(cal.sensors()) + " sensors but " +
+                                glove + " has " + std::to_string(sensors));
+  return cal;
 }
 
 }  // namespace tactus::devices

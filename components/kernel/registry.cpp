@@ -2,26 +2,9 @@
 
 #include <algorithm>
 
+#include "kernel/suggest.h"
+
 namespace tactus {
-namespace {
-
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-}  // namespace
-
 void Registry::add_impl(Implementation impl) {
   const std::string name = impl.name;
   if (!impls_.emplace(name, std::move(impl)).second)
@@ -52,12 +35,9 @@ std::vector<const Implementation*> Registry::all() const {
 }
 
 std::string Registry::suggest(std::string_view unknown) const {
-  std::string best;
-  size_t best_d = 4;  // only suggest close names
-  for (const auto& [name, impl] : impls_) {
-    const size_t d = edit_distance(unknown, name);
-    if (d < best_d) best_d = d, best = name;
-  }
+  std::vector<std::string_view> names;
+  for (const auto& [name, impl] : impls_) names.push_back(name);
+  const std::string best = closest_name(unknown, names);
   if (!best.empty()) return "did you mean '" + best + "'? (`tactus list` shows all)";
   return "`tactus list` shows the known implementations";
 }

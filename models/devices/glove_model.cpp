@@ -13,18 +13,7 @@ GloveCalibration calibration_of(Config& cfg) {
       cfg.integer("sensors", 18, "", "sensor count: 18 (CyberTouch, no DIP sensors) or 22");
   if (sensors != 18 && sensors != 22)
     cfg.fail("sensors", "expected 18 or 22, got " + std::to_string(sensors));
-  const std::string file = cfg.path(
-      "calibration", "", "calibration file (format: devices/calibration.h); \"\": the default");
-  const std::string hand = cfg.text("hand", "right", "right or left; used without a calibration");
-  if (hand != "right" && hand != "left")
-    cfg.fail("hand", "expected right or left, got '" + hand + "'");
-  if (file.empty())
-    return GloveCalibration(static_cast<int>(sensors), hand == "left" ? Hand::kLeft : Hand::kRight);
-  GloveCalibration cal = GloveCalibration::load(file);
-  if (cal.sensors() != sensors)
-    cfg.fail("sensors", "is " + std::to_string(sensors) + " but " + file + " calibrates a " +
-                            std::to_string(cal.sensors()) + "-sensor glove; make them agree");
-  return cal;
+  return calibration_param(cfg, static_cast<int>(sensors), "the simulated glove (`sensors`)");
 }
 
 }  // namespace

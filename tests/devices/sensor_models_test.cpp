@@ -317,22 +317,9 @@ connections: [user.hand_rad -> g.hand_rad, user.wrist -> t.pose1]
 )";
   System whole_sys = test::make_system(yaml);
   const auto whole = test::run_system(whole_sys);
-  const std::string ck = test::temp_path("half.ckpt");
-  {
-    System sys = test::make_system(yaml);
-    Executor ex(sys, {"", "test", nullptr});
-    ex.initialize();
-    ex.run_until(Time{1'000'000'000});
-    ex.save_checkpoint(ck);
-  }
-  System sys = test::make_system(yaml);
-  Executor ex(sys, {"", "test", nullptr});
-  ex.initialize();
-  ex.load_checkpoint(ck);
-  ex.run_until(Time{2'000'000'000});
-  EXPECT_EQ(ex.digest(), whole.digest);
-  for (size_t i = 0; i < sys.instances.size(); ++i)
-    EXPECT_EQ(ex.instance_digest(static_cast<int>(i)), whole.instance_digests[i]) << i;
+  const auto resumed = test::resumed_run(yaml, Time{1'000'000'000});
+  EXPECT_EQ(resumed.digest, whole.digest);
+  EXPECT_EQ(resumed.instance_digests, whole.instance_digests);
 }
 
 }  // namespace

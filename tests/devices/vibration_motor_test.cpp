@@ -153,20 +153,8 @@ TEST(HapticSim, IsDeterministicAndResumesFromACheckpoint) {
   const auto whole = test::run_system(a);
   EXPECT_EQ(whole.digest, test::run_system(b).digest);
   for (const int64_t half_ms : {300, 450, 637}) {
-    const std::string ck = test::temp_path("half.ckpt");
-    {
-      System sys = test::make_system(yaml);
-      Executor ex(sys, {"", "test", nullptr});
-      ex.initialize();
-      ex.run_until(Time{half_ms * 1'000'000});
-      ex.save_checkpoint(ck);
-    }
-    System sys = test::make_system(yaml);
-    Executor ex(sys, {"", "test", nullptr});
-    ex.initialize();
-    ex.load_checkpoint(ck);
-    ex.run_until(Time{1'000'000'000});
-    EXPECT_EQ(ex.digest(), whole.digest) << half_ms;
+    EXPECT_EQ(test::resumed_run(yaml, Time{half_ms * 1'000'000}).digest, whole.digest)
+        << half_ms;
   }
 }
 

@@ -110,26 +110,12 @@ TEST(Determinism, ReplayRefusesAJournalThatDoesNotMatchTheInstants) {
 
 TEST(Determinism, CheckpointAtHalfTimeThenRestoreGivesTheSameFinalDigest) {
   const auto whole = run(demo_schedule());
-  const std::string ck = test::temp_path("half.ckpt");
-  {
-    System sys = elaborate(demo_schedule(), test::test_registry());
-    Executor ex(sys, {"", "test", nullptr});
-    ex.initialize();
-    ex.run_until(Time{5'000'000'000});
-    ex.save_checkpoint(ck);
-  }
-  System sys = elaborate(demo_schedule(), test::test_registry());
-  Executor ex(sys, {"", "test", nullptr});
-  ex.initialize();
-  ex.load_checkpoint(ck);
-  EXPECT_EQ(ex.reached().ns, 5'000'000'000);
-  ex.run_until(Time{10'000'000'000});
-  EXPECT_EQ(ex.digest(), whole.digest);
-  EXPECT_EQ(ex.instants(), whole.instants);
-  for (size_t i = 0; i < sys.instances.size(); ++i)
-    EXPECT_EQ(ex.instance_digest(static_cast<int>(i)), whole.instance_digests[i])
-        << sys.instances[i].name;
-  const auto expects = ex.expectations();
+  const auto resumed = test::resumed_run(
+      [] { return elaborate(demo_schedule(), test::test_registry()); }, Time{5'000'000'000});
+  EXPECT_EQ(resumed.digest, whole.digest);
+  EXPECT_EQ(resumed.instants, whole.instants);
+  EXPECT_EQ(resumed.instance_digests, whole.instance_digests);
+  const auto& expects = resumed.expects;
   ASSERT_EQ(expects.size(), whole.expects.size());
   for (size_t i = 0; i < expects.size(); ++i) EXPECT_EQ(expects[i].detail, whole.expects[i].detail);
 }
@@ -139,25 +125,12 @@ TEST(Determinism, CheckpointRestoresAReplayMidJournal) {
   Schedule rec = demo_schedule();
   instance(rec, "noise").journal = j;
   const auto recorded = run(rec);
-  const std::string ck = test::temp_path("replay.ckpt");
-  auto replay_system = [&] {
+  const auto replay_system = [&] {
     Schedule rep = demo_schedule();
     make_replay(rep, "noise", j);
     return elaborate(std::move(rep), test::test_registry());
   };
-  {
-    System sys = replay_system();
-    Executor ex(sys, {"", "test", nullptr});
-    ex.initialize();
-    ex.run_until(Time{3'333'333'333});
-    ex.save_checkpoint(ck);
-  }
-  System sys = replay_system();
-  Executor ex(sys, {"", "test", nullptr});
-  ex.initialize();
-  ex.load_checkpoint(ck);
-  ex.run_until(Time{10'000'000'000});
-  EXPECT_EQ(ex.digest(), recorded.digest);
+  EXPECT_EQ(test::resumed_run(replay_system, Time{3'333'333'333}).digest, recorded.digest);
 }
 
 TEST(Determinism, ACheckpointFromAnotherScheduleIsRefused) {

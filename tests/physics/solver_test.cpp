@@ -147,20 +147,7 @@ springs:
       scene_file + "}}\n";
   System whole = test::make_system(yaml);
   const auto full = test::run_system(whole);
-  const std::string ck = test::temp_path("half.ckpt");
-  {
-    System sys = test::make_system(yaml);
-    Executor ex(sys, {"", "test", nullptr});
-    ex.initialize();
-    ex.run_until(Time{1'000'000'000});
-    ex.save_checkpoint(ck);
-  }
-  System sys = test::make_system(yaml);
-  Executor ex(sys, {"", "test", nullptr});
-  ex.initialize();
-  ex.load_checkpoint(ck);
-  ex.run_until(Time{2'000'000'000});
-  EXPECT_EQ(ex.digest(), full.digest);
+  EXPECT_EQ(test::resumed_run(yaml, Time{1'000'000'000}).digest, full.digest);
 }
 
 TEST(Bunny, TheTriangleMeshDroppedOnTheGroundComesToRestWithoutTunnellingOrExploding) {

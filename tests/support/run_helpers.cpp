@@ -32,6 +32,18 @@ std::string spec_error(const std::string& yaml, const std::string& name) {
   return "";
 }
 
+namespace {
+RunResult result_of(Executor& ex, const System& sys) {
+  RunResult r;
+  r.digest = ex.digest();
+  r.instants = ex.instants();
+  for (size_t i = 0; i < sys.instances.size(); ++i)
+    r.instance_digests.push_back(ex.instance_digest(static_cast<int>(i)));
+  r.events = ex.events();
+  return r;
+}
+}  // namespace
+
 RunResult run_system(System& sys, const std::string& trace_file, std::optional<Time> until) {
   ExecOptions opts;
   opts.trace_file = trace_file;
@@ -41,14 +53,32 @@ RunResult run_system(System& sys, const std::string& trace_file, std::optional<T
   const Time end{sys.schedule.duration.ns};
   ex.run_until(until.value_or(end));
   ex.close_files();
-  RunResult r;
-  r.digest = ex.digest();
-  r.instants = ex.instants();
-  for (size_t i = 0; i < sys.instances.size(); ++i)
-    r.instance_digests.push_back(ex.instance_digest(static_cast<int>(i)));
-  r.events = ex.events();
+  RunResult r = result_of(ex, sys);
   if (!until || *until == end) r.expects = ex.expectations();
   return r;
+}
+
+RunResult resumed_run(const std::function<System()>& make, Time split) {
+  const std::string ck = temp_path("resume.ckpt");
+  {
+    System sys = make();
+    Executor ex(sys, {"", "test", nullptr});
+    ex.initialize();
+    ex.run_until(split);
+    ex.save_checkpoint(ck);
+  }
+  System sys = make();
+  Executor ex(sys, {"", "test", nullptr});
+  ex.initialize();
+  ex.load_checkpoint(ck);
+  ex.run_until(Time{sys.schedule.duration.ns});
+  RunResult r = result_of(ex, sys);
+  r.expects = ex.expectations();
+  return r;
+}
+
+RunResult resumed_run(const std::string& yaml, Time split) {
+  return resumed_run([&] { return make_system(yaml); }, split);
 }
 
 std::string temp_path(const std::string& name) {

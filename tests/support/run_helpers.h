@@ -1,6 +1,7 @@
 // Building and running systems from YAML text in tests.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,11 @@ struct RunResult {
 // Runs a system to `until` (default: its duration). Trace and journals as the schedule says.
 RunResult run_system(System& sys, const std::string& trace_file = "",
                      std::optional<Time> until = {});
+
+// Runs a system from `make()` to `split` and saves a checkpoint, then restores it in a second
+// system from `make()` and runs that to the end; returns the resumed run's result.
+RunResult resumed_run(const std::function<System()>& make, Time split);
+RunResult resumed_run(const std::string& yaml, Time split);
 
 // A fresh path under the test's temporary directory.
 std::string temp_path(const std::string& name);
