@@ -69,7 +69,7 @@ class TouchAdapter final : public Component {
   Output<devices::Health> health_;
   std::shared_ptr<CyberGloveLink> link_;
   Freshness fresh_;
-  std::optional<std::array<uint8_t, 6>> sent_;  // the last amplitudes sent
+  std::optional<std::array<uint8_t, 6>> sent_;                      // the last amplitudes sent
   std::deque<std::pair<std::array<uint8_t, 6>, int64_t>> unacked_;  // sent, at (monotonic)
   uint64_t acks_seen_ = 0;
 };

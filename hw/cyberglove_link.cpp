@@ -79,8 +79,8 @@ cg::Frame CyberGloveLink::transact(const std::vector<uint8_t>& cmd, char query,
     if (!frames.empty()) return frames.front();
     const int64_t left = deadline - monotonic_ns();
     if (left <= 0 || !read_some(pending_, left))
-      throw DeviceError("CyberGlove on " + port() + ": no reply to " + show(cmd) +
-                        " within " + format_duration(Duration{timeout_ns}) +
+      throw DeviceError("CyberGlove on " + port() + ": no reply to " + show(cmd) + " within " +
+                        format_duration(Duration{timeout_ns}) +
                         "; check that the interface unit is on, the cable and the baud rate");
   }
 }
@@ -149,7 +149,9 @@ void CyberGloveLink::poll() {
   if (!streaming_) write(std::vector<uint8_t>{'G'});
 }
 
-void CyberGloveLink::set_actuators(const std::array<uint8_t, 6>& a) { write(cg::actuators_all(a)); }
+void CyberGloveLink::set_actuators(const std::array<uint8_t, 6>& a) {
+  write(cg::actuators_all(a));
+}
 
 void CyberGloveLink::feed(const std::vector<uint8_t>& counts) {
   if (emulated()) fed_.publish({counts, false});

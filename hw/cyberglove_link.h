@@ -55,10 +55,10 @@ class CyberGloveLink final : public LineLink {
   void configure(bool timestamp, bool stream, int64_t period_ns);
 
   // Kernel thread, from start() on.
-  void poll();                                       // asks for one record ('G')
+  void poll();                                          // asks for one record ('G')
   void set_actuators(const std::array<uint8_t, 6>& a);  // 'A' 0xFF a0..a5
   bool take(GloveRecord& r) { return latest_.take(r); }
-  uint64_t acks() const { return acks_.load(); }     // 'A' acknowledgements received
+  uint64_t acks() const { return acks_.load(); }  // 'A' acknowledgements received
   uint64_t corrupt() const { return corrupt_.load(); }
   uint64_t resyncs() const { return resyncs_.load(); }
   bool unplugged() const { return unplugged_.load(); }  // the unit answered 'e' 'g'

@@ -19,11 +19,13 @@ EmulatorSpec parse_emulator_spec(std::string_view spec) {
     const std::string word = s.substr(i, end - i);
     i = end;
     const auto eq = word.find('=');
-    const std::string key = word.substr(0, eq), value = eq == std::string::npos ? "" : word.substr(eq + 1);
+    const std::string key = word.substr(0, eq),
+                      value = eq == std::string::npos ? "" : word.substr(eq + 1);
     const auto bad = [&](const std::string& what) {
-      return std::invalid_argument("fault '" + word + "': " + what +
-                                   "; the settings are sensors=N stations=N corrupt=P drop=P latency=D silent_at=T "
-                                   "unplug_at=T disconnect_at=T seed=N");
+      return std::invalid_argument(
+          "fault '" + word + "': " + what +
+          "; the settings are sensors=N stations=N corrupt=P drop=P latency=D silent_at=T "
+          "unplug_at=T disconnect_at=T seed=N");
     };
     if (value.empty()) throw bad("expected key=value");
     try {

@@ -2,7 +2,9 @@
 
 namespace tactus::hw {
 
-LineLink::~LineLink() { stop(); }
+LineLink::~LineLink() {
+  stop();
+}
 
 void LineLink::host(ByteDevice dev, const EmulatorSpec& spec) {
   host_ = std::make_unique<EmulatorHost>(std::move(dev), spec, true);

@@ -23,8 +23,8 @@ LineParams read_line(Config& cfg, int default_baud) {
                     "on a pseudo-terminal");
   if (p.port.empty()) cfg.fail("port", "expected a serial device path or 'emulator'");
   p.baud = static_cast<int>(cfg.integer("baud", default_baud, "Bd", "line speed"));
-  const std::string spec = cfg.text(
-      "emulator", "", "the emulator the run starts and its faults, e.g. 'corrupt=0.01'");
+  const std::string spec =
+      cfg.text("emulator", "", "the emulator the run starts and its faults, e.g. 'corrupt=0.01'");
   try {
     p.emulator = parse_emulator_spec(spec);
   } catch (const std::invalid_argument& e) {

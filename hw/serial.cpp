@@ -35,16 +35,26 @@ namespace {
 
 speed_t speed_of(int baud) {
   switch (baud) {
-    case 1200: return B1200;
-    case 2400: return B2400;
-    case 4800: return B4800;
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 230400: return B230400;
-    default: return 0;
+    case 1200:
+      return B1200;
+    case 2400:
+      return B2400;
+    case 4800:
+      return B4800;
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
+    default:
+      return 0;
   }
 }
 
@@ -141,7 +151,9 @@ ReadResult SerialPort::read(std::string& out, int64_t timeout_ns, size_t max) {
   return read_fd(fd_.get(), out, timeout_ns, max);
 }
 
-void SerialPort::flush_input() { tcflush(fd_.get(), TCIFLUSH); }
+void SerialPort::flush_input() {
+  tcflush(fd_.get(), TCIFLUSH);
+}
 
 Pty::Pty() {
   const int m = posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);

@@ -263,8 +263,8 @@ uint8_t quantise_counts(double raw) {
 }
 
 GloveCalibration calibration_param(Config& cfg, int sensors, const std::string& glove) {
-  const std::string file = cfg.path(
-      "calibration", "", "calibration file (format: docs/devices.md); \"\": the default");
+  const std::string file =
+      cfg.path("calibration", "", "calibration file (format: docs/devices.md); \"\": the default");
   const std::string hand = cfg.text("hand", "right", "right or left; used without a calibration");
   if (hand != "right" && hand != "left")
     cfg.fail("hand", "expected right or left, got '" + hand + "'");

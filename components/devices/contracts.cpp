@@ -29,8 +29,7 @@ std::vector<Contract> make_contracts() {
         out("angles_rad", "rad", "", "calibrated sensor angles in record order",
             type_of<std::vector<double>>()),
         out("status", "", "", "glove connected, wrist switch, light", type_of<GloveStatus>()),
-        out("sample_time_ns", "ns", "", "when the delivered sample was taken",
-            type_of<int64_t>()),
+        out("sample_time_ns", "ns", "", "when the delivered sample was taken", type_of<int64_t>()),
         health}},
       {"tracker",
        "a 6-DOF motion tracker (FASTRAK); stations 2..4 add pose2/station2 and so on",
@@ -40,15 +39,14 @@ std::vector<Contract> make_contracts() {
       {"haptic",
        "vibrotactile actuators (CyberTouch): thumb, index, middle, ring, little, palm",
        {in("amplitude", "1", "", "commanded amplitude 0..1 per actuator", type_of<Amplitudes>()),
-        out("acknowledged", "1", "", "the amplitudes the device confirmed",
-            type_of<Amplitudes>()),
+        out("acknowledged", "1", "", "the amplitudes the device confirmed", type_of<Amplitudes>()),
         health}},
   };
 }
 
 std::string describe(const ContractPort& p) {
-  std::string s = std::string(p.input ? "input" : "output") + " '" + p.spec.name + "' (" +
-                  p.type->name;
+  std::string s =
+      std::string(p.input ? "input" : "output") + " '" + p.spec.name + "' (" + p.type->name;
   if (!p.spec.unit.empty()) s += ", unit " + p.spec.unit;
   if (!p.spec.frame.empty()) s += ", frame " + p.spec.frame;
   return s + ")";

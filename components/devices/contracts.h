@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "kernel/component.h"
 #include "devices/types.h"
+#include "kernel/component.h"
 
 namespace tactus {
 class Registry;

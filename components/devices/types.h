@@ -14,10 +14,10 @@ namespace tactus::devices {
 // The hand's 22 glove-measured joints, in the 22-sensor CyberGlove's record order.
 inline constexpr int kHandJoints = 22;
 inline constexpr std::array<std::string_view, kHandJoints> kGloveJointNames = {
-    "thumb_roll",   "thumb_mcp",  "thumb_ip",   "thumb_abd",    "index_mcp",  "index_pip",
-    "index_dip",    "middle_mcp", "middle_pip", "middle_dip",   "middle_abd", "ring_mcp",
-    "ring_pip",     "ring_dip",   "ring_abd",   "little_mcp",   "little_pip", "little_dip",
-    "little_abd",   "palm_arch",  "wrist_pitch", "wrist_yaw"};
+    "thumb_roll", "thumb_mcp",  "thumb_ip",    "thumb_abd",  "index_mcp",  "index_pip",
+    "index_dip",  "middle_mcp", "middle_pip",  "middle_dip", "middle_abd", "ring_mcp",
+    "ring_pip",   "ring_dip",   "ring_abd",    "little_mcp", "little_pip", "little_dip",
+    "little_abd", "palm_arch",  "wrist_pitch", "wrist_yaw"};
 // Which of the 22 joints an 18-sensor glove measures, in its record order (no DIP sensors).
 inline constexpr std::array<int, 18> kGlove18Sensors = {0,  1,  2,  3,  4,  5,  7,  8,  10,
                                                         11, 12, 14, 15, 16, 18, 19, 20, 21};
@@ -42,12 +42,12 @@ struct Pose {
 struct Health {
   static constexpr std::string_view type_name = "devices.Health";
   enum State : int32_t { kOk = 0, kStale = 1, kFault = 2, kAbsent = 3 };
-  int32_t state = kOk;      // kStale: no fresh sample within the timeout (policy holds/zeroes)
-  int64_t age_ns = 0;       // time since the delivered sample was taken
-  uint64_t samples = 0;     // samples delivered so far
-  uint64_t corrupt = 0;     // records rejected by the parser (never delivered)
-  uint64_t resyncs = 0;     // bytes skipped to find the next record header
-  uint64_t timeouts = 0;    // activations that found no fresh sample within the timeout
+  int32_t state = kOk;    // kStale: no fresh sample within the timeout (policy holds/zeroes)
+  int64_t age_ns = 0;     // time since the delivered sample was taken
+  uint64_t samples = 0;   // samples delivered so far
+  uint64_t corrupt = 0;   // records rejected by the parser (never delivered)
+  uint64_t resyncs = 0;   // bytes skipped to find the next record header
+  uint64_t timeouts = 0;  // activations that found no fresh sample within the timeout
   template <class V>
   void visit(V& v) {
     v("state", state);
@@ -77,10 +77,10 @@ struct GloveStatus {
 struct TrackerSample {
   static constexpr std::string_view type_name = "devices.TrackerSample";
   std::array<double, 3> p_m{};
-  std::array<double, 4> q{1, 0, 0, 0};   // (w, x, y, z)
-  std::array<double, 3> euler_rad{};     // azimuth (z), elevation (y), roll (x): R = Rz Ry Rx
-  uint8_t error = ' ';                   // the device's error letter; ' ' is no error
-  int64_t sample_time_ns = 0;            // when the sample was taken (run time)
+  std::array<double, 4> q{1, 0, 0, 0};  // (w, x, y, z)
+  std::array<double, 3> euler_rad{};    // azimuth (z), elevation (y), roll (x): R = Rz Ry Rx
+  uint8_t error = ' ';                  // the device's error letter; ' ' is no error
+  int64_t sample_time_ns = 0;           // when the sample was taken (run time)
   template <class V>
   void visit(V& v) {
     v("p_m", p_m);
@@ -91,7 +91,7 @@ struct TrackerSample {
   }
 };
 
-using JointAngles = std::array<double, kHandJoints>;     // rad, in kGloveJointNames order
-using Amplitudes = std::array<double, kActuators>;       // 0..1, in kActuatorNames order
+using JointAngles = std::array<double, kHandJoints>;  // rad, in kGloveJointNames order
+using Amplitudes = std::array<double, kActuators>;    // 0..1, in kActuatorNames order
 
 }  // namespace tactus::devices

@@ -91,8 +91,8 @@ class Elaborator {
       const std::string impl = it->first.Scalar();
       if (!reg_.find(impl))
         throw SpecError(loc_of(f_, it->first), "instance '" + spec.name +
-                                                   "': variants: unknown implementation '" +
-                                                   impl + "'; " + reg_.suggest(impl));
+                                                   "': variants: unknown implementation '" + impl +
+                                                   "'; " + reg_.suggest(impl));
       if (impl == spec.impl) chosen.reset(it->second);
     }
     if (!chosen.IsMap()) return spec.params;
@@ -127,8 +127,8 @@ class Elaborator {
       const std::string problem = reg_.contract_check()(c, impl->contract);
       if (!problem.empty())
         throw SpecError(spec.impl_loc, "instance '" + spec.name + "': implementation '" +
-                                           spec.impl + "' does not fulfil the '" +
-                                           impl->contract + "' contract: " + problem);
+                                           spec.impl + "' does not fulfil the '" + impl->contract +
+                                           "' contract: " + problem);
     }
     if (spec.rate) {
       in.rate = *spec.rate;

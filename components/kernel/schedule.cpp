@@ -157,8 +157,10 @@ class Parser {
     }
     if (const auto v = n["variants"]) {
       if (!v.IsMap())
-        fail(v, "instance '" + i.name + "': variants: expected a map of implementation: params, "
-                "got " + yaml_kind(v));
+        fail(v, "instance '" + i.name +
+                    "': variants: expected a map of implementation: params, "
+                    "got " +
+                    yaml_kind(v));
       for (auto it = v.begin(); it != v.end(); ++it)
         if (!it->second.IsMap() && !it->second.IsNull())
           fail(it->second, "instance '" + i.name + "': variants: " + it->first.Scalar() +

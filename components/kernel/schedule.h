@@ -27,7 +27,7 @@ struct PortRef {
 struct InstanceSpec {
   std::string name, impl;
   std::optional<Rate> rate;
-  YAML::Node params;                                         // map or null
+  YAML::Node params;  // map or null
   // Per-implementation parameters: impl name -> map, merged over `params` for the chosen
   // impl, so one file serves the simulated device, the hardware and the replay.
   YAML::Node variants;                                       // map or null

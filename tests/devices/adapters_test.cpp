@@ -32,26 +32,33 @@ instances:
         - {at: 0.8 s, posture: power}
         - {at: 1.1 s, posture: pinch, wrist: {p_m: [0.40, -0.05, -0.10], rpy_rad: [0, -0.3, 1.0]}}
   - name: glove
-    impl: )" + glove + R"(
+    impl: )" +
+         glove + R"(
     rate: 100 Hz
-    params: {)" + extra_glove + R"(}
+    params: {)" +
+         extra_glove + R"(}
     variants:
       glove.sim: {noise_counts: 0, lag_s: 0}
       glove.hw.cyberglove: {port: emulator}
-      glove.replay: {file: )" + journal_dir + R"(/glove.journal}
+      glove.replay: {file: )" +
+         journal_dir + R"(/glove.journal}
   - name: tracker
-    impl: )" + tracker + R"(
+    impl: )" +
+         tracker + R"(
     rate: 60 Hz
     variants:
       tracker.sim: {noise_m: 0, noise_rad: 0}
       tracker.hw.fastrak: {port: emulator}
-      tracker.replay: {file: )" + journal_dir + R"(/tracker.journal}
+      tracker.replay: {file: )" +
+         journal_dir + R"(/tracker.journal}
   - name: touch
-    impl: )" + haptic + R"(
+    impl: )" +
+         haptic + R"(
     rate: 100 Hz
     variants:
       haptic.hw.cybertouch: {port: emulator}
-      haptic.replay: {file: )" + journal_dir + R"(/touch.journal}
+      haptic.replay: {file: )" +
+         journal_dir + R"(/touch.journal}
 connections:
   - user.hand_rad -> glove.hand_rad
   - user.wrist -> tracker.pose1
@@ -69,11 +76,14 @@ expect:
 }
 
 // The test's own temporary directory (temp_path creates it).
-std::string journal_dir() { return std::filesystem::path(temp_path("x")).parent_path().string(); }
+std::string journal_dir() {
+  return std::filesystem::path(temp_path("x")).parent_path().string();
+}
 
 void expect_all_pass(const RunResult& r, const std::string& what) {
   ASSERT_EQ(r.expects.size(), 5u) << what;
-  for (const auto& e : r.expects) EXPECT_TRUE(e.passed) << what << ": " << e.name << ": " << e.detail;
+  for (const auto& e : r.expects)
+    EXPECT_TRUE(e.passed) << what << ": " << e.name << ": " << e.detail;
 }
 
 TEST(Adapters, SameScheduleWithSimulatedDevicesAdaptersOverPtysAndReplay) {
@@ -82,12 +92,11 @@ TEST(Adapters, SameScheduleWithSimulatedDevicesAdaptersOverPtysAndReplay) {
   expect_all_pass(run_system(sim), "simulated devices");
 
   // The adapters against emulators the run starts, journaling what they delivered.
-  std::string hil = schedule("glove.hw.cyberglove", "tracker.hw.fastrak",
-                             "haptic.hw.cybertouch", dir);
+  std::string hil =
+      schedule("glove.hw.cyberglove", "tracker.hw.fastrak", "haptic.hw.cybertouch", dir);
   for (const char* inst : {"glove", "tracker", "touch"}) {
     const std::string key = "  - name: " + std::string(inst) + "\n";
-    hil.replace(hil.find(key), key.size(),
-                key + "    journal: " + dir + "/" + inst + ".journal\n");
+    hil.replace(hil.find(key), key.size(), key + "    journal: " + dir + "/" + inst + ".journal\n");
   }
   RunResult adapters;
   {
@@ -106,8 +115,8 @@ TEST(Adapters, SameScheduleWithSimulatedDevicesAdaptersOverPtysAndReplay) {
 // so raw_counts[k] is exactly the calibration's counts of the hand fed at activation k-1.
 TEST(Adapters, GloveDeliversExactlyTheCountsOfTheHandFedToTheEmulator) {
   const std::string trace = temp_path("glove.trace");
-  System sys = make_system(schedule("glove.hw.cyberglove", "tracker.null", "haptic.null",
-                                    journal_dir()));
+  System sys =
+      make_system(schedule("glove.hw.cyberglove", "tracker.null", "haptic.null", journal_dir()));
   run_system(sys, trace);
   const TraceData d = read_trace(trace);
   const Series& hand = d.ports.at("user.hand_rad");
@@ -136,8 +145,8 @@ TEST(Adapters, GloveDeliversExactlyTheCountsOfTheHandFedToTheEmulator) {
 // float32 in cm (relative 2^-24), and the quaternion the fed one to float32.
 TEST(Adapters, TrackerDeliversThePoseFedToTheEmulatorToFloat32) {
   const std::string trace = temp_path("tracker.trace");
-  System sys = make_system(schedule("glove.null", "tracker.hw.fastrak", "haptic.null",
-                                    journal_dir()));
+  System sys =
+      make_system(schedule("glove.null", "tracker.hw.fastrak", "haptic.null", journal_dir()));
   run_system(sys, trace);
   const TraceData d = read_trace(trace);
   const Series& wrist = d.ports.at("user.wrist");
@@ -150,8 +159,8 @@ TEST(Adapters, TrackerDeliversThePoseFedToTheEmulatorToFloat32) {
     const auto fed = wrist.at<devices::Pose>(j);
     const auto got = st.at<devices::TrackerSample>(k);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(got.p_m[a], fed.p_m[a], 1e-7) << "k " << k;
-    const double dot = got.q[0] * fed.q[0] + got.q[1] * fed.q[1] + got.q[2] * fed.q[2] +
-                       got.q[3] * fed.q[3];
+    const double dot =
+        got.q[0] * fed.q[0] + got.q[1] * fed.q[1] + got.q[2] * fed.q[2] + got.q[3] * fed.q[3];
     EXPECT_NEAR(std::abs(dot), 1.0, 1e-6) << "k " << k;
     EXPECT_EQ(got.error, ' ');
   }

@@ -37,8 +37,9 @@ std::string error_with(const char* impl) {
   register_all(reg);
   reg.add<HalfGlove>("glove.half", "a glove with a wrong unit", "glove");
   reg.add<NoRaw>("glove.empty", "a glove without ports", "glove");
-  const std::string yaml = std::string("run: {duration: 1 s}\ninstances:\n  - name: g\n    impl: ") +
-                           impl + "\n    rate: 10 Hz\n";
+  const std::string yaml =
+      std::string("run: {duration: 1 s}\ninstances:\n  - name: g\n    impl: ") + impl +
+      "\n    rate: 10 Hz\n";
   try {
     elaborate(parse_schedule(yaml, "c.yaml"), reg);
   } catch (const SpecError& e) {
@@ -66,10 +67,10 @@ TEST(Contracts, EveryRegisteredImplementationFulfilsItsContract) {
   int checked = 0;
   for (const Implementation* impl : test_registry().all()) {
     if (impl->contract.empty() || impl->name.ends_with(".replay")) continue;
-    const std::string params = impl->name.find(".hw.") != std::string::npos ? "{port: emulator}"
-                                                                             : "{}";
-    const std::string yaml = "run: {duration: 1 s}\ninstances:\n  - {name: d, impl: " +
-                             impl->name + ", rate: 10 Hz, params: " + params + "}\n";
+    const std::string params =
+        impl->name.find(".hw.") != std::string::npos ? "{port: emulator}" : "{}";
+    const std::string yaml = "run: {duration: 1 s}\ninstances:\n  - {name: d, impl: " + impl->name +
+                             ", rate: 10 Hz, params: " + params + "}\n";
     EXPECT_EQ(spec_error(yaml), "") << impl->name;
     ++checked;
   }
@@ -95,11 +96,14 @@ instances:
 // A replay checks the journal against the contract: a tracker's journal is no glove.
 TEST(Contracts, AReplayOfAnotherDevicesJournalIsRejected) {
   const std::string journal = temp_path("tracker.journal");
-  System rec = make_system("run: {duration: 0.2 s}\ninstances:\n  - {name: t, impl: tracker.sim, "
-                           "rate: 60 Hz, journal: " + journal + "}\n");
+  System rec = make_system(
+      "run: {duration: 0.2 s}\ninstances:\n  - {name: t, impl: tracker.sim, "
+      "rate: 60 Hz, journal: " +
+      journal + "}\n");
   run_system(rec);
   EXPECT_EQ(spec_error("run: {duration: 0.2 s}\ninstances:\n  - {name: g, impl: glove.replay, "
-                       "params: {file: " + journal + "}}\n"),
+                       "params: {file: " +
+                       journal + "}}\n"),
             "test.yaml:3:21: instance 'g': implementation 'glove.replay' does not fulfil the "
             "'glove' contract: it has no output 'raw_counts' ([u8])");
 }

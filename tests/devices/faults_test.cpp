@@ -57,8 +57,10 @@ GloveTrace run_glove(const std::string& emulator, const std::string& params,
   const std::string trace = temp_path("run.trace");
   System sys = make_system(glove_run(emulator, params, journal));
   const Ended e = run_to_end(sys, trace);
-  if (fault) *fault = e.fault;
-  else EXPECT_EQ(e.fault, "");
+  if (fault)
+    *fault = e.fault;
+  else
+    EXPECT_EQ(e.fault, "");
   return {read_trace(trace)};
 }
 
@@ -230,9 +232,10 @@ TEST(Faults, AMissingPortIsReportedBeforeTheRun) {
 TEST(Faults, AFileThatIsNotASerialLineIsReportedBeforeTheRun) {
   const std::string file = temp_path("not-a-tty");
   std::ofstream(file) << "x";
-  EXPECT_EQ(spec_error(glove_on(file)), "test.yaml:6:20: instance 'glove', parameter 'port': " +
-                                            file + " is not a serial line (Inappropriate "
-                                                   "ioctl for device)");
+  EXPECT_EQ(spec_error(glove_on(file)),
+            "test.yaml:6:20: instance 'glove', parameter 'port': " + file +
+                " is not a serial line (Inappropriate "
+                "ioctl for device)");
 }
 
 // A port the user may not open. Root may open anything, so the check runs in a child that

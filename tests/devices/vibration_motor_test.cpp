@@ -153,8 +153,7 @@ TEST(HapticSim, IsDeterministicAndResumesFromACheckpoint) {
   const auto whole = test::run_system(a);
   EXPECT_EQ(whole.digest, test::run_system(b).digest);
   for (const int64_t half_ms : {300, 450, 637}) {
-    EXPECT_EQ(test::resumed_run(yaml, Time{half_ms * 1'000'000}).digest, whole.digest)
-        << half_ms;
+    EXPECT_EQ(test::resumed_run(yaml, Time{half_ms * 1'000'000}).digest, whole.digest) << half_ms;
   }
 }
 

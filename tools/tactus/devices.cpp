@@ -24,13 +24,14 @@ hw::LineParams line_of(const std::string& port, int baud) {
   return l;
 }
 
-void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+void sleep_ms(int ms) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+}
 
 // Runs until Ctrl-C, `for_s` seconds (if > 0) or the emulator hangs up (a disconnect fault).
 void serve(const hw::EmulatorHost& host, double for_s) {
   const int64_t end = for_s > 0 ? hw::monotonic_ns() + static_cast<int64_t>(for_s * 1e9) : 0;
-  while (!interrupted() && !host.hung_up() && (end == 0 || hw::monotonic_ns() < end))
-    sleep_ms(20);
+  while (!interrupted() && !host.hung_up() && (end == 0 || hw::monotonic_ns() < end)) sleep_ms(20);
   std::fprintf(stderr, "tactus emulate: stopped; %llu bytes sent (%llu corrupted, %llu dropped)\n",
                static_cast<unsigned long long>(host.bytes_sent()),
                static_cast<unsigned long long>(host.bytes_corrupted()),
@@ -102,8 +103,7 @@ void probe_glove(const std::string& port, int baud) {
   std::printf("hardware mask: 0x%06x\n", i.hardware_mask);
   std::printf("version:");
   for (uint8_t v : i.version) std::printf(" %d", v);
-  std::printf("\ninformation: %s\n",
-              std::string(text.data.begin(), text.data.end()).c_str());
+  std::printf("\ninformation: %s\n", std::string(text.data.begin(), text.data.end()).c_str());
   // Back-to-back polls for one second: the rate the line and the unit sustain.
   link->configure(false, false, 0);
   link->start();
@@ -142,8 +142,8 @@ void probe_tracker(const std::string& port, int baud) {
   const int64_t end = hw::monotonic_ns() + 1'000'000'000;
   while (hw::monotonic_ns() < end && !link.closed())
     if (hw::wait_for([&] { return link.take(1, r); }, link, 100'000'000)) ++records;
-  std::printf("record rate: %d records/s for station 1 in continuous mode (%d active)\n",
-              records, active);
+  std::printf("record rate: %d records/s for station 1 in continuous mode (%d active)\n", records,
+              active);
 }
 
 }  // namespace
@@ -206,8 +206,10 @@ int devices_calibrate(const CalibrateArgs& a) {
               std::string(devices::kGloveJointNames[static_cast<size_t>(joint)]);
     }
     if (!kept.empty())
-      std::fprintf(stderr, "tactus devices calibrate: these sensors did not move and keep the "
-                           "default calibration: %s\n", kept.c_str());
+      std::fprintf(stderr,
+                   "tactus devices calibrate: these sensors did not move and keep the "
+                   "default calibration: %s\n",
+                   kept.c_str());
     devices::GloveCalibration::from_range(hand, lo, hi).save(a.output);
     std::fprintf(stderr, "tactus devices calibrate: wrote %s\n", a.output.c_str());
   } catch (const hw::DeviceError& e) {

@@ -87,8 +87,7 @@ int list(const std::vector<std::string>& names) {
       shown = YAML::Load(impl->list_params);
       std::printf("  (ports as built with %s)\n", impl->list_params.c_str());
     }
-    Config cfg(impl->name, 0, impl->list_params.empty() ? nullptr : &shown, SourceLoc{}, ".",
-               reg);
+    Config cfg(impl->name, 0, impl->list_params.empty() ? nullptr : &shown, SourceLoc{}, ".", reg);
     std::unique_ptr<Component> c;
     std::string why;
     try {

@@ -28,8 +28,7 @@ namespace {
 
 // Applies `fn` to the instance named before '=' in "INSTANCE=VALUE", with the value.
 template <class F>
-void for_instance(Schedule& s, const std::string& arg, const char* flag, const char* value,
-                  F fn) {
+void for_instance(Schedule& s, const std::string& arg, const char* flag, const char* value, F fn) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
     throw SpecError(std::string(flag) + ": expected INSTANCE=" + value + ", got '" + arg + "'");
