@@ -1,6 +1,7 @@
 #include "hw/cyberglove_link.h"
 
 #include <map>
+#include <optional>
 
 namespace tactus::hw {
 
@@ -38,18 +39,27 @@ std::shared_ptr<CyberGloveLink> CyberGloveLink::open(const LineParams& line, boo
   return l;
 }
 
+// The emulator a run starts, and the hand the adapter feeds it (kernel thread -> emulator).
+struct CyberGloveLink::Emulated {
+  Latest<devices::GloveReading> fed;
+  devices::GloveReading now;  // emulator thread only
+  std::optional<devices::CyberGloveEmulator> engine;
+};
+
 CyberGloveLink::CyberGloveLink(const LineParams& line, bool reboot) {
   std::string path = line.port;
   if (line.emulated()) {
     devices::CyberGloveEmulator::Options o;
     o.sensors = line.emulator.sensors;
     o.reboot_time = Duration::millis(20);
-    fed_now_.counts.assign(static_cast<size_t>(o.sensors), 128);
-    emulator_ = std::make_unique<devices::CyberGloveEmulator>(o, [this](Time) {
-      fed_.take(fed_now_);
-      return fed_now_;
+    auto e = std::make_shared<Emulated>();
+    e->now.counts.assign(static_cast<size_t>(o.sensors), 128);
+    e->engine.emplace(o, [p = e.get()](Time) {
+      p->fed.take(p->now);
+      return p->now;
     });
-    host(byte_device(*emulator_), line.emulator);
+    emu_ = e.get();
+    host(e, byte_device(*e->engine), line.emulator);
     path = port();
   }
   open_port(path, line.baud);
@@ -154,7 +164,7 @@ void CyberGloveLink::set_actuators(const std::array<uint8_t, 6>& a) {
 }
 
 void CyberGloveLink::feed(const std::vector<uint8_t>& counts) {
-  if (emulated()) fed_.publish({counts, false});
+  if (emu_) emu_->fed.publish({counts, false});
 }
 
 void CyberGloveLink::on_bytes(std::span<const uint8_t> bytes, int64_t rx_ns) {

@@ -76,9 +76,8 @@ class CyberGloveLink final : public LineLink {
   void init(bool reboot);
   void on_bytes(std::span<const uint8_t> bytes, int64_t rx_ns) override;
   std::string key_;  // the `port` parameter that opened it
-  std::unique_ptr<devices::CyberGloveEmulator> emulator_;
-  Latest<devices::GloveReading> fed_;  // kernel thread -> emulator thread
-  devices::GloveReading fed_now_;      // emulator thread only
+  struct Emulated;           // an emulator and the hand it reads (owned by LineLink)
+  Emulated* emu_ = nullptr;  // nullptr for real hardware
   devices::cyberglove::Parser parser_;
   GloveInfo info_;
   bool streaming_ = false;

@@ -1,19 +1,30 @@
 #include "hw/fastrak_link.h"
 
+#include <optional>
+
 namespace tactus::hw {
 
 namespace ft = devices::fastrak;
+
+// The emulator a run starts, and the receiver poses the adapter feeds it.
+struct FastrakLink::Emulated {
+  Latest<std::array<devices::Pose, 4>> fed;
+  std::array<devices::Pose, 4> now{};  // emulator thread only
+  std::optional<devices::FastrakEmulator> engine;
+};
 
 FastrakLink::FastrakLink(const LineParams& line, const Setup& setup) : setup_(setup) {
   std::string path = line.port;
   if (line.emulated()) {
     devices::FastrakEmulator::Options o;
     o.stations = std::max(line.emulator.stations, setup.stations);
-    emulator_ = std::make_unique<devices::FastrakEmulator>(o, [this](int station, Time) {
-      fed_.take(fed_now_);
-      return devices::TrackerReading{fed_now_[station - 1], ' ', false};
+    auto e = std::make_shared<Emulated>();
+    e->engine.emplace(o, [p = e.get()](int station, Time) {
+      p->fed.take(p->now);
+      return devices::TrackerReading{p->now[station - 1], ' ', false};
     });
-    host(byte_device(*emulator_), line.emulator);
+    emu_ = e.get();
+    host(e, byte_device(*e->engine), line.emulator);
     path = port();
   }
   open_port(path, line.baud);
@@ -78,7 +89,7 @@ void FastrakLink::poll() {
 }
 
 void FastrakLink::feed(const std::array<devices::Pose, 4>& poses_T) {
-  if (emulated()) fed_.publish(poses_T);
+  if (emu_) emu_->fed.publish(poses_T);
 }
 
 void FastrakLink::on_bytes(std::span<const uint8_t> bytes, int64_t rx_ns) {

@@ -50,9 +50,8 @@ class FastrakLink final : public LineLink {
  private:
   void on_bytes(std::span<const uint8_t> bytes, int64_t rx_ns) override;
   Setup setup_;
-  std::unique_ptr<devices::FastrakEmulator> emulator_;
-  Latest<std::array<devices::Pose, 4>> fed_;  // kernel thread -> emulator thread
-  std::array<devices::Pose, 4> fed_now_{};    // emulator thread only
+  struct Emulated;           // an emulator and the poses it reads (owned by LineLink)
+  Emulated* emu_ = nullptr;  // nullptr for real hardware
   devices::fastrak::Parser parser_;
   devices::fastrak::Status status_;
   std::array<Latest<TrackerRecord>, 4> latest_;

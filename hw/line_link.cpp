@@ -6,7 +6,8 @@ LineLink::~LineLink() {
   stop();
 }
 
-void LineLink::host(ByteDevice dev, const EmulatorSpec& spec) {
+void LineLink::host(std::shared_ptr<void> owner, ByteDevice dev, const EmulatorSpec& spec) {
+  emulator_ = std::move(owner);
   host_ = std::make_unique<EmulatorHost>(std::move(dev), spec, true);
   port_ = host_->path();
 }

@@ -4,7 +4,8 @@
 // A device's link derives from LineLink and parses bytes in on_bytes(), which runs on the
 // reader thread from start() on; before start() it talks synchronously with read_some().
 // The derived class's destructor calls stop() first, so on_bytes() never runs on a
-// half-destroyed object.
+// half-destroyed object. An emulator and whatever its callbacks use are handed to host() to
+// own: they live until the emulator's thread has stopped, even if a constructor throws.
 #pragma once
 
 #include <atomic>
@@ -43,10 +44,11 @@ class LineLink {
 
  protected:
   LineLink() = default;
-  // Serves `dev` on a new pty (fed clock) and makes that the port.
-  void host(ByteDevice dev, const EmulatorSpec& spec);
+  // Serves `dev` on a new pty (fed clock) and makes that the port; `owner` keeps the emulator
+  // that `dev` calls alive for as long as the host runs.
+  void host(std::shared_ptr<void> owner, ByteDevice dev, const EmulatorSpec& spec);
   void open_port(const std::string& path, int baud);
-  void stop();
+  void stop();  // the reader thread
   // Synchronous phase: waits up to timeout_ns for bytes; false on timeout or a closed line.
   bool read_some(std::string& out, int64_t timeout_ns);
   void write(std::span<const uint8_t> bytes);
@@ -58,6 +60,7 @@ class LineLink {
  private:
   void reader();
   std::string port_;
+  std::shared_ptr<void> emulator_;      // destroyed after host_ (declared before it)
   std::unique_ptr<EmulatorHost> host_;
   std::unique_ptr<SerialPort> serial_;
   std::atomic<bool> closed_{false}, stop_{false};
