@@ -166,5 +166,88 @@ TEST(Adapters, TrackerDeliversThePoseFedToTheEmulatorToFloat32) {
   }
 }
 
+// The hand of user.scripted at run time `t` (the schedule above runs it at 100 Hz).
+std::vector<uint8_t> counts_at(const Series& hand, size_t k) {
+  return devices::GloveCalibration(18, devices::Hand::kRight)
+      .counts(hand.at<devices::JointAngles>(k));
+}
+
+// Stream mode: the unit streams at its period on its own; each activation delivers the newest
+// record, which is the counts of a hand fed a few activations before.
+TEST(Adapters, GloveStreamModeDeliversTheNewestRecord) {
+  const std::string trace = temp_path("stream.trace");
+  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null",
+                              journal_dir(), "mode: stream, period: 10 ms");
+  yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: 0.6 s");
+  yaml.resize(yaml.find("timeline:"));
+  System sys = make_system(yaml);
+  ASSERT_EQ(run_to_end(sys, trace, true).fault, "");
+  const TraceData d = read_trace(trace);
+  const Series& raw = d.ports.at("glove.raw_counts");
+  const Series& time = d.ports.at("glove.sample_time_ns");
+  size_t fresh = 0;
+  for (size_t k = 1; k < raw.t.size(); ++k) {
+    if (time.at<int64_t>(k) == time.at<int64_t>(k - 1)) continue;
+    ++fresh;
+    const auto got = raw.at<std::vector<uint8_t>>(k);
+    bool matches = false;
+    for (size_t j = k >= 6 ? k - 6 : 0; j < k; ++j)
+      matches = matches || got == counts_at(d.ports.at("user.hand_rad"), j);
+    EXPECT_TRUE(matches) << "activation " << k;
+  }
+  EXPECT_GT(fresh, 30u) << "of 60 activations";
+}
+
+// Two stations in continuous mode, in inches, with the 16-bit items: the device's 120 Hz is
+// shared by the stations, and the 16-bit resolution is 300 cm / 8192 per count.
+TEST(Adapters, TrackerTwoStationsContinuousInInchesWithSixteenBitItems) {
+  const std::string trace = temp_path("tracker16.trace");
+  System sys = make_system(R"(
+run: {duration: 0.5 s}
+instances:
+  - name: tracker
+    impl: tracker.hw.fastrak
+    rate: 60 Hz
+    params: {port: emulator, stations: 2, mode: continuous, units: inches, items: [18, 20, 1]}
+    defaults:
+      pose1: [0.30, -0.20, 0.10, 0.9238795325112867, 0, 0, 0.3826834323650898]
+      pose2: [-0.45, 0.05, 0.25, 1, 0, 0, 0]
+)");
+  ASSERT_EQ(run_to_end(sys, trace, true).fault, "");
+  const TraceData d = read_trace(trace);
+  const size_t last = d.ports.at("tracker.health").t.size() - 1;
+  const auto s1 = d.ports.at("tracker.station1").at<devices::TrackerSample>(last);
+  const auto s2 = d.ports.at("tracker.station2").at<devices::TrackerSample>(last);
+  const double count_m = 3.0 / 8192, count_q = 1.0 / 8192;
+  const std::array<double, 3> p1{0.30, -0.20, 0.10}, p2{-0.45, 0.05, 0.25};
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(s1.p_m[a], p1[a], count_m) << a;
+    EXPECT_NEAR(s2.p_m[a], p2[a], count_m) << a;
+  }
+  EXPECT_NEAR(s1.q[0], 0.9238795325112867, count_q);
+  EXPECT_NEAR(s1.q[3], 0.3826834323650898, count_q);
+  EXPECT_NEAR(s1.euler_rad[0], M_PI / 4, 2 * count_q);  // 45 degrees of azimuth
+  EXPECT_NEAR(s2.q[0], 1.0, count_q);
+  const auto h = d.ports.at("tracker.health").at<devices::Health>(last);
+  EXPECT_GT(h.samples, 10u);
+  EXPECT_EQ(h.corrupt, 0u);
+}
+
+// latency=30ms delays every byte the glove sends, so polled records arrive 30 ms apart or more.
+TEST(Adapters, EmulatorLatencyDelaysEveryReply) {
+  const std::string trace = temp_path("latency.trace");
+  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null",
+                              journal_dir(), "emulator: \"latency=30ms\"");
+  yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: 0.1 s");
+  yaml.resize(yaml.find("timeline:"));
+  System sys = make_system(yaml);
+  ASSERT_EQ(run_to_end(sys, trace).fault, "");
+  const TraceData d = read_trace(trace);
+  const Series& time = d.ports.at("glove.sample_time_ns");
+  ASSERT_EQ(time.t.size(), 10u);
+  for (size_t k = 2; k < time.t.size(); ++k)
+    EXPECT_GE(time.at<int64_t>(k) - time.at<int64_t>(k - 1), 29'000'000) << "activation " << k;
+}
+
 }  // namespace
 }  // namespace tactus::test

@@ -1,5 +1,8 @@
 #include "devices/device_support.h"
 
+#include <chrono>
+#include <thread>
+
 #include "kernel/executor.h"
 
 namespace tactus::test {
@@ -19,10 +22,28 @@ TraceData read_trace(const std::string& path) {
   return d;
 }
 
-Ended run_to_end(System& sys, const std::string& trace_file) {
+namespace {
+
+// Sleeps until each instant's wall-clock time.
+class WallClock final : public RunHooks {
+ public:
+  bool before_instant(Time now) override {
+    std::this_thread::sleep_until(start_ + std::chrono::nanoseconds(now.ns));
+    return true;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+Ended run_to_end(System& sys, const std::string& trace_file, bool realtime) {
+  WallClock wall;
   ExecOptions opts;
   opts.trace_file = trace_file;
   opts.profile = "test";
+  if (realtime) opts.hooks = &wall;
   Executor ex(sys, opts);
   Ended e;
   try {
