@@ -39,8 +39,9 @@ GloveAdapter::GloveAdapter(Config& cfg)
       cfg.duration("period", Duration::millis(10), "stream mode: the unit's sample period");
   link_ = open_link(cfg, line, reboot);
   const int sensors = link_->info().sensors;
-  cal_ = std::make_unique<devices::GloveCalibration>(
-      devices::calibration_param(cfg, sensors, "the glove on " + line.port));
+  cal_ = std::make_unique<devices::GloveCalibration>(devices::calibration_param(
+      cfg, sensors, "the glove on " + line.port,
+      link_->info().flags.right_handed ? devices::Hand::kRight : devices::Hand::kLeft));
   try {
     link_->configure(stamps, stream_, period.ns);
   } catch (const DeviceError& e) {

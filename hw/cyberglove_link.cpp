@@ -51,6 +51,7 @@ CyberGloveLink::CyberGloveLink(const LineParams& line, bool reboot) {
   if (line.emulated()) {
     devices::CyberGloveEmulator::Options o;
     o.sensors = line.emulator.sensors;
+    o.right_handed = line.emulator.right_handed;
     o.reboot_time = Duration::millis(20);
     auto e = std::make_shared<Emulated>();
     e->now.counts.assign(static_cast<size_t>(o.sensors), 128);

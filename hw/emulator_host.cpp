@@ -24,7 +24,7 @@ EmulatorSpec parse_emulator_spec(std::string_view spec) {
     const auto bad = [&](const std::string& what) {
       return std::invalid_argument(
           "fault '" + word + "': " + what +
-          "; the settings are sensors=N stations=N corrupt=P drop=P latency=D silent_at=T "
+          "; the settings are sensors=N hand=H stations=N corrupt=P drop=P latency=D silent_at=T "
           "unplug_at=T disconnect_at=T seed=N");
     };
     if (value.empty()) throw bad("expected key=value");
@@ -44,6 +44,9 @@ EmulatorSpec parse_emulator_spec(std::string_view spec) {
         const int n = std::stoi(value, &used);
         if (used != value.size()) throw bad("expected an integer");
         (key == "sensors" ? f.sensors : f.stations) = n;
+      } else if (key == "hand") {
+        if (value != "right" && value != "left") throw bad("expected right or left");
+        f.right_handed = value == "right";
       } else if (key == "seed") {
         size_t used = 0;
         f.seed = std::stoull(value, &used);

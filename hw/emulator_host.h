@@ -14,6 +14,7 @@
 //   seed=N         the seed of the fault draws (default 1)
 // and what is emulated:
 //   sensors=N      the CyberGlove's sensors, 18 (default) or 22
+//   hand=right     the CyberGlove's hand, right (default) or left, as `?P` reports it
 //   stations=N     the FASTRAK's receivers, 1 (default) to 4
 //
 // written as `key=value` words separated by spaces or commas, e.g. "corrupt=0.01 silent_at=2s".
@@ -38,6 +39,7 @@ namespace tactus::hw {
 
 struct EmulatorSpec {
   int sensors = 18, stations = 1;
+  bool right_handed = true;
   double corrupt = 0, drop = 0;
   Duration latency{};
   std::optional<Time> silent_at, unplug_at, disconnect_at;

@@ -262,10 +262,12 @@ uint8_t quantise_counts(double raw) {
   return static_cast<uint8_t>(std::lround(raw));
 }
 
-GloveCalibration calibration_param(Config& cfg, int sensors, const std::string& glove) {
+GloveCalibration calibration_param(Config& cfg, int sensors, const std::string& glove,
+                                   Hand default_hand) {
   const std::string file =
       cfg.path("calibration", "", "calibration file (format: docs/devices.md); \"\": the default");
-  const std::string hand = cfg.text("hand", "right", "right or left; used without a calibration");
+  const std::string hand = cfg.text("hand", default_hand == Hand::kLeft ? "left" : "right",
+                                    "right or left; used without a calibration");
   if (hand != "right" && hand != "left")
     cfg.fail("hand", "expected right or left, got '" + hand + "'");
   if (file.empty()) return GloveCalibration(sensors, hand == "left" ? Hand::kLeft : Hand::kRight);

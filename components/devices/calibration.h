@@ -112,10 +112,12 @@ class GloveCalibration {
   std::vector<SensorMap> maps_;
 };
 
-// A glove's `calibration` (file) and `hand` (without a file) parameters: the file's
-// calibration, or the default one for `sensors` and the hand. A file for another sensor count
-// fails at `calibration`, saying that `glove` (e.g. "the glove on /dev/ttyUSB0") has `sensors`.
-GloveCalibration calibration_param(Config& cfg, int sensors, const std::string& glove);
+// A glove's `calibration` (file) and `hand` (without a file; default `hand`) parameters: the
+// file's calibration, or the default one for `sensors` and the hand. A file for another sensor
+// count fails at `calibration`, saying that `glove` (e.g. "the glove on /dev/ttyUSB0") has
+// `sensors`.
+GloveCalibration calibration_param(Config& cfg, int sensors, const std::string& glove,
+                                   Hand hand = Hand::kRight);
 
 // Rounds a fractional raw value to the nearest count, clamped to 1..255.
 uint8_t quantise_counts(double raw);

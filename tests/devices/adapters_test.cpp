@@ -176,8 +176,8 @@ std::vector<uint8_t> counts_at(const Series& hand, size_t k) {
 // record, which is the counts of a hand fed a few activations before.
 TEST(Adapters, GloveStreamModeDeliversTheNewestRecord) {
   const std::string trace = temp_path("stream.trace");
-  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null",
-                              journal_dir(), "mode: stream, period: 10 ms");
+  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null", journal_dir(),
+                              "mode: stream, period: 10 ms");
   yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: 0.6 s");
   yaml.resize(yaml.find("timeline:"));
   System sys = make_system(yaml);
@@ -236,8 +236,8 @@ instances:
 // latency=30ms delays every byte the glove sends, so polled records arrive 30 ms apart or more.
 TEST(Adapters, EmulatorLatencyDelaysEveryReply) {
   const std::string trace = temp_path("latency.trace");
-  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null",
-                              journal_dir(), "emulator: \"latency=30ms\"");
+  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null", journal_dir(),
+                              "emulator: \"latency=30ms\"");
   yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: 0.1 s");
   yaml.resize(yaml.find("timeline:"));
   System sys = make_system(yaml);
@@ -247,6 +247,24 @@ TEST(Adapters, EmulatorLatencyDelaysEveryReply) {
   ASSERT_EQ(time.t.size(), 10u);
   for (size_t k = 2; k < time.t.size(); ++k)
     EXPECT_GE(time.at<int64_t>(k) - time.at<int64_t>(k - 1), 29'000'000) << "activation " << k;
+}
+
+// Without a calibration file the adapter uses the default calibration of the hand the glove
+// reports: a left glove's abduction sensors read the mirrored counts.
+TEST(Adapters, ALeftGloveGetsTheLeftCalibrationByDefault) {
+  const std::string trace = temp_path("left.trace");
+  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null", journal_dir(),
+                              "emulator: \"hand=left\"");
+  yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: 0.2 s");
+  yaml.resize(yaml.find("timeline:"));
+  System sys = make_system(yaml);
+  run_system(sys, trace);
+  const TraceData d = read_trace(trace);
+  const auto fed = d.ports.at("user.hand_rad").at<JointAngles>(0);
+  const auto got = d.ports.at("glove.raw_counts").at<std::vector<uint8_t>>(1);
+  const devices::GloveCalibration left(18, devices::Hand::kLeft), right(18, devices::Hand::kRight);
+  EXPECT_EQ(got, left.counts(fed));
+  EXPECT_NE(got, right.counts(fed)) << "the open hand's abductions are not zero";
 }
 
 }  // namespace

@@ -279,7 +279,7 @@ TEST(Faults, APermissionProblemSaysHowToFixIt) {
 TEST(Faults, EmulatorSettingsAreCheckedBeforeTheRun) {
   EXPECT_EQ(spec_error(glove_on("emulator, emulator: \"corrupt=2\"")),
             "test.yaml:6:40: instance 'glove', parameter 'emulator': fault 'corrupt=2': "
-            "expected a probability 0..1; the settings are sensors=N stations=N corrupt=P "
+            "expected a probability 0..1; the settings are sensors=N hand=H stations=N corrupt=P "
             "drop=P latency=D silent_at=T unplug_at=T disconnect_at=T seed=N");
   EXPECT_EQ(spec_error(glove_on("/dev/null, emulator: \"drop=0.1\"")),
             "test.yaml:6:41: instance 'glove', parameter 'emulator': applies only to an "

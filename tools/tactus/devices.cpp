@@ -60,15 +60,17 @@ int emulate(const EmulateArgs& a) {
   if (a.device == "cyberglove") {
     if (spec.sensors != 18 && spec.sensors != 22)
       throw SpecError("--emulator: sensors must be 18 or 22");
-    const devices::GloveCalibration cal =
-        a.calibration.empty() ? devices::GloveCalibration(spec.sensors, devices::Hand::kRight)
-                              : devices::GloveCalibration::load(a.calibration);
+    const devices::Hand hand = spec.right_handed ? devices::Hand::kRight : devices::Hand::kLeft;
+    const devices::GloveCalibration cal = a.calibration.empty()
+                                              ? devices::GloveCalibration(spec.sensors, hand)
+                                              : devices::GloveCalibration::load(a.calibration);
     if (cal.sensors() != spec.sensors)
       throw SpecError("--calibration " + a.calibration + " is for " +
                       std::to_string(cal.sensors()) + " sensors; the emulated glove has " +
                       std::to_string(spec.sensors) + " (set sensors= in --emulator)");
     devices::CyberGloveEmulator::Options o;
     o.sensors = spec.sensors;
+    o.right_handed = spec.right_handed;
     devices::CyberGloveEmulator emu(o, [&](Time t) {
       return devices::GloveReading{cal.counts(script.at(t).hand_rad), false};
     });
