@@ -20,8 +20,9 @@
 
 namespace tactus::hw {
 
-// Calls `ready` until it returns true, the line closes or timeout_ns passes (sleeping 20 us
-// between calls); returns the last result. The adapters wait like this for a polled record.
+// Calls `ready` until it returns true, the line closes or timeout_ns passes (yielding for the
+// first 200 us, then sleeping 20 us between calls); returns the last result. The adapters wait
+// like this for a polled record.
 template <class Ready>
 bool wait_for(Ready ready, const class LineLink& link, int64_t timeout_ns);
 
@@ -71,11 +72,16 @@ class LineLink {
 
 template <class Ready>
 bool wait_for(Ready ready, const LineLink& link, int64_t timeout_ns) {
-  const int64_t until = monotonic_ns() + timeout_ns;
+  const int64_t start = monotonic_ns(), until = start + timeout_ns;
   for (;;) {
     if (ready()) return true;
-    if (link.closed() || monotonic_ns() >= until) return false;
-    std::this_thread::sleep_for(std::chrono::microseconds(20));
+    const int64_t now = monotonic_ns();
+    if (link.closed() || now >= until) return false;
+    // A reply over a pty or USB takes tens of microseconds: yield first, then sleep.
+    if (now - start < 200'000)
+      std::this_thread::yield();
+    else
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
   }
 }
 

@@ -1,0 +1,110 @@
+// Device costs: the lock-free hand-off of a sample, the two record parsers, and one polled
+// glove activation end to end against the emulator over a real pty.
+//
+// BM_LatestHandOff           publish() + take() of an 18-value glove record, one thread
+//                            (the cost each side pays; no contention is measured)
+// BM_CyberGloveParse         1000 18-sensor records with status byte (21 bytes each)
+// BM_FastrakParse            1000 binary records of list 2,4,11,1 (45 bytes each)
+// BM_GlovePollOverPty        one activation of glove.hw.cyberglove in poll mode with `wait`:
+//                            the kernel's instant, the 'G' to the emulator thread over the pty,
+//                            its reply, the reader thread, the hand-off
+// Counters: time_per_op (per hand-off / per activation) and bytes_per_second.
+#include <benchmark/benchmark.h>
+
+#include "devices/cyberglove_protocol.h"
+#include "devices/fastrak_protocol.h"
+#include "hw/cyberglove_link.h"
+#include "kernel/elaborate.h"
+#include "kernel/executor.h"
+#include "kernel/schedule.h"
+#include "register_all.h"
+
+namespace tactus {
+namespace {
+
+namespace cg = devices::cyberglove;
+namespace ft = devices::fastrak;
+
+void BM_LatestHandOff(benchmark::State& state) {
+  hw::Latest<hw::GloveRecord> latest;
+  hw::GloveRecord in, out;
+  in.record.values.assign(18, 100);
+  in.record.status = 0x81;
+  for (auto _ : state) {
+    latest.publish(in);
+    benchmark::DoNotOptimize(latest.take(out));
+  }
+  state.counters["time_per_op"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate |
+                                                         benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_LatestHandOff);
+
+void BM_CyberGloveParse(benchmark::State& state) {
+  std::vector<uint8_t> stream;
+  cg::Record r;
+  r.header = 'S';
+  r.status = 0x81;
+  for (int k = 0; k < 1000; ++k) {
+    r.values.assign(18, static_cast<uint8_t>(1 + k % 250));
+    cg::encode_record(r, stream);
+  }
+  std::vector<cg::Frame> frames;
+  for (auto _ : state) {
+    cg::Parser p({18, true, false});
+    frames.clear();
+    p.feed(stream, frames);
+    benchmark::DoNotOptimize(frames.data());
+  }
+  state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(stream.size()));
+}
+BENCHMARK(BM_CyberGloveParse);
+
+void BM_FastrakParse(benchmark::State& state) {
+  ft::Format f;
+  f.binary = true;
+  f.centimetres = true;
+  f.items = {ft::kPosition, ft::kEuler, ft::kQuaternion, ft::kCrLf};
+  std::vector<uint8_t> stream;
+  for (int k = 0; k < 1000; ++k) {
+    devices::Pose p;
+    p.p_m = {0.3 + 1e-4 * k, -0.1, 0.2};
+    ft::encode_record(f, ft::from_pose(p, ' ', f), stream);
+  }
+  std::vector<ft::Record> records;
+  for (auto _ : state) {
+    ft::Parser p;
+    p.set_format(1, f);
+    records.clear();
+    p.feed(stream, records);
+    benchmark::DoNotOptimize(records.data());
+  }
+  state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(stream.size()));
+}
+BENCHMARK(BM_FastrakParse);
+
+void BM_GlovePollOverPty(benchmark::State& state) {
+  Registry reg;
+  register_all(reg);
+  System sys = elaborate(parse_schedule(R"(
+run: {duration: 100000 s}
+instances:
+  - {name: glove, impl: glove.hw.cyberglove, rate: 100 Hz, params: {port: emulator}}
+)",
+                                        "bench.yaml"),
+                         reg);
+  Executor ex(sys, {});
+  ex.initialize();
+  Time t{};
+  for (auto _ : state) {
+    t = t + Duration::millis(10);
+    ex.run_until(t);
+  }
+  state.counters["time_per_op"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate |
+                                                         benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_GlovePollOverPty)->UseRealTime();
+
+}  // namespace
+}  // namespace tactus
