@@ -79,6 +79,17 @@ run_tactus "$tmp/cal" devices calibrate "$pty" --seconds 1.5 -o "$tmp/cal.yaml"
 check "calibrate exits 0" test "$(rc "$tmp/cal")" = 0
 check "calibrate writes an 18-sensor file" has "$tmp/cal.yaml" "^sensors: 18"
 check "calibrate maps index_mcp" has "$tmp/cal.yaml" "index_mcp: {gain_rad_per_count:"
+# tactus itself, pointed at the standalone emulator's pty.
+cat >"$tmp/on_pty.yaml" <<EOF
+run: {duration: 0.5 s}
+instances:
+  - {name: glove, impl: glove.hw.cyberglove, rate: 100 Hz, params: {port: $pty}}
+expect:
+  - {port: glove.health, field: state, during: [0 s, 0.49 s], max: 0}
+  - {port: glove.health, field: samples, at: 0.49 s, value: 50}
+EOF
+run_tactus "$tmp/onpty" run "$tmp/on_pty.yaml" --no-progress
+check "a schedule runs against the standalone emulator" test "$(rc "$tmp/onpty")" = 0
 kill "$emu" 2>/dev/null; wait "$emu" 2>/dev/null
 check "emulate reports the bytes it sent" has "$tmp/emu.err" "stopped; [1-9][0-9]* bytes sent"
 

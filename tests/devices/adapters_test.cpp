@@ -14,6 +14,17 @@ namespace {
 
 using devices::JointAngles;
 
+// One device instance: its implementation, and the variants of each kind (the simulated
+// model noise-free, the adapter against a run-started emulator, the replay of `journal`).
+std::string device(const std::string& name, const std::string& impl, const std::string& rate,
+                   const std::string& contract, const std::string& sim, const std::string& hw,
+                   const std::string& journal, const std::string& params = "") {
+  return "  - name: " + name + "\n    impl: " + impl + "\n    rate: " + rate + "\n    params: {" +
+         params + "}\n    variants:\n      " + contract + ".sim: {" + sim + "}\n      " + contract +
+         ".hw." + hw + ": {port: emulator}\n      " + contract + ".replay: {file: " + journal +
+         "}\n";
+}
+
 // A virtual user who moves the hand and the wrist; the glove, the tracker and the CyberTouch
 // are chosen with `--impl`-style substitution of the three implementation names.
 std::string schedule(const std::string& glove, const std::string& tracker,
@@ -31,35 +42,14 @@ instances:
         - {at: 0.5 s, posture: power, wrist: {p_m: [0.30, 0.10, -0.20], rpy_rad: [0.1, 0.2, 0.3]}}
         - {at: 0.8 s, posture: power}
         - {at: 1.1 s, posture: pinch, wrist: {p_m: [0.40, -0.05, -0.10], rpy_rad: [0, -0.3, 1.0]}}
-  - name: glove
-    impl: )" +
-         glove + R"(
-    rate: 100 Hz
-    params: {)" +
-         extra_glove + R"(}
-    variants:
-      glove.sim: {noise_counts: 0, lag_s: 0}
-      glove.hw.cyberglove: {port: emulator}
-      glove.replay: {file: )" +
-         journal_dir + R"(/glove.journal}
-  - name: tracker
-    impl: )" +
-         tracker + R"(
-    rate: 60 Hz
-    variants:
-      tracker.sim: {noise_m: 0, noise_rad: 0}
-      tracker.hw.fastrak: {port: emulator}
-      tracker.replay: {file: )" +
-         journal_dir + R"(/tracker.journal}
-  - name: touch
-    impl: )" +
-         haptic + R"(
-    rate: 100 Hz
-    variants:
-      haptic.hw.cybertouch: {port: emulator}
-      haptic.replay: {file: )" +
-         journal_dir + R"(/touch.journal}
-connections:
+)" +
+         device("glove", glove, "100 Hz", "glove", "noise_counts: 0, lag_s: 0", "cyberglove",
+                journal_dir + "/glove.journal", extra_glove) +
+         device("tracker", tracker, "60 Hz", "tracker", "noise_m: 0, noise_rad: 0", "fastrak",
+                journal_dir + "/tracker.journal") +
+         device("touch", haptic, "100 Hz", "haptic", "", "cybertouch",
+                journal_dir + "/touch.journal") +
+         R"(connections:
   - user.hand_rad -> glove.hand_rad
   - user.wrist -> tracker.pose1
 timeline:
