@@ -95,7 +95,7 @@ TouchAdapter::TouchAdapter(Config& cfg)
       amplitude_(this, {"amplitude", "1", "", "commanded amplitude 0..1 per actuator"},
                  devices::Amplitudes{}),
       acknowledged_(this, {"acknowledged", "1", "", "the amplitudes the unit acknowledged"}),
-      health_(this, {"health", "", "", "stale when a command is not acknowledged"}),
+      health_(this, {"health", "", "", "fault when a command is not acknowledged in time"}),
       fresh_("CyberTouch '" + cfg.instance() + "'", read_policy(cfg, Duration::millis(100))) {
   const LineParams line = read_line(cfg, 115200);
   link_ = open_link(cfg, line, false);

@@ -21,7 +21,7 @@
 //   in  amplitude     f64[6]  1  -  commanded amplitudes, sent as bytes round(255 a) with
 //                                    'A' 0xFF a0..a5 whenever the bytes change (in emit())
 //   out acknowledged  f64[6]  1  -  the last amplitudes the unit acknowledged ('A' NUL), /255
-//   out health        Health  -  -  stale when a command stays unacknowledged past `timeout`
+//   out health        Health  -  -  fault when a command stays unacknowledged past `timeout`
 // It shares the glove's line: give both the same `port`.
 #pragma once
 

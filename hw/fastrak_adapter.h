@@ -7,7 +7,8 @@
 //                                                 quaternion, the Euler angles in rad and the
 //                                                 error letter; sample_time_ns = arrival, wall
 //                                                 clock since the start of the run
-//   out health              Health         -  -  stale when a station has no fresh record
+//   out health              Health         -  -  stale while a station waits for a record,
+//                                                 fault past `timeout`
 // Parameters: port, baud, emulator, timeout, on_timeout, on_disconnect (hw/policy.h);
 // stations (1..4); mode poll | continuous; format binary | ascii; units cm | inches; items
 // (the output list, default 2,4,11,1: position, Euler angles, quaternion, CR LF; 18/19/20 ask

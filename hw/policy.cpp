@@ -38,10 +38,10 @@ LineParams read_line(Config& cfg, int default_baud) {
 Policy read_policy(Config& cfg, Duration default_timeout) {
   Policy p;
   p.timeout = cfg.duration("timeout", default_timeout,
-                           "wall-clock time without a fresh sample before health is stale");
+                           "wall-clock time without a fresh sample before health is a fault");
   if (p.timeout.ns <= 0) cfg.fail("timeout", "must be positive");
   p.on_timeout = action(cfg, "on_timeout", "hold",
-                        "when stale: hold (last sample), zero (zeros) or stop (end the run)");
+                        "past the timeout: hold (last sample), zero (zeros) or stop (end the run)");
   p.on_disconnect = action(cfg, "on_disconnect", "stop",
                            "when the line hangs up: stop (end the run), hold or zero");
   return p;
@@ -66,7 +66,7 @@ bool Freshness::check(bool fresh, int64_t rx_ns, bool closed, const std::string&
   }
   if (!fresh && (since > policy_.timeout.ns || !refused.empty())) {
     ++health_.timeouts;
-    health_.state = devices::Health::kStale;
+    health_.state = devices::Health::kFault;
     if (policy_.on_timeout == Policy::kStop)
       throw RunError(device_ + ": " +
                      (refused.empty() ? "no sample for " + format_duration(Duration{since}) +
@@ -76,7 +76,7 @@ bool Freshness::check(bool fresh, int64_t rx_ns, bool closed, const std::string&
                      ", or set on_timeout: hold");
     return policy_.on_timeout == Policy::kZero;
   }
-  if (fresh) health_.state = devices::Health::kOk;
+  health_.state = fresh ? devices::Health::kOk : devices::Health::kStale;
   return false;
 }
 

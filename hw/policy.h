@@ -7,7 +7,7 @@
 //   baud           line speed
 //   emulator       what the emulator the run starts emulates, and its faults (see
 //                  hw/emulator_host.h), e.g. "sensors=22 corrupt=0.01 disconnect_at=2s"
-//   timeout        how long without a fresh sample (wall clock) before health turns stale
+//   timeout        how long without a fresh sample (wall clock) before health turns to fault
 //   on_timeout     hold | zero | stop: keep the last sample, deliver zeros, or end the run
 //   on_disconnect  stop | hold | zero: the same choice when the line hangs up
 // A run that stops ends with a RunError naming the device, the port and the fix; the trace
@@ -37,13 +37,15 @@ struct Policy {
 };
 Policy read_policy(Config& cfg, Duration default_timeout);
 
-// Tracks one adapter's sample stream and decides, each activation, what to deliver.
+// Tracks one adapter's sample stream and decides, each activation, what to deliver. Health
+// is ok with a fresh sample, stale while the last one is held within the timeout, and fault
+// past the timeout, when the device says it has no sample, or when the line is gone.
 class Freshness {
  public:
   Freshness(std::string device, Policy p) : device_(std::move(device)), policy_(p) {}
   // Called every activation: `fresh` is whether a new sample arrived, `rx_ns` (monotonic)
   // when the delivered sample arrived, `closed` whether the line is gone, `refused` a reason
-  // the device itself gave for having no sample (it is stale at once), or "". Returns whether
+  // the device itself gave for having no sample (a fault at once), or "". Returns whether
   // the outputs should be zeroed; throws RunError when the policy says stop.
   bool check(bool fresh, int64_t rx_ns, bool closed, const std::string& why_closed,
              const std::string& refused = "");

@@ -42,7 +42,9 @@ struct Pose {
 struct Health {
   static constexpr std::string_view type_name = "devices.Health";
   enum State : int32_t { kOk = 0, kStale = 1, kFault = 2, kAbsent = 3 };
-  int32_t state = kOk;    // kStale: no fresh sample within the timeout (policy holds/zeroes)
+  // kOk: a fresh sample; kStale: the last one held, within the timeout; kFault: none past
+  // the timeout, or the device refused or went away (the policy holds, zeroes or stops).
+  int32_t state = kOk;
   int64_t age_ns = 0;     // time since the delivered sample was taken
   uint64_t samples = 0;   // samples delivered so far
   uint64_t corrupt = 0;   // records rejected by the parser (never delivered)

@@ -107,12 +107,12 @@ size_t index_at(const Series& s, Time t) {
   return k;
 }
 
-TEST(Faults, SilentGloveHoldsTheLastSampleAndTurnsStale) {
+TEST(Faults, SilentGloveHoldsTheLastSampleAndTurnsFaulty) {
   const GloveTrace g = run_glove("silent_at=500ms", "timeout: 20 ms, on_timeout: hold");
   const size_t before = index_at(g.raw(), Time{480'000'000});
   const size_t end = g.raw().t.size() - 1;
   EXPECT_EQ(g.health(before).state, Health::kOk);
-  EXPECT_EQ(g.health(end).state, Health::kStale);
+  EXPECT_EQ(g.health(end).state, Health::kFault);
   EXPECT_GT(g.health(end).timeouts, 0u);
   // Held: the last delivered record stays.
   EXPECT_EQ(g.raw().at<std::vector<uint8_t>>(end),
@@ -123,7 +123,7 @@ TEST(Faults, SilentGloveDeliversZerosWhenThePolicySaysZero) {
   const GloveTrace g = run_glove("silent_at=500ms", "timeout: 20 ms, on_timeout: zero");
   const auto last = g.raw().at<std::vector<uint8_t>>(g.raw().t.size() - 1);
   EXPECT_EQ(last, std::vector<uint8_t>(18, 0));
-  EXPECT_EQ(g.health(g.raw().t.size() - 1).state, Health::kStale);
+  EXPECT_EQ(g.health(g.raw().t.size() - 1).state, Health::kFault);
 }
 
 TEST(Faults, SilentGloveStopsTheRunWithTheTraceAndJournalOnDisk) {
@@ -168,7 +168,7 @@ TEST(Faults, UnpluggedGloveReportsItselfDisconnected) {
   const auto& status = g.d.ports.at("glove.status");
   EXPECT_TRUE(status.at<devices::GloveStatus>(index_at(status, Time{400'000'000})).connected);
   EXPECT_FALSE(status.at<devices::GloveStatus>(status.t.size() - 1).connected);
-  EXPECT_EQ(g.health(g.raw().t.size() - 1).state, Health::kStale);
+  EXPECT_EQ(g.health(g.raw().t.size() - 1).state, Health::kFault);
 }
 
 // The tracker's ASCII records survive dropped bytes the same way: what is delivered is a pose
