@@ -42,6 +42,14 @@ gtest_discover_tests(tactus_device_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME fuzz_parsers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 5)
 
+# The virtual hand and the vibrotactile output.
+add_executable(tactus_hand_tests
+  hand/hand_model_test.cpp hand/joint_mapping_test.cpp hand/velocity_test.cpp
+  haptics/penetration_test.cpp)
+target_link_libraries(tactus_hand_tests PRIVATE tactus_test_support tactus_hand tactus_haptics
+                      GTest::gtest_main)
+gtest_discover_tests(tactus_hand_tests DISCOVERY_TIMEOUT 60)
+
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,129 @@
+#include "hand/velocity.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace tactus::hand {
+namespace {
+
+Eigen::Quaterniond quat(const Quat& q) {
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+}
+
+Vec3 array(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+// The angle a − b wrapped to (−π, π].
+double angle_diff(double a, double b) {
+  double d = std::remainder(a - b, 2 * std::numbers::pi);
+  return d == -std::numbers::pi ? std::numbers::pi : d;
+}
+
+// ω = axis·angle of the rotation dq, divided by dt; the angle in [0, π].
+Vec3 omega_of(Eigen::Quaterniond dq, double dt_s) {
+  if (dq.w() < 0) dq.coeffs() = -dq.coeffs();
+  const double n = dq.vec().norm();
+  // angle / n = 2·atan2(n, w) / n, which tends to 2 / w = 2 as n -> 0.
+  const double scale = n > 0 ? 2 * std::atan2(n, dq.w()) / n : 2.0;
+  return array(dq.vec() * (scale / dt_s));
+}
+
+}  // namespace
+
+Eigen::Matrix3d rotation_from_rpy(const Vec3& rpy) {
+  return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Vec3 rpy_from_rotation(const Eigen::Matrix3d& r) {
+  const double c_pitch = std::hypot(r(0, 0), r(1, 0));
+  const double pitch = std::atan2(-r(2, 0), c_pitch);
+  // Gimbal lock (roll and yaw below rounding): with ψ = 0, R = Ry(θ) Rx(φ) and
+  // (R11, R12) = (cos φ, −sin φ).
+  if (c_pitch < 1e-10) return {std::atan2(-r(1, 2), r(1, 1)), pitch, 0.0};
+  return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+}
+
+Vec3 rpy_from_quaternion(const Quat& q) {
+  return rpy_from_rotation(quat(q).toRotationMatrix());
+}
+
+Eigen::Matrix3d rpy_rate_matrix(const Vec3& rpy, Frame frame) {
+  const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]);
+  const double cp = std::cos(rpy[1]), sp = std::sin(rpy[1]);
+  const double cy = std::cos(rpy[2]), sy = std::sin(rpy[2]);
+  Eigen::Matrix3d n;
+  if (frame == Frame::kWorld)
+    n << cy * cp, -sy, 0,  //
+        sy * cp, cy, 0,    //
+        -sp, 0, 1;
+  else
+    n << 1, 0, -sp,      //
+        0, cr, sr * cp,  //
+        0, -sr, cr * cp;
+  return n;
+}
+
+Vec3 omega_from_rpy_rates(const Vec3& rpy, const Vec3& rpy_rates, Frame frame) {
+  return array(rpy_rate_matrix(rpy, frame) *
+               Eigen::Vector3d(rpy_rates[0], rpy_rates[1], rpy_rates[2]));
+}
+
+Vec3 rpy_rates_from_samples(const Vec3& rpy0, const Vec3& rpy1, double dt_s) {
+  Vec3 rates;
+  for (int i = 0; i < 3; ++i) rates[i] = angle_diff(rpy1[i], rpy0[i]) / dt_s;
+  return rates;
+}
+
+Vec3 omega_from_rotations(const Eigen::Matrix3d& r0, const Eigen::Matrix3d& r1, double dt_s) {
+  return omega_of(Eigen::Quaterniond(r1 * r0.transpose()), dt_s);
+}
+
+Vec3 omega_from_quaternions(const Quat& q0, const Quat& q1, double dt_s) {
+  return omega_of(quat(q1) * quat(q0).conjugate(), dt_s);
+}
+
+Vec3 linear_velocity(const Vec3& p0_m, const Vec3& p1_m, double dt_s) {
+  return {(p1_m[0] - p0_m[0]) / dt_s, (p1_m[1] - p0_m[1]) / dt_s, (p1_m[2] - p0_m[2]) / dt_s};
+}
+
+HandVelocity::HandVelocity(double min_cos_pitch) : min_cos_pitch_(min_cos_pitch) {
+  if (!(min_cos_pitch >= 0 && min_cos_pitch <= 1))
+    throw std::invalid_argument("HandVelocity: min_cos_pitch must be within 0..1");
+}
+
+const HandVelocity::Twist& HandVelocity::update(int64_t t_ns, const devices::Pose& pose) {
+  if (has_prev_ && t_ns <= prev_t_ns_) return twist_;
+  if (has_prev_) {
+    const double dt = static_cast<double>(t_ns - prev_t_ns_) * 1e-9;
+    twist_.v_mps = linear_velocity(prev_.p_m, pose.p_m, dt);
+    const Vec3 rpy0 = rpy_from_quaternion(prev_.q);
+    const Vec3 rpy1 = rpy_from_quaternion(pose.q);
+    if (std::abs(std::cos(rpy0[1])) >= min_cos_pitch_ &&
+        std::abs(std::cos(rpy1[1])) >= min_cos_pitch_) {
+      const Vec3 rates = rpy_rates_from_samples(rpy0, rpy1, dt);
+      Vec3 mid;
+      for (int i = 0; i < 3; ++i) mid[i] = rpy0[i] + 0.5 * rates[i] * dt;
+      twist_.omega_radps = omega_from_rpy_rates(mid, rates);
+      twist_.method = Method::kRpy;
+    } else {
+      twist_.omega_radps = omega_from_quaternions(prev_.q, pose.q, dt);
+      twist_.method = Method::kRotation;
+    }
+  }
+  has_prev_ = true;
+  prev_t_ns_ = t_ns;
+  prev_ = pose;
+  return twist_;
+}
+
+void HandVelocity::reset() {
+  has_prev_ = false;
+  twist_ = Twist{};
+}
+
+}  // namespace tactus::hand

@@ -1,0 +1,74 @@
+// haptics.penetration — vibrotactile output from contact penetration: each of the CyberTouch's
+// six actuators vibrates in proportion to how deep its hand region is pushed into something.
+//
+// Per region r (0 thumb, 1 index, 2 middle, 3 ring, 4 little, 5 palm; physics::kRegions, the
+// same order as devices::kActuatorNames):
+//
+//   d_r = max(0, max { c.depth_m : c in contacts, c.region == r })   (0 without such contacts)
+//   a_r = min(1, gain · (d_r − dead_zone_m))   if d_r > dead_zone_m
+//   a_r = 0                                    otherwise
+//
+// with gain = gain_per_m, or gain = 1 / (saturation_depth_m − dead_zone_m) when
+// saturation_depth_m is given. Contacts whose region is not 0..5 (−1: no hand body involved)
+// are ignored; a negative depth counts as 0; a depth that is not a number is ignored. Note that
+// physics.ode makes no contacts between a kinematic body and static geometry, so a kinematic
+// hand body is felt against dynamic objects only.
+//
+//   in  contacts  physics.ContactList  unit "SI"  frame W  the contact solver's contacts (the
+//                                                          physics.ode output, which spells its
+//                                                          unit "SI": depths are in m)
+//   out amplitude Amplitudes (f64[6])  unit "1"   frame -  a_r, 0..1 in kActuatorNames order:
+//                                                          the haptic contract's input
+//   out depth_m   Amplitudes (f64[6])  unit "m"   frame -  d_r, the deepest penetration per
+//                                                          region (for traces, expectations)
+// Rate: from the schedule — the physics rate (the contacts change only there, typically
+// 200 Hz) or the haptic device's (typically 1 kHz; between physics steps it reads the held
+// contacts and repeats its output). Feedthrough: both outputs from `contacts`, so a direct
+// connection from physics.ode (which has none) never closes a loop.
+// Parameters:
+//   gain_per_m          default 200 /m: amplitude per metre of penetration beyond the dead zone;
+//                       200 gives full amplitude 5 mm past it, the scale of a fingertip
+//                       pad's compression in a firm grasp (the brief gives no gain; tune it
+//                       to the hand model's penetrations, or set saturation_depth_m)
+//   dead_zone_m         default 0 m: depth below which an actuator stays off (0: every contact
+//                       that penetrates at all is felt)
+//   saturation_depth_m  default 0 m (unused): if positive, the depth at which the amplitude
+//                       reaches 1; the gain is then 1 / (saturation_depth_m − dead_zone_m).
+//                       Giving both gain_per_m and saturation_depth_m is an error.
+// Checked: gain_per_m ≥ 0, dead_zone_m ≥ 0, saturation_depth_m ≥ 0 and, if positive, greater
+// than dead_zone_m. State: none (nothing to save); the outputs are a pure function of the input.
+#pragma once
+
+#include "devices/types.h"
+#include "kernel/component.h"
+#include "physics/types.h"
+
+namespace tactus::haptics {
+
+inline constexpr int kRegions = static_cast<int>(physics::kRegions.size());
+static_assert(kRegions == devices::kActuators, "one actuator per hand region");
+
+// d_r of every region: the deepest penetration of its contacts, 0 where it has none.
+devices::Amplitudes deepest_per_region(const physics::ContactList& contacts);
+
+// The amplitude law a(d) of one actuator.
+struct PenetrationLaw {
+  double gain_per_m = 200;
+  double dead_zone_m = 0;
+  double amplitude(double depth_m) const;
+};
+
+class Penetration final : public Component {
+ public:
+  explicit Penetration(Config& cfg);
+  void evaluate(Context& ctx) override;
+  const PenetrationLaw& law() const { return law_; }
+
+ private:
+  PenetrationLaw law_;
+  Input<physics::ContactList> contacts_;
+  Output<devices::Amplitudes> amplitude_;
+  Output<devices::Amplitudes> depth_m_;
+};
+
+}  // namespace tactus::haptics

@@ -1,0 +1,12 @@
+#include "haptics/register.h"
+
+#include "haptics/penetration.h"
+
+namespace tactus::haptics {
+
+void register_haptics(Registry& reg) {
+  reg.add<Penetration>("haptics.penetration",
+                       "vibrotactile amplitude per hand region, proportional to penetration depth");
+}
+
+}  // namespace tactus::haptics
