@@ -2,6 +2,7 @@
 
 #include "devices/contracts.h"
 #include "devices/register.h"
+#include "hand/register.h"
 #include "haptics/register.h"
 #include "hw/register.h"
 #include "kernel/replay.h"
@@ -26,6 +27,7 @@ void register_all(Registry& reg) {
   devices::register_device_models(reg);
   hw::register_adapters(reg);
   haptics::register_haptics(reg);
+  hand::register_hand(reg);
   physics::register_components(reg, [](const std::string& path, double scale) {
     return models::node_meshes(models::import_model(path, scale));
   });

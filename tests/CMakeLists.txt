@@ -45,7 +45,7 @@ add_test(NAME fuzz_parsers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuz
 # The virtual hand and the vibrotactile output.
 add_executable(tactus_hand_tests
   hand/hand_model_test.cpp hand/joint_mapping_test.cpp hand/velocity_test.cpp
-  haptics/penetration_test.cpp)
+  hand/kinematics_test.cpp haptics/penetration_test.cpp devices/device_support.cpp)
 target_link_libraries(tactus_hand_tests PRIVATE tactus_test_support tactus_hand tactus_haptics
                       GTest::gtest_main)
 gtest_discover_tests(tactus_hand_tests DISCOVERY_TIMEOUT 60)

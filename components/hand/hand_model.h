@@ -2,14 +2,15 @@
 // the 22-sensor CyberGlove, with capsule and box collision proxies.
 //
 // FRAMES (all right-handed, metres, radians)
-//  - W, the wrist frame, is the model's base (Simbody's Ground). Its origin is the wrist joint
-//    centre; the tracker receiver is mounted relative to it by whoever places the hand.
+//  - H, the hand's wrist frame (not the world W), is the model's base (Simbody's Ground). Its
+//    origin is the wrist joint centre; the tracker receiver is mounted relative to it by
+//    whoever places the hand.
 //  - Every link frame follows the OpenXR XR_EXT_hand_tracking convention: its origin is the
 //    joint at the base of its bone, -Z runs along the bone toward the fingertip, +Y comes out
 //    of the back of the hand. With every joint at zero the hand is flat, all link axes equal
-//    W's: fingers along -Z, back of the hand +Y, palm facing -Y. For the right hand +X points
+//    H's: fingers along -Z, back of the hand +Y, palm facing -Y. For the right hand +X points
 //    from the thumb side to the little finger side (ulnar); the thumb is at -X.
-//  - The left hand is the mirror image of the right through W's YZ plane: every position has
+//  - The left hand is the mirror image of the right through H's YZ plane: every position has
 //    x -> -x, every joint axis a -> (a.x, -a.y, -a.z), every orientation R -> M R M with
 //    M = diag(-1, 1, 1) (quaternion (w, x, y, z) -> (w, x, -y, -z)). The same joint angles
 //    give mirrored poses, so a joint angle means the same anatomical motion on both hands.
@@ -221,16 +222,16 @@ class HandModel {
 
   int links() const { return kLinkCount; }
   const std::string& link_name(int link) const { return link_names_[link]; }
-  // Pose of a link frame in W.
+  // Pose of a link frame in H.
   const devices::Pose& link_pose(int link) const { return link_poses_[link]; }
-  // {angular velocity, linear velocity of the link origin}, both in W (rad/s, m/s).
+  // {angular velocity, linear velocity of the link origin}, both in H (rad/s, m/s).
   const std::array<double, 6>& link_velocity(int link) const { return link_velocities_[link]; }
-  // The palm frame in W: the centre of the palm box, with the palm link's axes.
+  // The palm frame in H: the centre of the palm box, with the palm link's axes.
   devices::Pose palm_frame() const { return proxy_poses_[palm_proxy_]; }
 
   const std::vector<Proxy>& proxies() const { return proxies_; }
-  const devices::Pose& proxy_pose(int i) const { return proxy_poses_[i]; }  // in W
-  // Fingertip position in W (finger 0 thumb .. 4 little): the distal bone's far end.
+  const devices::Pose& proxy_pose(int i) const { return proxy_poses_[i]; }  // in H
+  // Fingertip position in H (finger 0 thumb .. 4 little): the distal bone's far end.
   const std::array<double, 3>& fingertip(int finger) const { return tips_[finger]; }
   // Length of a link's bone (m); for the palm, the middle finger's carpal plus metacarpal.
   double link_length(int link) const { return link_lengths_[link]; }

@@ -34,6 +34,7 @@
 #include <Eigen/Dense>
 
 #include "devices/types.h"
+#include "kernel/bytes.h"
 
 namespace tactus::hand {
 
@@ -94,6 +95,9 @@ class HandVelocity {
   const Twist& twist() const { return twist_; }
   // Forgets the previous sample: the next update() returns a zero twist.
   void reset();
+  // The whole state, for checkpoints.
+  void save(ByteWriter& w) const;
+  void load(ByteReader& r);
 
  private:
   double min_cos_pitch_;

@@ -1,0 +1,71 @@
+// hand.kinematics — the virtual hand driven by the glove and the tracker.
+//
+// At each activation: the glove's calibrated sensor angles go through the joint mapping
+// (hand/joint_mapping.h: DIP estimation, relative abductions, gains) to the 22 joint angles,
+// clamped to the model's limits; the tracker's station sample, through the receiver's mounting
+// on the wrist and the transmitter's place in the world, gives the wrist frame H in the world
+// W; the Simbody model (hand/hand_model.h) gives every link and proxy. Velocities: the hand's
+// twist from successive wrist poses by equation 6 (hand/velocity.h), joint rates from
+// successive joint angles, and each proxy's velocity in W from both.
+//
+//   in  angles_rad  [f64] (18 or 22)  rad  -  the glove's calibrated sensor angles
+//   in  tracker     TrackerSample     m    T  the wrist receiver's sample
+//   out joints_rad  f64[22]           rad  -  joint angles, kGloveJointNames slots (abduction
+//                                              slots hold absolute abductions, joint_mapping.h)
+//   out wrist       Pose              m    W  the wrist frame H in the world
+//   out palm_frame  Pose              m    W  the palm frame (centre of the palm box)
+//   out v_m_s       f64[3]            m/s  W  the wrist frame's linear velocity
+//   out w_rad_s     f64[3]            rad/s W  the hand's angular velocity (equation 6)
+//   out <proxy>     physics.BodyState SI   W  one per collision proxy (index_proximal, ...,
+//                                              palm): pose and velocity, for the contact
+//                                              solver's `<proxy>_target` kinematic inputs
+// Rate: the schedule's (the physics step, typically). Feedthrough: every output from both
+// inputs. Parameters: length_m, breadth_m, hand, sensors, the mapping's (joint_mapping.h),
+// mount_p_m / mount_rpy_rad (the receiver in H), transmitter_p_m / transmitter_rpy_rad (T in
+// W), min_cos_pitch. State: the previous joint angles and time, the velocity estimator.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "hand/hand_model.h"
+#include "hand/joint_mapping.h"
+#include "hand/velocity.h"
+#include "kernel/component.h"
+#include "physics/types.h"
+
+namespace tactus::hand {
+
+class Kinematics final : public Component {
+ public:
+  explicit Kinematics(Config& cfg);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  std::unique_ptr<HandModel> model_;
+  MappingParams mapping_;
+  JointLimits limits_{};
+  int sensors_;
+  devices::Pose X_TW_;  // T in W (the pose of T's frame, expressed in W)
+  devices::Pose X_HR_;  // the receiver in H
+  double min_cos_pitch_;
+  Input<std::vector<double>> angles_rad_;
+  Input<devices::TrackerSample> tracker_;
+  Output<devices::JointAngles> joints_rad_;
+  Output<devices::Pose> wrist_, palm_;
+  Output<std::array<double, 3>> v_m_s_, w_rad_s_;
+  std::vector<std::unique_ptr<Output<physics::BodyState>>> proxies_;
+  // State: the previous activation's joints (model order), time and the velocity estimator.
+  bool started_ = false;
+  std::array<double, HandModel::kJoints> q_prev_{};
+  Time t_prev_{};
+  HandVelocity velocity_;
+  // What evaluate() computed and update() commits.
+  std::array<double, HandModel::kJoints> q_{};
+  HandVelocity velocity_next_;
+};
+
+}  // namespace tactus::hand

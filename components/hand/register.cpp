@@ -1,0 +1,12 @@
+#include "hand/register.h"
+
+#include "hand/kinematics.h"
+
+namespace tactus::hand {
+
+void register_hand(Registry& reg) {
+  reg.add<Kinematics>("hand.kinematics",
+                      "the 22-DOF hand on Simbody, driven by the glove and the tracker");
+}
+
+}  // namespace tactus::hand

@@ -1,0 +1,10 @@
+// Registers hand.kinematics.
+#pragma once
+
+#include "kernel/registry.h"
+
+namespace tactus::hand {
+
+void register_hand(Registry& reg);
+
+}  // namespace tactus::hand

@@ -1,0 +1,112 @@
+// hand.kinematics in a schedule: the simulated glove and tracker, worn by the scripted user,
+// drive the hand; its joints, wrist frame and velocities are checked against what the user
+// did, and its proxies' velocities against their motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "devices/calibration.h"
+#include "devices/device_support.h"
+#include "hand/velocity.h"
+#include "physics/types.h"
+
+namespace tactus::test {
+namespace {
+
+// Noise-free devices at the tracker's 120 Hz slot lattice, so every activation sees a fresh
+// tracker sample; the user turns and moves the wrist and closes the hand.
+const char* kSchedule = R"(
+run: {duration: 1 s}
+instances:
+  - name: user
+    impl: user.scripted
+    rate: 120 Hz
+    params:
+      keyframes:
+        - {at: 0 s, posture: open, wrist: {p_m: [0.30, 0.00, -0.15], rpy_rad: [0, 0, 0]}}
+        - {at: 1 s, posture: power, wrist: {p_m: [0.40, 0.10, -0.10], rpy_rad: [0.3, -0.2, 0.5]}}
+  - {name: glove, impl: glove.sim, rate: 120 Hz, params: {sensors: 22, noise_counts: 0, lag_s: 0}}
+  - {name: tracker, impl: tracker.sim, rate: 120 Hz, params: {noise_m: 0, noise_rad: 0}}
+  - {name: hand, impl: hand.kinematics, rate: 120 Hz, params: {sensors: 22}}
+connections:
+  - user.hand_rad -> glove.hand_rad
+  - user.wrist -> tracker.pose1
+  - glove.angles_rad -> hand.angles_rad
+  - tracker.station1 -> hand.tracker
+)";
+
+TEST(Kinematics, FollowsTheGloveAndTheTracker) {
+  const std::string trace = temp_path("hand.trace");
+  System sys = make_system(kSchedule);
+  run_system(sys, trace);
+  const TraceData d = read_trace(trace);
+  const Series& user_hand = d.ports.at("user.hand_rad");
+  const Series& user_wrist = d.ports.at("user.wrist");
+  const Series& joints = d.ports.at("hand.joints_rad");
+  const Series& wrist = d.ports.at("hand.wrist");
+  const devices::GloveCalibration cal(22, devices::Hand::kRight);
+  ASSERT_EQ(joints.t.size(), 120u);
+  for (size_t k = 0; k < joints.t.size(); ++k) {
+    const auto fed = user_hand.at<devices::JointAngles>(k);
+    const auto got = joints.at<devices::JointAngles>(k);
+    // Flexion joints pass through the glove to half a count (0.005 rad of the default map);
+    // the abduction slots become absolute abductions and are checked by joint_mapping_test.
+    for (int j : {0, 1, 2, 4, 5, 6, 7, 8, 9, 11, 12, 13, 15, 16, 17})
+      EXPECT_NEAR(got[j], fed[j], 0.5 * cal.map(j).gain_rad_per_count + 1e-12) << k << " " << j;
+    // Transmitter and mount at the identity: the wrist frame is the receiver's pose.
+    const auto w = wrist.at<devices::Pose>(k), u = user_wrist.at<devices::Pose>(k);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(w.p_m[a], u.p_m[a], 1e-12);
+    double dot = 0;
+    for (int a = 0; a < 4; ++a) dot += w.q[a] * u.q[a];
+    EXPECT_NEAR(std::abs(dot), 1.0, 1e-12);
+  }
+}
+
+// Equation 6 against the rotation form on the user's own samples, and the linear velocity
+// against the position difference (both are estimates over the same interval).
+TEST(Kinematics, HandVelocitiesMatchTheWristMotion) {
+  const std::string trace = temp_path("hand.trace");
+  System sys = make_system(kSchedule);
+  run_system(sys, trace);
+  const TraceData d = read_trace(trace);
+  const Series& user_wrist = d.ports.at("user.wrist");
+  const Series& v = d.ports.at("hand.v_m_s");
+  const Series& w = d.ports.at("hand.w_rad_s");
+  const double dt = 1.0 / 120;
+  for (size_t k = 1; k < v.t.size(); ++k) {
+    const auto a = user_wrist.at<devices::Pose>(k - 1), b = user_wrist.at<devices::Pose>(k);
+    const auto vel = v.at<std::array<double, 3>>(k);
+    const double step_dt = (user_wrist.t[k] - user_wrist.t[k - 1]).to_seconds();
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(vel[i], (b.p_m[i] - a.p_m[i]) / step_dt, 1e-9) << k;
+    const auto truth = hand::omega_from_quaternions(a.q, b.q, step_dt);
+    const auto om = w.at<std::array<double, 3>>(k);
+    // Both second order at the interval's midpoint; the angular rates here are < 2 rad/s.
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(om[i], truth[i], 1e-3 * (1 + dt)) << k << " " << i;
+  }
+}
+
+// A proxy's reported velocity (hand twist plus the finger's own motion) agrees with the
+// difference of its positions over the same interval. Both come from the joint angles'
+// backward difference, which the glove's quantisation makes jumpy, so they are compared
+// activation by activation: (p_k - p_k-1)/dt = v_k + O(dt) (second-order terms of the step).
+TEST(Kinematics, ProxyVelocitiesMatchTheirMotion) {
+  const std::string trace = temp_path("hand.trace");
+  System sys = make_system(kSchedule);
+  run_system(sys, trace);
+  const TraceData d = read_trace(trace);
+  for (const char* proxy : {"hand.index_distal", "hand.thumb_distal", "hand.palm"}) {
+    const Series& s = d.ports.at(proxy);
+    double worst = 0;
+    for (size_t k = 2; k < s.t.size(); ++k) {
+      const auto a = s.at<physics::BodyState>(k - 1), b = s.at<physics::BodyState>(k);
+      const double dt = (s.t[k] - s.t[k - 1]).to_seconds();
+      for (int i = 0; i < 3; ++i)
+        worst = std::max(worst, std::abs((b.p_m[i] - a.p_m[i]) / dt - b.v_m_s[i]));
+    }
+    // Speeds reach ~0.4 m/s; the step's second-order terms stay below 1 cm/s at 120 Hz.
+    EXPECT_LT(worst, 1e-2) << proxy;
+  }
+}
+
+}  // namespace
+}  // namespace tactus::test
