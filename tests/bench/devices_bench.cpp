@@ -5,6 +5,8 @@
 //                            (the cost each side pays; no contention is measured)
 // BM_CyberGloveParse         1000 18-sensor records with status byte (21 bytes each)
 // BM_FastrakParse            1000 binary records of list 2,4,11,1 (45 bytes each)
+// BM_HandStep/0, /1          one 1 kHz step of the simulated glove and tracker, without and
+//                            with hand.kinematics
 // BM_GlovePollOverPty        one activation of glove.hw.cyberglove in poll mode with `wait`:
 //                            the kernel's instant, the 'G' to the emulator thread over the pty,
 //                            its reply, the reader thread, the hand-off
@@ -105,6 +107,37 @@ instances:
                                                          benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_GlovePollOverPty)->UseRealTime();
+
+// The hand's cost per step: the simulated glove (22 sensors) and tracker at 1 kHz, with and
+// without hand.kinematics; the difference is the hand kinematics plus the 16 proxies' poses and
+// velocities (the issue's goal: <= 20 us per step).
+void BM_HandStep(benchmark::State& state) {
+  const bool with_hand = state.range(0) != 0;
+  Registry reg;
+  register_all(reg);
+  std::string yaml = R"(
+run: {duration: 100000 s}
+instances:
+  - {name: glove, impl: glove.sim, rate: 1 kHz, params: {sensors: 22}}
+  - {name: tracker, impl: tracker.sim, rate: 1 kHz}
+)";
+  if (with_hand)
+    yaml += R"(  - {name: hand, impl: hand.kinematics, rate: 1 kHz, params: {sensors: 22}}
+connections: [glove.angles_rad -> hand.angles_rad, tracker.station1 -> hand.tracker]
+)";
+  System sys = elaborate(parse_schedule(yaml, "bench.yaml"), reg);
+  Executor ex(sys, {});
+  ex.initialize();
+  Time t{};
+  for (auto _ : state) {
+    t = t + Duration::millis(1);
+    ex.run_until(t);
+  }
+  state.counters["time_per_step"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate |
+                                                         benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_HandStep)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace tactus
