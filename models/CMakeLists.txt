@@ -13,5 +13,12 @@ add_library(tactus_device_models STATIC
   devices/vibration_motor.cpp devices/cyberglove_emulator.cpp devices/fastrak_emulator.cpp
   devices/register.cpp)
 target_include_directories(tactus_device_models PUBLIC ${PROJECT_SOURCE_DIR}/models)
+# SUNDIALS goes into the executables whole and static. Simbody's libSimTKmath carries an old
+# SUNDIALS of its own and exports the same names (N_VNew_Serial, N_VClone, ...) with other
+# layouts; linked against the shared CVODE 6, or with only some archive members pulled in,
+# calls bind to Simbody's copies depending on link order (ASan caught the crash). With every
+# member in the executable, our calls bind to CVODE 6; `--exclude-libs` keeps those copies out
+# of the dynamic symbol table, so Simbody keeps its own.
 target_link_libraries(tactus_device_models PUBLIC tactus_devices tactus_kernel
-                      PRIVATE SUNDIALS::cvode_shared)
+                      PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>")
+target_link_options(tactus_device_models INTERFACE "LINKER:--exclude-libs,ALL")
