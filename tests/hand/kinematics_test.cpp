@@ -35,11 +35,19 @@ connections:
   - tracker.station1 -> hand.tracker
 )";
 
+// The schedule's trace, run once for all the tests below.
+const TraceData& hand_run() {
+  static const TraceData d = [] {
+    const std::string trace = temp_path("hand.trace");
+    System sys = make_system(kSchedule);
+    run_system(sys, trace);
+    return read_trace(trace);
+  }();
+  return d;
+}
+
 TEST(Kinematics, FollowsTheGloveAndTheTracker) {
-  const std::string trace = temp_path("hand.trace");
-  System sys = make_system(kSchedule);
-  run_system(sys, trace);
-  const TraceData d = read_trace(trace);
+  const TraceData& d = hand_run();
   const Series& user_hand = d.ports.at("user.hand_rad");
   const Series& user_wrist = d.ports.at("user.wrist");
   const Series& joints = d.ports.at("hand.joints_rad");
@@ -65,10 +73,7 @@ TEST(Kinematics, FollowsTheGloveAndTheTracker) {
 // Equation 6 against the rotation form on the user's own samples, and the linear velocity
 // against the position difference (both are estimates over the same interval).
 TEST(Kinematics, HandVelocitiesMatchTheWristMotion) {
-  const std::string trace = temp_path("hand.trace");
-  System sys = make_system(kSchedule);
-  run_system(sys, trace);
-  const TraceData d = read_trace(trace);
+  const TraceData& d = hand_run();
   const Series& user_wrist = d.ports.at("user.wrist");
   const Series& v = d.ports.at("hand.v_m_s");
   const Series& w = d.ports.at("hand.w_rad_s");
@@ -90,10 +95,7 @@ TEST(Kinematics, HandVelocitiesMatchTheWristMotion) {
 // backward difference, which the glove's quantisation makes jumpy, so they are compared
 // activation by activation: (p_k - p_k-1)/dt = v_k + O(dt) (second-order terms of the step).
 TEST(Kinematics, ProxyVelocitiesMatchTheirMotion) {
-  const std::string trace = temp_path("hand.trace");
-  System sys = make_system(kSchedule);
-  run_system(sys, trace);
-  const TraceData d = read_trace(trace);
+  const TraceData& d = hand_run();
   for (const char* proxy : {"hand.index_distal", "hand.thumb_distal", "hand.palm"}) {
     const Series& s = d.ports.at(proxy);
     double worst = 0;
