@@ -65,8 +65,8 @@ void GloveAdapter::evaluate(Context&) {
                      fresh_.timeout_ns()) &&
             !link_->unplugged();
   const bool zero =
-      fresh_.check(fresh, rec_.rx_ns, link_->closed(), link_->closed_reason(),
-                   link_->unplugged() ? "the glove is unplugged from its interface unit" : "");
+      fresh_.check(fresh, rec_.rx_ns, *link_,
+                   link_->unplugged() ? "the glove is unplugged from its interface unit" : nullptr);
   devices::Health& h = fresh_.health();
   h.corrupt = link_->corrupt();
   h.resyncs = link_->resyncs();
@@ -124,8 +124,7 @@ void TouchAdapter::evaluate(Context&) {
   const int64_t now = monotonic_ns();
   // Nothing outstanding counts as fresh: the device owes us nothing.
   const bool owed = !unacked_.empty();
-  const bool zero = fresh_.check(fresh || !owed, owed ? unacked_.front().second : now,
-                                 link_->closed(), link_->closed_reason());
+  const bool zero = fresh_.check(fresh || !owed, owed ? unacked_.front().second : now, *link_);
   health_.set(fresh_.health());
   if (zero) acknowledged_.value().fill(0);
 }

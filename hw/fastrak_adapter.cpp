@@ -58,8 +58,8 @@ void FastrakAdapter::initialize(Context& ctx) {
 
 void FastrakAdapter::evaluate(Context&) {
   const size_t n = stations_.size();
-  std::vector<TrackerRecord> got(n);
-  std::vector<bool> fresh(n, false);
+  std::array<TrackerRecord, 4> got;  // stations 1..n, no allocation per activation
+  std::array<bool, 4> fresh{};
   const auto take_all = [&] {
     bool all = true;
     for (size_t i = 0; i < n; ++i) {
@@ -79,7 +79,7 @@ void FastrakAdapter::evaluate(Context&) {
     stations_[i]->set(s);
     oldest = std::min(oldest, got[i].rx_ns);
   }
-  const bool zero = fresh_.check(every, oldest, link_->closed(), link_->closed_reason());
+  const bool zero = fresh_.check(every, oldest, *link_);
   devices::Health& h = fresh_.health();
   h.corrupt = link_->corrupt();
   h.resyncs = link_->resyncs();

@@ -47,8 +47,7 @@ Policy read_policy(Config& cfg, Duration default_timeout) {
   return p;
 }
 
-bool Freshness::check(bool fresh, int64_t rx_ns, bool closed, const std::string& why_closed,
-                      const std::string& refused) {
+bool Freshness::check(bool fresh, int64_t rx_ns, const LineLink& link, const char* refused) {
   const int64_t now = monotonic_ns();
   if (start_ns_ < 0) start_ns_ = now;
   if (fresh) {
@@ -57,22 +56,22 @@ bool Freshness::check(bool fresh, int64_t rx_ns, bool closed, const std::string&
   }
   const int64_t since = now - (last_rx_ns_ >= 0 ? last_rx_ns_ : start_ns_);
   health_.age_ns = last_rx_ns_ >= 0 ? now - last_rx_ns_ : 0;
-  if (closed) {
+  if (link.closed()) {
     health_.state = devices::Health::kFault;
     if (policy_.on_disconnect == Policy::kStop)
-      throw RunError(device_ + ": " + why_closed +
+      throw RunError(device_ + ": " + link.closed_reason() +
                      "; reconnect the device and run again, or set on_disconnect: hold");
     return policy_.on_disconnect == Policy::kZero;
   }
-  if (!fresh && (since > policy_.timeout.ns || !refused.empty())) {
+  if (!fresh && (since > policy_.timeout.ns || refused)) {
     ++health_.timeouts;
     health_.state = devices::Health::kFault;
     if (policy_.on_timeout == Policy::kStop)
       throw RunError(device_ + ": " +
-                     (refused.empty() ? "no sample for " + format_duration(Duration{since}) +
-                                            " (timeout " + format_duration(policy_.timeout) +
-                                            "); check power, cable and baud rate"
-                                      : refused) +
+                     (refused ? std::string(refused)
+                              : "no sample for " + format_duration(Duration{since}) + " (timeout " +
+                                    format_duration(policy_.timeout) +
+                                    "); check power, cable and baud rate") +
                      ", or set on_timeout: hold");
     return policy_.on_timeout == Policy::kZero;
   }

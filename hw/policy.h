@@ -18,6 +18,7 @@
 
 #include "devices/types.h"
 #include "hw/emulator_host.h"
+#include "hw/line_link.h"
 #include "kernel/config.h"
 
 namespace tactus::hw {
@@ -44,11 +45,10 @@ class Freshness {
  public:
   Freshness(std::string device, Policy p) : device_(std::move(device)), policy_(p) {}
   // Called every activation: `fresh` is whether a new sample arrived, `rx_ns` (monotonic)
-  // when the delivered sample arrived, `closed` whether the line is gone, `refused` a reason
-  // the device itself gave for having no sample (a fault at once), or "". Returns whether
-  // the outputs should be zeroed; throws RunError when the policy says stop.
-  bool check(bool fresh, int64_t rx_ns, bool closed, const std::string& why_closed,
-             const std::string& refused = "");
+  // when the delivered sample arrived, `link` the line (closed or not), `refused` a reason the
+  // device itself gave for having no sample (a fault at once), or nullptr. Returns whether the
+  // outputs should be zeroed; throws RunError when the policy says stop.
+  bool check(bool fresh, int64_t rx_ns, const LineLink& link, const char* refused = nullptr);
   devices::Health& health() { return health_; }
   int64_t timeout_ns() const { return policy_.timeout.ns; }
 

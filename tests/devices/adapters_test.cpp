@@ -70,6 +70,16 @@ std::string journal_dir() {
   return std::filesystem::path(temp_path("x")).parent_path().string();
 }
 
+// The glove adapter alone with the user, for `duration`, with extra glove parameters and
+// without the timeline and expectations (they need the other devices).
+std::string glove_alone(const std::string& duration, const std::string& params) {
+  std::string yaml =
+      schedule("glove.hw.cyberglove", "tracker.null", "haptic.null", journal_dir(), params);
+  yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: " + duration);
+  yaml.resize(yaml.find("timeline:"));
+  return yaml;
+}
+
 void expect_all_pass(const RunResult& r, const std::string& what) {
   ASSERT_EQ(r.expects.size(), 5u) << what;
   for (const auto& e : r.expects)
@@ -166,11 +176,7 @@ std::vector<uint8_t> counts_at(const Series& hand, size_t k) {
 // record, which is the counts of a hand fed a few activations before.
 TEST(Adapters, GloveStreamModeDeliversTheNewestRecord) {
   const std::string trace = temp_path("stream.trace");
-  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null", journal_dir(),
-                              "mode: stream, period: 10 ms");
-  yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: 0.6 s");
-  yaml.resize(yaml.find("timeline:"));
-  System sys = make_system(yaml);
+  System sys = make_system(glove_alone("0.6 s", "mode: stream, period: 10 ms"));
   ASSERT_EQ(run_to_end(sys, trace, true).fault, "");
   const TraceData d = read_trace(trace);
   const Series& raw = d.ports.at("glove.raw_counts");
@@ -226,11 +232,7 @@ instances:
 // latency=30ms delays every byte the glove sends, so polled records arrive 30 ms apart or more.
 TEST(Adapters, EmulatorLatencyDelaysEveryReply) {
   const std::string trace = temp_path("latency.trace");
-  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null", journal_dir(),
-                              "emulator: \"latency=30ms\"");
-  yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: 0.1 s");
-  yaml.resize(yaml.find("timeline:"));
-  System sys = make_system(yaml);
+  System sys = make_system(glove_alone("0.1 s", "emulator: \"latency=30ms\""));
   ASSERT_EQ(run_to_end(sys, trace).fault, "");
   const TraceData d = read_trace(trace);
   const Series& time = d.ports.at("glove.sample_time_ns");
@@ -243,11 +245,7 @@ TEST(Adapters, EmulatorLatencyDelaysEveryReply) {
 // reports: a left glove's abduction sensors read the mirrored counts.
 TEST(Adapters, ALeftGloveGetsTheLeftCalibrationByDefault) {
   const std::string trace = temp_path("left.trace");
-  std::string yaml = schedule("glove.hw.cyberglove", "tracker.null", "haptic.null", journal_dir(),
-                              "emulator: \"hand=left\"");
-  yaml.replace(yaml.find("duration: 1.5 s"), 15, "duration: 0.2 s");
-  yaml.resize(yaml.find("timeline:"));
-  System sys = make_system(yaml);
+  System sys = make_system(glove_alone("0.2 s", "emulator: \"hand=left\""));
   run_system(sys, trace);
   const TraceData d = read_trace(trace);
   const auto fed = d.ports.at("user.hand_rad").at<JointAngles>(0);
