@@ -50,6 +50,12 @@ target_link_libraries(tactus_hand_tests PRIVATE tactus_test_support tactus_hand 
                       GTest::gtest_main)
 gtest_discover_tests(tactus_hand_tests DISCOVERY_TIMEOUT 60)
 
+# Grasp analysis: force closure and epsilon against analytic cases and a full qhull hull.
+add_executable(tactus_grasp_tests grasp/analysis_test.cpp)
+target_link_libraries(tactus_grasp_tests PRIVATE tactus_test_support tactus_grasp
+                      GTest::gtest_main)
+gtest_discover_tests(tactus_grasp_tests DISCOVERY_TIMEOUT 60)
+
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

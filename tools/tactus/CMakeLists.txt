@@ -1,4 +1,4 @@
-add_library(tactus_cli STATIC devices.cpp inspect.cpp json.cpp pacer.cpp run.cpp trace_tools.cpp)
+add_library(tactus_cli STATIC devices.cpp grasp.cpp inspect.cpp json.cpp pacer.cpp run.cpp trace_tools.cpp)
 target_link_libraries(tactus_cli PUBLIC tactus_components)
 target_compile_definitions(tactus_cli PRIVATE TACTUS_PROFILE="${TACTUS_PROFILE}")
 

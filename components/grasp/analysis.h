@@ -1,0 +1,2 @@
+// Placeholder: the grasp analysis library (being written).
+#pragma once
