@@ -3,6 +3,7 @@
 #include "devices/contracts.h"
 #include "devices/register.h"
 #include "hand/register.h"
+#include "hand/scene_proxies.h"
 #include "haptics/register.h"
 #include "hw/register.h"
 #include "kernel/replay.h"
@@ -11,6 +12,13 @@
 #include "signal/register.h"
 
 namespace tactus {
+
+physics::SceneLoaders scene_loaders() {
+  return {[](const std::string& path, double scale) {
+            return models::node_meshes(models::import_model(path, scale));
+          },
+          hand::proxy_bodies};
+}
 
 void register_all(Registry& reg) {
   reg.add_type<bool>();
@@ -28,9 +36,7 @@ void register_all(Registry& reg) {
   hw::register_adapters(reg);
   haptics::register_haptics(reg);
   hand::register_hand(reg);
-  physics::register_components(reg, [](const std::string& path, double scale) {
-    return models::node_meshes(models::import_model(path, scale));
-  });
+  physics::register_components(reg, scene_loaders());
 }
 
 }  // namespace tactus

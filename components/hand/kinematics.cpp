@@ -70,25 +70,27 @@ Kinematics::Kinematics(Config& cfg)
       min_cos_pitch_(cfg.number("min_cos_pitch", 0.2, "1",
                                 "use equation 6 while |cos pitch| is at least this")),
       angles_rad_(this, {"angles_rad", "rad", "", "the glove's calibrated sensor angles"}),
+      glove_time_ns_(this, {"glove_time_ns", "ns", "", "when the glove took the angles"}),
       tracker_(this, {"tracker", "m", "T", "the wrist receiver's sample"}),
       joints_rad_(this, {"joints_rad", "rad", "", "joint angles (kGloveJointNames slots)"}),
       wrist_(this, {"wrist", "m", "W", "the wrist frame H in the world"}),
       palm_(this, {"palm_frame", "m", "W", "the palm frame in the world"}),
       v_m_s_(this, {"v_m_s", "m/s", "W", "linear velocity of the wrist frame"}),
       w_rad_s_(this, {"w_rad_s", "rad/s", "W", "angular velocity of the hand (equation 6)"}),
+      proxies_(this, {"proxies", "SI", "W", "every collision proxy's pose and velocity"}),
       velocity_(min_cos_pitch_) {
   if (sensors_ != 18 && sensors_ != 22) cfg.fail("sensors", "expected 18 or 22");
   if (!(min_cos_pitch_ >= 0 && min_cos_pitch_ <= 1)) cfg.fail("min_cos_pitch", "expected 0..1");
   for (const JointInfo& j : model_->joints()) limits_[j.glove] = {j.min_rad, j.max_rad};
-  for (const auto& p : model_->proxies())
-    proxies_.push_back(std::make_unique<Output<physics::BodyState>>(
-        this, PortSpec{p.name, "SI", "W",
-                       "collision proxy (region " +
-                           std::string(devices::kActuatorNames[static_cast<size_t>(p.region)]) +
-                           "): pose and velocity"}));
+  physics::HandProxies& out = proxies_.value();
+  const HandDimensions& d = model_->dimensions();
+  out.left = d.side == devices::Hand::kLeft;
+  out.length_m = d.length_m;
+  out.breadth_m = d.breadth_m;
+  out.bodies.resize(model_->proxies().size());
 }
 
-void Kinematics::evaluate(Context& ctx) {
+void Kinematics::evaluate(Context&) {
   const std::vector<double>& a = angles_rad_.get();
   if (static_cast<int>(a.size()) != sensors_)
     throw RunError("hand.kinematics '" + name() + "': angles_rad has " + std::to_string(a.size()) +
@@ -97,12 +99,18 @@ void Kinematics::evaluate(Context& ctx) {
   const devices::JointAngles joints = map_glove(a, sensors_, mapping_, &limits_);
   joints_rad_.set(joints);
   const auto& info = model_->joints();
-  for (int i = 0; i < HandModel::kJoints; ++i) q_[i] = joints[info[i].glove];
-  std::array<double, HandModel::kJoints> qdot{};
-  const double dt = started_ ? (ctx.now() - t_prev_).to_seconds() : 0;
-  if (dt > 0)
-    for (int i = 0; i < HandModel::kJoints; ++i) qdot[i] = (q_[i] - q_prev_[i]) / dt;
-  model_->set_state(q_, &qdot);
+  GloveSample& g = glove_next_;
+  g = glove_;
+  const int64_t t_ns = glove_time_ns_.get();
+  if (!glove_.seen || t_ns > glove_.t_ns) {  // a new sample
+    for (int i = 0; i < HandModel::kJoints; ++i) g.q[i] = joints[info[i].glove];
+    const double dt = glove_.seen ? static_cast<double>(t_ns - glove_.t_ns) * 1e-9 : 0;
+    for (int i = 0; i < HandModel::kJoints; ++i)
+      g.qdot[i] = dt > 0 ? (g.q[i] - glove_.q[i]) / dt : 0;
+    g.seen = true;
+    g.t_ns = t_ns;
+  }
+  model_->set_state(g.q, &g.qdot);
 
   const devices::TrackerSample& s = tracker_.get();
   const devices::Pose X_TR{s.p_m, s.q};
@@ -110,7 +118,7 @@ void Kinematics::evaluate(Context& ctx) {
   wrist_.set(X_WH);
   palm_.set(compose(X_WH, model_->palm_frame()));
   HandVelocity next = velocity_;
-  const HandVelocity::Twist& tw = next.update(ctx.now().ns, X_WH);
+  const HandVelocity::Twist& tw = next.update(s.sample_time_ns, X_WH);
   v_m_s_.set(tw.v_mps);
   w_rad_s_.set(tw.omega_radps);
 
@@ -125,7 +133,7 @@ void Kinematics::evaluate(Context& ctx) {
     const Eigen::Vector3d w_link(lv[0], lv[1], lv[2]), v_link(lv[3], lv[4], lv[5]);
     const Eigen::Vector3d r_H = vec(X_HP.p_m) - vec(model_->link_pose(link).p_m);
     const Eigen::Vector3d p_WP = vec(X_WP.p_m);
-    physics::BodyState& b = proxies_[i]->value();
+    physics::BodyState& b = proxies_.value().bodies[i];
     b.p_m = X_WP.p_m;
     b.q = X_WP.q;
     b.w_rad_s = arr(w_hand + R_WH * w_link);
@@ -135,24 +143,24 @@ void Kinematics::evaluate(Context& ctx) {
   velocity_next_ = next;
 }
 
-void Kinematics::update(Context& ctx) {
-  q_prev_ = q_;
-  t_prev_ = ctx.now();
-  started_ = true;
+void Kinematics::update(Context&) {
+  glove_ = glove_next_;
   velocity_ = velocity_next_;
 }
 
 void Kinematics::save(ByteWriter& w) const {
-  w.u8(started_ ? 1 : 0);
-  w.i64(t_prev_.ns);
-  for (double q : q_prev_) w.f64(q);
+  w.u8(glove_.seen ? 1 : 0);
+  w.i64(glove_.t_ns);
+  for (double q : glove_.q) w.f64(q);
+  for (double q : glove_.qdot) w.f64(q);
   velocity_.save(w);
 }
 
 void Kinematics::load(ByteReader& r) {
-  started_ = r.u8() != 0;
-  t_prev_ = Time{r.i64()};
-  for (double& q : q_prev_) q = r.f64();
+  glove_.seen = r.u8() != 0;
+  glove_.t_ns = r.i64();
+  for (double& q : glove_.q) q = r.f64();
+  for (double& q : glove_.qdot) q = r.f64();
   velocity_.load(r);
 }
 

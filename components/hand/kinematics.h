@@ -4,29 +4,41 @@
 // (hand/joint_mapping.h: DIP estimation, relative abductions, gains) to the 22 joint angles,
 // clamped to the model's limits; the tracker's station sample, through the receiver's mounting
 // on the wrist and the transmitter's place in the world, gives the wrist frame H in the world
-// W; the Simbody model (hand/hand_model.h) gives every link and proxy. Velocities: the hand's
-// twist from successive wrist poses by equation 6 (hand/velocity.h), joint rates from
-// successive joint angles, and each proxy's velocity in W from both.
+// W; the Simbody model (hand/hand_model.h) gives every link and proxy.
 //
-//   in  angles_rad  [f64] (18 or 22)  rad  -  the glove's calibrated sensor angles
-//   in  tracker     TrackerSample     m    T  the wrist receiver's sample
-//   out joints_rad  f64[22]           rad  -  joint angles, kGloveJointNames slots (abduction
-//                                              slots hold absolute abductions, joint_mapping.h)
-//   out wrist       Pose              m    W  the wrist frame H in the world
-//   out palm_frame  Pose              m    W  the palm frame (centre of the palm box)
-//   out v_m_s       f64[3]            m/s  W  the wrist frame's linear velocity
-//   out w_rad_s     f64[3]            rad/s W  the hand's angular velocity (equation 6)
-//   out <proxy>     physics.BodyState SI   W  one per collision proxy (index_proximal, ...,
-//                                              palm): pose and velocity, for the contact
-//                                              solver's `<proxy>_target` kinematic inputs
-// Rate: the schedule's (the physics step, typically). Feedthrough: every output from both
+// Velocities come from the devices' samples, not from the activations: a held sample (the
+// devices run slower than the physics) changes no velocity. The hand's twist is equation 6 over
+// successive tracker samples (hand/velocity.h, by their sample_time_ns); joint rates are the
+// differences of successive glove samples over their sample times. Both are the mean rates over
+// the last sample interval (the true rate at its middle, to O(dt^2)), held until the next
+// sample; so a proxy's velocity is consistent with how far it moved over that interval. Each
+// proxy's velocity in W combines both.
+//
+//   in  angles_rad    [f64] (18 or 22)    rad  -  the glove's calibrated sensor angles
+//   in  glove_time_ns i64                 ns   -  when the glove took them (the glove
+//                                                  contract's sample_time_ns)
+//   in  tracker       TrackerSample       m    T  the wrist receiver's sample
+//   out joints_rad    f64[22]             rad  -  joint angles, kGloveJointNames slots
+//                                                  (abduction slots hold absolute abductions,
+//                                                  joint_mapping.h)
+//   out wrist         Pose                m    W  the wrist frame H in the world
+//   out palm_frame    Pose                m    W  the palm frame (centre of the palm box)
+//   out v_m_s         f64[3]              m/s  W  the wrist frame's linear velocity
+//   out w_rad_s       f64[3]              rad/s W the hand's angular velocity (equation 6)
+//   out proxies       physics.HandProxies SI   W  every collision proxy's pose and velocity, in
+//                                                  HandModel::proxies() order (palm,
+//                                                  thumb_metacarpal, ..., little_distal), with
+//                                                  the hand's side and size: the contact
+//                                                  solver's `<hand>_proxies` input
+// Rate: the schedule's (the physics step, typically). Feedthrough: every output from the
 // inputs. Parameters: length_m, breadth_m, hand, sensors, the mapping's (joint_mapping.h),
 // mount_p_m / mount_rpy_rad (the receiver in H), transmitter_p_m / transmitter_rpy_rad (T in
-// W), min_cos_pitch. State: the previous joint angles and time, the velocity estimator.
+// W), min_cos_pitch. State: the last glove sample's joints, time and rates, the velocity
+// estimator.
 #pragma once
 
+#include <cstdint>
 #include <memory>
-#include <vector>
 
 #include "hand/hand_model.h"
 #include "hand/joint_mapping.h"
@@ -53,18 +65,23 @@ class Kinematics final : public Component {
   devices::Pose X_HR_;  // the receiver in H
   double min_cos_pitch_;
   Input<std::vector<double>> angles_rad_;
+  Input<int64_t> glove_time_ns_;
   Input<devices::TrackerSample> tracker_;
   Output<devices::JointAngles> joints_rad_;
   Output<devices::Pose> wrist_, palm_;
   Output<std::array<double, 3>> v_m_s_, w_rad_s_;
-  std::vector<std::unique_ptr<Output<physics::BodyState>>> proxies_;
-  // State: the previous activation's joints (model order), time and the velocity estimator.
-  bool started_ = false;
-  std::array<double, HandModel::kJoints> q_prev_{};
-  Time t_prev_{};
+  Output<physics::HandProxies> proxies_;
+  // State: the last glove sample (joints in model order, its time, the rates it gave) and the
+  // velocity estimator.
+  struct GloveSample {
+    bool seen = false;
+    int64_t t_ns = 0;
+    std::array<double, HandModel::kJoints> q{}, qdot{};
+  };
+  GloveSample glove_;
   HandVelocity velocity_;
   // What evaluate() computed and update() commits.
-  std::array<double, HandModel::kJoints> q_{};
+  GloveSample glove_next_;
   HandVelocity velocity_next_;
 };
 

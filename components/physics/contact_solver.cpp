@@ -23,7 +23,7 @@ double norm(const std::array<double, 3>& v) {
 
 }  // namespace
 
-ContactSolver::ContactSolver(Config& cfg, const MeshLoader& load_mesh)
+ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
     : Component(cfg),
       rng_(make_rng("ode")),
       contacts_(this, {"contacts", "SI", "W", "contacts of the last step, canonical order"}),
@@ -54,10 +54,28 @@ ContactSolver::ContactSolver(Config& cfg, const MeshLoader& load_mesh)
   if (step_.ns <= 0) cfg.fail("step", "must be positive");
   if (params_.iterations < 1) cfg.fail("iterations", "must be at least 1");
   if (params_.sleep_steps < 0) cfg.fail("sleep_steps", "must not be negative");
-  scene_ = load_scene(file, load_mesh);
+  scene_ = load_scene(file, loaders);
   world_ = std::make_unique<OdeWorld>(scene_, params_);
+  hand_of_.assign(world_->body_count(), -1);
+  for (size_t h = 0; h < scene_.hands.size(); ++h) {
+    const HandSpec& hs = scene_.hands[h];
+    for (int k = 0; k < hs.body_count; ++k)
+      hand_of_[static_cast<size_t>(hs.first_body + k)] = static_cast<int>(h);
+    hands_.push_back(std::make_unique<Input<HandProxies>>(
+        this,
+        PortSpec{hs.name + "_proxies", "SI", "W",
+                 "targets of hand '" + hs.name + "''s " + std::to_string(hs.body_count) +
+                     " proxy bodies (hand.kinematics' proxies)"},
+        HandProxies{}));
+  }
   for (size_t i = 0; i < world_->body_count(); ++i) {
     const Body& b = scene_.bodies[i];
+    if (hand_of_[i] >= 0) {  // driven and reported by the hand's component
+      states_.push_back(nullptr);
+      targets_.push_back(nullptr);
+      wrenches_.push_back(nullptr);
+      continue;
+    }
     states_.push_back(std::make_unique<Output<BodyState>>(
         this, PortSpec{b.name, "SI", "W", "pose and velocity of " + b.name + "'s COM"},
         world_->state(i)));
@@ -82,9 +100,10 @@ ContactSolver::ContactSolver(Config& cfg, const MeshLoader& load_mesh)
 void ContactSolver::evaluate(Context&) {
   Diagnostics d;
   for (size_t i = 0; i < states_.size(); ++i) {
+    if (!states_[i]) continue;
     const BodyState s = world_->state(i);
     states_[i]->set(s);
-    if (!targets_[i]) d.max_speed_m_s = std::max(d.max_speed_m_s, norm(s.v_m_s));
+    if (wrenches_[i]) d.max_speed_m_s = std::max(d.max_speed_m_s, norm(s.v_m_s));
   }
   contacts_.value().contacts = world_->contacts();
   d.contacts = static_cast<int64_t>(world_->contacts().size());
@@ -112,6 +131,7 @@ void ContactSolver::update(Context& ctx) {
     if (targets_[i]) world_->set_state(i, targets_[i]->get());
     if (wrenches_[i]) world_->add_wrench(i, wrenches_[i]->get());
   }
+  for (size_t h = 0; h < hands_.size(); ++h) move_hand(ctx, h);
   // Targets move only kinematic bodies, which carry no kinetic energy here: the energy
   // before the step is the one computed after the last.
   const double energy_before_J = energy_J_;
@@ -122,11 +142,30 @@ void ContactSolver::update(Context& ctx) {
   check(ctx, energy_before_J);
 }
 
+void ContactSolver::move_hand(Context& ctx, size_t h) {
+  const HandSpec& hs = scene_.hands[h];
+  const HandProxies& in = hands_[h]->get();
+  if (in.bodies.empty()) return;  // nothing connected yet: the proxies stay where they are
+  const auto side = [](bool left) { return std::string(left ? "left" : "right"); };
+  if (static_cast<bool>(in.left) != hs.left || in.length_m != hs.length_m ||
+      in.breadth_m != hs.breadth_m || static_cast<int>(in.bodies.size()) != hs.body_count)
+    throw RunError("physics '" + name() + "': at " + format_time(ctx.now()) + ", " + hs.name +
+                   "_proxies carries " + std::to_string(in.bodies.size()) + " proxies of a " +
+                   side(in.left) + " hand " + format_number(in.length_m) + " m long and " +
+                   format_number(in.breadth_m) + " m broad, but hand '" + hs.name + "' in " +
+                   scene_.file + " is a " + side(hs.left) + " hand " +
+                   format_number(hs.length_m) + " m long and " + format_number(hs.breadth_m) +
+                   " m broad with " + std::to_string(hs.body_count) +
+                   " proxies; give the hand component the scene's side, length_m and breadth_m");
+  for (int k = 0; k < hs.body_count; ++k)
+    world_->set_state(static_cast<size_t>(hs.first_body + k), in.bodies[static_cast<size_t>(k)]);
+}
+
 void ContactSolver::check(Context& ctx, double energy_before_J) {
   const Time t = ctx.now() + step_;
   const double h = step_.to_seconds();
   for (size_t i = 0; i < states_.size(); ++i) {
-    if (targets_[i]) continue;
+    if (!wrenches_[i]) continue;  // kinematic
     const BodyState s = world_->state(i);
     const std::string& body = scene_.bodies[i].name;
     if (!finite(s))

@@ -10,6 +10,7 @@
 //                                                              largest speed
 //   out <body>        physics.BodyState    unit "SI"  frame W  every dynamic and kinematic
 //                                                              body's COM pose and velocity
+//                                                              (except a hand's proxies)
 //   in  collisions_off physics.BodyPairs  unit ""    frame -  body pairs (scene indices) that do
 //                                                              not collide in the next step
 //                                                              (default none), besides the
@@ -19,6 +20,13 @@
 //                                                              the initial pose, at rest)
 //   in  <body>_wrench physics.Wrench       unit "SI"  frame W  dynamic bodies: force at the
 //                                                              COM and torque (default 0)
+//   in  <hand>_proxies physics.HandProxies unit "SI" frame W   per scene hand: the targets of
+//                                                              its proxy bodies, which have no
+//                                                              `_target` input and no output of
+//                                                              their own (default: no targets,
+//                                                              the proxies stay put). Proxies of
+//                                                              another side or size than the
+//                                                              scene's hand stop the run.
 //
 // Parameters: scene (file), step, erp, cfm, iterations, sor, surface_layer_m, sleep_distance_m,
 // sleep_angle_rad, sleep_steps, max_speed_m_s, energy_jump_J (docs/scenes.md).
@@ -38,7 +46,7 @@ namespace tactus::physics {
 
 class ContactSolver final : public Component {
  public:
-  ContactSolver(Config& cfg, const MeshLoader& load_mesh);
+  ContactSolver(Config& cfg, const SceneLoaders& loaders);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
   void save(ByteWriter& w) const override;
@@ -46,6 +54,7 @@ class ContactSolver final : public Component {
 
  private:
   void check(Context& ctx, double energy_before_J);
+  void move_hand(Context& ctx, size_t hand);
   Scene scene_;
   WorldParams params_;
   Duration step_;
@@ -56,9 +65,11 @@ class ContactSolver final : public Component {
   Output<Diagnostics> diagnostics_;
   Input<BodyPairs> collisions_off_;
   BodyPairs applied_off_;                                   // the pairs last given to the world
-  std::vector<std::unique_ptr<Output<BodyState>>> states_;  // per ODE body
+  std::vector<std::unique_ptr<Output<BodyState>>> states_;  // per ODE body; null: hand proxy
   std::vector<std::unique_ptr<Input<BodyState>>> targets_;  // per ODE body; null if dynamic
   std::vector<std::unique_ptr<Input<Wrench>>> wrenches_;    // per ODE body; null if kinematic
+  std::vector<std::unique_ptr<Input<HandProxies>>> hands_;  // per scene hand
+  std::vector<int> hand_of_;                                // per ODE body: its hand or -1
   std::vector<char> tunnelling_;
   bool stepped_ = false;
   double energy_J_ = 0;  // kinetic energy of the current state (derived, not saved)

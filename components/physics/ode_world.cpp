@@ -305,11 +305,15 @@ const Material& OdeWorld::pair(int g1, int g2) const {
 void OdeWorld::collide(dGeomID a, dGeomID b) {
   const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
   if (!ba && !bb) return;  // static against static
-  const bool ka = !ba || dBodyIsKinematic(ba), kb = !bb || dBodyIsKinematic(bb);
-  if (ka && kb) return;  // nothing dynamic: no force can result
-  if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   const int ia = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(a)));
   const int ib = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(b)));
+  const bool ka = !ba || dBodyIsKinematic(ba), kb = !bb || dBodyIsKinematic(bb);
+  // Nothing dynamic: no force can result. A hand body touching other geometry is still felt:
+  // its contacts are reported without a contact joint. Hand bodies among themselves are not.
+  const bool sense_only = ka && kb;
+  if (sense_only && (region_[static_cast<size_t>(ia)] >= 0) == (region_[static_cast<size_t>(ib)] >= 0))
+    return;
+  if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   if (disabled_[static_cast<size_t>(ia) * geoms_.size() + static_cast<size_t>(ib)]) return;
   const Material& m = pair(ia, ib);
   scratch_.resize(static_cast<size_t>(m.max_contacts));
@@ -324,7 +328,7 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
       std::swap(cg.side1, cg.side2);
       for (int d = 0; d < 3; ++d) cg.normal[d] = -cg.normal[d];
     }
-    raw_.push_back({ia, ib, cg});
+    raw_.push_back({ia, ib, sense_only, cg});
   }
   std::sort(raw_.begin() + static_cast<std::ptrdiff_t>(first), raw_.end(),
             [](const RawContact& x, const RawContact& y) {
@@ -333,7 +337,7 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
               return x.geom.depth < y.geom.depth;
             });
   // ODE wakes bodies that touch awake dynamic bodies; a kinematic one must be done here.
-  if (n > 0 && ba && bb && (dBodyIsKinematic(ba) || dBodyIsKinematic(bb))) {
+  if (n > 0 && !sense_only && ba && bb && (dBodyIsKinematic(ba) || dBodyIsKinematic(bb))) {
     dBodyEnable(dBodyIsKinematic(ba) ? bb : ba);
     restart_window(static_cast<size_t>(dBodyIsKinematic(ba) ? ib : ia));
   }
@@ -359,6 +363,14 @@ void OdeWorld::step(double h, unsigned long seed) {
   contacts_.clear();
   const dReal* g = scene_.gravity_m_s2.data();
   for (const auto& c : raw_) {
+    Contact out;
+    out.body1 = c.g1;
+    out.body2 = c.g2;
+    out.region = std::max(region_[static_cast<size_t>(c.g1)], region_[static_cast<size_t>(c.g2)]);
+    for (int k = 0; k < 3; ++k) out.p_m[k] = c.geom.pos[k], out.n[k] = c.geom.normal[k];
+    out.depth_m = c.geom.depth;
+    contacts_.push_back(out);
+    if (c.sense_only) continue;
     const Material& m = pair(c.g1, c.g2);
     dContact ct{};
     ct.geom = c.geom;
@@ -395,13 +407,6 @@ void OdeWorld::step(double h, unsigned long seed) {
     }
     dJointID j = dJointCreateContact(world_, contact_group_, &ct);
     dJointAttach(j, b1, b2);
-    Contact out;
-    out.body1 = c.g1;
-    out.body2 = c.g2;
-    out.region = std::max(region_[static_cast<size_t>(c.g1)], region_[static_cast<size_t>(c.g2)]);
-    for (int k = 0; k < 3; ++k) out.p_m[k] = c.geom.pos[k], out.n[k] = c.geom.normal[k];
-    out.depth_m = c.geom.depth;
-    contacts_.push_back(out);
   }
   dRandSetSeed(seed);
   dWorldQuickStep(world_, h);

@@ -2,8 +2,10 @@
 //
 // Each step (the paper's Algorithm 1, lines 9 and 21-23): apply spring and input forces, move
 // kinematic bodies to their targets, collide every geom pair whose bounding boxes overlap, in
-// scene order, sort the contacts canonically,
-// create one temporary contact joint per contact, take one QuickStep, empty the contact group.
+// scene order, sort the contacts canonically, create one temporary contact joint per contact
+// that involves a dynamic body, take one QuickStep, empty the contact group. Contacts of a
+// hand body (one with a region) with kinematic or static geometry are reported but make no
+// joint; two hand bodies never collide.
 // QuickStep draws from ODE's process-global generator, so every step seeds it first.
 #pragma once
 
@@ -99,6 +101,7 @@ class OdeWorld {
   std::vector<dJointID> joints_;
   struct RawContact {
     int g1, g2;
+    bool sense_only;  // no dynamic body: reported, but no contact joint
     dContactGeom geom;
   };
   std::vector<RawContact> raw_;

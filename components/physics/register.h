@@ -5,7 +5,8 @@
 
 namespace tactus::physics {
 
-// Registers physics.ode and the physics value types; meshes are read through `load_mesh`.
-void register_components(Registry& reg, MeshLoader load_mesh);
+// Registers physics.ode and the physics value types; scenes read meshes and build hands
+// through `loaders`.
+void register_components(Registry& reg, SceneLoaders loaders);
 
 }  // namespace tactus::physics

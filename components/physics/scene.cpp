@@ -30,18 +30,19 @@ bool identifier(const std::string& s) {
 
 class Parser {
  public:
-  Parser(Scene& s, const MeshLoader& load_mesh)
-      : s_(s), f_(s.file), dir_(std::filesystem::path(s.file).parent_path()), load_(load_mesh) {}
+  Parser(Scene& s, const SceneLoaders& loaders)
+      : s_(s), f_(s.file), dir_(std::filesystem::path(s.file).parent_path()), load_(loaders) {}
 
   void parse(const YAML::Node& root) {
     yaml_check_keys(f_, root, "the scene",
-                    {"gravity_m_s2", "materials", "pairs", "bodies", "static", "joints", "springs",
-                     "no_collide"});
+                    {"gravity_m_s2", "materials", "pairs", "bodies", "hands", "static", "joints",
+                     "springs", "no_collide"});
     if (const auto g = root["gravity_m_s2"]) s_.gravity_m_s2 = vec3(g, "gravity_m_s2");
     s_.materials.push_back(Material{"default"});
     if (const auto m = root["materials"]) each(m, "materials", [&](auto& n) { material(n); });
     if (const auto p = root["pairs"]) each(p, "pairs", [&](auto& n) { pair(n); });
     if (const auto b = root["bodies"]) each(b, "bodies", [&](auto& n) { body(n, false); });
+    if (const auto h = root["hands"]) each(h, "hands", [&](auto& n) { hand(n); });
     if (const auto b = root["static"]) each(b, "static", [&](auto& n) { body(n, true); });
     if (const auto j = root["joints"]) each(j, "joints", [&](auto& n) { joint(n); });
     if (const auto sp = root["springs"]) each(sp, "springs", [&](auto& n) { spring(n); });
@@ -80,6 +81,24 @@ class Parser {
     const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     if (!(l > 1e-12)) fail(n, what + ": the axis must not be zero");
     return {a[0] / l, a[1] / l, a[2] / l};
+  }
+  // p_m and q or rpy_deg of an entry (default: the origin, unrotated).
+  Pose pose(const YAML::Node& n, const std::string& where) {
+    Pose x;
+    if (const auto v = n["p_m"]) x.p_m = vec3(v, where + ": p_m");
+    if (n["q"] && n["rpy_deg"]) fail(n["q"], where + ": give q or rpy_deg, not both");
+    if (const auto v = n["q"]) {
+      const auto q = yaml_numbers_n<4>(f_, v, where + ": q (w, x, y, z)");
+      const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(l > 1e-12)) fail(v, where + ": q must not be zero");
+      x.q = {q[0] / l, q[1] / l, q[2] / l, q[3] / l};
+    }
+    if (const auto v = n["rpy_deg"]) {
+      const Vec3 d = vec3(v, where + ": rpy_deg");
+      const double k = M_PI / 180.0;
+      x.q = quat_from_rpy({d[0] * k, d[1] * k, d[2] * k});
+    }
+    return x;
   }
   int material_index(const YAML::Node& n, const std::string& where) {
     const std::string name = yaml_text(f_, n, where + ": material");
@@ -160,28 +179,10 @@ class Parser {
     b.is_static = is_static;
     const auto name = yaml_need(f_, n, where_kind, "name", "an identifier, e.g. ball");
     b.name = yaml_text(f_, name, "body name");
-    if (!identifier(b.name) || b.name == "world")
-      fail(name, "body name '" + b.name +
-                     "' must be an identifier (letters, digits, '_') other than 'world'");
-    for (const char* port : {"contacts", "diagnostics", "collisions_off"})
-      if (b.name == port)
-        fail(name, "body name '" + b.name + "' is taken by a port of the contact solver");
-    if (s_.find_body(b.name) >= 0) fail(name, "body '" + b.name + "' is declared twice");
+    check_name(name, b.name, "body");
     const std::string where = "body '" + b.name + "'";
     shape(n, b, where);
-    if (const auto v = n["p_m"]) b.pose.p_m = vec3(v, where + ": p_m");
-    if (n["q"] && n["rpy_deg"]) fail(n["q"], where + ": give q or rpy_deg, not both");
-    if (const auto v = n["q"]) {
-      const auto q = yaml_numbers_n<4>(f_, v, where + ": q (w, x, y, z)");
-      const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-      if (!(l > 1e-12)) fail(v, where + ": q must not be zero");
-      b.pose.q = {q[0] / l, q[1] / l, q[2] / l, q[3] / l};
-    }
-    if (const auto v = n["rpy_deg"]) {
-      const Vec3 d = vec3(v, where + ": rpy_deg");
-      const double k = M_PI / 180.0;
-      b.pose.q = quat_from_rpy({d[0] * k, d[1] * k, d[2] * k});
-    }
+    b.pose = pose(n, where);
     if (const auto v = n["material"]) b.material = material_index(v, where);
     if (const auto v = n["region"]) {
       const std::string r = yaml_text(f_, v, where + ": region");
@@ -217,6 +218,55 @@ class Parser {
     model_parts_.clear();
   }
 
+  // A new body or hand name: an identifier, not `world`, not a solver port, not taken.
+  void check_name(const YAML::Node& at, const std::string& name, const char* what) {
+    if (!identifier(name) || name == "world")
+      fail(at, std::string(what) + " name '" + name +
+                   "' must be an identifier (letters, digits, '_') other than 'world'");
+    for (const char* port : {"contacts", "diagnostics", "collisions_off"})
+      if (name == port)
+        fail(at, std::string(what) + " name '" + name + "' is taken by a port of the contact solver");
+    if (s_.find_body(name) >= 0) fail(at, "body '" + name + "' is declared twice");
+    for (const auto& h : s_.hands)
+      if (h.name == name) fail(at, "'" + name + "' is already the name of a hand");
+  }
+
+  void hand(const YAML::Node& n) {
+    yaml_check_keys(f_, n, "a hand",
+                    {"name", "side", "length_m", "breadth_m", "p_m", "q", "rpy_deg", "material"});
+    HandSpec h;
+    h.loc = loc_of(f_, n);
+    const auto name = yaml_need(f_, n, "a hand", "name", "an identifier, e.g. hand");
+    h.name = yaml_text(f_, name, "hand name");
+    check_name(name, h.name, "hand");
+    const std::string where = "hand '" + h.name + "'";
+    if (!load_.hand)
+      fail(n, where + ": this program has no hand model to build the proxies from");
+    if (const auto v = n["side"]) {
+      const std::string side = yaml_text(f_, v, where + ": side");
+      if (side != "right" && side != "left")
+        fail(v, where + ": side must be right or left, got '" + side + "'");
+      h.left = side == "left";
+    }
+    h.length_m = number(n, "length_m", h.length_m, where);
+    h.breadth_m = number(n, "breadth_m", h.breadth_m, where);
+    if (!(h.length_m > 0.05 && h.length_m < 0.4))
+      fail(n["length_m"], where + ": length_m must be between 0.05 and 0.4 m");
+    if (!(h.breadth_m > 0.02 && h.breadth_m < 0.2))
+      fail(n["breadth_m"], where + ": breadth_m must be between 0.02 and 0.2 m");
+    h.wrist = pose(n, where);
+    if (const auto v = n["material"]) h.material = material_index(v, where);
+    h.first_body = static_cast<int>(s_.bodies.size());
+    for (Body& b : load_.hand(h)) {
+      if (s_.find_body(b.name) >= 0)
+        fail(name, where + ": its body '" + b.name + "' is already declared");
+      b.loc = h.loc;
+      s_.bodies.push_back(std::move(b));
+    }
+    h.body_count = static_cast<int>(s_.bodies.size()) - h.first_body;
+    s_.hands.push_back(std::move(h));
+  }
+
   void shape(const YAML::Node& n, Body& b, const std::string& where) {
     const auto kind = yaml_need(
         f_, n, where, "shape",
@@ -243,7 +293,7 @@ class Parser {
       std::filesystem::path p = yaml_text(f_, file, where + ": mesh");
       if (p.is_relative()) p = (dir_ / p).lexically_normal();
       try {
-        s.mesh = geometry::concatenate(load_(p.string(), scale));
+        s.mesh = geometry::concatenate(load_.mesh(p.string(), scale));
       } catch (const SpecError& e) {
         fail(file, where + ": " + e.what());
       }
@@ -254,7 +304,7 @@ class Parser {
       std::filesystem::path p = yaml_text(f_, file, where + ": mesh");
       if (p.is_relative()) p = (dir_ / p).lexically_normal();
       try {
-        model_parts_ = load_(p.string(), scale);
+        model_parts_ = load_.mesh(p.string(), scale);
       } catch (const SpecError& e) {
         fail(file, where + ": " + e.what());
       }
@@ -356,7 +406,7 @@ class Parser {
   Scene& s_;
   const std::string& f_;
   std::filesystem::path dir_;
-  const MeshLoader& load_;
+  const SceneLoaders& load_;
   std::vector<geometry::TriMesh> model_parts_;  // the nodes of a static model being read
 };
 
@@ -385,7 +435,7 @@ int Scene::find_body(const std::string& name) const {
   return -1;
 }
 
-Scene parse_scene(const std::string& text, const std::string& file, const MeshLoader& load_mesh) {
+Scene parse_scene(const std::string& text, const std::string& file, const SceneLoaders& loaders) {
   Scene s;
   s.file = file;
   YAML::Node root;
@@ -395,17 +445,17 @@ Scene parse_scene(const std::string& text, const std::string& file, const MeshLo
     throw SpecError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1},
                     "not valid YAML: " + e.msg);
   }
-  Parser(s, load_mesh).parse(root);
+  Parser(s, loaders).parse(root);
   return s;
 }
 
-Scene load_scene(const std::string& path, const MeshLoader& load_mesh) {
+Scene load_scene(const std::string& path, const SceneLoaders& loaders) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw SpecError(SourceLoc{path}, std::string("cannot open scene: ") + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parse_scene(ss.str(), path, load_mesh);
+  return parse_scene(ss.str(), path, loaders);
 }
 
 }  // namespace tactus::physics

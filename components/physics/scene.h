@@ -3,7 +3,8 @@
 //
 // Plain data in SI units, world frame W with z up. Parsing checks every key and value and
 // stops at the first problem with a SpecError naming file:line:column; meshes are loaded
-// through a MeshLoader so that this file does not depend on the importers in models/.
+// through a MeshLoader and hands through a HandBuilder, so that this file depends neither on
+// the importers in models/ nor on the hand model.
 #pragma once
 
 #include <array>
@@ -87,12 +88,26 @@ struct PairOverride {
   Material params;
 };
 
+// A hand: its collision proxies become kinematic bodies named "<name>_<proxy>" (hand_palm,
+// hand_index_distal, ...), tagged with their regions, placed in the flat pose with the wrist
+// frame at `wrist`, and driven together through the contact solver's `<name>_proxies` input.
+struct HandSpec {
+  std::string name;
+  bool left = false;
+  double length_m = 0.19, breadth_m = 0.085;
+  Pose wrist;
+  int material = 0;
+  int first_body = 0, body_count = 0;  // its bodies in Scene::bodies
+  SourceLoc loc;
+};
+
 struct Scene {
   std::string file;
   Vec3 gravity_m_s2{0, 0, -9.81};
   std::vector<Material> materials;  // [0] is "default"
   std::vector<PairOverride> pairs;
-  std::vector<Body> bodies;  // dynamic and kinematic first, in file order, then static
+  std::vector<Body> bodies;  // dynamic and kinematic in file order, the hands', then static
+  std::vector<HandSpec> hands;
   std::vector<Joint> joints;
   std::vector<AxialSpring> springs;
   std::vector<std::array<int, 2>> no_collide;  // body index pairs that never collide
@@ -106,8 +121,18 @@ struct Scene {
 using MeshLoader =
     std::function<std::vector<geometry::TriMesh>(const std::string& path, double scale)>;
 
+// The kinematic proxy bodies of a hand (names, shapes, regions, poses in W), in the order of
+// physics::HandProxies::bodies. Supplied by the hand model (hand/scene_proxies.h), which this
+// library does not depend on.
+using HandBuilder = std::function<std::vector<Body>(const HandSpec& hand)>;
+
+struct SceneLoaders {
+  MeshLoader mesh;
+  HandBuilder hand;  // may be empty: a scene with `hands:` is then refused
+};
+
 // Reads a scene file; relative paths in it resolve against its directory.
-Scene load_scene(const std::string& path, const MeshLoader& load_mesh);
-Scene parse_scene(const std::string& text, const std::string& file, const MeshLoader& load_mesh);
+Scene load_scene(const std::string& path, const SceneLoaders& loaders);
+Scene parse_scene(const std::string& text, const std::string& file, const SceneLoaders& loaders);
 
 }  // namespace tactus::physics

@@ -24,6 +24,24 @@ struct BodyState {
   }
 };
 
+// The collision proxies of one hand, as the hand model places them: the kinematic targets of
+// the bodies a scene's `hands:` entry creates (physics/scene.h), in the hand model's proxy
+// order. The hand's side and size come along so that the contact solver can refuse proxies
+// from a hand other than the one its scene was built for.
+struct HandProxies {
+  static constexpr std::string_view type_name = "physics.HandProxies";
+  int32_t left = 0;  // 0 right hand, 1 left
+  double length_m = 0, breadth_m = 0;
+  std::vector<BodyState> bodies;  // empty: no targets yet (the bodies keep their pose)
+  template <class V>
+  void visit(V& v) {
+    v("left", left);
+    v("length_m", length_m);
+    v("breadth_m", breadth_m);
+    v("bodies", bodies);
+  }
+};
+
 // A force at the centre of mass and a torque, in W.
 struct Wrench {
   static constexpr std::string_view type_name = "physics.Wrench";

@@ -123,7 +123,8 @@ instances:
 )";
   if (with_hand)
     yaml += R"(  - {name: hand, impl: hand.kinematics, rate: 1 kHz, params: {sensors: 22}}
-connections: [glove.angles_rad -> hand.angles_rad, tracker.station1 -> hand.tracker]
+connections: [glove.angles_rad -> hand.angles_rad, glove.sample_time_ns -> hand.glove_time_ns,
+              tracker.station1 -> hand.tracker]
 )";
   System sys = elaborate(parse_schedule(yaml, "bench.yaml"), reg);
   Executor ex(sys, {});

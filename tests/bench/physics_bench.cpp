@@ -16,7 +16,6 @@
 #include "kernel/executor.h"
 #include "physics/scene.h"
 #include "register_all.h"
-#include "scene/import.h"
 
 namespace tactus {
 namespace {
@@ -25,9 +24,7 @@ const std::string kScene = std::string(TACTUS_BENCH_DIR) + "/physics_scene.yaml"
 constexpr int kStepsPerIteration = 20;  // 100 ms of simulated time
 
 physics::Scene load() {
-  return physics::load_scene(kScene, [](const std::string& p, double s) {
-    return models::node_meshes(models::import_model(p, s));
-  });
+  return physics::load_scene(kScene, scene_loaders());
 }
 
 struct Bare {

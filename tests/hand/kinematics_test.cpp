@@ -32,6 +32,7 @@ connections:
   - user.hand_rad -> glove.hand_rad
   - user.wrist -> tracker.pose1
   - glove.angles_rad -> hand.angles_rad
+  - glove.sample_time_ns -> hand.glove_time_ns
   - tracker.station1 -> hand.tracker
 )";
 
@@ -91,16 +92,19 @@ TEST(Kinematics, HandVelocitiesMatchTheWristMotion) {
 }
 
 // A proxy's reported velocity (hand twist plus the finger's own motion) agrees with the
-// difference of its positions over the same interval. Both come from the joint angles'
+// difference of its positions over the same interval. Both come from the glove samples'
 // backward difference, which the glove's quantisation makes jumpy, so they are compared
-// activation by activation: (p_k - p_k-1)/dt = v_k + O(dt) (second-order terms of the step).
+// sample by sample (a fresh sample at every activation here): (p_k - p_k-1)/dt = v_k + O(dt)
+// (second-order terms of the step).
 TEST(Kinematics, ProxyVelocitiesMatchTheirMotion) {
   const TraceData& d = hand_run();
-  for (const char* proxy : {"hand.index_distal", "hand.thumb_distal", "hand.palm"}) {
-    const Series& s = d.ports.at(proxy);
+  const Series& s = d.ports.at("hand.proxies");
+  // HandModel::proxies() order: palm 0, thumb_distal 3, index_distal 6.
+  for (size_t proxy : {0, 3, 6}) {
     double worst = 0;
     for (size_t k = 2; k < s.t.size(); ++k) {
-      const auto a = s.at<physics::BodyState>(k - 1), b = s.at<physics::BodyState>(k);
+      const auto a = s.at<physics::HandProxies>(k - 1).bodies[proxy];
+      const auto b = s.at<physics::HandProxies>(k).bodies[proxy];
       const double dt = (s.t[k] - s.t[k - 1]).to_seconds();
       for (int i = 0; i < 3; ++i)
         worst = std::max(worst, std::abs((b.p_m[i] - a.p_m[i]) / dt - b.v_m_s[i]));

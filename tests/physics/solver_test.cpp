@@ -8,6 +8,7 @@
 
 #include "physics/physics_support.h"
 #include "physics/scene.h"
+#include "register_all.h"
 #include "scene/import.h"
 
 namespace tactus {
@@ -222,9 +223,7 @@ TEST(Models, AStaticModelBecomesOneTrimeshPerNodeAndHoldsWhatFallsOnIt) {
   const auto run = run_scene(scene, "2 s", "ball");
   EXPECT_NEAR(run.states.back().second.p_m[2], top + 0.05, 2e-3);
   const physics::Scene parsed =
-      physics::parse_scene(scene, "x.yaml", [](const std::string& p, double s) {
-        return models::node_meshes(models::import_model(p, s));
-      });
+      physics::parse_scene(scene, "x.yaml", scene_loaders());
   ASSERT_EQ(parsed.bodies.size(), 3u);
   EXPECT_EQ(parsed.bodies[1].name, "room/" + parts[0].name);
   EXPECT_EQ(parsed.bodies[2].name, "room/" + parts[1].name);

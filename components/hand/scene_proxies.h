@@ -1,0 +1,17 @@
+// The hand's collision proxies as bodies of a physics scene (a scene file's `hands:` entry,
+// physics/scene.h): one kinematic body per HandModel proxy, in the model's proxy order, named
+// "<hand>_<proxy>" (hand_palm, hand_thumb_metacarpal, ..., hand_little_distal), with the proxy's
+// shape (a capsule of its radius and segment length along its local z, or the palm box), its
+// region, the hand's material, and its pose in W for the flat hand (every joint at zero) with
+// the wrist frame H at the hand's `wrist` pose. hand.kinematics' `proxies` output drives them.
+#pragma once
+
+#include <vector>
+
+#include "physics/scene.h"
+
+namespace tactus::hand {
+
+std::vector<physics::Body> proxy_bodies(const physics::HandSpec& hand);
+
+}  // namespace tactus::hand
