@@ -25,7 +25,8 @@ GloveAdapter::GloveAdapter(Config& cfg)
       raw_counts_(this, {"raw_counts", "", "", "the delivered record's sensor bytes"}),
       angles_rad_(this, {"angles_rad", "rad", "", "calibrated sensor angles"}),
       status_(this, {"status", "", "", "from the record's status byte"}),
-      sample_time_ns_(this, {"sample_time_ns", "ns", "", "arrival, wall clock since start"}),
+      sample_time_ns_(this, {"sample_time_ns", "ns", "", "arrival, wall clock since start"},
+                      int64_t{-1}),
       health_(this, {"health", "", "", "state, sample age, counters"}),
       fresh_("glove '" + cfg.instance() + "'", read_policy(cfg, Duration::millis(100))) {
   const LineParams line = read_line(cfg, 115200);
@@ -55,12 +56,14 @@ void GloveAdapter::initialize(Context& ctx) {
   start_ns_ = monotonic_ns();
   link_->feed_time(ctx.now());
   link_->start();
-  link_->poll();
+  // An emulator started by the run has not been fed the simulated hand yet: its first record
+  // is asked for after the first activation has fed it (emit()).
+  if (!link_->emulated()) poll();
 }
 
 void GloveAdapter::evaluate(Context&) {
   bool fresh = link_->take(rec_);
-  if (!fresh && !stream_ && wait_)
+  if (!fresh && !stream_ && wait_ && polled_)
     fresh = wait_for([&] { return link_->take(rec_) || link_->unplugged(); }, *link_,
                      fresh_.timeout_ns()) &&
             !link_->unplugged();
@@ -87,7 +90,7 @@ void GloveAdapter::evaluate(Context&) {
 void GloveAdapter::emit(Context& ctx) {
   if (link_->emulated()) link_->feed(cal_->counts(hand_rad_.get()));
   link_->feed_time(ctx.now());
-  link_->poll();
+  poll();
 }
 
 TouchAdapter::TouchAdapter(Config& cfg)

@@ -49,6 +49,11 @@ class GloveAdapter final : public Component {
   Output<int64_t> sample_time_ns_;
   Output<devices::Health> health_;
   std::shared_ptr<CyberGloveLink> link_;
+  bool polled_ = false;  // a record has been asked for (poll mode waits only then)
+  void poll() {
+    link_->poll();
+    polled_ = true;
+  }
   std::unique_ptr<devices::GloveCalibration> cal_;
   Freshness fresh_;
   bool stream_ = false, wait_ = true;

@@ -53,7 +53,9 @@ void FastrakAdapter::initialize(Context& ctx) {
   start_ns_ = monotonic_ns();
   link_->feed_time(ctx.now());
   link_->start();
-  link_->poll();
+  // An emulator started by the run has not been fed the simulated hand yet: its first record
+  // is asked for after the first activation has fed it (emit()).
+  if (!link_->emulated()) poll();
 }
 
 void FastrakAdapter::evaluate(Context&) {
@@ -68,7 +70,7 @@ void FastrakAdapter::evaluate(Context&) {
     }
     return all;
   };
-  if (!take_all() && !continuous_ && wait_) wait_for(take_all, *link_, fresh_.timeout_ns());
+  if (!take_all() && !continuous_ && wait_ && polled_) wait_for(take_all, *link_, fresh_.timeout_ns());
   bool every = true;
   int64_t oldest = INT64_MAX;
   for (size_t i = 0; i < n; ++i) {
@@ -95,7 +97,7 @@ void FastrakAdapter::emit(Context& ctx) {
     link_->feed(poses);
   }
   link_->feed_time(ctx.now());
-  link_->poll();
+  poll();
 }
 
 }  // namespace tactus::hw

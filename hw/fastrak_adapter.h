@@ -36,6 +36,11 @@ class FastrakAdapter final : public Component {
   std::vector<std::unique_ptr<Output<devices::TrackerSample>>> stations_;
   Output<devices::Health> health_;
   std::unique_ptr<FastrakLink> link_;
+  bool polled_ = false;  // a record has been asked for (poll mode waits only then)
+  void poll() {
+    link_->poll();
+    polled_ = true;
+  }
   Freshness fresh_;
   bool continuous_ = false, wait_ = true, centimetres_ = false;
   int64_t start_ns_ = 0;

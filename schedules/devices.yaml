@@ -58,7 +58,9 @@ expect:
   - {name: index open, port: glove.angles_rad, field: "[4]", during: [0.3 s, 0.8 s], min: -0.05, max: 0.05}
   - {name: index power, port: glove.angles_rad, field: "[4]", during: [1.3 s, 1.8 s], min: 0.86, max: 0.94}
   - {name: index pinch, port: glove.angles_rad, field: "[4]", during: [2.15 s, 2.5 s], min: 0.71, max: 0.79}
-  - {name: glove ok, port: glove.health, field: state, during: [0 s, 2.99 s], min: 0, max: 0}
+  # From the glove's second activation: an emulator started by the run is polled once it has
+  # been fed the hand, so the adapter's first activation has no sample yet.
+  - {name: glove ok, port: glove.health, field: state, during: [0.01 s, 2.99 s], min: 0, max: 0}
   # The wrist 45 cm in front of the transmitter while the hand grasps (FASTRAK noise ~1 mm).
   - {name: wrist x, port: tracker.station1, field: "p_m[0]", during: [0.9 s, 2.9 s], min: 0.445, max: 0.455}
   - {name: wrist pitch, port: tracker.station1, field: "euler_rad[1]", during: [0.9 s, 2.9 s], min: 0.28, max: 0.32}

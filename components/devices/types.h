@@ -82,7 +82,7 @@ struct TrackerSample {
   std::array<double, 4> q{1, 0, 0, 0};  // (w, x, y, z)
   std::array<double, 3> euler_rad{};    // azimuth (z), elevation (y), roll (x): R = Rz Ry Rx
   uint8_t error = ' ';                  // the device's error letter; ' ' is no error
-  int64_t sample_time_ns = 0;           // when the sample was taken (run time)
+  int64_t sample_time_ns = -1;          // when the sample was taken; -1: no sample yet
   template <class V>
   void visit(V& v) {
     v("p_m", p_m);

@@ -87,29 +87,30 @@ Kinematics::Kinematics(Config& cfg)
   out.left = d.side == devices::Hand::kLeft;
   out.length_m = d.length_m;
   out.breadth_m = d.breadth_m;
-  out.bodies.resize(model_->proxies().size());
 }
 
-void Kinematics::evaluate(Context&) {
-  const std::vector<double>& a = angles_rad_.get();
-  if (static_cast<int>(a.size()) != sensors_)
-    throw RunError("hand.kinematics '" + name() + "': angles_rad has " + std::to_string(a.size()) +
-                   " values but `sensors` is " + std::to_string(sensors_) +
-                   "; set sensors to the glove's count");
-  const devices::JointAngles joints = map_glove(a, sensors_, mapping_, &limits_);
-  joints_rad_.set(joints);
+void Kinematics::evaluate(Context& ctx) {
   const auto& info = model_->joints();
   GloveSample& g = glove_next_;
   g = glove_;
-  const int64_t t_ns = glove_time_ns_.get();
-  if (!glove_.seen || t_ns > glove_.t_ns) {  // a new sample
+  const int64_t stamp = glove_time_ns_.get();
+  if (stamp >= 0 && (!glove_.seen || stamp != glove_.stamp_ns)) {  // a new sample
+    const std::vector<double>& a = angles_rad_.get();
+    if (static_cast<int>(a.size()) != sensors_)
+      throw RunError("hand.kinematics '" + name() + "': angles_rad has " +
+                     std::to_string(a.size()) + " values but `sensors` is " +
+                     std::to_string(sensors_) + "; set sensors to the glove's count");
+    const devices::JointAngles joints = map_glove(a, sensors_, mapping_, &limits_);
     for (int i = 0; i < HandModel::kJoints; ++i) g.q[i] = joints[info[i].glove];
-    const double dt = glove_.seen ? static_cast<double>(t_ns - glove_.t_ns) * 1e-9 : 0;
+    const double dt = glove_.seen ? (ctx.now() - glove_.seen_at).to_seconds() : 0;
     for (int i = 0; i < HandModel::kJoints; ++i)
       g.qdot[i] = dt > 0 ? (g.q[i] - glove_.q[i]) / dt : 0;
     g.seen = true;
-    g.t_ns = t_ns;
+    g.stamp_ns = stamp;
+    g.seen_at = ctx.now();
   }
+  devices::JointAngles& joints = joints_rad_.value();
+  for (int i = 0; i < HandModel::kJoints; ++i) joints[info[i].glove] = g.q[i];
   model_->set_state(g.q, &g.qdot);
 
   const devices::TrackerSample& s = tracker_.get();
@@ -118,9 +119,21 @@ void Kinematics::evaluate(Context&) {
   wrist_.set(X_WH);
   palm_.set(compose(X_WH, model_->palm_frame()));
   HandVelocity next = velocity_;
-  const HandVelocity::Twist& tw = next.update(s.sample_time_ns, X_WH);
+  tracker_stamp_next_ = tracker_stamp_ns_;
+  const bool tracked = s.sample_time_ns >= 0;
+  if (tracked && s.sample_time_ns != tracker_stamp_ns_) {  // a new sample
+    next.update(ctx.now().ns, X_WH);
+    tracker_stamp_next_ = s.sample_time_ns;
+  }
+  const HandVelocity::Twist& tw = next.twist();
   v_m_s_.set(tw.v_mps);
   w_rad_s_.set(tw.omega_radps);
+  velocity_next_ = next;
+  // Without a tracker sample the hand is nowhere: no proxy targets, so the contact solver
+  // leaves the proxies where the scene put them.
+  physics::HandProxies& out = proxies_.value();
+  out.bodies.resize(tracked ? model_->proxies().size() : 0);
+  if (!tracked) return;
 
   const Eigen::Quaterniond R_WH = quat(X_WH);
   const Eigen::Vector3d p_WH = vec(X_WH.p_m), w_hand = vec(tw.omega_radps);
@@ -133,24 +146,25 @@ void Kinematics::evaluate(Context&) {
     const Eigen::Vector3d w_link(lv[0], lv[1], lv[2]), v_link(lv[3], lv[4], lv[5]);
     const Eigen::Vector3d r_H = vec(X_HP.p_m) - vec(model_->link_pose(link).p_m);
     const Eigen::Vector3d p_WP = vec(X_WP.p_m);
-    physics::BodyState& b = proxies_.value().bodies[i];
+    physics::BodyState& b = out.bodies[i];
     b.p_m = X_WP.p_m;
     b.q = X_WP.q;
     b.w_rad_s = arr(w_hand + R_WH * w_link);
     b.v_m_s = arr(vec(tw.v_mps) + w_hand.cross(p_WP - p_WH) + R_WH * (v_link + w_link.cross(r_H)));
   }
-  // Remember what update() commits.
-  velocity_next_ = next;
 }
 
 void Kinematics::update(Context&) {
   glove_ = glove_next_;
+  tracker_stamp_ns_ = tracker_stamp_next_;
   velocity_ = velocity_next_;
 }
 
 void Kinematics::save(ByteWriter& w) const {
   w.u8(glove_.seen ? 1 : 0);
-  w.i64(glove_.t_ns);
+  w.i64(glove_.stamp_ns);
+  w.i64(glove_.seen_at.ns);
+  w.i64(tracker_stamp_ns_);
   for (double q : glove_.q) w.f64(q);
   for (double q : glove_.qdot) w.f64(q);
   velocity_.save(w);
@@ -158,7 +172,9 @@ void Kinematics::save(ByteWriter& w) const {
 
 void Kinematics::load(ByteReader& r) {
   glove_.seen = r.u8() != 0;
-  glove_.t_ns = r.i64();
+  glove_.stamp_ns = r.i64();
+  glove_.seen_at = Time{r.i64()};
+  tracker_stamp_ns_ = r.i64();
   for (double& q : glove_.q) q = r.f64();
   for (double& q : glove_.qdot) q = r.f64();
   velocity_.load(r);

@@ -7,12 +7,16 @@
 // W; the Simbody model (hand/hand_model.h) gives every link and proxy.
 //
 // Velocities come from the devices' samples, not from the activations: a held sample (the
-// devices run slower than the physics) changes no velocity. The hand's twist is equation 6 over
-// successive tracker samples (hand/velocity.h, by their sample_time_ns); joint rates are the
-// differences of successive glove samples over their sample times. Both are the mean rates over
-// the last sample interval (the true rate at its middle, to O(dt^2)), held until the next
-// sample; so a proxy's velocity is consistent with how far it moved over that interval. Each
-// proxy's velocity in W combines both.
+// devices run slower than the physics) changes no velocity. A sample is new when its
+// sample_time_ns differs from the last one's, and it is dated by the activation that first sees
+// it (run time: the devices' own stamps are wall-clock arrival times for real adapters). The
+// hand's twist is equation 6 over successive tracker samples (hand/velocity.h); joint rates
+// are the differences of successive glove samples over the same dates. Both are mean rates
+// over the last sample interval (the true rate at its middle, to O(dt^2)), held until the next
+// sample, so a proxy's velocity is consistent with how far it moved over that interval. Each
+// proxy's velocity in W combines both. A negative sample_time_ns means no sample yet: without
+// a tracker sample `proxies` carries no bodies (the contact solver leaves the proxies where
+// the scene put them) and the velocities are 0; without a glove sample the hand is flat.
 //
 //   in  angles_rad    [f64] (18 or 22)    rad  -  the glove's calibrated sensor angles
 //   in  glove_time_ns i64                 ns   -  when the glove took them (the glove
@@ -75,13 +79,16 @@ class Kinematics final : public Component {
   // velocity estimator.
   struct GloveSample {
     bool seen = false;
-    int64_t t_ns = 0;
+    int64_t stamp_ns = 0;  // the glove's sample_time_ns
+    Time seen_at{};        // the activation that first saw it
     std::array<double, HandModel::kJoints> q{}, qdot{};
   };
   GloveSample glove_;
+  int64_t tracker_stamp_ns_ = -1;  // the last tracker sample's sample_time_ns
   HandVelocity velocity_;
   // What evaluate() computed and update() commits.
   GloveSample glove_next_;
+  int64_t tracker_stamp_next_ = -1;
   HandVelocity velocity_next_;
 };
 

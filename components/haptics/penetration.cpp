@@ -81,16 +81,23 @@ Penetration::Penetration(Config& cfg)
       amplitude_(this, {"amplitude", "1", "",
                         "commanded vibration per actuator, 0..1 (thumb, index, middle, ring, "
                         "little, palm)"}),
-      depth_m_(this, {"depth_m", "m", "", "deepest penetration per hand region"}) {
+      depth_m_(this, {"depth_m", "m", "", "deepest penetration per hand region"}),
+      active_(this, {"active", "", "", "bit r set while actuator r vibrates (1 thumb .. 32 palm)"}) {
   set_feedthrough(amplitude_, {&contacts_});
   set_feedthrough(depth_m_, {&contacts_});
+  set_feedthrough(active_, {&contacts_});
 }
 
 void Penetration::evaluate(Context&) {
   const devices::Amplitudes d = deepest_per_region(contacts_.get());
   devices::Amplitudes& a = amplitude_.value();
-  for (int r = 0; r < kRegions; ++r) a[r] = law_.amplitude(d[r]);
+  int32_t active = 0;
+  for (int r = 0; r < kRegions; ++r) {
+    a[r] = law_.amplitude(d[r]);
+    if (a[r] > 0) active |= 1 << r;
+  }
   depth_m_.set(d);
+  active_.set(active);
 }
 
 }  // namespace tactus::haptics

@@ -11,8 +11,8 @@
 // with gain = gain_per_m, or gain = 1 / (saturation_depth_m − dead_zone_m) when
 // saturation_depth_m is given. Contacts whose region is not 0..5 (−1: no hand body involved)
 // are ignored; a negative depth counts as 0; a depth that is not a number is ignored. Note that
-// physics.ode makes no contacts between a kinematic body and static geometry, so a kinematic
-// hand body is felt against dynamic objects only.
+// physics.ode reports a hand body's contacts with static and kinematic geometry too (without
+// pushing anything), so a hand is felt against every object but its own other proxies.
 //
 //   in  contacts  physics.ContactList  unit "SI"  frame W  the contact solver's contacts (the
 //                                                          physics.ode output, which spells its
@@ -21,9 +21,13 @@
 //                                                          the haptic contract's input
 //   out depth_m   Amplitudes (f64[6])  unit "m"   frame -  d_r, the deepest penetration per
 //                                                          region (for traces, expectations)
+//   out active    i32                  unit ""    frame -  bit r set while a_r > 0 (1 thumb,
+//                                                          2 index, 4 middle, 8 ring, 16
+//                                                          little, 32 palm): which actuators
+//                                                          vibrate, for expectations
 // Rate: from the schedule — the physics rate (the contacts change only there, typically
 // 200 Hz) or the haptic device's (typically 1 kHz; between physics steps it reads the held
-// contacts and repeats its output). Feedthrough: both outputs from `contacts`, so a direct
+// contacts and repeats its output). Feedthrough: every output from `contacts`, so a direct
 // connection from physics.ode (which has none) never closes a loop.
 // Parameters:
 //   gain_per_m          default 200 /m: amplitude per metre of penetration beyond the dead zone;
@@ -69,6 +73,7 @@ class Penetration final : public Component {
   Input<physics::ContactList> contacts_;
   Output<devices::Amplitudes> amplitude_;
   Output<devices::Amplitudes> depth_m_;
+  Output<int32_t> active_;
 };
 
 }  // namespace tactus::haptics

@@ -83,7 +83,8 @@ TEST(Faults, DroppedBytesNeverDeliverACorruptGloveRecord) {
   const Health h = g.health(g.raw().t.size() - 1);
   EXPECT_GT(h.corrupt, 0u);
   EXPECT_GT(fresh, 50u) << "most records still arrive";
-  EXPECT_EQ(h.samples, fresh + 1);
+  // The first activation has none: the run's emulator is polled once it has been fed.
+  EXPECT_EQ(h.samples, fresh);
 }
 
 // Random replaced bytes: rejected records are counted, and the stream recovers at the next

@@ -88,6 +88,7 @@ std::string spec_error(const std::string& yaml) {
 // connection.
 struct Mapped {
   Amplitudes amplitude, depth_m;
+  int32_t active;
 };
 
 class Standalone {
@@ -103,7 +104,8 @@ class Standalone {
     in_ = list;
     Context ctx;
     c_->evaluate(ctx);
-    return {out("amplitude"), out("depth_m")};
+    return {out("amplitude"), out("depth_m"),
+            *static_cast<const int32_t*>(c_->find_output("active")->next())};
   }
   const Penetration& component() const { return *c_; }
 
@@ -130,7 +132,7 @@ TEST(PenetrationPorts, MatchThePhysicsOutputAndTheHapticContract) {
   Standalone s;
   const Component& c = s.component();
   ASSERT_EQ(c.inputs().size(), 1u);
-  ASSERT_EQ(c.outputs().size(), 2u);
+  ASSERT_EQ(c.outputs().size(), 3u);
   const InputBase& in = *c.find_input("contacts");
   EXPECT_EQ(in.type().name, "physics.ContactList");
   EXPECT_EQ(in.spec().unit, "SI");
@@ -143,8 +145,11 @@ TEST(PenetrationPorts, MatchThePhysicsOutputAndTheHapticContract) {
   const OutputBase& d = *c.find_output("depth_m");
   EXPECT_EQ(d.type().name, type_of<Amplitudes>().name);
   EXPECT_EQ(d.spec().unit, "m");
+  const OutputBase& act = *c.find_output("active");
+  EXPECT_EQ(act.type().name, type_of<int32_t>().name);
   EXPECT_TRUE(c.feeds(a, in));
   EXPECT_TRUE(c.feeds(d, in));
+  EXPECT_TRUE(c.feeds(act, in));
   // Parameters, with their defaults, for `tactus list`.
   Config cfg{"feel", 0, nullptr, SourceLoc{"test"}, "", registry()};
   Penetration p(cfg);
@@ -173,9 +178,11 @@ TEST(PenetrationMap, AmplitudeIsProportionalToDepthInEachRegion) {
   const Mapped half = s.map({{touch(2, 0.001)}}), full = s.map({{touch(2, 0.002)}});
   EXPECT_DOUBLE_EQ(half.amplitude[2], 0.2);
   EXPECT_DOUBLE_EQ(full.amplitude[2], 2 * half.amplitude[2]);
-  // A contact of one region moves only its actuator.
+  EXPECT_EQ(m.active, 63);
+  // A contact of one region moves only its actuator, and sets only its bit.
   for (int r = 0; r < 6; ++r) {
     const Mapped one = s.map({{touch(r, 0.003)}});
+    EXPECT_EQ(one.active, 1 << r) << r;
     for (int q = 0; q < 6; ++q) {
       EXPECT_EQ(one.amplitude[q], q == r ? 200 * 0.003 : 0.0) << r << " " << q;
       EXPECT_EQ(one.depth_m[q], q == r ? 0.003 : 0.0) << r << " " << q;
@@ -197,6 +204,7 @@ TEST(PenetrationMap, TheDeepestContactOfARegionWins) {
     EXPECT_EQ(m.depth_m, (Amplitudes{0, 0.003, 0, 0, 0, 0.0005}));
     EXPECT_DOUBLE_EQ(m.amplitude[1], 0.6);
     EXPECT_DOUBLE_EQ(m.amplitude[5], 0.1);
+    EXPECT_EQ(m.active, 2 | 32);
     for (int r : {0, 2, 3, 4}) EXPECT_EQ(m.amplitude[r], 0.0) << r;
   } while (std::next_permutation(
       index.begin(), index.end(),
@@ -218,6 +226,7 @@ TEST(PenetrationMap, ContactsWithoutAHandRegionAndNegativeDepthsAreIgnored) {
   EXPECT_DOUBLE_EQ(m.amplitude[3], 0.2);
   // No contacts, no vibration.
   m = s.map({});
+  EXPECT_EQ(m.active, 0);
   EXPECT_EQ(m.amplitude, kSilent);
   EXPECT_EQ(m.depth_m, kSilent);
 }
