@@ -45,7 +45,8 @@ add_test(NAME fuzz_parsers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuz
 # The virtual hand and the vibrotactile output.
 add_executable(tactus_hand_tests
   hand/hand_model_test.cpp hand/joint_mapping_test.cpp hand/velocity_test.cpp
-  hand/kinematics_test.cpp haptics/penetration_test.cpp devices/device_support.cpp)
+  hand/kinematics_test.cpp hand/hand_touch_test.cpp haptics/penetration_test.cpp
+  devices/device_support.cpp)
 target_link_libraries(tactus_hand_tests PRIVATE tactus_test_support tactus_hand tactus_haptics
                       GTest::gtest_main)
 gtest_discover_tests(tactus_hand_tests DISCOVERY_TIMEOUT 60)
@@ -61,6 +62,11 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_devices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/devices_cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+
+# Schedules with devices, in their three variants: simulated, adapters against emulators, replay.
+add_test(NAME variants_hand COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/hand.yaml
+         glove:glove tracker:tracker touch:haptic)
 
 # No wall clock or global randomness in what the simulation runs.
 add_test(NAME determinism_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/determinism_lint.sh
