@@ -111,7 +111,12 @@ void Kinematics::evaluate(Context& ctx) {
   }
   devices::JointAngles& joints = joints_rad_.value();
   for (int i = 0; i < HandModel::kJoints; ++i) joints[info[i].glove] = g.q[i];
-  model_->set_state(g.q, &g.qdot);
+  // Simbody realises the tree only for a new glove sample (or after a restore): between
+  // samples only the wrist moves, which the composition with X_WH below takes care of.
+  if (!model_current_ || g.stamp_ns != glove_.stamp_ns || g.seen != glove_.seen) {
+    model_->set_state(g.q, &g.qdot);
+    model_current_ = true;
+  }
 
   const devices::TrackerSample& s = tracker_.get();
   const devices::Pose X_TR{s.p_m, s.q};
@@ -171,6 +176,7 @@ void Kinematics::save(ByteWriter& w) const {
 }
 
 void Kinematics::load(ByteReader& r) {
+  model_current_ = false;
   glove_.seen = r.u8() != 0;
   glove_.stamp_ns = r.i64();
   glove_.seen_at = Time{r.i64()};

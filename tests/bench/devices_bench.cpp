@@ -108,11 +108,13 @@ instances:
 }
 BENCHMARK(BM_GlovePollOverPty)->UseRealTime();
 
-// The hand's cost per step: the simulated glove (22 sensors) and tracker at 1 kHz, with and
-// without hand.kinematics; the difference is the hand kinematics plus the 16 proxies' poses and
-// velocities (the issue's goal: <= 20 us per step).
+// The hand's cost per step: the simulated glove (22 sensors) and tracker at 1 kHz, alone (0),
+// with hand.kinematics (1) and with the hand's proxies moved in a physics world (2: the scene of
+// schedules/hand.yaml, a block on the ground, at a 1 ms step). 1 - 0 is the hand kinematics plus
+// the 16 proxies' poses and velocities (the issue's goal: <= 20 us per step); 2 - 1 adds the
+// contact solver's step with the proxies as kinematic bodies.
 void BM_HandStep(benchmark::State& state) {
-  const bool with_hand = state.range(0) != 0;
+  const int64_t level = state.range(0);
   Registry reg;
   register_all(reg);
   std::string yaml = R"(
@@ -121,12 +123,19 @@ instances:
   - {name: glove, impl: glove.sim, rate: 1 kHz, params: {sensors: 22}}
   - {name: tracker, impl: tracker.sim, rate: 1 kHz}
 )";
-  if (with_hand)
+  if (level >= 1)
     yaml += R"(  - {name: hand, impl: hand.kinematics, rate: 1 kHz, params: {sensors: 22}}
-connections: [glove.angles_rad -> hand.angles_rad, glove.sample_time_ns -> hand.glove_time_ns,
-              tracker.station1 -> hand.tracker]
 )";
-  System sys = elaborate(parse_schedule(yaml, "bench.yaml"), reg);
+  if (level >= 2)
+    yaml += R"(  - {name: world, impl: physics.ode,
+     params: {scene: ../../schedules/scenes/hand_touch.yaml, step: 1 ms}}
+)";
+  if (level >= 1)
+    yaml += R"(connections: [glove.angles_rad -> hand.angles_rad, glove.sample_time_ns -> hand.glove_time_ns,
+              tracker.station1 -> hand.tracker)";
+  if (level >= 2) yaml += ", hand.proxies -> world.hand_proxies";
+  if (level >= 1) yaml += "]\n";
+  System sys = elaborate(parse_schedule(yaml, std::string(TACTUS_BENCH_DIR) + "/bench.yaml"), reg);
   Executor ex(sys, {});
   ex.initialize();
   Time t{};
@@ -138,7 +147,7 @@ connections: [glove.angles_rad -> hand.angles_rad, glove.sample_time_ns -> hand.
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate |
                                                          benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_HandStep)->Arg(0)->Arg(1);
+BENCHMARK(BM_HandStep)->Arg(0)->Arg(1)->Arg(2);
 
 }  // namespace
 }  // namespace tactus
