@@ -62,5 +62,7 @@ int list(const std::vector<std::string>& names);
 int trace_diff(const std::string& a, const std::string& b);
 int trace_export(const std::string& file, const std::vector<std::string>& ports,
                  const std::string& out);
+// `tactus grasp FILE.json` (or - for standard input): docs/grasp.md.
+int grasp(const std::string& file);
 
 }  // namespace tactus::cli

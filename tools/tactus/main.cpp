@@ -91,6 +91,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"right", "left"}));
   calibrate_cmd->add_option("--baud", ca.baud, "Line speed (default 115200)");
 
+  std::string grasp_file;
+  auto* grasp_cmd = app.add_subcommand(
+      "grasp", "Force closure, epsilon and volume of a grasp: JSON in, one line of JSON out");
+  grasp_cmd->add_option("file", grasp_file, "Grasp file (JSON, docs/grasp.md), or - for stdin")
+      ->required();
+
   CLI11_PARSE(app, argc, argv);
   ra.progress = !no_progress;
   try {
@@ -102,6 +108,7 @@ int main(int argc, char** argv) {
     if (probe_cmd->parsed()) return devices_probe(pa);
     if (calibrate_cmd->parsed()) return devices_calibrate(ca);
     if (diff_cmd->parsed()) return trace_diff(diff_a, diff_b);
+    if (grasp_cmd->parsed()) return grasp(grasp_file);
     if (export_cmd->parsed()) {
       std::vector<std::string> ports;
       for (size_t b = 0; b < export_ports.size();) {

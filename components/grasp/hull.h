@@ -1,0 +1,35 @@
+// The full convex hull of the wrenches with qhull: the volume of conv(W), and the reference
+// for epsilon() (every facet read, as GraspIt! does).
+//
+// Reentrant qhull (libqhull_r, qh_new_qhull) with option "Qt" (triangulated output; qhull adds
+// its exact pre-merges "Qx" in 6-D by itself). Never "QJ": joggling turns the flat hull of a
+// rank-5 wrench set into a full-dimensional one holding the origin. The origin is never added
+// as a point. Each call has its own qhT and frees it; qhull's output and error streams go to
+// a stream that discards everything, so nothing is printed and calls on different threads do
+// not interfere. Deterministic (qhull uses no random numbers without option QR).
+//
+// facet->offset: qhull's hyperplane is normal·x + offset = 0 with the normal a unit vector
+// pointing out of the hull, so a point inside has normal·x + offset < 0 and the origin's
+// distance to the facet's plane is −offset (hull_test: the unit cube about its centre gives
+// −0.5 on every facet).
+// Cost: 2.2 / 6.6 / 34 ms for 24 / 40 / 80 wrenches on the development machine
+// (docs/performance-grasp.md).
+#pragma once
+
+#include <vector>
+
+#include "grasp/analysis.h"
+
+namespace tactus::grasp {
+
+struct HullMeasures {
+  bool built = false;          // rank 6 and qhull succeeded (else the rest is 0 / false)
+  bool force_closure = false;  // built and epsilon > kMinHullEpsilon
+  double epsilon = 0;          // min over facets of −offset if force closed, else 0
+  double volume = 0;           // qhull's total volume (qh_getarea), 6-D
+  int facets = 0;              // facets of the triangulated hull
+};
+
+HullMeasures full_hull(const std::vector<Wrench>& w);
+
+}  // namespace tactus::grasp
