@@ -12,9 +12,11 @@
 //                                                              body's COM pose and velocity
 //                                                              (except a hand's proxies)
 //   in  collisions_off physics.BodyPairs  unit ""    frame -  body pairs (scene indices) that do
-//                                                              not collide in the next step
-//                                                              (default none), besides the
-//                                                              scene's no_collide
+//                                                              not push each other in the next
+//                                                              step (default none): their
+//                                                              contacts are still reported
+//                                                              (the scene's no_collide pairs
+//                                                              are not collided at all)
 //   in  <body>_target physics.BodyState    unit "SI"  frame W  kinematic bodies: the pose and
 //                                                              velocity to take (default:
 //                                                              the initial pose, at rest)

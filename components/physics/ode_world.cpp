@@ -78,6 +78,18 @@ dMass shape_mass(const Body& b, const geometry::MassProperties& mesh, double& mi
 
 }  // namespace
 
+MassInertia mass_inertia(const Body& b) {
+  geometry::MassProperties mp;
+  if (b.shape.kind == Shape::kMesh)
+    mp = geometry::mass_properties(b.shape.mesh, b.density_kg_m3, "body '" + b.name + "'");
+  double min_radius = 0;
+  const dMass m = shape_mass(b, mp, min_radius);
+  MassInertia out{m.mass, {}};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out.I_kg_m2[3 * r + c] = m.I[4 * r + c];
+  return out;
+}
+
 OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene), params_(params) {
   init_ode_once();
   world_ = dWorldCreate();
@@ -227,16 +239,17 @@ void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pai
     }
   };
   for (const auto& p : runtime_pairs_) wake(p[0]), wake(p[1]);
-  disabled_.assign(n * n, 0);
-  auto off = [&](int a, int b) {
+  excluded_.assign(n * n, 0);
+  unpushed_.assign(n * n, 0);
+  auto off = [&](std::vector<char>& matrix, int a, int b) {
     if (a < 0 || b < 0 || static_cast<size_t>(a) >= n || static_cast<size_t>(b) >= n)
       throw std::out_of_range("body pair [" + std::to_string(a) + ", " + std::to_string(b) +
                               "] is outside the scene's " + std::to_string(n) + " bodies");
-    disabled_[static_cast<size_t>(a) * n + static_cast<size_t>(b)] = 1;
-    disabled_[static_cast<size_t>(b) * n + static_cast<size_t>(a)] = 1;
+    matrix[static_cast<size_t>(a) * n + static_cast<size_t>(b)] = 1;
+    matrix[static_cast<size_t>(b) * n + static_cast<size_t>(a)] = 1;
   };
-  for (const auto& p : scene_.no_collide) off(p[0], p[1]);
-  for (const auto& p : pairs) off(p[0], p[1]), wake(p[0]), wake(p[1]);
+  for (const auto& p : scene_.no_collide) off(excluded_, p[0], p[1]);
+  for (const auto& p : pairs) off(unpushed_, p[0], p[1]), wake(p[0]), wake(p[1]);
   runtime_pairs_ = pairs;
 }
 
@@ -309,12 +322,14 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   const int ib = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(b)));
   const bool ka = !ba || dBodyIsKinematic(ba), kb = !bb || dBodyIsKinematic(bb);
   // Nothing dynamic: no force can result. A hand body touching other geometry is still felt:
-  // its contacts are reported without a contact joint. Hand bodies among themselves are not.
-  const bool sense_only = ka && kb;
-  if (sense_only && (region_[static_cast<size_t>(ia)] >= 0) == (region_[static_cast<size_t>(ib)] >= 0))
+  // its contacts are reported without a contact joint; hand bodies among themselves are not.
+  // Pairs switched off at run time are felt the same way: reported, pushing nothing.
+  const size_t pair_index = static_cast<size_t>(ia) * geoms_.size() + static_cast<size_t>(ib);
+  if (excluded_[pair_index]) return;
+  if (ka && kb && (region_[static_cast<size_t>(ia)] >= 0) == (region_[static_cast<size_t>(ib)] >= 0))
     return;
   if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
-  if (disabled_[static_cast<size_t>(ia) * geoms_.size() + static_cast<size_t>(ib)]) return;
+  const bool sense_only = (ka && kb) || unpushed_[pair_index];
   const Material& m = pair(ia, ib);
   scratch_.resize(static_cast<size_t>(m.max_contacts));
   const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));

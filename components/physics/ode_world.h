@@ -4,8 +4,8 @@
 // kinematic bodies to their targets, collide every geom pair whose bounding boxes overlap, in
 // scene order, sort the contacts canonically, create one temporary contact joint per contact
 // that involves a dynamic body, take one QuickStep, empty the contact group. Contacts of a
-// hand body (one with a region) with kinematic or static geometry are reported but make no
-// joint; two hand bodies never collide.
+// hand body (one with a region) with kinematic or static geometry, and of pairs switched off
+// at run time, are reported but make no joint; two hand bodies never collide.
 // QuickStep draws from ODE's process-global generator, so every step seeds it first.
 #pragma once
 
@@ -34,6 +34,14 @@ struct WorldParams {
   int sleep_steps = 40;
 };
 
+// A body's mass and its inertia about its centre of mass in the body frame (row-major), as the
+// world gives it to ODE (from `mass_kg` or the density and the shape).
+struct MassInertia {
+  double mass_kg = 0;
+  std::array<double, 9> I_kg_m2{};
+};
+MassInertia mass_inertia(const Body& b);
+
 class OdeWorld {
  public:
   OdeWorld(const Scene& scene, const WorldParams& params);
@@ -50,8 +58,10 @@ class OdeWorld {
   double min_radius_m(size_t i) const { return min_radius_[i]; }
   double mass_kg(size_t i) const { return mass_[i]; }
 
-  // Collisions between these body pairs (and the scene's no_collide pairs) are ignored from the
-  // next step on. Throws std::out_of_range naming a bad index.
+  // From the next step on, these body pairs no longer push each other: their contacts are
+  // still reported, without contact joints (a held object stays felt and classified). The
+  // scene's no_collide pairs are not collided at all. Throws std::out_of_range naming a bad
+  // index.
   void set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pairs);
   // One step of h seconds with ODE's generator seeded from `seed`.
   void step(double h, unsigned long seed);
@@ -94,7 +104,8 @@ class OdeWorld {
   std::vector<char> scratch_still_, scratch_group_;  // update_sleep's work space
   std::vector<size_t> scratch_root_;
   std::vector<int> region_;                            // scene index -> region index or -1
-  std::vector<char> disabled_;                         // [g1 * n + g2], both orders
+  std::vector<char> excluded_;                         // no_collide, [g1 * n + g2], both orders
+  std::vector<char> unpushed_;                         // set_disabled_pairs, likewise
   std::vector<std::array<int32_t, 2>> runtime_pairs_;  // the last set_disabled_pairs list
   std::vector<Material> pair_;  // combined contact parameters, [material1 * M + material2]
   const Material& pair(int g1, int g2) const;
