@@ -2,6 +2,7 @@
 
 #include "devices/contracts.h"
 #include "devices/register.h"
+#include "grasp/register.h"
 #include "hand/register.h"
 #include "hand/scene_proxies.h"
 #include "haptics/register.h"
@@ -36,6 +37,7 @@ void register_all(Registry& reg) {
   hw::register_adapters(reg);
   haptics::register_haptics(reg);
   hand::register_hand(reg);
+  grasp::register_grasp(reg);
   physics::register_components(reg, scene_loaders());
 }
 

@@ -52,7 +52,8 @@ target_link_libraries(tactus_hand_tests PRIVATE tactus_test_support tactus_hand 
 gtest_discover_tests(tactus_hand_tests DISCOVERY_TIMEOUT 60)
 
 # Grasp analysis: force closure and epsilon against analytic cases and a full qhull hull.
-add_executable(tactus_grasp_tests grasp/analysis_test.cpp)
+add_executable(tactus_grasp_tests grasp/analysis_test.cpp grasp/classifier_test.cpp
+  grasp/coupling_test.cpp devices/device_support.cpp)
 target_link_libraries(tactus_grasp_tests PRIVATE tactus_test_support tactus_grasp
                       GTest::gtest_main)
 gtest_discover_tests(tactus_grasp_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,8 @@
-# Grasp analysis: contact wrenches, force closure (a small LP), the Ferrari-Canny epsilon (an
-# expanding polytope) and the hull volume (qhull_r, reentrant only).
+# Grasping: the classifier with its state machine, the impedance coupling, and the analysis
+# library (contact wrenches, force closure by a small LP, the Ferrari-Canny epsilon by an
+# expanding polytope, the hull volume by qhull_r, reentrant only).
 find_package(Qhull 8.0 REQUIRED CONFIG)
-add_library(tactus_grasp STATIC analysis.cpp hull.cpp lp.cpp nearest_facet.cpp)
-target_link_libraries(tactus_grasp PUBLIC tactus_kernel tactus_geometry Eigen3::Eigen
-                      Qhull::qhull_r)
+add_library(tactus_grasp STATIC analysis.cpp classifier.cpp coupling.cpp hull.cpp lp.cpp
+  nearest_facet.cpp register.cpp)
+target_link_libraries(tactus_grasp PUBLIC tactus_kernel tactus_geometry tactus_physics
+                      tactus_devices Eigen3::Eigen Qhull::qhull_r)

@@ -1,0 +1,3 @@
+#include <gtest/gtest.h>
+
+TEST(Grasp_coupling, Placeholder) { GTEST_SKIP() << "being written"; }
