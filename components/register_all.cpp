@@ -37,7 +37,7 @@ void register_all(Registry& reg) {
   hw::register_adapters(reg);
   haptics::register_haptics(reg);
   hand::register_hand(reg);
-  grasp::register_grasp(reg);
+  grasp::register_grasp(reg, scene_loaders());
   physics::register_components(reg, scene_loaders());
 }
 

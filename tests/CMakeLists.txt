@@ -53,7 +53,7 @@ gtest_discover_tests(tactus_hand_tests DISCOVERY_TIMEOUT 60)
 
 # Grasp analysis: force closure and epsilon against analytic cases and a full qhull hull.
 add_executable(tactus_grasp_tests grasp/analysis_test.cpp grasp/classifier_test.cpp
-  grasp/coupling_test.cpp devices/device_support.cpp)
+  grasp/coupling_test.cpp grasp/grasp_schedule_test.cpp devices/device_support.cpp)
 target_link_libraries(tactus_grasp_tests PRIVATE tactus_test_support tactus_grasp
                       GTest::gtest_main)
 gtest_discover_tests(tactus_grasp_tests DISCOVERY_TIMEOUT 60)
@@ -69,6 +69,9 @@ add_test(NAME cli_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/grasp_cli_t
 # Schedules with devices, in their three variants: simulated, adapters against emulators, replay.
 add_test(NAME variants_hand COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/hand.yaml
+         glove:glove tracker:tracker touch:haptic)
+add_test(NAME variants_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/grasp.yaml
          glove:glove tracker:tracker touch:haptic)
 
 # No wall clock or global randomness in what the simulation runs.

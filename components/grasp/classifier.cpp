@@ -1,1 +1,227 @@
 #include "grasp/classifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "kernel/suggest.h"
+
+namespace tactus::grasp {
+namespace {
+
+// The four fingers' MCP and PIP slots in devices::kGloveJointNames.
+constexpr std::array<int, 8> kFlexionSlots = {4, 5, 7, 8, 11, 12, 15, 16};
+
+double mean_flexion(const devices::JointAngles& q) {
+  double sum = 0;
+  for (int i : kFlexionSlots) sum += q[static_cast<size_t>(i)];
+  return sum / static_cast<double>(kFlexionSlots.size());
+}
+
+double distance2(const Vec3& a, const std::array<double, 3>& b) {
+  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+}  // namespace
+
+double max_radius_m(const physics::Body& b) {
+  const physics::Shape& s = b.shape;
+  switch (s.kind) {
+    case physics::Shape::kSphere:
+      return s.radius_m;
+    case physics::Shape::kBox:
+      return 0.5 * std::sqrt(s.size_m[0] * s.size_m[0] + s.size_m[1] * s.size_m[1] +
+                             s.size_m[2] * s.size_m[2]);
+    case physics::Shape::kCapsule:
+      return s.radius_m + 0.5 * s.length_m;
+    case physics::Shape::kCylinder:
+      return std::sqrt(s.radius_m * s.radius_m + 0.25 * s.length_m * s.length_m);
+    case physics::Shape::kMesh:
+      return object_from_mesh(s.mesh).max_radius_m;
+    case physics::Shape::kPlane:
+      break;
+  }
+  return 0;
+}
+
+std::vector<GraspContact> hand_contacts(const physics::ContactList& list, int object,
+                                        const physics::Scene& scene,
+                                        const std::vector<char>& hand_body,
+                                        double merge_distance_m, int32_t* regions) {
+  struct Group {
+    int region;
+    std::array<double, 3> first;
+    Vec3 p_sum{}, n_sum{};
+    int count = 0;
+    double mu = 0;
+  };
+  std::vector<Group> groups;
+  *regions = 0;
+  const double merge2 = merge_distance_m * merge_distance_m;
+  for (const physics::Contact& c : list.contacts) {
+    int hand = -1;
+    double sign = 1;  // the normal points from body2 into body1
+    if (c.body1 == object && c.body2 >= 0 && hand_body[static_cast<size_t>(c.body2)]) {
+      hand = c.body2;
+    } else if (c.body2 == object && c.body1 >= 0 && hand_body[static_cast<size_t>(c.body1)]) {
+      hand = c.body1;
+      sign = -1;
+    }
+    if (hand < 0 || c.region < 0) continue;
+    *regions |= 1 << c.region;
+    Group* g = nullptr;
+    for (Group& e : groups)
+      if (e.region == c.region && distance2(c.p_m, e.first) <= merge2) g = &e;
+    if (!g) {
+      const auto& bodies = scene.bodies;
+      const double mu = scene
+                            .combine(bodies[static_cast<size_t>(object)].material,
+                                     bodies[static_cast<size_t>(hand)].material)
+                            .mu;
+      groups.push_back({c.region, c.p_m, {}, {}, 0, mu});
+      g = &groups.back();
+    }
+    for (int k = 0; k < 3; ++k) g->p_sum[k] += c.p_m[k], g->n_sum[k] += sign * c.n[k];
+    ++g->count;
+  }
+  std::vector<GraspContact> out;
+  for (const Group& g : groups) {
+    const double len =
+        std::sqrt(g.n_sum[0] * g.n_sum[0] + g.n_sum[1] * g.n_sum[1] + g.n_sum[2] * g.n_sum[2]);
+    if (!(len > 1e-9)) continue;  // opposite normals cancel: no usable direction
+    GraspContact gc;
+    for (int k = 0; k < 3; ++k) gc.p_m[k] = g.p_sum[k] / g.count, gc.n[k] = g.n_sum[k] / len;
+    gc.mu = g.mu;
+    out.push_back(gc);
+  }
+  return out;
+}
+
+Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
+    : Component(cfg),
+      edges_(static_cast<int>(
+          cfg.integer("friction_edges", 8, "", "edges of each linearised friction cone"))),
+      merge_m_(cfg.number("merge_distance_m", 0.01, "m",
+                          "contacts of one region closer than this count as one")),
+      contacts_(this, {"contacts", "SI", "W", "the contact solver's contacts"}),
+      joints_(this, {"joints_rad", "rad", "", "the hand's joint angles (for the open rule)"}),
+      collisions_off_(this, {"collisions_off", "", "", "(held object, hand body) pairs"}) {
+  const std::string file = cfg.path("scene", "", "the physics.ode instance's scene file");
+  const std::string names =
+      cfg.text("objects", "", "space-separated body names (default: every dynamic body)");
+  if (file.empty()) cfg.fail("scene", "required: the scene file the physics.ode instance reads");
+  if (edges_ < kMinEdges || edges_ > kMaxEdges)
+    cfg.fail("friction_edges", "expected " + std::to_string(kMinEdges) + " to " +
+                                   std::to_string(kMaxEdges) + ", got " + std::to_string(edges_));
+  rule_.grasp_steps = static_cast<int>(cfg.integer(
+      "grasp_steps", rule_.grasp_steps, "", "consecutive force-closed activations that grasp"));
+  rule_.release_steps = static_cast<int>(
+      cfg.integer("release_steps", rule_.release_steps, "",
+                  "consecutive activations without closure that release"));
+  rule_.open_release_rad = cfg.number("open_release_rad", rule_.open_release_rad, "rad",
+                                      "release when the mean finger flexion falls this far "
+                                      "below the flexion at the grasp");
+  if (rule_.grasp_steps < 1) cfg.fail("grasp_steps", "expected at least 1");
+  if (rule_.release_steps < 1) cfg.fail("release_steps", "expected at least 1");
+  if (!(merge_m_ >= 0)) cfg.fail("merge_distance_m", "must not be negative");
+  if (!(rule_.open_release_rad > 0)) cfg.fail("open_release_rad", "must be positive");
+  scene_ = physics::load_scene(file, loaders);
+  hand_body_.assign(scene_.bodies.size(), 0);
+  for (const physics::HandSpec& h : scene_.hands)
+    for (int k = 0; k < h.body_count; ++k) hand_body_[static_cast<size_t>(h.first_body + k)] = 1;
+  std::vector<std::string> dynamic;
+  for (size_t i = 0; i < scene_.bodies.size(); ++i)
+    if (!scene_.bodies[i].is_static && !scene_.bodies[i].kinematic)
+      dynamic.push_back(scene_.bodies[i].name);
+  std::vector<std::string> chosen;
+  std::istringstream in(names);
+  for (std::string n; in >> n;) chosen.push_back(n);
+  if (chosen.empty()) chosen = dynamic;
+  for (const std::string& n : chosen) {
+    const int body = scene_.find_body(n);
+    if (body < 0 || scene_.bodies[static_cast<size_t>(body)].is_static ||
+        scene_.bodies[static_cast<size_t>(body)].kinematic) {
+      std::vector<std::string_view> views(dynamic.begin(), dynamic.end());
+      const std::string close = closest_name(n, views);
+      std::string known;
+      for (const auto& d : dynamic) known += (known.empty() ? "" : ", ") + d;
+      cfg.fail("objects", "'" + n + "' is not a dynamic body of " + file +
+                              (close.empty() ? "" : "; did you mean '" + close + "'?") +
+                              " (dynamic bodies: " + (known.empty() ? "none" : known) + ")");
+    }
+    Object o;
+    o.body = body;
+    o.radius_m = max_radius_m(scene_.bodies[static_cast<size_t>(body)]);
+    o.state = std::make_unique<Input<physics::BodyState>>(
+        this, PortSpec{n + "_state", "SI", "W", "the pose and velocity of " + n + "'s COM"});
+    o.out = std::make_unique<Output<ObjectGrasp>>(
+        this, PortSpec{n, "", "", "held, force closure, epsilon, regions of " + n});
+    objects_.push_back(std::move(o));
+  }
+  machines_.resize(objects_.size());
+  next_ = machines_;
+  transitions_.resize(objects_.size());
+  separating_.assign(objects_.size(), 0);
+  separating_next_ = separating_;
+}
+
+void Classifier::evaluate(Context&) {
+  const physics::ContactList& list = contacts_.get();
+  const double flexion = mean_flexion(joints_.get());
+  physics::BodyPairs& off = collisions_off_.value();
+  off.pairs.clear();
+  for (size_t i = 0; i < objects_.size(); ++i) {
+    const Object& o = objects_[i];
+    ObjectGrasp g;
+    const std::vector<GraspContact> contacts =
+        hand_contacts(list, o.body, scene_, hand_body_, merge_m_, &g.regions);
+    g.contacts = static_cast<int32_t>(contacts.size());
+    if (!contacts.empty()) {
+      const GraspObject object{o.state->get().p_m, o.radius_m};
+      const std::vector<Wrench> w = edge_wrenches(contacts, object, edges_);
+      g.force_closure = force_closure(w);
+      if (g.force_closure) g.epsilon = epsilon(w);
+    }
+    next_[i] = machines_[i];
+    transitions_[i] = next_[i].step(g.force_closure, g.epsilon, flexion, rule_);
+    g.held = next_[i].held();
+    o.out->set(g);
+    // After a release the pairs stay off until the hand has let go of the object entirely:
+    // fingers still inside it must not kick it away from the velocity it was released with.
+    separating_next_[i] = !g.held && (machines_[i].held() || separating_[i]) && g.contacts > 0;
+    if (g.held || separating_next_[i])
+      for (size_t b = 0; b < hand_body_.size(); ++b)
+        if (hand_body_[b]) off.pairs.push_back({o.body, static_cast<int32_t>(b)});
+  }
+}
+
+void Classifier::update(Context& ctx) {
+  for (size_t i = 0; i < objects_.size(); ++i) {
+    const GraspStateMachine& n = next_[i];
+    const double object = objects_[i].body;
+    if (transitions_[i] == GraspStateMachine::kGrasp)
+      ctx.event("grasp", {{"object", object}, {"epsilon", n.epsilon()}});
+    if (transitions_[i] == GraspStateMachine::kRelease)
+      ctx.event("release",
+                {{"object", object}, {"epsilon", n.epsilon()}, {"opened", n.opened() ? 1.0 : 0.0}});
+  }
+  machines_ = next_;
+  separating_ = separating_next_;
+}
+
+void Classifier::save(ByteWriter& w) const {
+  for (size_t i = 0; i < machines_.size(); ++i) {
+    machines_[i].save(w);
+    w.u8(separating_[i]);
+  }
+}
+
+void Classifier::load(ByteReader& r) {
+  for (size_t i = 0; i < machines_.size(); ++i) {
+    machines_[i].load(r);
+    separating_[i] = static_cast<char>(r.u8());
+  }
+}
+
+}  // namespace tactus::grasp

@@ -1,13 +1,100 @@
-// Placeholder: grasp.classifier (being written).
+// grasp.classifier — which objects the hand holds (the paper's sections 3.1 and 4.1).
+//
+// Each activation (at the physics rate) it takes the contact solver's contacts between a hand
+// body (a proxy of one of the scene's `hands:`) and each classified object, and turns them into
+// the point contacts of grasp/analysis.h:
+//   - grouped per object and per hand region (thumb .. palm, physics::kRegions); within a
+//     region, a contact closer than merge_distance_m to a group's first contact joins that
+//     group, and each group becomes one point contact at the mean position with the mean
+//     normal (renormalised): the few points ODE reports for one finger pad count once;
+//   - the normal points into the object (physics normals point from body2 into body1);
+//   - mu is the scene's friction for the two bodies' materials (physics::Scene::combine);
+//   - the object's centre of mass is its current state's p_m; r, the largest distance from it
+//     to the object's surface: a sphere's radius, half a box's diagonal, r + l/2 for a capsule,
+//     sqrt(r^2 + (l/2)^2) for a cylinder, the farthest vertex of a mesh.
+// Force closure is decided exactly (grasp::force_closure, a linear program) with
+// friction_edges edges per friction pyramid (the default pyramid orientation); epsilon is
+// computed only for a closed grasp.
+//
+// The state machine (grasp/state_machine.h), per object, with the hand's flexion measured as
+// the mean of the four fingers' MCP and PIP angles:
+//   free -> held   after grasp_steps consecutive force-closed activations: event "grasp"
+//                  {object (scene index), epsilon};
+//   held -> free   after release_steps consecutive activations without closure, or when the
+//                  flexion falls more than open_release_rad below its value at the grasp:
+//                  event "release" {object, epsilon (the last closed one), opened (1 if the
+//                  hand opened, 0 if closure was lost)}.
+// While an object is held, every pair (object, hand body) is on `collisions_off`: from the
+// next step on the hand no longer pushes it (the coupling carries it), but the contacts are
+// still reported, so closure is still judged and the actuators still feel it. After a release
+// the pairs stay off until the first activation without hand contacts on the object, so that
+// fingers still inside it do not kick it away from the velocity it was released with.
+//
+//   in  contacts        physics.ContactList  SI   W  the contact solver's contacts
+//   in  joints_rad      f64[22]              rad  -  hand.kinematics' joints (the open rule)
+//   in  <object>_state  physics.BodyState    SI   W  per classified object: its COM state
+//   out <object>        grasp.ObjectGrasp    -    -  per classified object: held, closure,
+//                                                    epsilon, touching regions, contacts
+//   out collisions_off  physics.BodyPairs    -    -  (held object, hand body) pairs, for the
+//                                                    contact solver's collisions_off input
+// Rate: the schedule's (the physics step). Feedthrough: every output from `contacts`,
+// `joints_rad` and the states (connect the solver's outputs directly: it has none).
+// Parameters: scene (the physics.ode instance's scene file), objects (space-separated body
+// names; default every dynamic body), friction_edges, merge_distance_m, grasp_steps,
+// release_steps, open_release_rad. State: per object the held flag, the step counters, the
+// flexion at the grasp and the last epsilon, whether a released object is still touched.
 #pragma once
 
+#include <memory>
+#include <vector>
+
+#include "devices/types.h"
+#include "grasp/analysis.h"
+#include "grasp/state_machine.h"
+#include "grasp/types.h"
 #include "kernel/component.h"
+#include "physics/scene.h"
+#include "physics/types.h"
 
 namespace tactus::grasp {
 
+// The point contacts of the hand on scene body `object` (merging as above) and the regions
+// that touch it (bit r for region r). `hand_body[i]` is true for the scene's hand bodies.
+std::vector<GraspContact> hand_contacts(const physics::ContactList& contacts, int object,
+                                        const physics::Scene& scene,
+                                        const std::vector<char>& hand_body,
+                                        double merge_distance_m, int32_t* regions);
+
+// r of a body: the largest distance from its centre of mass to its surface (see above).
+double max_radius_m(const physics::Body& body);
+
 class Classifier final : public Component {
  public:
-  explicit Classifier(Config& cfg) : Component(cfg) {}
+  Classifier(Config& cfg, const physics::SceneLoaders& loaders);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  struct Object {
+    int body = 0;         // scene index
+    double radius_m = 0;  // r
+    std::unique_ptr<Input<physics::BodyState>> state;
+    std::unique_ptr<Output<ObjectGrasp>> out;
+  };
+  physics::Scene scene_;
+  std::vector<char> hand_body_;
+  int edges_;
+  double merge_m_;
+  GraspRule rule_;
+  Input<physics::ContactList> contacts_;
+  Input<devices::JointAngles> joints_;
+  Output<physics::BodyPairs> collisions_off_;
+  std::vector<Object> objects_;
+  std::vector<GraspStateMachine> machines_, next_;  // committed, and evaluate()'s
+  std::vector<GraspStateMachine::Transition> transitions_;  // evaluate()'s, for the events
+  std::vector<char> separating_, separating_next_;  // released, the hand still touching it
 };
 
 }  // namespace tactus::grasp

@@ -1,13 +1,111 @@
-// Placeholder: grasp.coupling (being written).
+// grasp.coupling — the impedance coupling (the paper's equation 7): while the classifier holds
+// an object, a six-degree-of-freedom spring-damper pulls it to the pose it had in the palm
+// when the grasp began. One instance per graspable object.
+//
+//   in  grasp    grasp.ObjectGrasp  unit ""      frame -  the classifier's `<object>` output;
+//                                                         only `held` is used
+//   in  object   physics.BodyState  unit "SI"    frame W  physics.ode's `<object>` output: the
+//                                                         COM pose (body axes) and velocity
+//   in  palm     devices.Pose       unit "m"     frame W  hand.kinematics' palm_frame
+//   in  wrist    devices.Pose       unit "m"     frame W  hand.kinematics' wrist
+//   in  v_m_s    f64[3]             unit "m/s"   frame W  the wrist frame's linear velocity
+//   in  w_rad_s  f64[3]             unit "rad/s" frame W  the hand's angular velocity
+//   out wrench   physics.Wrench     unit "SI"    frame W  force at the COM and torque: to
+//                                                         physics.ode's `<object>_wrench`
+//   out target   physics.BodyState  unit "SI"    frame W  the pose and velocity the spring
+//                                                         pulls toward (the object's own pose
+//                                                         when not held), for traces
+//   out error    f64[2]             unit "SI"    frame -  [|d| in m, |θ| in rad] while held,
+//                                                         else [0, 0]
+// Rate: 1 / step (leave `rate:` out); activations that are not `step` apart stop the run.
+// Feedthrough: every output from every input. Connect `object` directly from physics.ode (it
+// has no feedthrough) and `wrench` directly back: the wrench computed from the state at t is
+// applied in the step from t to t + h.
+//
+// Parameters:
+//   scene           the physics scene file physics.ode reads (required): the object's mass,
+//                   inertia and gravity come from it, exactly as ODE gets them
+//   object          the body, a dynamic body of the scene (required)
+//   step            default 5 ms: physics.ode's step h (both must agree)
+//   integration     explicit (default: equation 7 as written) or implicit (backward Euler,
+//                   stable for any gains); see impedance.h
+//   k_T_N_m         default 1000 N/m      translational stiffness
+//   c_T_N_s_m       default 25 N s/m      translational damping
+//   k_R_N_m_rad     default 0.6 N m/rad   rotational stiffness
+//   c_R_N_m_s_rad   default 0.015 N m s/rad  rotational damping
+// The defaults suit the paper's hand-sized objects, a 0.2 kg cube of 6 cm (principal moment
+// I = m s²/6 = 1.2e-4 kg m²): both springs get ω₀ = √(k/m) = √(k_R/I) = 70.7 rad/s (11 Hz)
+// and ζ = c/(2√(k m)) = 0.88, a little below critical: an offset settles within
+// 4/(ζω₀) = 64 ms with 0.3 % overshoot. Then h² k/m + 2 h c/m = 1.375 at 5 ms,
+// well inside the explicit bound 4: stable for objects down to 0.07 kg (and I down to
+// 4.1e-5 kg m²) with these gains. The sag of a held object is m g/k_T = 2 mm for 0.2 kg. For
+// another object scale the gains with its mass (k_T, c_T ∝ m) and inertia (k_R, c_R ∝ I).
+//
+// Behaviour, at each activation with held = grasp.held:
+//   held 0 → 1   X_PO = X_WP⁻¹ · X_WO is frozen: the object's COM frame in the palm frame.
+//   held         X_WT = X_WP · X_PO; v_T = v_wrist + ω × (p_T − p_wrist), ω_T = ω. With
+//                d = p_T − p_O, θ = rotation vector of q_T · q_O⁻¹ (shortest path, |θ| ≤ π),
+//                v = v_O − v_T, ω_rel = ω_O − ω_T:
+//                  explicit  F = k_T d − c_T v,  τ = k_R θ − c_R ω_rel
+//                  implicit  impedance.h's backward-Euler form (J = R I Rᵀ the world inertia)
+//                No gravity compensation: a held object at rest sags by m g/k_T below its
+//                place, exactly so in both forms (a fixed point of ODE's step). A hand
+//                accelerating at a adds m a/k_T and, in the explicit form, ODE's
+//                end-of-step velocity update another −(c_T h/2k_T) a
+//                (tests/grasp/coupling_test.cpp derives both).
+//   held 1 → 0   for this one step, the wrench after which ODE's semi-implicit Euler step
+//                (v ← v + h (F/m + g)) leaves the object with the hand's velocity at its COM,
+//                v_h = v_wrist + ω × (p_O − p_wrist), ω_h = ω:
+//                  F = m (v_h − v_O)/h − m g,  τ = J (ω_h − ω_O)/h
+//                so that a released object flies off with the hand's motion. Contacts during
+//                that step add their impulses to it, and ODE's gyroscopic term makes ω exact
+//                only to O(h |ω|²). `target` carries (p_O, q_O, v_h, ω_h).
+//   not held     zero wrench.
+// Checked at elaboration: scene and object given, object a dynamic body, step > 0, gains not
+// negative, and for `explicit` h² k_T/m + 2 h c_T/m < 4 and h² k_R/I_min + 2 h c_R/I_min < 4
+// (I_min the smallest principal moment); the error gives the largest stable stiffness.
+// State (saved for checkpoints): held, X_PO, and the time of the last activation.
 #pragma once
 
+#include <array>
+
+#include "devices/types.h"
+#include "grasp/impedance.h"
+#include "grasp/types.h"
 #include "kernel/component.h"
+#include "physics/scene.h"
+#include "physics/types.h"
 
 namespace tactus::grasp {
 
 class Coupling final : public Component {
  public:
-  explicit Coupling(Config& cfg) : Component(cfg) {}
+  Coupling(Config& cfg, const physics::SceneLoaders& loaders);
+  void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+
+ private:
+  Duration step_;
+  Gains gains_;
+  bool implicit_;
+  double mass_kg_;
+  Mat3 I_kg_m2_;  // about the COM, body frame
+  Vec3 gravity_m_s2_;
+  Input<ObjectGrasp> grasp_;
+  Input<physics::BodyState> object_;
+  Input<devices::Pose> palm_, wrist_;
+  Input<std::array<double, 3>> v_m_s_, w_rad_s_;
+  Output<physics::Wrench> wrench_;
+  Output<physics::BodyState> target_;
+  Output<std::array<double, 2>> error_;
+  // State: whether the object is held and its frozen pose in the palm frame; the last
+  // activation (for the step check). What evaluate() computed and update() commits.
+  bool held_ = false, held_next_ = false;
+  devices::Pose X_PO_, X_PO_next_;
+  bool stepped_ = false;
+  Time last_{};
 };
 
 }  // namespace tactus::grasp

@@ -1,0 +1,40 @@
+#include "grasp/state_machine.h"
+
+namespace tactus::grasp {
+
+GraspStateMachine::Transition GraspStateMachine::step(bool closed, double epsilon,
+                                                      double flexion_rad, const GraspRule& rule) {
+  closed_run_ = closed ? closed_run_ + 1 : 0;
+  open_run_ = closed ? 0 : open_run_ + 1;
+  if (closed) epsilon_ = epsilon;
+  if (!held_) {
+    if (closed_run_ < rule.grasp_steps) return kNone;
+    held_ = true;
+    flexion_at_grasp_ = flexion_rad;
+    return kGrasp;
+  }
+  opened_ = flexion_rad < flexion_at_grasp_ - rule.open_release_rad;
+  if (!opened_ && open_run_ < rule.release_steps) return kNone;
+  held_ = false;
+  return kRelease;
+}
+
+void GraspStateMachine::save(ByteWriter& w) const {
+  w.u8(held_ ? 1 : 0);
+  w.u8(opened_ ? 1 : 0);
+  w.i64(closed_run_);
+  w.i64(open_run_);
+  w.f64(flexion_at_grasp_);
+  w.f64(epsilon_);
+}
+
+void GraspStateMachine::load(ByteReader& r) {
+  held_ = r.u8() != 0;
+  opened_ = r.u8() != 0;
+  closed_run_ = static_cast<int32_t>(r.i64());
+  open_run_ = static_cast<int32_t>(r.i64());
+  flexion_at_grasp_ = r.f64();
+  epsilon_ = r.f64();
+}
+
+}  // namespace tactus::grasp

@@ -1,0 +1,44 @@
+// The grasp state machine of one object: free <-> held with hysteresis (grasp.classifier).
+//
+//   free -> held  when the grasp is force closed for `grasp_steps` consecutive steps;
+//   held -> free  when it is not closed for `release_steps` consecutive steps, or when the
+//                 hand opens: its flexion falls more than `open_release_rad` below the
+//                 flexion it had at the grasp.
+// A step while held that is closed resets the release count; a step while free that is not
+// closed resets the grasp count. Plain data; the classifier copies it to compute the next
+// state and commits it in update().
+#pragma once
+
+#include <cstdint>
+
+#include "kernel/bytes.h"
+
+namespace tactus::grasp {
+
+struct GraspRule {
+  int grasp_steps = 3;
+  int release_steps = 5;
+  double open_release_rad = 0.25;
+};
+
+class GraspStateMachine {
+ public:
+  enum Transition { kNone, kGrasp, kRelease };
+  // One step: whether the contacts are force closed, their epsilon (used only if closed) and
+  // the hand's flexion (rad, any monotone measure of how closed the hand is).
+  Transition step(bool closed, double epsilon, double flexion_rad, const GraspRule& rule);
+  bool held() const { return held_; }
+  // The epsilon of the last closed step (the grasp's, at a release).
+  double epsilon() const { return epsilon_; }
+  // At a release: true if the hand opened, false if closure was lost.
+  bool opened() const { return opened_; }
+  void save(ByteWriter& w) const;
+  void load(ByteReader& r);
+
+ private:
+  bool held_ = false, opened_ = false;
+  int32_t closed_run_ = 0, open_run_ = 0;
+  double flexion_at_grasp_ = 0, epsilon_ = 0;
+};
+
+}  // namespace tactus::grasp
