@@ -70,7 +70,8 @@ void FastrakAdapter::evaluate(Context&) {
     }
     return all;
   };
-  if (!take_all() && !continuous_ && wait_ && polled_) wait_for(take_all, *link_, fresh_.timeout_ns());
+  if (!take_all() && !continuous_ && wait_ && polled_)
+    wait_for(take_all, *link_, fresh_.timeout_ns());
   bool every = true;
   int64_t oldest = INT64_MAX;
   for (size_t i = 0; i < n; ++i) {

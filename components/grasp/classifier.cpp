@@ -47,8 +47,8 @@ double max_radius_m(const physics::Body& b) {
 
 std::vector<GraspContact> hand_contacts(const physics::ContactList& list, int object,
                                         const physics::Scene& scene,
-                                        const std::vector<char>& hand_body,
-                                        double merge_distance_m, int32_t* regions) {
+                                        const std::vector<char>& hand_body, double merge_distance_m,
+                                        int32_t* regions) {
   struct Group {
     int region;
     std::array<double, 3> first;
@@ -116,9 +116,9 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
                                    std::to_string(kMaxEdges) + ", got " + std::to_string(edges_));
   rule_.grasp_steps = static_cast<int>(cfg.integer(
       "grasp_steps", rule_.grasp_steps, "", "consecutive force-closed activations that grasp"));
-  rule_.release_steps = static_cast<int>(
-      cfg.integer("release_steps", rule_.release_steps, "",
-                  "consecutive activations without closure that release"));
+  rule_.release_steps =
+      static_cast<int>(cfg.integer("release_steps", rule_.release_steps, "",
+                                   "consecutive activations without closure that release"));
   rule_.open_release_rad = cfg.number("open_release_rad", rule_.open_release_rad, "rad",
                                       "release when the mean finger flexion falls this far "
                                       "below the flexion at the grasp");

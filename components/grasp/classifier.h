@@ -62,8 +62,8 @@ namespace tactus::grasp {
 // that touch it (bit r for region r). `hand_body[i]` is true for the scene's hand bodies.
 std::vector<GraspContact> hand_contacts(const physics::ContactList& contacts, int object,
                                         const physics::Scene& scene,
-                                        const std::vector<char>& hand_body,
-                                        double merge_distance_m, int32_t* regions);
+                                        const std::vector<char>& hand_body, double merge_distance_m,
+                                        int32_t* regions);
 
 // r of a body: the largest distance from its centre of mass to its surface (see above).
 double max_radius_m(const physics::Body& body);
@@ -92,9 +92,9 @@ class Classifier final : public Component {
   Input<devices::JointAngles> joints_;
   Output<physics::BodyPairs> collisions_off_;
   std::vector<Object> objects_;
-  std::vector<GraspStateMachine> machines_, next_;  // committed, and evaluate()'s
+  std::vector<GraspStateMachine> machines_, next_;          // committed, and evaluate()'s
   std::vector<GraspStateMachine::Transition> transitions_;  // evaluate()'s, for the events
-  std::vector<char> separating_, separating_next_;  // released, the hand still touching it
+  std::vector<char> separating_, separating_next_;          // released, the hand still touching it
 };
 
 }  // namespace tactus::grasp

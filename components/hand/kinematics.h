@@ -84,7 +84,7 @@ class Kinematics final : public Component {
     std::array<double, HandModel::kJoints> q{}, qdot{};
   };
   GloveSample glove_;
-  bool model_current_ = false;  // model_ holds glove_'s joints and rates
+  bool model_current_ = false;     // model_ holds glove_'s joints and rates
   int64_t tracker_stamp_ns_ = -1;  // the last tracker sample's sample_time_ns
   HandVelocity velocity_;
   // What evaluate() computed and update() commits.

@@ -13,8 +13,7 @@ std::vector<physics::Body> proxy_bodies(const physics::HandSpec& spec) {
   dims.side = spec.left ? devices::Hand::kLeft : devices::Hand::kRight;
   HandModel model(dims);
   model.set_state({});
-  const Eigen::Quaterniond q_WH(spec.wrist.q[0], spec.wrist.q[1], spec.wrist.q[2],
-                                spec.wrist.q[3]);
+  const Eigen::Quaterniond q_WH(spec.wrist.q[0], spec.wrist.q[1], spec.wrist.q[2], spec.wrist.q[3]);
   const Eigen::Vector3d p_WH(spec.wrist.p_m[0], spec.wrist.p_m[1], spec.wrist.p_m[2]);
   std::vector<physics::Body> bodies;
   const auto& proxies = model.proxies();

@@ -82,7 +82,8 @@ Penetration::Penetration(Config& cfg)
                         "commanded vibration per actuator, 0..1 (thumb, index, middle, ring, "
                         "little, palm)"}),
       depth_m_(this, {"depth_m", "m", "", "deepest penetration per hand region"}),
-      active_(this, {"active", "", "", "bit r set while actuator r vibrates (1 thumb .. 32 palm)"}) {
+      active_(this,
+              {"active", "", "", "bit r set while actuator r vibrates (1 thumb .. 32 palm)"}) {
   set_feedthrough(amplitude_, {&contacts_});
   set_feedthrough(depth_m_, {&contacts_});
   set_feedthrough(active_, {&contacts_});

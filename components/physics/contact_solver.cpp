@@ -153,9 +153,9 @@ void ContactSolver::move_hand(Context& ctx, size_t h) {
                    "_proxies carries " + std::to_string(in.bodies.size()) + " proxies of a " +
                    side(in.left) + " hand " + format_number(in.length_m) + " m long and " +
                    format_number(in.breadth_m) + " m broad, but hand '" + hs.name + "' in " +
-                   scene_.file + " is a " + side(hs.left) + " hand " +
-                   format_number(hs.length_m) + " m long and " + format_number(hs.breadth_m) +
-                   " m broad with " + std::to_string(hs.body_count) +
+                   scene_.file + " is a " + side(hs.left) + " hand " + format_number(hs.length_m) +
+                   " m long and " + format_number(hs.breadth_m) + " m broad with " +
+                   std::to_string(hs.body_count) +
                    " proxies; give the hand component the scene's side, length_m and breadth_m");
   for (int k = 0; k < hs.body_count; ++k)
     world_->set_state(static_cast<size_t>(hs.first_body + k), in.bodies[static_cast<size_t>(k)]);

@@ -326,7 +326,8 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   // Pairs switched off at run time are felt the same way: reported, pushing nothing.
   const size_t pair_index = static_cast<size_t>(ia) * geoms_.size() + static_cast<size_t>(ib);
   if (excluded_[pair_index]) return;
-  if (ka && kb && (region_[static_cast<size_t>(ia)] >= 0) == (region_[static_cast<size_t>(ib)] >= 0))
+  if (ka && kb &&
+      (region_[static_cast<size_t>(ia)] >= 0) == (region_[static_cast<size_t>(ib)] >= 0))
     return;
   if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   const bool sense_only = (ka && kb) || unpushed_[pair_index];

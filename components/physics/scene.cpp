@@ -225,7 +225,8 @@ class Parser {
                    "' must be an identifier (letters, digits, '_') other than 'world'");
     for (const char* port : {"contacts", "diagnostics", "collisions_off"})
       if (name == port)
-        fail(at, std::string(what) + " name '" + name + "' is taken by a port of the contact solver");
+        fail(at,
+             std::string(what) + " name '" + name + "' is taken by a port of the contact solver");
     if (s_.find_body(name) >= 0) fail(at, "body '" + name + "' is declared twice");
     for (const auto& h : s_.hands)
       if (h.name == name) fail(at, "'" + name + "' is already the name of a hand");
@@ -240,8 +241,7 @@ class Parser {
     h.name = yaml_text(f_, name, "hand name");
     check_name(name, h.name, "hand");
     const std::string where = "hand '" + h.name + "'";
-    if (!load_.hand)
-      fail(n, where + ": this program has no hand model to build the proxies from");
+    if (!load_.hand) fail(n, where + ": this program has no hand model to build the proxies from");
     if (const auto v = n["side"]) {
       const std::string side = yaml_text(f_, v, where + ": side");
       if (side != "right" && side != "left")

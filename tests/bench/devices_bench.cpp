@@ -36,9 +36,8 @@ void BM_LatestHandOff(benchmark::State& state) {
     latest.publish(in);
     benchmark::DoNotOptimize(latest.take(out));
   }
-  state.counters["time_per_op"] =
-      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate |
-                                                         benchmark::Counter::kInvert);
+  state.counters["time_per_op"] = benchmark::Counter(
+      double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_LatestHandOff);
 
@@ -102,9 +101,8 @@ instances:
     t = t + Duration::millis(10);
     ex.run_until(t);
   }
-  state.counters["time_per_op"] =
-      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate |
-                                                         benchmark::Counter::kInvert);
+  state.counters["time_per_op"] = benchmark::Counter(
+      double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_GlovePollOverPty)->UseRealTime();
 
@@ -131,7 +129,8 @@ instances:
      params: {scene: ../../schedules/scenes/hand_touch.yaml, step: 1 ms}}
 )";
   if (level >= 1)
-    yaml += R"(connections: [glove.angles_rad -> hand.angles_rad, glove.sample_time_ns -> hand.glove_time_ns,
+    yaml +=
+        R"(connections: [glove.angles_rad -> hand.angles_rad, glove.sample_time_ns -> hand.glove_time_ns,
               tracker.station1 -> hand.tracker)";
   if (level >= 2) yaml += ", hand.proxies -> world.hand_proxies";
   if (level >= 1) yaml += "]\n";
@@ -143,9 +142,8 @@ instances:
     t = t + Duration::millis(1);
     ex.run_until(t);
   }
-  state.counters["time_per_step"] =
-      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate |
-                                                         benchmark::Counter::kInvert);
+  state.counters["time_per_step"] = benchmark::Counter(
+      double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_HandStep)->Arg(0)->Arg(1)->Arg(2);
 

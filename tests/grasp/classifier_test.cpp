@@ -110,8 +110,8 @@ TEST(HandContacts, GroupPerRegionMergeNearbyPointsAndPointIntoTheObject) {
   list.contacts.push_back(contact(0, h + 3, 0, {-0.03, 0, 0}, {1, 0, 0}));
   // Not hand-cube contacts: the ball and the hand, the cube on the ground.
   list.contacts.push_back(contact(1, h + 5, 1, {0.5, 0, 0}, {0, 0, 1}));
-  list.contacts.push_back(contact(0, static_cast<int32_t>(s.bodies.size()) - 1, -1, {0, 0, -0.03},
-                                  {0, 0, 1}));
+  list.contacts.push_back(
+      contact(0, static_cast<int32_t>(s.bodies.size()) - 1, -1, {0, 0, -0.03}, {0, 0, 1}));
   int32_t regions = 0;
   const auto got = hand_contacts(list, 0, s, hand, 0.01, &regions);
   EXPECT_EQ(regions, 0b11);

@@ -161,9 +161,9 @@ static:
 TEST(HandPhysics, ProxiesAreFeltAgainstStaticGeometry) {
   const hand::HandModel model;  // right, 0.19 x 0.085 m: the flat middle fingertip at -L
   const double wrist_z = 0.19 - 0.003;
-  const physics::Scene s = scene("hands:\n  - {name: hand, p_m: [0, 0, " +
-                                 std::to_string(wrist_z) +
-                                 "]}\nstatic:\n  - {name: ground, shape: plane, normal: [0, 0, 1]}\n");
+  const physics::Scene s =
+      scene("hands:\n  - {name: hand, p_m: [0, 0, " + std::to_string(wrist_z) +
+            "]}\nstatic:\n  - {name: ground, shape: plane, normal: [0, 0, 1]}\n");
   physics::OdeWorld world(s, {});
   world.step(0.005, 1);
   ASSERT_FALSE(world.contacts().empty());
