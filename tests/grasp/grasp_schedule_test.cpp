@@ -16,10 +16,7 @@ namespace tactus::test {
 namespace {
 
 std::string schedule_text() {
-  std::ifstream in(source_path("schedules/grasp.yaml"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return file_text(source_path("schedules/grasp.yaml"));
 }
 
 struct GraspRun {

@@ -209,13 +209,6 @@ std::array<double, 6> reach_m(hand::HandModel& model, const devices::JointAngles
   return reach;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The schedule's press heights are the block's top plus the extended finger's reach minus the
 // 4 mm press, for the posture the schedule gives (a fist with one finger's joints at zero).
 TEST(HandSchedule, PressHeightsAreTheBlockTopPlusEachFingersReach) {
@@ -250,7 +243,7 @@ const TraceData& hand_schedule_run() {
   static const TraceData d = [] {
     const std::string trace = temp_path("hand_schedule.trace");
     const std::string file = source_path("schedules/hand.yaml");
-    System sys = make_system(read_file(file), file);
+    System sys = make_system(file_text(file), file);
     const RunResult r = run_system(sys, trace);
     for (const ExpectResult& e : r.expects) EXPECT_TRUE(e.passed) << e.name << ": " << e.detail;
     return read_trace(trace);
@@ -296,7 +289,7 @@ TEST(HandSchedule, EachActuatorFollowsItsRegionsDepthAtEveryStep) {
 // with the digest of the uninterrupted run.
 TEST(HandSchedule, ResumesBitForBit) {
   const std::string file = source_path("schedules/hand.yaml");
-  const std::string text = read_file(file);
+  const std::string text = file_text(file);
   System whole = make_system(text, file);
   const RunResult full = run_system(whole);
   const RunResult resumed =
@@ -306,7 +299,7 @@ TEST(HandSchedule, ResumesBitForBit) {
 
 // Proxies from a hand of another size than the scene's stop the run at the first step.
 TEST(HandSchedule, ProxiesOfAnotherHandStopTheRun) {
-  std::string text = read_file(source_path("schedules/hand.yaml"));
+  std::string text = file_text(source_path("schedules/hand.yaml"));
   const std::string from = "params: {sensors: 18, length_m: 0.19,";
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "params: {sensors: 18, length_m: 0.17,");

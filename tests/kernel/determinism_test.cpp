@@ -32,13 +32,6 @@ void make_replay(Schedule& s, const std::string& name, const std::string& journa
   i.params = YAML::Load("{file: " + journal + "}");
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 test::RunResult run(Schedule s, const std::string& trace = "") {
   System sys = elaborate(std::move(s), test::test_registry());
   return test::run_system(sys, trace);
@@ -49,9 +42,9 @@ TEST(Determinism, RunningTwiceGivesTheSameDigestAndTheSameTraceBytes) {
   const auto a = run(demo_schedule(), t1), b = run(demo_schedule(), t2);
   EXPECT_EQ(a.digest, b.digest);
   EXPECT_EQ(a.instance_digests, b.instance_digests);
-  const std::string bytes = slurp(t1);
+  const std::string bytes = test::file_text(t1);
   EXPECT_GT(bytes.size(), 100'000u);
-  EXPECT_EQ(bytes, slurp(t2));
+  EXPECT_EQ(bytes, test::file_text(t2));
   for (const auto& e : a.expects) EXPECT_TRUE(e.passed) << e.name << ": " << e.detail;
 }
 

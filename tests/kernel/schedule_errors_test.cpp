@@ -156,13 +156,6 @@ std::string load_error(const std::string& path) {
   return "(no SpecError)";
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 class ScheduleErrors : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(ScheduleErrors, ExactMessage) {
@@ -170,7 +163,7 @@ TEST_P(ScheduleErrors, ExactMessage) {
   const std::string want = expand(GetParam().message, path);
   EXPECT_EQ(load_error(path), want);
   // The same text parsed from memory under the same name gives the same message.
-  EXPECT_EQ(spec_error(read_file(path), path), want);
+  EXPECT_EQ(spec_error(test::file_text(path), path), want);
 }
 
 std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
@@ -198,7 +191,7 @@ TEST(ScheduleErrorsTable, CoversEveryFile) {
 
 TEST(ScheduleErrorsTable, EveryFileSaysWhatIsWrong) {
   for (const auto& c : kCases) {
-    const std::string text = read_file(bad_path(c.file));
+    const std::string text = test::file_text(bad_path(c.file));
     EXPECT_TRUE(text.rfind("# Bad: ", 0) == 0)
         << c.file << " must start with a '# Bad: ...' line saying what is wrong";
   }

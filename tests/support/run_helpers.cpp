@@ -1,6 +1,8 @@
 #include "support/run_helpers.h"
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -93,6 +95,13 @@ std::string temp_path(const std::string& name) {
 
 std::string source_path(const std::string& rel) {
   return (std::filesystem::path(TACTUS_SOURCE_DIR) / rel).string();
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace tactus::test

@@ -41,4 +41,7 @@ std::string temp_path(const std::string& name);
 // Path of a file in the source tree.
 std::string source_path(const std::string& rel);
 
+// The bytes of a file ("" if it cannot be read).
+std::string file_text(const std::string& path);
+
 }  // namespace tactus::test
