@@ -107,13 +107,6 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
       contacts_(this, {"contacts", "SI", "W", "the contact solver's contacts"}),
       joints_(this, {"joints_rad", "rad", "", "the hand's joint angles (for the open rule)"}),
       collisions_off_(this, {"collisions_off", "", "", "(held object, hand body) pairs"}) {
-  const std::string file = cfg.path("scene", "", "the physics.ode instance's scene file");
-  const std::string names =
-      cfg.text("objects", "", "space-separated body names (default: every dynamic body)");
-  if (file.empty()) cfg.fail("scene", "required: the scene file the physics.ode instance reads");
-  if (edges_ < kMinEdges || edges_ > kMaxEdges)
-    cfg.fail("friction_edges", "expected " + std::to_string(kMinEdges) + " to " +
-                                   std::to_string(kMaxEdges) + ", got " + std::to_string(edges_));
   rule_.grasp_steps = static_cast<int>(cfg.integer(
       "grasp_steps", rule_.grasp_steps, "", "consecutive force-closed activations that grasp"));
   rule_.release_steps =
@@ -122,6 +115,13 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
   rule_.open_release_rad = cfg.number("open_release_rad", rule_.open_release_rad, "rad",
                                       "release when the mean finger flexion falls this far "
                                       "below the flexion at the grasp");
+  const std::string file = cfg.path("scene", "", "the physics.ode instance's scene file");
+  const std::string names =
+      cfg.text("objects", "", "space-separated body names (default: every dynamic body)");
+  if (file.empty()) cfg.fail("scene", "required: the scene file the physics.ode instance reads");
+  if (edges_ < kMinEdges || edges_ > kMaxEdges)
+    cfg.fail("friction_edges", "expected " + std::to_string(kMinEdges) + " to " +
+                                   std::to_string(kMaxEdges) + ", got " + std::to_string(edges_));
   if (rule_.grasp_steps < 1) cfg.fail("grasp_steps", "expected at least 1");
   if (rule_.release_steps < 1) cfg.fail("release_steps", "expected at least 1");
   if (!(merge_m_ >= 0)) cfg.fail("merge_distance_m", "must not be negative");

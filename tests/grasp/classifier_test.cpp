@@ -7,6 +7,7 @@
 #include "grasp/classifier.h"
 #include "grasp/state_machine.h"
 #include "register_all.h"
+#include "support/run_helpers.h"
 
 namespace tactus::grasp {
 namespace {
@@ -141,3 +142,26 @@ TEST(HandContacts, RadiusIsTheFarthestSurfacePointFromTheCentreOfMass) {
 
 }  // namespace
 }  // namespace tactus::grasp
+
+namespace tactus::test {
+namespace {
+
+TEST(ClassifierParams, AnUnknownObjectIsNamedWithTheDynamicBodies) {
+  const std::string scene = source_path("schedules/scenes/grasp.yaml");
+  const std::string msg = spec_error(
+      "run: {duration: 1 s}\ninstances:\n  - {name: g, impl: grasp.classifier, rate: 200 Hz,\n"
+      "     params: {scene: " +
+      scene + ", objects: cub}}\n");
+  EXPECT_NE(msg.find("test.yaml:4:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'cub' is not a dynamic body of " + scene +
+                     "; did you mean 'cube'? (dynamic bodies: cube, ball)"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(spec_error("run: {duration: 1 s}\ninstances:\n  - {name: g, impl: grasp.classifier, "
+                       "rate: 200 Hz}\n")
+                .find("required: the scene file the physics.ode instance reads"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace tactus::test
