@@ -56,10 +56,12 @@
 // facet's normal, until no wrench lies more than kFacetTolerance beyond it. Then that facet
 // lies on a supporting hyperplane of conv(W) and no facet is nearer, so the result is the
 // hull's epsilon to about kFacetTolerance (the tests hold it to the full qhull hull's value
-// within 1e-9). Cost grows with how many hull facets lie about as near as the nearest one:
-// 50 / 830 / 4600 µs for 3 / 5 / 10 contacts × 8 edges spread evenly over a sphere (the
-// worst case measured), 60 / 150 / 900 µs on average over random sphere grasps; the full
-// 6-D hull costs 2.2 / 6.6 / 34 ms.
+// within 1e-9). Cost grows with how many hull facets lie about as near as the nearest one
+// (about 90 ns per polytope facet made, nearest_facet.h): 39 / 160 / 1850 µs for 3 / 5 / 10
+// contacts × 8 edges spread evenly over a sphere (the worst case measured; 380 / 2100 / 12500
+// facets made), 25–35 / 50–75 / 300–400 µs on average over random sphere grasps; the full
+// 6-D hull costs 2.3 / 9.6 / 35 ms (medians at load average 3.2 on the 2-core machine,
+// docs/performance-grasp.md).
 //
 // Volume = the 6-D volume of conv(W) (0 if rank < 6), from a full qhull hull (components/
 // grasp/hull.h: reentrant qhull_r, option Qt, never QJ, silent, one qhT per call). It costs
