@@ -44,7 +44,7 @@
 //      7 rows, N + 1 columns (components/grasp/lp.h). Closed ⇔ rank 6 and t* > kClosureMargin.
 //      t* ≤ 1/N; t* = 0 when the origin is on the boundary of conv(W) (e.g. six frictionless
 //      contacts: at least 7 are needed in 3-D).
-// Cost (docs/performance-grasp.md): about 7 µs for 3 contacts × 8 edges, 12 µs for 5 × 8,
+// Cost (docs/performance.md): about 7 µs for 3 contacts × 8 edges, 12 µs for 5 × 8,
 // 19 µs for 10 × 8 on the 2-core development machine.
 //
 // Epsilon (Ferrari–Canny) = the distance from the origin to the nearest facet of conv(W),
@@ -61,7 +61,7 @@
 // contacts × 8 edges spread evenly over a sphere (the worst case measured; 380 / 2100 / 12500
 // facets made), 25–35 / 50–75 / 300–400 µs on average over random sphere grasps; the full
 // 6-D hull costs 2.3 / 9.6 / 35 ms (medians at load average 3.2 on the 2-core machine,
-// docs/performance-grasp.md).
+// docs/performance.md).
 //
 // Volume = the 6-D volume of conv(W) (0 if rank < 6), from a full qhull hull (components/
 // grasp/hull.h: reentrant qhull_r, option Qt, never QJ, silent, one qhT per call). It costs

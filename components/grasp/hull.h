@@ -13,7 +13,7 @@
 // distance to the facet's plane is −offset (hull_test: the unit cube about its centre gives
 // −0.5 on every facet).
 // Cost: 2.2 / 6.6 / 34 ms for 24 / 40 / 80 wrenches on the development machine
-// (docs/performance-grasp.md).
+// (docs/performance.md).
 #pragma once
 
 #include <vector>

@@ -43,7 +43,7 @@
 // grasps (a chain of growing copies costs more in page faults than in copying). Evenly spread
 // over a sphere (the worst case measured): 3 / 5 / 10 contacts × 8 edges take 12 / 26 / 62
 // rounds and make 380 / 2100 / 12500 facets, about 30 / 145 / 1800 µs (epsilon() adds the
-// force-closure LP; docs/performance-grasp.md).
+// force-closure LP; docs/performance.md).
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// Grasp analysis cost for 3, 5 and 10 contacts × 8 friction edges (docs/performance-grasp.md;
+// Grasp analysis cost for 3, 5 and 10 contacts × 8 friction edges (docs/performance.md;
 // goals: the force-closure decision ≤ 50 µs and epsilon ≤ 500 µs at 5 × 8), next to a plain
 // full-hull evaluation written here: what GraspIt! does — build the whole 6-D hull with qhull,
 // read every facet's offset for epsilon and let qhull sum the volume.
