@@ -36,6 +36,7 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 add_subdirectory(components)
 add_subdirectory(models)
 add_subdirectory(hw)
+add_subdirectory(viz)
 add_subdirectory(tools/tactus)
 add_subdirectory(examples)
 

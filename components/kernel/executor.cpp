@@ -65,6 +65,8 @@ Executor::Executor(System& sys, ExecOptions opts)
   uint32_t id = 0;
   for (const auto& in : sys_.instances) {
     first_id.push_back(id);
+    // Observers (renderers, printers) change nothing, so the digest does not depend on them.
+    if (in.component->is_observer()) continue;
     ww.str(in.name);
     ww.i64(in.rate.num());
     ww.i64(in.rate.den());
@@ -206,9 +208,10 @@ void Executor::record(Time now) {
   spans_.clear();
   ByteWriter w(rec_);
   w.i64(now.ns);
-  bool traced = false;
+  bool traced = false, simulated = false;
   for (Slot* s : due_) {
     if (s->observer) continue;
+    simulated = true;
     w.u32(static_cast<uint32_t>(s->instance));
     const size_t from = rec_.size();
     w.i64(now.ns);
@@ -222,7 +225,7 @@ void Executor::record(Time now) {
     }
     s->digest = hash(rec_, s->digest, from);
   }
-  digest_ = hash(rec_, digest_);
+  if (simulated) digest_ = hash(rec_, digest_);  // an instant only observers saw is not folded
   if (trace_ && traced) {
     trace_->begin(now);
     for (const Span& sp : spans_)

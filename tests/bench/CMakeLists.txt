@@ -13,3 +13,7 @@ target_compile_definitions(tactus_bench PRIVATE TACTUS_BENCH_DIR="${CMAKE_CURREN
 set_target_properties(tactus_bench PROPERTIES
   OUTPUT_NAME tactus-bench
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The renderer's frame rate (docs/performance.md).
+target_sources(tactus_bench PRIVATE viz_bench.cpp)
+target_link_libraries(tactus_bench PRIVATE tactus_viz)

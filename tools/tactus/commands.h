@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kernel/elaborate.h"
+#include "viz/wiring.h"
 
 namespace tactus::cli {
 
@@ -20,15 +21,19 @@ struct RunArgs {
   std::string trace, summary, checkpoint, resume;
   std::vector<std::string> journals;  // "instance=FILE"
   std::vector<std::string> impls;     // "instance=IMPL"
+  std::string frames, size;           // --frames DIR, --size WIDTHxHEIGHT ("" = unset)
+  std::optional<int64_t> fps;
   bool realtime = false, quiet = false, progress = true;
 };
 
+// register_all's implementations and the renderers of viz/.
 const Registry& registry();
 // What the command line changes in a schedule before it is elaborated.
 struct Overrides {
-  std::optional<uint64_t> seed;       // replaces run.seed
-  std::vector<std::string> journals;  // "INSTANCE=FILE": adds a `journal:` entry
-  std::vector<std::string> impls;     // "INSTANCE=IMPL": replaces the instance's `impl:`
+  std::optional<uint64_t> seed;              // replaces run.seed
+  std::vector<std::string> journals;         // "INSTANCE=FILE": adds a `journal:` entry
+  std::vector<std::string> impls;            // "INSTANCE=IMPL": replaces the instance's `impl:`
+  std::optional<viz::FramesRequest> frames;  // adds or configures the viz.frames renderer
 };
 // Parses the schedule, applies the overrides, elaborates.
 System load_system(const std::string& file, const Overrides& o = {});

@@ -26,6 +26,12 @@ int main(int argc, char** argv) {
                       "entry supplies the parameters)");
   run_cmd->add_option("--checkpoint", ra.checkpoint, "Save the run state to FILE at the end");
   run_cmd->add_option("--resume", ra.resume, "Continue from a checkpoint FILE");
+  auto* frames_opt = run_cmd->add_option(
+      "--frames", ra.frames, "Render PNG frames into DIR (headless OSMesa; docs/rendering.md)");
+  run_cmd->add_option("--fps", ra.fps, "Frames per simulated second with --frames (default 30)")
+      ->needs(frames_opt);
+  run_cmd->add_option("--size", ra.size, "Frame size WIDTHxHEIGHT with --frames (default 1280x720)")
+      ->needs(frames_opt);
   run_cmd->add_flag("--realtime", ra.realtime, "Pace simulated time to the wall clock");
   run_cmd->add_flag("--quiet", ra.quiet, "Print only the digest");
   bool no_progress = false;

@@ -8,6 +8,7 @@
 #include "kernel/executor.h"
 #include "pacer.h"
 #include "register_all.h"
+#include "viz/register.h"
 
 #ifndef TACTUS_PROFILE
 #define TACTUS_PROFILE "unknown"
@@ -19,6 +20,7 @@ const Registry& registry() {
   static const Registry reg = [] {
     Registry r;
     register_all(r);
+    viz::register_viz(r, scene_loaders());
     return r;
   }();
   return reg;
@@ -52,6 +54,7 @@ System load_system(const std::string& file, const Overrides& o) {
       in.impl = v;
       in.impl_loc = SourceLoc{"--impl " + in.name + "=" + v, 0, 0};
     });
+  if (o.frames) viz::add_frames(s, *o.frames, scene_loaders());
   return elaborate(std::move(s), registry());
 }
 
@@ -120,7 +123,11 @@ void write_summary(const std::string& path, const System& sys, Executor& ex, con
 }  // namespace
 
 int run(const RunArgs& a) {
-  System sys = load_system(a.schedule, {a.seed, a.journals, a.impls});
+  Overrides o{a.seed, a.journals, a.impls, {}};
+  if (!a.frames.empty())
+    o.frames = viz::FramesRequest{
+        a.frames, a.fps, a.size.empty() ? std::nullopt : std::optional(viz::parse_size(a.size))};
+  System sys = load_system(a.schedule, o);
   const Time end{sys.schedule.duration.ns};
   Time until = end;
   if (!a.until.empty()) {

@@ -1,0 +1,148 @@
+#include "viz/frames.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "kernel/yaml_util.h"
+#include "viz/overlays.h"
+#include "viz/png.h"
+
+namespace tactus::viz {
+
+namespace {
+
+SceneStyle style_of(Config& cfg, bool lighting) {
+  SceneStyle style;
+  style.lighting = lighting;
+  const YAML::Node* colours =
+      cfg.tree("colours", "map", "body name -> [r, g, b] in 0..1 (default: docs/rendering.md)");
+  if (colours == nullptr) return style;
+  if (!colours->IsMap()) cfg.fail("colours", "expected a map of body name -> [r, g, b]");
+  for (auto it = colours->begin(); it != colours->end(); ++it) {
+    const std::string name = it->first.Scalar();
+    const YAML::Node& v = it->second;
+    const std::string what = "colour of '" + name + "'";
+    if (!v.IsSequence() || v.size() != 3)
+      throw SpecError(loc_of(cfg.file(), v), what + ": expected [r, g, b], got " + yaml_kind(v));
+    uint8_t rgb[3];
+    for (size_t k = 0; k < 3; ++k) {
+      const double x = yaml_number(cfg.file(), v[k], what);
+      if (!(x >= 0 && x <= 1))
+        throw SpecError(loc_of(cfg.file(), v[k]), what + ": each channel must be in 0..1");
+      rgb[k] = static_cast<uint8_t>(std::lround(x * 255));
+    }
+    style.colours[name] = {rgb[0], rgb[1], rgb[2]};
+  }
+  return style;
+}
+
+}  // namespace
+
+std::string prepare_frame_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create the frame directory " + dir + ": " + ec.message();
+  if (!std::filesystem::is_directory(dir)) return dir + " is not a directory";
+  if (access(dir.c_str(), W_OK | X_OK) != 0)
+    return "cannot write frames into " + dir + ": permission denied";
+  return "";
+}
+
+Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
+    : Component(cfg),
+      contacts_(this, {"contacts", "SI", "W", "contacts to draw as dots and normals"},
+                physics::ContactList{}),
+      amplitude_(this, {"amplitude", "1", "", "vibration per actuator, 0..1 (thumb .. palm)"},
+                 devices::Amplitudes{}) {
+  const std::string file = cfg.path("scene", "", "the scene file the physics instance reads");
+  cfg.text("physics", "world", "the physics.ode instance whose ports `--frames` connects");
+  dir_ = cfg.path("dir", "", "directory for frame_NNNNNN.png (\"\" = draw nothing)");
+  const int64_t fps = cfg.integer("fps", 30, "Hz", "frames per simulated second");
+  const int64_t width = cfg.integer("width", 1280, "px", "frame width");
+  const int64_t height = cfg.integer("height", 720, "px", "frame height");
+  const double fov_deg = cfg.number("camera_fov_deg", 45, "deg", "vertical field of view");
+  const auto eye = cfg.numbers("camera_eye_m", {}, "m", "camera position in W (default: auto)");
+  const auto target =
+      cfg.numbers("camera_target_m", {}, "m", "point looked at in W (default: auto)");
+  const auto up = cfg.numbers("camera_up", {0, 0, 1}, "1", "the direction shown upwards, in W");
+  const bool lighting = cfg.flag("lighting", true, "false: every body in its flat colour");
+  show_.contacts = cfg.flag("show_contacts", true, "draw contact points");
+  show_.normals = cfg.flag("show_normals", true, "draw contact normals");
+  show_.vibration = cfg.flag("show_vibration", true, "draw the six vibration bars");
+  show_.time = cfg.flag("show_time", true, "draw the simulated time");
+  normal_length_m_ = cfg.number("normal_length_m", 0.05, "m", "length of a contact normal");
+  SceneStyle style = style_of(cfg, lighting);
+  if (file.empty()) cfg.fail("scene", "required: the physics instance's scene file");
+  if (fps < 1 || fps > 1000) cfg.fail("fps", "must be in 1..1000");
+  if (width < 1 || width > 16384) cfg.fail("width", "must be in 1..16384");
+  if (height < 1 || height > 16384) cfg.fail("height", "must be in 1..16384");
+  if (!(fov_deg > 0 && fov_deg < 180)) cfg.fail("camera_fov_deg", "must be in (0, 180)");
+  for (const auto* v : {&eye, &target})
+    if (!v->empty() && v->size() != 3)
+      cfg.fail(v == &eye ? "camera_eye_m" : "camera_target_m", "expected [x, y, z] or nothing");
+  if (up.size() != 3) cfg.fail("camera_up", "expected [x, y, z]");
+  if (!dir_.empty())
+    if (const std::string problem = prepare_frame_dir(dir_); !problem.empty())
+      cfg.fail("dir", problem);
+  width_px_ = static_cast<int>(width);
+  height_px_ = static_cast<int>(height);
+
+  scene_ = physics::load_scene(file, loaders);
+  camera_ = default_camera(scene_, fov_deg);
+  if (!eye.empty()) camera_.eye_m = {eye[0], eye[1], eye[2]};
+  if (!target.empty()) camera_.target_m = {target[0], target[1], target[2]};
+  camera_.up = {up[0], up[1], up[2]};
+  if (camera_.distance_m() == 0) cfg.fail("camera_eye_m", "must differ from camera_target_m");
+  drawer_ = std::make_unique<SceneDrawer>(scene_, std::move(style));
+  states_ = drawer_->initial_states();
+
+  const std::vector<bool> in_hand = hand_bodies(scene_);
+  for (const auto& h : scene_.hands)
+    hands_.push_back(std::make_unique<Input<physics::HandProxies>>(
+        this, PortSpec{h.name + "_proxies", "SI", "W", "the proxies of hand " + h.name},
+        physics::HandProxies{}));
+  for (size_t i = 0; i < scene_.bodies.size(); ++i) {
+    const physics::Body& b = scene_.bodies[i];
+    bodies_.push_back(
+        b.is_static || in_hand[i]
+            ? nullptr
+            : std::make_unique<Input<physics::BodyState>>(
+                  this, PortSpec{b.name, "SI", "W", "pose of body " + b.name}, states_[i]));
+  }
+  set_default_rate(Rate(fps));
+  set_observer();
+}
+
+void Frames::initialize(Context&) {
+  if (!dir_.empty()) context_ = std::make_unique<OsMesaContext>(width_px_, height_px_);
+}
+
+void Frames::evaluate(Context& ctx) {
+  if (!context_) return;
+  for (size_t i = 0; i < bodies_.size(); ++i)
+    if (bodies_[i]) states_[i] = bodies_[i]->get();
+  for (size_t h = 0; h < hands_.size(); ++h) {
+    const auto& proxies = hands_[h]->get().bodies;
+    const auto& spec = scene_.hands[h];
+    if (proxies.size() != static_cast<size_t>(spec.body_count)) continue;
+    for (int j = 0; j < spec.body_count; ++j)
+      states_[static_cast<size_t>(spec.first_body + j)] = proxies[static_cast<size_t>(j)];
+  }
+  context_->make_current();
+  const GlApi& gl = context_->gl();
+  drawer_->draw(gl, camera_, width_px_, height_px_, states_);
+  if (show_.contacts || show_.normals)
+    draw_contacts(gl, contacts_.get(), show_.contacts, show_.normals, normal_length_m_);
+  if (show_.vibration) draw_vibration_bars(gl, amplitude_.get(), width_px_, height_px_);
+  if (show_.time) draw_time_text(gl, ctx.now(), width_px_, height_px_);
+  gl.Finish();
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(ctx.activation()));
+  write_png_rgba_bottom_up((std::filesystem::path(dir_) / name).string(), context_->rgba(),
+                           width_px_, height_px_);
+}
+
+}  // namespace tactus::viz

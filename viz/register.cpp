@@ -1,0 +1,15 @@
+#include "viz/register.h"
+
+#include "viz/frames.h"
+
+namespace tactus::viz {
+
+void register_viz(Registry& reg, physics::SceneLoaders loaders) {
+  reg.add_impl({"viz.frames", "headless OSMesa frames of the physics scene as PNG files (observer)",
+                [loaders](Config& cfg) -> std::unique_ptr<Component> {
+                  return std::make_unique<Frames>(cfg, loaders);
+                },
+                "", ""});
+}
+
+}  // namespace tactus::viz
