@@ -23,7 +23,7 @@ SceneStyle style_of(Config& cfg, bool lighting) {
   if (!colours->IsMap()) cfg.fail("colours", "expected a map of body name -> [r, g, b]");
   for (auto it = colours->begin(); it != colours->end(); ++it) {
     const std::string name = it->first.Scalar();
-    const YAML::Node& v = it->second;
+    const YAML::Node v = it->second;  // a copy: the iterator yields a temporary pair
     const std::string what = "colour of '" + name + "'";
     if (!v.IsSequence() || v.size() != 3)
       throw SpecError(loc_of(cfg.file(), v), what + ": expected [r, g, b], got " + yaml_kind(v));
