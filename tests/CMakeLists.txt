@@ -91,7 +91,7 @@ endforeach()
 # The renderer: headless frames (OSMesa), their wiring by --frames, and the command line.
 find_package(PNG REQUIRED)
 add_executable(tactus_viz_tests viz/frames_test.cpp viz/wiring_test.cpp viz/viz_support.cpp)
-target_link_libraries(tactus_viz_tests PRIVATE tactus_test_support tactus_viz PNG::PNG
+target_link_libraries(tactus_viz_tests PRIVATE tactus_test_support tactus_cli tactus_viz PNG::PNG
                       GTest::gtest_main)
 gtest_discover_tests(tactus_viz_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_viz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viz/frames_cli_test.sh

@@ -7,20 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include "commands.h"
 #include "register_all.h"
 #include "support/run_helpers.h"
-#include "viz/register.h"
 
 namespace tactus::test {
 
 const Registry& viz_registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_all(r);
-    viz::register_viz(r, scene_loaders());
-    return r;
-  }();
-  return reg;
+  return cli::registry();
 }
 
 std::string fresh_dir(const std::string& name) {

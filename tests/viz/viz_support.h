@@ -11,7 +11,7 @@
 
 namespace tactus::test {
 
-// register_all() plus viz::register_viz(), as the command line has it.
+// The command line's registry: register_all() plus viz::register_viz().
 const Registry& viz_registry();
 
 // An empty directory under the test's temporary directory.
