@@ -77,11 +77,13 @@ Kinematics::Kinematics(Config& cfg)
       palm_(this, {"palm_frame", "m", "W", "the palm frame in the world"}),
       v_m_s_(this, {"v_m_s", "m/s", "W", "linear velocity of the wrist frame"}),
       w_rad_s_(this, {"w_rad_s", "rad/s", "W", "angular velocity of the hand (equation 6)"}),
+      links_(this, {"links", "m", "W", "every link frame (HandModel::LinkId order)"}),
       proxies_(this, {"proxies", "SI", "W", "every collision proxy's pose and velocity"}),
       velocity_(min_cos_pitch_) {
   if (sensors_ != 18 && sensors_ != 22) cfg.fail("sensors", "expected 18 or 22");
   if (!(min_cos_pitch_ >= 0 && min_cos_pitch_ <= 1)) cfg.fail("min_cos_pitch", "expected 0..1");
   for (const JointInfo& j : model_->joints()) limits_[j.glove] = {j.min_rad, j.max_rad};
+  links_.value().resize(static_cast<size_t>(model_->links()));
   physics::HandProxies& out = proxies_.value();
   const HandDimensions& d = model_->dimensions();
   out.left = d.side == devices::Hand::kLeft;
@@ -123,6 +125,9 @@ void Kinematics::evaluate(Context& ctx) {
   const devices::Pose X_WH = compose(compose(X_TW_, X_TR), inverse(X_HR_));
   wrist_.set(X_WH);
   palm_.set(compose(X_WH, model_->palm_frame()));
+  std::vector<devices::Pose>& links = links_.value();
+  for (int l = 0; l < model_->links(); ++l)
+    links[static_cast<size_t>(l)] = compose(X_WH, model_->link_pose(l));
   HandVelocity next = velocity_;
   tracker_stamp_next_ = tracker_stamp_ns_;
   const bool tracked = s.sample_time_ns >= 0;

@@ -29,6 +29,9 @@
 //   out palm_frame    Pose                m    W  the palm frame (centre of the palm box)
 //   out v_m_s         f64[3]              m/s  W  the wrist frame's linear velocity
 //   out w_rad_s       f64[3]              rad/s W the hand's angular velocity (equation 6)
+//   out links         [Pose] (17)         m    W  every link frame (bone base, OpenXR axes), in
+//                                                  HandModel::LinkId order (palm, thumb_metacarpal,
+//                                                  ..., little_distal)
 //   out proxies       physics.HandProxies SI   W  every collision proxy's pose and velocity, in
 //                                                  HandModel::proxies() order (palm,
 //                                                  thumb_metacarpal, ..., little_distal), with
@@ -43,6 +46,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "hand/hand_model.h"
 #include "hand/joint_mapping.h"
@@ -74,6 +78,7 @@ class Kinematics final : public Component {
   Output<devices::JointAngles> joints_rad_;
   Output<devices::Pose> wrist_, palm_;
   Output<std::array<double, 3>> v_m_s_, w_rad_s_;
+  Output<std::vector<devices::Pose>> links_;
   Output<physics::HandProxies> proxies_;
   // State: the last glove sample (joints in model order, its time, the rates it gave) and the
   // velocity estimator.

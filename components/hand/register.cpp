@@ -5,6 +5,7 @@
 namespace tactus::hand {
 
 void register_hand(Registry& reg) {
+  reg.add_type<std::vector<devices::Pose>>();
   reg.add<Kinematics>("hand.kinematics",
                       "the 22-DOF hand on Simbody, driven by the glove and the tracker");
 }

@@ -5,8 +5,11 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "devices/calibration.h"
 #include "devices/device_support.h"
+#include "hand/hand_model.h"
 #include "hand/velocity.h"
 #include "physics/types.h"
 
@@ -111,6 +114,43 @@ TEST(Kinematics, ProxyVelocitiesMatchTheirMotion) {
     }
     // Speeds reach ~0.4 m/s; the step's second-order terms stay below 1 cm/s at 120 Hz.
     EXPECT_LT(worst, 1e-2) << proxy;
+  }
+}
+
+}  // namespace
+}  // namespace tactus::test
+
+namespace tactus::test {
+namespace {
+
+// Each proxy sits in its link frame as the model says: links[proxy.link] * X_link_proxy is the
+// proxy's pose, at every activation (the two come out of the component by separate paths).
+TEST(Kinematics, ProxiesSitInTheirLinkFrames) {
+  const TraceData& d = hand_run();
+  const Series& links = d.ports.at("hand.links");
+  const Series& proxies = d.ports.at("hand.proxies");
+  const hand::HandModel model;
+  ASSERT_EQ(links.t.size(), proxies.t.size());
+  for (size_t k = 0; k < links.t.size(); k += 7) {
+    const auto L = links.at<std::vector<devices::Pose>>(k);
+    const auto P = proxies.at<physics::HandProxies>(k);
+    ASSERT_EQ(L.size(), 17u);
+    ASSERT_EQ(P.bodies.size(), model.proxies().size());
+    for (size_t i = 0; i < P.bodies.size(); ++i) {
+      const auto& proxy = model.proxies()[i];
+      const devices::Pose& X_WL = L[static_cast<size_t>(proxy.link)];
+      const Eigen::Quaterniond q_WL(X_WL.q[0], X_WL.q[1], X_WL.q[2], X_WL.q[3]);
+      const auto& X_LP = proxy.X_link_proxy;
+      const Eigen::Vector3d p = Eigen::Vector3d(X_WL.p_m[0], X_WL.p_m[1], X_WL.p_m[2]) +
+                                q_WL * Eigen::Vector3d(X_LP.p_m[0], X_LP.p_m[1], X_LP.p_m[2]);
+      const Eigen::Quaterniond q =
+          q_WL * Eigen::Quaterniond(X_LP.q[0], X_LP.q[1], X_LP.q[2], X_LP.q[3]);
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(P.bodies[i].p_m[a], p[a], 1e-12) << k << " " << i;
+      EXPECT_NEAR(std::abs(q.normalized().dot(Eigen::Quaterniond(
+                      P.bodies[i].q[0], P.bodies[i].q[1], P.bodies[i].q[2], P.bodies[i].q[3]))),
+                  1.0, 1e-12)
+          << k << " " << i;
+    }
   }
 }
 
