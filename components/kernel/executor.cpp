@@ -45,6 +45,7 @@ Event decode_event(ByteReader& r) {
 
 struct Executor::Slot {
   int instance;
+  uint32_t simulated;  // index among the non-observer instances (what the run digest names)
   Component* c;
   Rate rate;
   bool observer;
@@ -61,10 +62,13 @@ Executor::Executor(System& sys, ExecOptions opts)
   // Global output ids, in instance then port order; the wiring hash seeds the run digest.
   Bytes wiring;
   ByteWriter ww(wiring);
-  std::vector<uint32_t> first_id;
+  uint32_t observers = 0;
+  std::vector<uint32_t> first_id, simulated;
   uint32_t id = 0;
   for (const auto& in : sys_.instances) {
     first_id.push_back(id);
+    simulated.push_back(static_cast<uint32_t>(first_id.size() - 1 - observers));
+    observers += in.component->is_observer() ? 1 : 0;
     // Observers (renderers, printers) change nothing, so the digest does not depend on them.
     if (in.component->is_observer()) continue;
     ww.str(in.name);
@@ -88,6 +92,7 @@ Executor::Executor(System& sys, ExecOptions opts)
     s->rate = in.rate;
     s->observer = s->c->is_observer();
     s->first_id = first_id[static_cast<size_t>(i)];
+    s->simulated = simulated[static_cast<size_t>(i)];
     s->next = s->rate.activation(0);
     s->digest = XXH3_64bits_withSeed(in.name.data(), in.name.size(), 0);
     s->ctx.source_ = &in.name;
@@ -212,7 +217,7 @@ void Executor::record(Time now) {
   for (Slot* s : due_) {
     if (s->observer) continue;
     simulated = true;
-    w.u32(static_cast<uint32_t>(s->instance));
+    w.u32(s->simulated);
     const size_t from = rec_.size();
     w.i64(now.ns);
     uint32_t id = s->first_id;

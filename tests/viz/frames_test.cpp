@@ -133,5 +133,22 @@ TEST(VizFrames, RunDigestIsTheSameWithAndWithoutFrames) {
   EXPECT_EQ(run_system(drawn, "", until).digest, run_system(plain, "", until).digest);
 }
 
+// A renderer declared first, before every simulated instance, changes no digest either: the
+// run digest names instances by their index among the simulated ones.
+TEST(VizFrames, ARendererDeclaredFirstChangesNoDigest) {
+  const std::string file = source_path("schedules/hand.yaml");
+  std::string text = file_text(file);
+  const std::string first = "instances:\n";
+  ASSERT_NE(text.find(first), std::string::npos);
+  const std::string with = std::string(text).replace(
+      text.find(first), first.size(),
+      first + "  - {name: camera, impl: viz.frames, params: {scene: scenes/hand_touch.yaml}}\n");
+  const Time until{Duration::millis(500).ns};
+  System plain = elaborate(parse_schedule(text, file), viz_registry());
+  System drawn = elaborate(parse_schedule(with, file), viz_registry());
+  ASSERT_EQ(drawn.instances.size(), plain.instances.size() + 1);
+  EXPECT_EQ(run_system(drawn, "", until).digest, run_system(plain, "", until).digest);
+}
+
 }  // namespace
 }  // namespace tactus::test
