@@ -9,7 +9,8 @@
 # postures were fitted to each object offline: every finger, the thumb and the palm press 2 to
 # 3 mm into it (tests/grasp/classifier_test.cpp checks the closure they give).
 #
-# The same file runs with the real adapters against emulators, or replayed (docs/devices.md):
+# `--frames out/grasp` renders it headless (docs/rendering.md). The same file runs with the real
+# adapters against emulators, or replayed (docs/devices.md):
 #   ./tactus run schedules/grasp.yaml --impl glove=glove.hw.cyberglove \
 #       --impl tracker=tracker.hw.fastrak --impl touch=haptic.hw.cybertouch
 tactus: 1
@@ -74,6 +75,10 @@ instances:
   - name: haptics
     impl: haptics.penetration
     rate: 200 Hz
+  - name: camera          # for `--frames DIR` (docs/rendering.md); draws nothing otherwise
+    impl: viz.frames
+    params: {scene: scenes/grasp.yaml, camera_eye_m: [1.05, -0.75, 0.75],
+             camera_target_m: [0.42, 0.0, 0.48], camera_fov_deg: 35}
   - name: touch
     impl: haptic.sim
     rate: 500 Hz

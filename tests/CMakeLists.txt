@@ -3,7 +3,8 @@ include(GoogleTest)
 # Components that exist only to probe kernel semantics in tests.
 add_library(tactus_test_support STATIC support/probes.cpp support/run_helpers.cpp)
 target_include_directories(tactus_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tactus_test_support PUBLIC tactus_components GTest::gtest GTest::gmock)
+target_link_libraries(tactus_test_support PUBLIC tactus_components tactus_viz GTest::gtest
+                      GTest::gmock)
 target_compile_definitions(tactus_test_support PUBLIC
   TACTUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TACTUS_BINARY="$<TARGET_FILE:tactus>")
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "register_all.h"
+#include "viz/register.h"
 #include "support/probes.h"
 
 namespace tactus::test {
@@ -15,6 +16,7 @@ const Registry& test_registry() {
   static const Registry reg = [] {
     Registry r;
     register_all(r);
+    viz::register_viz(r, scene_loaders());  // as the command line has it
     register_probes(r);
     return r;
   }();
