@@ -74,6 +74,12 @@ add_test(NAME variants_hand COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant
 add_test(NAME variants_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/grasp.yaml
          glove:glove tracker:tracker touch:haptic)
+# The paper's four experiments (schedules/paper/), each in its three variants.
+include(${CMAKE_CURRENT_SOURCE_DIR}/paper/bunny_lift.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/paper/throw_tray.cmake)
+add_executable(tactus_paper_tests paper/paper_schedule_test.cpp devices/device_support.cpp)
+target_link_libraries(tactus_paper_tests PRIVATE tactus_test_support tactus_grasp GTest::gtest_main)
+gtest_discover_tests(tactus_paper_tests DISCOVERY_TIMEOUT 60)
 
 # No wall clock or global randomness in what the simulation runs.
 add_test(NAME determinism_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/determinism_lint.sh
@@ -91,9 +97,12 @@ endforeach()
 
 # The renderer: headless frames (OSMesa), their wiring by --frames, and the command line.
 find_package(PNG REQUIRED)
-add_executable(tactus_viz_tests viz/frames_test.cpp viz/wiring_test.cpp viz/viz_support.cpp)
+add_executable(tactus_viz_tests viz/egl_test.cpp viz/frames_test.cpp viz/hand_skin_test.cpp viz/orbit_test.cpp viz/wiring_test.cpp
+                                viz/viz_support.cpp)
 target_link_libraries(tactus_viz_tests PRIVATE tactus_test_support tactus_cli tactus_viz PNG::PNG
                       GTest::gtest_main)
 gtest_discover_tests(tactus_viz_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_viz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viz/frames_cli_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_view COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viz/view_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

@@ -239,8 +239,14 @@ void SceneDrawer::draw_plane(const GlApi& gl, const Item& item, const Camera& ca
   draw_mesh(gl, quad);
 }
 
+Colour highlight(const Colour& c) {
+  const auto mix = [](uint8_t a, uint8_t b) { return static_cast<uint8_t>((a + b + 1) / 2); };
+  return {mix(c.r, 255), mix(c.g, 225), mix(c.b, 70)};
+}
+
 void SceneDrawer::draw(const GlApi& gl, const Camera& camera, int width_px, int height_px,
-                       const std::vector<physics::BodyState>& states) const {
+                       const std::vector<physics::BodyState>& states,
+                       const std::vector<char>& highlighted) const {
   gl.Viewport(0, 0, width_px, height_px);
   const Colour& bg = style_.background;
   gl.ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
@@ -275,7 +281,9 @@ void SceneDrawer::draw(const GlApi& gl, const Camera& camera, int width_px, int 
   gl.EnableClientState(GL_NORMAL_ARRAY);
   for (size_t i = 0; i < items_.size(); ++i) {
     const Item& item = items_[i];
-    gl.Color3ub(item.colour.r, item.colour.g, item.colour.b);
+    const Colour c =
+        i < highlighted.size() && highlighted[i] ? highlight(item.colour) : item.colour;
+    gl.Color3ub(c.r, c.g, c.b);
     if (item.plane) {
       draw_plane(gl, item, camera);
       continue;

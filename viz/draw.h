@@ -33,6 +33,8 @@ struct Colour {
 
 // A saturated, mid-bright colour whose hue is a hash (FNV-1a) of the name.
 Colour colour_from_name(std::string_view name);
+// The tint of a highlighted (held) body: halfway from `c` to (255, 225, 70), rounded.
+Colour highlight(const Colour& c);
 
 // Per scene body: true if it is one of a hand's proxies.
 std::vector<bool> hand_bodies(const physics::Scene& scene);
@@ -63,9 +65,11 @@ class SceneDrawer {
   const std::vector<physics::BodyState>& initial_states() const { return initial_; }
   Colour colour(size_t body) const { return items_[body].colour; }
   // Sets viewport and matrices for `camera`, clears, and draws each scene body at its state
-  // (one per body, in scene order). Leaves the camera's matrices loaded for overlays.
+  // (one per body, in scene order), those marked in `highlighted` (by body) in their
+  // highlight() tint. Leaves the camera's matrices loaded for overlays.
   void draw(const GlApi& gl, const Camera& camera, int width_px, int height_px,
-            const std::vector<physics::BodyState>& states) const;
+            const std::vector<physics::BodyState>& states,
+            const std::vector<char>& highlighted = {}) const;
 
  private:
   struct Item {

@@ -7,8 +7,7 @@
 #include <filesystem>
 
 #include "kernel/yaml_util.h"
-#include "viz/overlays.h"
-#include "viz/png.h"
+#include "viz/video.h"
 
 namespace tactus::viz {
 
@@ -51,6 +50,15 @@ std::string prepare_frame_dir(const std::string& dir) {
   return "";
 }
 
+std::string check_video_file(const std::string& file) {
+  const std::filesystem::path parent = std::filesystem::absolute(file).parent_path();
+  if (!std::filesystem::is_directory(parent))
+    return "cannot write the video " + file + ": " + parent.string() + " is not a directory";
+  if (access(parent.c_str(), W_OK | X_OK) != 0)
+    return "cannot write the video " + file + ": permission denied in " + parent.string();
+  return "";
+}
+
 Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
     : Component(cfg),
       contacts_(this, {"contacts", "SI", "W", "contacts to draw as dots and normals"},
@@ -59,7 +67,10 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
                  devices::Amplitudes{}) {
   const std::string file = cfg.path("scene", "", "the scene file the physics instance reads");
   cfg.text("physics", "world", "the physics.ode instance whose ports `--frames` connects");
-  dir_ = cfg.path("dir", "", "directory for frame_NNNNNN.png (\"\" = draw nothing)");
+  output_.dir = cfg.path("dir", "", "directory for frame_NNNNNN.png (\"\" = no PNG files)");
+  output_.video = cfg.path("video", "", "video file written through ffmpeg (\"\" = none)");
+  const std::string backend =
+      cfg.text("backend", "osmesa", "headless OpenGL: osmesa or egl (docs/rendering.md)");
   const int64_t fps = cfg.integer("fps", 30, "Hz", "frames per simulated second");
   const int64_t width = cfg.integer("width", 1280, "px", "frame width");
   const int64_t height = cfg.integer("height", 720, "px", "frame height");
@@ -68,14 +79,20 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
   const auto target =
       cfg.numbers("camera_target_m", {}, "m", "point looked at in W (default: auto)");
   const auto up = cfg.numbers("camera_up", {0, 0, 1}, "1", "the direction shown upwards, in W");
+  const std::string follow =
+      cfg.text("camera_follow", "", "a moving body the camera moves with (\"\" = fixed)");
   const bool lighting = cfg.flag("lighting", true, "false: every body in its flat colour");
-  show_.contacts = cfg.flag("show_contacts", true, "draw contact points");
-  show_.normals = cfg.flag("show_normals", true, "draw contact normals");
-  show_.vibration = cfg.flag("show_vibration", true, "draw the six vibration bars");
-  show_.time = cfg.flag("show_time", true, "draw the simulated time");
-  normal_length_m_ = cfg.number("normal_length_m", 0.05, "m", "length of a contact normal");
+  overlays_.contacts = cfg.flag("show_contacts", true, "draw contact points");
+  overlays_.normals = cfg.flag("show_normals", true, "draw contact normals");
+  overlays_.grasps = cfg.flag("show_grasps", true, "highlight held objects, with their epsilon");
+  overlays_.vibration = cfg.flag("show_vibration", true, "draw the six vibration bars");
+  overlays_.time = cfg.flag("show_time", true, "draw the simulated time");
+  overlays_.normal_length_m =
+      cfg.number("normal_length_m", 0.05, "m", "length of a contact normal");
   SceneStyle style = style_of(cfg, lighting);
   if (file.empty()) cfg.fail("scene", "required: the physics instance's scene file");
+  if (!parse_backend(backend, output_.backend))
+    cfg.fail("backend", "expected osmesa or egl, got '" + backend + "'");
   if (fps < 1 || fps > 1000) cfg.fail("fps", "must be in 1..1000");
   if (width < 1 || width > 16384) cfg.fail("width", "must be in 1..16384");
   if (height < 1 || height > 16384) cfg.fail("height", "must be in 1..16384");
@@ -84,11 +101,18 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
     if (!v->empty() && v->size() != 3)
       cfg.fail(v == &eye ? "camera_eye_m" : "camera_target_m", "expected [x, y, z] or nothing");
   if (up.size() != 3) cfg.fail("camera_up", "expected [x, y, z]");
-  if (!dir_.empty())
-    if (const std::string problem = prepare_frame_dir(dir_); !problem.empty())
+  if (!output_.dir.empty())
+    if (const std::string problem = prepare_frame_dir(output_.dir); !problem.empty())
       cfg.fail("dir", problem);
-  width_px_ = static_cast<int>(width);
-  height_px_ = static_cast<int>(height);
+  if (!output_.video.empty()) {
+    if (const std::string problem = check_video_file(output_.video); !problem.empty())
+      cfg.fail("video", problem);
+    output_.ffmpeg = find_ffmpeg();
+    if (output_.ffmpeg.empty()) cfg.fail("video", no_ffmpeg_message());
+  }
+  output_.width_px = static_cast<int>(width);
+  output_.height_px = static_cast<int>(height);
+  output_.fps = static_cast<int>(fps);
 
   scene_ = physics::load_scene(file, loaders);
   camera_ = default_camera(scene_, fov_deg);
@@ -97,7 +121,7 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
   camera_.up = {up[0], up[1], up[2]};
   if (camera_.distance_m() == 0) cfg.fail("camera_eye_m", "must differ from camera_target_m");
   drawer_ = std::make_unique<SceneDrawer>(scene_, std::move(style));
-  states_ = drawer_->initial_states();
+  latest_.states = drawer_->initial_states();
 
   const std::vector<bool> in_hand = hand_bodies(scene_);
   for (const auto& h : scene_.hands)
@@ -106,43 +130,65 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
         physics::HandProxies{}));
   for (size_t i = 0; i < scene_.bodies.size(); ++i) {
     const physics::Body& b = scene_.bodies[i];
+    const bool moving = !b.is_static && !in_hand[i];
+    if (moving && b.name == follow) follow_ = static_cast<int>(i);
     bodies_.push_back(
-        b.is_static || in_hand[i]
-            ? nullptr
-            : std::make_unique<Input<physics::BodyState>>(
-                  this, PortSpec{b.name, "SI", "W", "pose of body " + b.name}, states_[i]));
+        moving ? std::make_unique<Input<physics::BodyState>>(
+                     this, PortSpec{b.name, "SI", "W", "pose of body " + b.name}, latest_.states[i])
+               : nullptr);
+    grasps_.push_back(moving && !b.kinematic
+                          ? std::make_unique<Input<grasp::ObjectGrasp>>(
+                                this, PortSpec{b.name + "_grasp", "", "", "grasp of " + b.name},
+                                grasp::ObjectGrasp{})
+                          : nullptr);
   }
+  if (!follow.empty() && follow_ < 0)
+    cfg.fail("camera_follow", "no moving body named '" + follow + "' in " + file);
   set_default_rate(Rate(fps));
   set_observer();
 }
 
+Camera Frames::camera_at(const FrameSnapshot& frame) const {
+  if (follow_ < 0) return camera_;
+  const auto& now = frame.states[static_cast<size_t>(follow_)].p_m;
+  const auto& start = drawer_->initial_states()[static_cast<size_t>(follow_)].p_m;
+  Camera c = camera_;
+  for (size_t a = 0; a < 3; ++a) {
+    c.eye_m[a] += now[a] - start[a];
+    c.target_m[a] += now[a] - start[a];
+  }
+  return c;
+}
+
 void Frames::initialize(Context&) {
-  if (!dir_.empty()) context_ = std::make_unique<OsMesaContext>(width_px_, height_px_);
+  if (!output_.dir.empty() || !output_.video.empty())
+    writer_ = std::make_unique<FrameWriter>(*drawer_, overlays_, output_);
 }
 
 void Frames::evaluate(Context& ctx) {
-  if (!context_) return;
+  FrameSnapshot& f = latest_;
+  f.t = ctx.now();
+  f.index = ctx.activation();
   for (size_t i = 0; i < bodies_.size(); ++i)
-    if (bodies_[i]) states_[i] = bodies_[i]->get();
+    if (bodies_[i]) f.states[i] = bodies_[i]->get();
   for (size_t h = 0; h < hands_.size(); ++h) {
     const auto& proxies = hands_[h]->get().bodies;
     const auto& spec = scene_.hands[h];
     if (proxies.size() != static_cast<size_t>(spec.body_count)) continue;
     for (int j = 0; j < spec.body_count; ++j)
-      states_[static_cast<size_t>(spec.first_body + j)] = proxies[static_cast<size_t>(j)];
+      f.states[static_cast<size_t>(spec.first_body + j)] = proxies[static_cast<size_t>(j)];
   }
-  context_->make_current();
-  const GlApi& gl = context_->gl();
-  drawer_->draw(gl, camera_, width_px_, height_px_, states_);
-  if (show_.contacts || show_.normals)
-    draw_contacts(gl, contacts_.get(), show_.contacts, show_.normals, normal_length_m_);
-  if (show_.vibration) draw_vibration_bars(gl, amplitude_.get(), width_px_, height_px_);
-  if (show_.time) draw_time_text(gl, ctx.now(), width_px_, height_px_);
-  gl.Finish();
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(ctx.activation()));
-  write_png_rgba_bottom_up((std::filesystem::path(dir_) / name).string(), context_->rgba(),
-                           width_px_, height_px_);
+  f.objects.clear();
+  for (size_t i = 0; i < grasps_.size(); ++i)
+    if (grasps_[i] && grasps_[i]->get().held)
+      f.objects.push_back({static_cast<int>(i), true, grasps_[i]->get().epsilon});
+  f.contacts = contacts_.get();
+  f.amplitude = amplitude_.get();
+  if (writer_) writer_->push(f, camera_at(f));
+}
+
+void Frames::finish() {
+  if (writer_) writer_->finish();
 }
 
 }  // namespace tactus::viz

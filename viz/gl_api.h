@@ -18,7 +18,7 @@ namespace tactus::viz {
   X(DisableClientState) X(DrawArrays) X(Enable) X(EnableClientState) X(Finish) X(GetString)    \
   X(Lightfv) X(LightModelfv) X(LineWidth) X(LoadIdentity) X(LoadMatrixd) X(Materialfv)         \
   X(MatrixMode) X(MultMatrixd) X(NormalPointer) X(PointSize) X(PopMatrix) X(PushMatrix)        \
-  X(ShadeModel) X(VertexPointer) X(Viewport)
+  X(PixelStorei) X(ReadPixels) X(ShadeModel) X(VertexPointer) X(Viewport)
 // clang-format on
 
 struct GlApi {

@@ -64,9 +64,9 @@ void OsMesaContext::make_current() {
     throw RunError("OSMesa: cannot make the context current");
 }
 
-std::string OsMesaContext::version() const {
-  const auto* v = gl_.GetString(GL_VERSION);
-  return v == nullptr ? "" : reinterpret_cast<const char*>(v);
+const uint8_t* OsMesaContext::read_rgba() {
+  gl_.Finish();
+  return pixels_.data();
 }
 
 }  // namespace tactus::viz

@@ -40,6 +40,8 @@ constexpr Glyph kFont[] = {
     {'0', {7, 5, 5, 5, 7}}, {'1', {2, 6, 2, 2, 7}}, {'2', {7, 1, 7, 4, 7}}, {'3', {7, 1, 7, 1, 7}},
     {'4', {5, 5, 7, 1, 1}}, {'5', {7, 4, 7, 1, 7}}, {'6', {7, 4, 7, 5, 7}}, {'7', {7, 1, 1, 1, 1}},
     {'8', {7, 5, 7, 5, 7}}, {'9', {7, 5, 7, 1, 7}}, {'.', {0, 0, 0, 0, 2}}, {'s', {3, 4, 2, 1, 6}},
+    {'D', {6, 5, 5, 5, 6}}, {'E', {7, 4, 6, 4, 7}}, {'H', {5, 5, 7, 5, 5}}, {'L', {4, 4, 4, 4, 7}},
+    {'P', {7, 5, 7, 4, 4}}, {'S', {3, 4, 2, 1, 6}}, {'-', {0, 0, 7, 0, 0}}, {'=', {0, 7, 0, 7, 0}},
 };
 
 }  // namespace
@@ -86,25 +88,28 @@ void draw_vibration_bars(const GlApi& gl, const devices::Amplitudes& amplitude, 
   draw_arrays(gl, GL_TRIANGLES, fill);
 }
 
-void draw_time_text(const GlApi& gl, Time t, int width_px, int height_px) {
+void draw_text(const GlApi& gl, std::string_view text, float x_px, float y_px, float scale,
+               const Colour& colour, int width_px, int height_px) {
   load_pixel_matrices(gl, width_px, height_px);
-  char text[32];
-  const long long ms = t.ns / 1000000;
-  std::snprintf(text, sizeof text, "%lld.%03lld s", ms / 1000, ms % 1000);
-  constexpr float kScale = 4, kMargin = 12;
   std::vector<float> pixels;
-  float x = kMargin;
-  for (const char* p = text; *p != 0; ++p, x += 4 * kScale)
+  for (size_t i = 0; i < text.size(); ++i, x_px += 4 * scale)
     for (const Glyph& g : kFont) {
-      if (g.c != *p) continue;
+      if (g.c != text[i]) continue;
       for (int row = 0; row < 5; ++row)
         for (int col = 0; col < 3; ++col)
           if (g.rows[row] & (4 >> col))
-            add_rect(pixels, x + col * kScale, kMargin + row * kScale, x + (col + 1) * kScale,
-                     kMargin + (row + 1) * kScale);
+            add_rect(pixels, x_px + col * scale, y_px + row * scale, x_px + (col + 1) * scale,
+                     y_px + (row + 1) * scale);
     }
-  gl.Color3ub(235, 235, 235);
+  gl.Color3ub(colour.r, colour.g, colour.b);
   draw_arrays(gl, GL_TRIANGLES, pixels);
+}
+
+void draw_time_text(const GlApi& gl, Time t, int width_px, int height_px) {
+  char text[32];
+  const long long ms = t.ns / 1000000;
+  std::snprintf(text, sizeof text, "%lld.%03lld s", ms / 1000, ms % 1000);
+  draw_text(gl, text, 12, 12, 4, {235, 235, 235}, width_px, height_px);
 }
 
 }  // namespace tactus::viz

@@ -3,9 +3,12 @@
 // parameter of the renderer (frames.h).
 #pragma once
 
+#include <string_view>
+
 #include "devices/types.h"
 #include "kernel/time.h"
 #include "physics/types.h"
+#include "viz/draw.h"
 #include "viz/gl_api.h"
 
 namespace tactus::viz {
@@ -20,8 +23,13 @@ void draw_contacts(const GlApi& gl, const physics::ContactList& contacts, bool p
 void draw_vibration_bars(const GlApi& gl, const devices::Amplitudes& amplitude, int width_px,
                          int height_px);
 
-// The simulated time as "12.345 s" in the top-left corner, in a built-in 3 × 5 pixel font
-// scaled 4 times.
+// `text` in a built-in 3 × 5 pixel font (digits, ". s - =" and "D E H L P S"; other characters
+// leave a gap), each font pixel `scale` pixels wide, its top-left corner at (x_px, y_px) from
+// the image's top-left corner.
+void draw_text(const GlApi& gl, std::string_view text, float x_px, float y_px, float scale,
+               const Colour& colour, int width_px, int height_px);
+
+// The simulated time as "12.345 s" in the top-left corner, the font scaled 4 times.
 void draw_time_text(const GlApi& gl, Time t, int width_px, int height_px);
 
 }  // namespace tactus::viz

@@ -1,9 +1,12 @@
 #include "viz/wiring.h"
 
 #include <filesystem>
+#include <iterator>
+#include <sstream>
 
 #include "viz/draw.h"
 #include "viz/frames.h"
+#include "viz/video.h"
 
 namespace tactus::viz {
 
@@ -43,9 +46,18 @@ std::array<int64_t, 2> parse_size(const std::string& text) {
 }
 
 void add_frames(Schedule& s, const FramesRequest& request, const physics::SceneLoaders& loaders) {
-  const std::string dir = std::filesystem::absolute(request.dir).lexically_normal().string();
-  if (const std::string problem = prepare_frame_dir(dir); !problem.empty())
-    throw SpecError("--frames " + request.dir + ": " + problem);
+  const auto absolute = [](const std::string& f) {
+    return f.empty() ? f : std::filesystem::absolute(f).lexically_normal().string();
+  };
+  const std::string dir = absolute(request.dir), video = absolute(request.video);
+  if (!dir.empty())
+    if (const std::string problem = prepare_frame_dir(dir); !problem.empty())
+      throw SpecError("--frames " + request.dir + ": " + problem);
+  if (!video.empty()) {
+    if (const std::string problem = check_video_file(video); !problem.empty())
+      throw SpecError("--video " + request.video + ": " + problem);
+    if (find_ffmpeg().empty()) throw SpecError(no_ffmpeg_message());
+  }
 
   InstanceSpec* viz = find_impl(s, "viz.frames", "keep one");
   if (viz == nullptr) {
@@ -80,6 +92,8 @@ void add_frames(Schedule& s, const FramesRequest& request, const physics::SceneL
 
   YAML::Node params = viz->params;  // a handle: writes go to the instance's map
   params["dir"] = dir;
+  params["video"] = video;
+  if (!request.backend.empty()) params["backend"] = request.backend;
   params["scene"] = scene;
   params["physics"] = physics->name;
   if (request.fps) params["fps"] = *request.fps;
@@ -111,6 +125,17 @@ void add_frames(Schedule& s, const FramesRequest& request, const physics::SceneL
       connect(in.name, "amplitude", "amplitude");
       break;
     }
+  // Each classifier's objects: the ones its `objects` names, else every dynamic body.
+  for (const auto& in : std::vector<InstanceSpec>(s.instances)) {
+    if (in.impl != "grasp.classifier") continue;
+    std::istringstream names(text_param(in, "objects"));
+    std::vector<std::string> objects{std::istream_iterator<std::string>(names), {}};
+    if (objects.empty())
+      for (size_t i = 0; i < sc.bodies.size(); ++i)
+        if (!sc.bodies[i].is_static && !sc.bodies[i].kinematic && !in_hand[i])
+          objects.push_back(sc.bodies[i].name);
+    for (const auto& o : objects) connect(in.name, o, o + "_grasp");
+  }
 }
 
 }  // namespace tactus::viz

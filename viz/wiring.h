@@ -3,7 +3,8 @@
 // If the schedule has an instance of viz.frames (where it sets the camera, colours and
 // overlays), that one is used; otherwise an instance named `viz` is added with the default
 // camera. Its parameters `dir` (absolute), `fps`, `width` and `height` are set from the
-// request, and `scene` from the physics instance's when the schedule does not give it. The
+// request (and `video`, `backend`), and `scene` from the physics instance's when the schedule
+// does not give it. The
 // physics instance is the one the renderer's `physics` parameter names, else the schedule's
 // only physics.ode instance. Then every renderer input that no connection feeds yet is
 // connected:
@@ -11,8 +12,9 @@
 //   (source of physics.<hand>_proxies) -> viz.<hand>_proxies   if the schedule feeds it
 //   physics.contacts -> viz.contacts
 //   <haptics>.amplitude -> viz.amplitude     the first haptics.penetration instance, if any
+//   <classifier>.<object> -> viz.<object>_grasp   each grasp.classifier's objects
 // Problems (no or several physics instances, an uncreatable directory) are SpecErrors that
-// start with "--frames".
+// start with "--frames" (or "--video": an unwritable file, no ffmpeg on PATH).
 #pragma once
 
 #include <array>
@@ -25,9 +27,11 @@
 namespace tactus::viz {
 
 struct FramesRequest {
-  std::string dir;
-  std::optional<int64_t> fps;                     // unset: the schedule's, else 30
-  std::optional<std::array<int64_t, 2>> size_px;  // width, height; unset: the schedule's
+  std::string dir = "";      // PNG frames here ("" = none)
+  std::string video = "";    // a video through ffmpeg ("" = none); neither: wiring only (window)
+  std::string backend = "";  // osmesa or egl ("" = the schedule's, else osmesa)
+  std::optional<int64_t> fps = std::nullopt;                     // unset: the schedule's, else 30
+  std::optional<std::array<int64_t, 2>> size_px = std::nullopt;  // width, height; unset: schedule's
 };
 
 // Parses "1280x720"; throws SpecError naming --size.

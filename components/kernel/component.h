@@ -10,9 +10,10 @@
 //   -- the kernel commits every output of the instant at once, then runs observers --
 //   emit(ctx)      side effects (hardware writes), after the commit; never changes outputs
 //
-// plus initialize(ctx) once before the first instant, and save/load of the full state for
-// checkpoints. Observers (set_observer) have only inputs, see committed values, and run after
-// the commit; they never drive the simulation.
+// plus initialize(ctx) once before the first instant, finish() once after the run's last
+// instant (flush buffered output; a failure there is a RunError), and save/load of the full
+// state for checkpoints. Observers (set_observer) have only inputs, see committed values, and run
+// after the commit; they never drive the simulation.
 #pragma once
 
 #include <initializer_list>
@@ -78,6 +79,7 @@ class Component {
   virtual void evaluate(Context&) {}
   virtual void update(Context&) {}
   virtual void emit(Context&) {}
+  virtual void finish() {}
   // Full state beyond ports and random streams (the kernel saves those itself).
   virtual void save(ByteWriter&) const {}
   virtual void load(ByteReader&) {}

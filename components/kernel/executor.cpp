@@ -267,6 +267,7 @@ void Executor::digest_events(size_t first) {
 }
 
 void Executor::close_files() {
+  for (auto& slot : slots_) slot->c->finish();
   if (trace_) trace_->finish(digest_, instants_);
   for (auto& j : journals_) j->finish(digest_, instants_);
 }

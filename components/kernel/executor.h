@@ -57,7 +57,8 @@ class Executor {
   bool run_until(Time end);
   // Time up to which the run has executed (all instants before it are done).
   Time reached() const { return reached_; }
-  // Writes the footers of trace and journals; call once, after the last run_until.
+  // Calls every component's finish() (in evaluation order), then writes the footers of trace
+  // and journals; call once, after the last run_until.
   void close_files();
   // Marks trace and journals as ended by a fault and flushes them.
   void abort(const std::string& message);

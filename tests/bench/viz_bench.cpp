@@ -77,7 +77,7 @@ void BM_VizFrameAndPng(benchmark::State& state) {
   int64_t k = 0;
   for (auto _ : state) {
     s.frame(k++);
-    viz::write_png_rgba_bottom_up(file, s.context.rgba(), Setup::kWidth, Setup::kHeight);
+    viz::write_png_rgba_bottom_up(file, s.context.read_rgba(), Setup::kWidth, Setup::kHeight);
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
   std::filesystem::remove(file);

@@ -47,7 +47,8 @@ viz::Camera box_camera() {
 
 TEST(VizFrames, PixelAtABodysProjectedCentreHasItsColourAndTheBackgroundIsElsewhere) {
   const std::string dir = fresh_dir("scene"), out = dir + "/frames";
-  System sys = frames_system(write_box_schedule(dir, "0.1 s", false), {out, 10, {{320, 180}}});
+  System sys = frames_system(write_box_schedule(dir, "0.1 s", false),
+                             {.dir = out, .fps = 10, .size_px = {{320, 180}}});
   run_system(sys);
   ASSERT_EQ(frame_files(out).size(), 1u);
   const Image img = read_png(out + "/frame_000000.png");
@@ -67,7 +68,8 @@ TEST(VizFrames, PixelAtABodysProjectedCentreHasItsColourAndTheBackgroundIsElsewh
 
 TEST(VizFrames, LightingShadesABodyInItsHue) {
   const std::string dir = fresh_dir("scene"), out = dir + "/frames";
-  System sys = frames_system(write_box_schedule(dir, "0.1 s", true), {out, 10, {{320, 180}}});
+  System sys = frames_system(write_box_schedule(dir, "0.1 s", true),
+                             {.dir = out, .fps = 10, .size_px = {{320, 180}}});
   run_system(sys);
   const Image img = read_png(out + "/frame_000000.png");
   const auto box = viz::project(box_camera(), 320, 180, {0, 0, 0.5});
@@ -84,7 +86,8 @@ TEST(VizFrames, FrameCountIsTheDurationTimesFpsRoundedUp) {
   for (const auto& [duration, fps, frames] : std::vector<std::tuple<std::string, int64_t, size_t>>{
            {"1 s", 30, 30}, {"0.11 s", 10, 2}, {"0.1 s", 10, 1}, {"0.25 s", 24, 6}}) {
     const std::string dir = fresh_dir("count"), out = dir + "/frames";
-    System sys = frames_system(write_box_schedule(dir, duration, true), {out, fps, {{64, 36}}});
+    System sys = frames_system(write_box_schedule(dir, duration, true),
+                               {.dir = out, .fps = fps, .size_px = {{64, 36}}});
     run_system(sys);
     EXPECT_EQ(frame_files(out).size(), frames) << duration << " at " << fps << " fps";
   }
@@ -95,7 +98,7 @@ TEST(VizFrames, TwoIdenticalRunsWriteIdenticalBytes) {
   std::vector<std::string> outs;
   for (const char* name : {"a", "b"}) {
     outs.push_back(fresh_dir(name));
-    System sys = frames_system(schedule, {outs.back(), 20, {{320, 180}}});
+    System sys = frames_system(schedule, {.dir = outs.back(), .fps = 20, .size_px = {{320, 180}}});
     run_system(sys, "", Time{Duration::millis(1700).ns});
   }
   const auto files = frame_files(outs[0]);
@@ -113,7 +116,8 @@ TEST(VizFrames, RenderingDoesNotChangeTheSimulation) {
   const Time until{Duration::millis(1700).ns};
   System plain = elaborate(load_schedule(schedule), viz_registry());
   const RunResult a = run_system(plain, "", until);
-  System drawn = frames_system(schedule, {fresh_dir("frames"), 30, {{160, 90}}});
+  System drawn =
+      frames_system(schedule, {.dir = fresh_dir("frames"), .fps = 30, .size_px = {{160, 90}}});
   const RunResult b = run_system(drawn, "", until);
   ASSERT_EQ(drawn.instances.size(), plain.instances.size() + 1);
   for (size_t i = 0; i < plain.instances.size(); ++i) {
@@ -129,7 +133,8 @@ TEST(VizFrames, RunDigestIsTheSameWithAndWithoutFrames) {
   const std::string schedule = source_path("schedules/hand.yaml");
   const Time until{Duration::millis(500).ns};
   System plain = elaborate(load_schedule(schedule), viz_registry());
-  System drawn = frames_system(schedule, {fresh_dir("frames"), 30, {{160, 90}}});
+  System drawn =
+      frames_system(schedule, {.dir = fresh_dir("frames"), .fps = 30, .size_px = {{160, 90}}});
   EXPECT_EQ(run_system(drawn, "", until).digest, run_system(plain, "", until).digest);
 }
 

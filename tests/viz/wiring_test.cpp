@@ -27,7 +27,8 @@ bool has_connection(const Schedule& s, const std::string& from, const std::strin
 TEST(VizWiring, ConnectsHandProxiesContactsAndAmplitude) {
   Schedule s = load_schedule(source_path("schedules/hand.yaml"));
   const size_t before = s.connections.size();
-  viz::add_frames(s, {fresh_dir("out"), 25, {{640, 360}}}, scene_loaders());
+  viz::add_frames(s, {.dir = fresh_dir("out"), .fps = 25, .size_px = {{640, 360}}},
+                  scene_loaders());
   const InstanceSpec& viz = s.instances.back();
   EXPECT_EQ(viz.name, "viz");
   EXPECT_EQ(viz.impl, "viz.frames");
@@ -45,7 +46,7 @@ TEST(VizWiring, ConnectsHandProxiesContactsAndAmplitude) {
 
 TEST(VizWiring, ConnectsEveryMovingBody) {
   Schedule s = load_schedule(source_path("schedules/physics.yaml"));
-  viz::add_frames(s, {fresh_dir("out"), {}, {}}, scene_loaders());
+  viz::add_frames(s, {.dir = fresh_dir("out")}, scene_loaders());
   EXPECT_EQ(s.connections.size(), 3u + 55u + 1u);  // drop, bunny, ball, the wall, contacts
   EXPECT_TRUE(has_connection(s, "world.bunny", "viz.bunny"));
   EXPECT_TRUE(has_connection(s, "world.b9_2", "viz.b9_2"));
@@ -63,7 +64,7 @@ TEST(VizWiring, ConfiguresTheSchedulesOwnRendererAndKeepsItsConnections) {
                                     "  - {name: cam, impl: viz.frames, params: {fps: 12}}\n"
                                     "connections:\n  - world.ball -> cam.ball\n";
   Schedule s = load_schedule(dir + "/s.yaml");
-  viz::add_frames(s, {dir + "/frames", {}, {}}, scene_loaders());
+  viz::add_frames(s, {.dir = dir + "/frames"}, scene_loaders());
   ASSERT_EQ(s.instances.size(), 2u);
   EXPECT_EQ(s.instances[1].params["fps"].as<int>(), 12);
   EXPECT_EQ(s.instances[1].params["dir"].Scalar(), dir + "/frames");
@@ -76,7 +77,7 @@ TEST(VizWiring, ConfiguresTheSchedulesOwnRendererAndKeepsItsConnections) {
 std::string add_frames_error(const std::string& schedule, const std::string& dir) {
   Schedule s = load_schedule(source_path(schedule));
   try {
-    viz::add_frames(s, {dir, {}, {}}, scene_loaders());
+    viz::add_frames(s, {.dir = dir}, scene_loaders());
   } catch (const SpecError& e) {
     return e.what();
   }

@@ -21,7 +21,8 @@ struct RunArgs {
   std::string trace, summary, checkpoint, resume;
   std::vector<std::string> journals;  // "instance=FILE"
   std::vector<std::string> impls;     // "instance=IMPL"
-  std::string frames, size;           // --frames DIR, --size WIDTHxHEIGHT ("" = unset)
+  // --frames DIR, --video FILE, --size WIDTHxHEIGHT, --backend osmesa|egl ("" = unset)
+  std::string frames, video, size, backend;
   std::optional<int64_t> fps;
   bool realtime = false, quiet = false, progress = true;
 };
@@ -39,6 +40,17 @@ struct Overrides {
 System load_system(const std::string& file, const Overrides& o = {});
 
 int run(const RunArgs& args);
+
+// `tactus view SCHEDULE`: the run in a GLFW window (docs/rendering.md).
+struct ViewArgs {
+  std::string schedule;
+  std::optional<uint64_t> seed;
+  std::vector<std::string> impls;  // "instance=IMPL"
+  std::string size;                // window WIDTHxHEIGHT ("" = 1280x720)
+  std::string screenshot;          // --screenshot FILE.png: save a frame and exit (tests)
+  std::string until;               // with --screenshot: the simulated time to show
+};
+int view(const ViewArgs& args);
 
 struct EmulateArgs {
   std::string device;       // cyberglove | fastrak

@@ -26,16 +26,29 @@ int main(int argc, char** argv) {
                       "entry supplies the parameters)");
   run_cmd->add_option("--checkpoint", ra.checkpoint, "Save the run state to FILE at the end");
   run_cmd->add_option("--resume", ra.resume, "Continue from a checkpoint FILE");
-  auto* frames_opt = run_cmd->add_option(
-      "--frames", ra.frames, "Render PNG frames into DIR (headless OSMesa; docs/rendering.md)");
-  run_cmd->add_option("--fps", ra.fps, "Frames per simulated second with --frames (default 30)")
-      ->needs(frames_opt);
-  run_cmd->add_option("--size", ra.size, "Frame size WIDTHxHEIGHT with --frames (default 1280x720)")
-      ->needs(frames_opt);
+  run_cmd->add_option("--frames", ra.frames,
+                      "Render PNG frames into DIR (headless; docs/rendering.md)");
+  run_cmd->add_option("--video", ra.video, "Render a video FILE (e.g. run.mp4) through ffmpeg");
+  run_cmd->add_option("--fps", ra.fps, "Frames per simulated second (default 30)");
+  run_cmd->add_option("--size", ra.size, "Frame size WIDTHxHEIGHT (default 1280x720)");
+  run_cmd->add_option("--backend", ra.backend, "Headless OpenGL: osmesa (default) or egl")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
   run_cmd->add_flag("--realtime", ra.realtime, "Pace simulated time to the wall clock");
   run_cmd->add_flag("--quiet", ra.quiet, "Print only the digest");
   bool no_progress = false;
   run_cmd->add_flag("--no-progress", no_progress, "Do not print progress lines");
+
+  ViewArgs va;
+  auto* view_cmd = app.add_subcommand(
+      "view", "Run a schedule in a window; the mouse moves the viewpoint (docs/rendering.md)");
+  view_cmd->add_option("schedule", va.schedule, "Schedule file (YAML)")->required();
+  view_cmd->add_option("--seed", va.seed, "Master seed (overrides run.seed)");
+  view_cmd->add_option("--impl", va.impls, "Use another implementation: INSTANCE=IMPL");
+  view_cmd->add_option("--size", va.size, "Window size WIDTHxHEIGHT (default 1280x720)");
+  auto* shot_opt = view_cmd->add_option(
+      "--screenshot", va.screenshot, "Save the window's frame as PNG FILE at --until, then exit");
+  view_cmd->add_option("--until", va.until, "With --screenshot: simulated time of the frame")
+      ->needs(shot_opt);
 
   std::vector<std::string> validate_files;
   auto* validate_cmd = app.add_subcommand("validate", "Check schedules without running them");
@@ -107,6 +120,7 @@ int main(int argc, char** argv) {
   ra.progress = !no_progress;
   try {
     if (run_cmd->parsed()) return run(ra);
+    if (view_cmd->parsed()) return view(va);
     if (validate_cmd->parsed()) return validate(validate_files);
     if (graph_cmd->parsed()) return graph(graph_file, graph_out);
     if (list_cmd->parsed()) return list(list_names);

@@ -124,9 +124,15 @@ void write_summary(const std::string& path, const System& sys, Executor& ex, con
 
 int run(const RunArgs& a) {
   Overrides o{a.seed, a.journals, a.impls, {}};
-  if (!a.frames.empty())
-    o.frames = viz::FramesRequest{
-        a.frames, a.fps, a.size.empty() ? std::nullopt : std::optional(viz::parse_size(a.size))};
+  if (!a.frames.empty() || !a.video.empty())
+    o.frames =
+        viz::FramesRequest{a.frames, a.video, a.backend, a.fps,
+                           a.size.empty() ? std::nullopt : std::optional(viz::parse_size(a.size))};
+  else
+    for (const auto& [flag, given] : {std::pair{"--fps", a.fps.has_value()},
+                                      {"--size", !a.size.empty()},
+                                      {"--backend", !a.backend.empty()}})
+      if (given) throw SpecError(std::string(flag) + " needs --frames DIR or --video FILE");
   System sys = load_system(a.schedule, o);
   const Time end{sys.schedule.duration.ns};
   Time until = end;
@@ -164,10 +170,15 @@ int run(const RunArgs& a) {
   }
   pacer.finish_progress();
   const bool complete = finished && until == end;
-  if (!finished)
-    ex.abort("interrupted");
-  else
-    ex.close_files();
+  try {
+    if (!finished)
+      ex.abort("interrupted");
+    else
+      ex.close_files();  // observers flush here (the last frames, the video)
+  } catch (const std::exception& e) {
+    ex.abort(e.what());
+    throw;
+  }
   if (!a.checkpoint.empty()) ex.save_checkpoint(a.checkpoint);
   std::vector<ExpectResult> results;
   if (complete) results = ex.expectations();

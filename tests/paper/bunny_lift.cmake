@@ -1,0 +1,1 @@
+# Paper schedules (bunny, lift): in progress.

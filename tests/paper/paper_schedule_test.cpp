@@ -1,0 +1,2 @@
+// placeholder: checks of the paper schedules (in progress)
+#include <gtest/gtest.h>

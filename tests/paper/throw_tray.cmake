@@ -1,0 +1,1 @@
+# Paper schedules (throw, tray): in progress.

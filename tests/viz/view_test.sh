@@ -1,0 +1,3 @@
+#!/usr/bin/env bash
+# placeholder: tactus view under Xvfb (in progress)
+exit 0

@@ -1,0 +1,45 @@
+// One frame: what it shows (a snapshot of committed port values) and how it is drawn. The
+// headless writer (frame_writer.h) and the window (window.h) share both.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "devices/types.h"
+#include "kernel/time.h"
+#include "physics/types.h"
+#include "viz/camera.h"
+#include "viz/draw.h"
+#include "viz/gl_api.h"
+
+namespace tactus::viz {
+
+// A grasped object's state, as grasp.classifier reports it.
+struct ObjectMark {
+  int body = 0;  // scene body index
+  bool held = false;
+  double epsilon = 0;  // Ferrari-Canny epsilon of the hand's contacts (0 if not closed)
+};
+
+struct FrameSnapshot {
+  Time t{};
+  int64_t index = 0;                       // the renderer's activation index: the frame number
+  std::vector<physics::BodyState> states;  // per scene body, in scene order
+  physics::ContactList contacts;
+  devices::Amplitudes amplitude{};  // thumb .. palm, 0..1
+  std::vector<ObjectMark> objects;  // per observed object
+};
+
+// Which overlays a frame carries.
+struct Overlays {
+  bool contacts = true, normals = true, vibration = true, time = true, grasps = true;
+  double normal_length_m = 0.05;
+};
+
+// Clears and draws the scene from `camera`, then the overlays: contacts, held objects
+// highlighted (drawn again in a light tint, with "held" and their epsilon as text beside
+// them), vibration bars, time. `width_px` × `height_px` is the framebuffer.
+void render_frame(const GlApi& gl, const SceneDrawer& drawer, const Camera& camera, int width_px,
+                  int height_px, const FrameSnapshot& frame, const Overlays& overlays);
+
+}  // namespace tactus::viz

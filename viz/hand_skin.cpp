@@ -1,0 +1,1 @@
+// placeholder: the skinned hand (in progress)

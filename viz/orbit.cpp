@@ -1,0 +1,1 @@
+// placeholder: camera controls (in progress)

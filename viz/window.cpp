@@ -1,0 +1,1 @@
+// placeholder: the GLFW window (in progress)
