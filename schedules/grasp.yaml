@@ -78,7 +78,8 @@ instances:
   - name: camera          # for `--frames DIR` (docs/rendering.md); draws nothing otherwise
     impl: viz.frames
     params: {scene: scenes/grasp.yaml, camera_eye_m: [1.05, -0.75, 0.75],
-             camera_target_m: [0.42, 0.0, 0.48], camera_fov_deg: 35}
+             camera_target_m: [0.42, 0.0, 0.48], camera_fov_deg: 35,
+             hand_skin: ../models/assets/hand}
   - name: touch
     impl: haptic.sim
     rate: 500 Hz

@@ -1,7 +1,6 @@
 # Observers that draw. OSMesa and EGL are opened at run time (dlopen), so only their headers are
 # needed to build; libpng writes the frames, GLFW opens the window.
 find_package(PNG REQUIRED)
-find_package(Threads REQUIRED)
 find_package(glfw3 REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 add_library(tactus_viz STATIC
@@ -10,4 +9,4 @@ add_library(tactus_viz STATIC
   render_context.cpp video.cpp window.cpp wiring.cpp)
 target_include_directories(tactus_viz PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OSMESA_INCLUDE_DIR})
 target_link_libraries(tactus_viz PUBLIC tactus_physics tactus_devices tactus_grasp tactus_hand
-                      PRIVATE PNG::PNG glfw Threads::Threads assimp ${CMAKE_DL_LIBS})
+                      PRIVATE PNG::PNG glfw Threads::Threads assimp::assimp ${CMAKE_DL_LIBS})

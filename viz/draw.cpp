@@ -177,7 +177,8 @@ DrawMesh tessellate(const physics::Shape& shape, const Vec3& shift_m) {
   return m;
 }
 
-SceneDrawer::SceneDrawer(const physics::Scene& scene, SceneStyle style) : style_(std::move(style)) {
+SceneDrawer::SceneDrawer(const physics::Scene& scene, SceneStyle style)
+    : style_(std::move(style)), hands_(scene.hands) {
   const std::vector<bool> in_hand = hand_bodies(scene);
   for (size_t i = 0; i < scene.bodies.size(); ++i) {
     const physics::Body& b = scene.bodies[i];
@@ -246,7 +247,7 @@ Colour highlight(const Colour& c) {
 
 void SceneDrawer::draw(const GlApi& gl, const Camera& camera, int width_px, int height_px,
                        const std::vector<physics::BodyState>& states,
-                       const std::vector<char>& highlighted) const {
+                       const std::vector<char>& marks) const {
   gl.Viewport(0, 0, width_px, height_px);
   const Colour& bg = style_.background;
   gl.ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
@@ -281,8 +282,9 @@ void SceneDrawer::draw(const GlApi& gl, const Camera& camera, int width_px, int 
   gl.EnableClientState(GL_NORMAL_ARRAY);
   for (size_t i = 0; i < items_.size(); ++i) {
     const Item& item = items_[i];
-    const Colour c =
-        i < highlighted.size() && highlighted[i] ? highlight(item.colour) : item.colour;
+    const char mark = i < marks.size() ? marks[i] : char{kPlain};
+    if (mark == kHidden) continue;
+    const Colour c = mark == kHighlighted ? highlight(item.colour) : item.colour;
     gl.Color3ub(c.r, c.g, c.b);
     if (item.plane) {
       draw_plane(gl, item, camera);

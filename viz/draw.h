@@ -64,12 +64,17 @@ class SceneDrawer {
   // mesh; the geometry's pose for static bodies), in scene order.
   const std::vector<physics::BodyState>& initial_states() const { return initial_; }
   Colour colour(size_t body) const { return items_[body].colour; }
+  // How draw() shows a body.
+  enum Mark : char { kPlain = 0, kHighlighted = 1, kHidden = 2 };
   // Sets viewport and matrices for `camera`, clears, and draws each scene body at its state
-  // (one per body, in scene order), those marked in `highlighted` (by body) in their
-  // highlight() tint. Leaves the camera's matrices loaded for overlays.
+  // (one per body, in scene order): as marked in `marks` (by body; missing = plain), in its
+  // colour, its highlight() tint, or not at all. Leaves the camera's view matrix loaded.
   void draw(const GlApi& gl, const Camera& camera, int width_px, int height_px,
             const std::vector<physics::BodyState>& states,
-            const std::vector<char>& highlighted = {}) const;
+            const std::vector<char>& marks = {}) const;
+  const SceneStyle& style() const { return style_; }
+  // The scene's hands (which bodies are each hand's proxies).
+  const std::vector<physics::HandSpec>& hands() const { return hands_; }
 
  private:
   struct Item {
@@ -81,6 +86,7 @@ class SceneDrawer {
   };
   void draw_plane(const GlApi& gl, const Item& item, const Camera& camera) const;
   SceneStyle style_;
+  std::vector<physics::HandSpec> hands_;
   std::vector<Item> items_;
   std::vector<physics::BodyState> initial_;
 };

@@ -7,13 +7,25 @@
 namespace tactus::viz {
 
 void render_frame(const GlApi& gl, const SceneDrawer& drawer, const Camera& camera, int width_px,
-                  int height_px, const FrameSnapshot& frame, const Overlays& overlays) {
-  std::vector<char> held(frame.states.size(), 0);
+                  int height_px, const FrameSnapshot& frame, const Overlays& overlays,
+                  std::vector<HandSkin>& skins) {
+  std::vector<char> marks(frame.states.size(), SceneDrawer::kPlain);
   if (overlays.grasps)
     for (const ObjectMark& o : frame.objects)
-      if (o.held && static_cast<size_t>(o.body) < held.size())
-        held[static_cast<size_t>(o.body)] = 1;
-  drawer.draw(gl, camera, width_px, height_px, frame.states, held);
+      if (o.held && static_cast<size_t>(o.body) < marks.size())
+        marks[static_cast<size_t>(o.body)] = SceneDrawer::kHighlighted;
+  const auto& hands = drawer.hands();
+  std::vector<size_t> skinned;
+  for (size_t h = 0; h < skins.size() && h < frame.hand_links.size(); ++h) {
+    if (frame.hand_links[h].size() != static_cast<size_t>(hand::kLinkCount)) continue;
+    skinned.push_back(h);
+    for (int j = 0; j < hands[h].body_count; ++j)
+      marks[static_cast<size_t>(hands[h].first_body + j)] = SceneDrawer::kHidden;
+  }
+  drawer.draw(gl, camera, width_px, height_px, frame.states, marks);
+  const Colour& skin = drawer.style().hand;
+  gl.Color3ub(skin.r, skin.g, skin.b);
+  for (size_t h : skinned) draw_mesh(gl, skins[h].pose(frame.hand_links[h]));
   if (overlays.contacts || overlays.normals)
     draw_contacts(gl, frame.contacts, overlays.contacts, overlays.normals,
                   overlays.normal_length_m);

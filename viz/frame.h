@@ -11,6 +11,7 @@
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/gl_api.h"
+#include "viz/hand_skin.h"
 
 namespace tactus::viz {
 
@@ -28,6 +29,8 @@ struct FrameSnapshot {
   physics::ContactList contacts;
   devices::Amplitudes amplitude{};  // thumb .. palm, 0..1
   std::vector<ObjectMark> objects;  // per observed object
+  // Per scene hand: every link frame in W (hand.kinematics\' `links`), or empty.
+  std::vector<std::vector<devices::Pose>> hand_links;
 };
 
 // Which overlays a frame carries.
@@ -37,9 +40,11 @@ struct Overlays {
 };
 
 // Clears and draws the scene from `camera`, then the overlays: contacts, held objects
-// highlighted (drawn again in a light tint, with "held" and their epsilon as text beside
-// them), vibration bars, time. `width_px` × `height_px` is the framebuffer.
+// highlighted (in a light tint, with "HELD EPS=…" beside them), vibration bars, time.
+// `width_px` × `height_px` is the framebuffer. `skins` holds one skin per scene hand, or none:
+// a hand with a skin and link frames in `frame` is drawn as its skin instead of its proxies.
 void render_frame(const GlApi& gl, const SceneDrawer& drawer, const Camera& camera, int width_px,
-                  int height_px, const FrameSnapshot& frame, const Overlays& overlays);
+                  int height_px, const FrameSnapshot& frame, const Overlays& overlays,
+                  std::vector<HandSkin>& skins);
 
 }  // namespace tactus::viz

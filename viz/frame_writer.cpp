@@ -11,8 +11,9 @@
 
 namespace tactus::viz {
 
-FrameWriter::FrameWriter(const SceneDrawer& drawer, Overlays overlays, FrameOutput output)
-    : drawer_(drawer), overlays_(overlays), output_(std::move(output)) {
+FrameWriter::FrameWriter(const SceneDrawer& drawer, std::vector<HandSkin> skins, Overlays overlays,
+                         FrameOutput output)
+    : drawer_(drawer), skins_(std::move(skins)), overlays_(overlays), output_(std::move(output)) {
   std::promise<void> started;
   std::future<void> ready = started.get_future();
   thread_ = std::thread([this, &started] {
@@ -83,7 +84,7 @@ void FrameWriter::loop(std::unique_ptr<RenderContext> context) {
         queue_.pop_front();
         changed_.notify_all();
       }
-      render_frame(context->gl(), drawer_, job.camera, w, h, job.frame, overlays_);
+      render_frame(context->gl(), drawer_, job.camera, w, h, job.frame, overlays_, skins_);
       const uint8_t* rgba = context->read_rgba();
       if (!output_.dir.empty()) {
         char name[32];

@@ -34,8 +34,9 @@ struct FrameOutput {
 class FrameWriter {
  public:
   // Starts the thread and creates its context there; throws RunError if that fails.
-  // `drawer` must outlive the writer.
-  FrameWriter(const SceneDrawer& drawer, Overlays overlays, FrameOutput output);
+  // `drawer` must outlive the writer; `skins` (per scene hand, or none) are its own copies.
+  FrameWriter(const SceneDrawer& drawer, std::vector<HandSkin> skins, Overlays overlays,
+              FrameOutput output);
   ~FrameWriter();  // finishes, ignoring errors
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
@@ -52,6 +53,7 @@ class FrameWriter {
   void loop(std::unique_ptr<RenderContext> context);
   void rethrow_failure();
   const SceneDrawer& drawer_;
+  std::vector<HandSkin> skins_;  // used on the writer's thread only
   Overlays overlays_;
   FrameOutput output_;
   std::mutex mutex_;

@@ -81,6 +81,8 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
   const auto up = cfg.numbers("camera_up", {0, 0, 1}, "1", "the direction shown upwards, in W");
   const std::string follow =
       cfg.text("camera_follow", "", "a moving body the camera moves with (\"\" = fixed)");
+  const std::string skin_dir = cfg.path(
+      "hand_skin", "", "folder of right.glb/left.glb: draw hands skinned (\"\" = proxies)");
   const bool lighting = cfg.flag("lighting", true, "false: every body in its flat colour");
   overlays_.contacts = cfg.flag("show_contacts", true, "draw contact points");
   overlays_.normals = cfg.flag("show_normals", true, "draw contact normals");
@@ -124,10 +126,20 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
   latest_.states = drawer_->initial_states();
 
   const std::vector<bool> in_hand = hand_bodies(scene_);
-  for (const auto& h : scene_.hands)
+  for (const auto& h : scene_.hands) {
     hands_.push_back(std::make_unique<Input<physics::HandProxies>>(
         this, PortSpec{h.name + "_proxies", "SI", "W", "the proxies of hand " + h.name},
         physics::HandProxies{}));
+    links_.push_back(std::make_unique<Input<std::vector<devices::Pose>>>(
+        this, PortSpec{h.name + "_links", "m", "W", "every link frame of hand " + h.name},
+        std::vector<devices::Pose>{}));
+    if (!skin_dir.empty())
+      skins_.emplace_back(
+          (std::filesystem::path(skin_dir) / (h.left ? "left.glb" : "right.glb")).string(),
+          hand::HandDimensions{h.length_m, h.breadth_m,
+                               h.left ? devices::Hand::kLeft : devices::Hand::kRight});
+  }
+  latest_.hand_links.resize(scene_.hands.size());
   for (size_t i = 0; i < scene_.bodies.size(); ++i) {
     const physics::Body& b = scene_.bodies[i];
     const bool moving = !b.is_static && !in_hand[i];
@@ -162,7 +174,7 @@ Camera Frames::camera_at(const FrameSnapshot& frame) const {
 
 void Frames::initialize(Context&) {
   if (!output_.dir.empty() || !output_.video.empty())
-    writer_ = std::make_unique<FrameWriter>(*drawer_, overlays_, output_);
+    writer_ = std::make_unique<FrameWriter>(*drawer_, skins_, overlays_, output_);
 }
 
 void Frames::evaluate(Context& ctx) {
@@ -177,6 +189,7 @@ void Frames::evaluate(Context& ctx) {
     if (proxies.size() != static_cast<size_t>(spec.body_count)) continue;
     for (int j = 0; j < spec.body_count; ++j)
       f.states[static_cast<size_t>(spec.first_body + j)] = proxies[static_cast<size_t>(j)];
+    f.hand_links[h] = links_[h]->get();
   }
   f.objects.clear();
   for (size_t i = 0; i < grasps_.size(); ++i)

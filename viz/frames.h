@@ -18,6 +18,9 @@
 //   in  <hand>_proxies  physics.HandProxies unit "SI" frame W  per scene hand: its proxies
 //                                                              (default: none, drawn where the
 //                                                              scene puts them)
+//   in  <hand>_links    [Pose] (17)         unit "m"  frame W  per scene hand: every link frame
+//                                                              (hand.kinematics' `links`), for
+//                                                              the skin (default: none)
 //   in  contacts        physics.ContactList unit "SI" frame W  dots and normals (default none)
 //   in  amplitude       f64[6]              unit "1"  frame -  vibration per actuator, 0..1,
 //                                                              thumb .. palm (default 0)
@@ -33,6 +36,8 @@
 //   camera_eye_m, camera_target_m, camera_up   in W (default: viz::default_camera)
 //   camera_fov_deg   vertical field of view (default 45)
 //   camera_follow    a moving body: the camera moves with it ("" = fixed camera)
+//   hand_skin        a folder with right.glb and left.glb (models/assets/hand): draw each hand
+//                    as that skinned mesh (hand_skin.h) once its links arrive ("" = proxies)
 //   colours          map body name -> [r, g, b] in 0..1 (default: draw.h's colour rules)
 //   lighting         false draws every body in its flat colour (default true)
 //   show_contacts, show_normals, show_grasps, show_vibration, show_time   overlays (default
@@ -74,6 +79,8 @@ class Frames final : public Component {
   Camera camera_at(const FrameSnapshot& frame) const;
   // The content of the last activation (the scene's initial state before the first).
   const FrameSnapshot& latest() const { return latest_; }
+  // One skin per scene hand, or none (hand_skin unset): a window poses its own copies.
+  const std::vector<HandSkin>& skins() const { return skins_; }
 
  private:
   physics::Scene scene_;
@@ -86,6 +93,8 @@ class Frames final : public Component {
   std::vector<std::unique_ptr<Input<physics::BodyState>>> bodies_;   // per scene body; null if none
   std::vector<std::unique_ptr<Input<grasp::ObjectGrasp>>> grasps_;   // per scene body; null if none
   std::vector<std::unique_ptr<Input<physics::HandProxies>>> hands_;  // per scene hand
+  std::vector<std::unique_ptr<Input<std::vector<devices::Pose>>>> links_;  // per scene hand
+  std::vector<HandSkin> skins_;
   Input<physics::ContactList> contacts_;
   Input<devices::Amplitudes> amplitude_;
   FrameSnapshot latest_;

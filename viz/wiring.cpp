@@ -116,8 +116,12 @@ void add_frames(Schedule& s, const FramesRequest& request, const physics::SceneL
   for (const auto& h : sc.hands) {
     const std::string input = h.name + "_proxies";
     for (const auto& c : std::vector<ConnectionSpec>(s.connections))  // a copy: connect() appends
-      if (c.to.instance == physics_inst && c.to.port == input)
+      if (c.to.instance == physics_inst && c.to.port == input) {
         connect(c.from.instance, c.from.port, input);
+        for (const auto& in : s.instances)
+          if (in.name == c.from.instance && in.impl == "hand.kinematics")
+            connect(in.name, "links", h.name + "_links");
+      }
   }
   connect(physics_inst, "contacts", "contacts");
   for (const auto& in : s.instances)

@@ -10,6 +10,7 @@
 // connected:
 //   physics.<body>  -> viz.<body>            each moving body that is not a hand's
 //   (source of physics.<hand>_proxies) -> viz.<hand>_proxies   if the schedule feeds it
+//   <that hand.kinematics>.links -> viz.<hand>_links             for the skin
 //   physics.contacts -> viz.contacts
 //   <haptics>.amplitude -> viz.amplitude     the first haptics.penetration instance, if any
 //   <classifier>.<object> -> viz.<object>_grasp   each grasp.classifier's objects

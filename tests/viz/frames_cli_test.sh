@@ -28,7 +28,36 @@ check "a bad --size exits 2" test "$(rc "$tmp/size")" = 2
 check "and names the option" has "$tmp/size.err" "^tactus: error: --size: expected WIDTHxHEIGHT"
 
 run_tactus "$tmp/fps" run "$physics" --fps 10 --no-progress
-check "--fps needs --frames" test "$(rc "$tmp/fps")" != 0
+check "--fps without --frames or --video exits 2" test "$(rc "$tmp/fps")" = 2
+check "and says what it needs" has "$tmp/fps.err" \
+  "^tactus: error: --fps needs --frames DIR or --video FILE$"
+
+# --video: ffmpeg encodes the same frames; without ffmpeg the run is refused before it starts.
+run_tactus "$tmp/v" run "$physics" --until "0.5 s" --video "$tmp/v.mp4" --fps 10 --size 160x90 \
+  --quiet
+check "a run with --video exits 0" test "$(rc "$tmp/v")" = 0
+frames=$(ffprobe -v error -count_frames -select_streams v:0 \
+  -show_entries stream=nb_read_frames,width,height -of csv=p=0 "$tmp/v.mp4")
+check "the video has ceil(0.5 s x 10) = 5 frames of 160x90" test "$frames" = "160,90,5"
+mkdir -p "$tmp/nobin"
+ln -s "$(command -v bash)" "$tmp/nobin/bash"
+PATH="$tmp/nobin" run_tactus "$tmp/noff" run "$physics" --video "$tmp/no.mp4" --no-progress
+check "--video without ffmpeg exits 2" test "$(rc "$tmp/noff")" = 2
+check "and says what to install" has "$tmp/noff.err" \
+  "^tactus: error: --video needs ffmpeg, which is not on PATH: install it (Debian: apt-get install ffmpeg), or write PNG frames with --frames DIR$"
+check "before running" test ! -e "$tmp/no.mp4"
+run_tactus "$tmp/vdir" run "$physics" --video /proc/nope/v.mp4 --no-progress
+check "a video in a missing directory exits 2" test "$(rc "$tmp/vdir")" = 2
+check "and names it" has "$tmp/vdir.err" \
+  "^tactus: error: --video /proc/nope/v.mp4: cannot write the video /proc/nope/v.mp4: /proc/nope is not a directory$"
+
+# The EGL back-end writes the same frames as OSMesa (llvmpipe behind both).
+run_tactus "$tmp/e" run "$physics" --until "0.3 s" --frames "$tmp/fe" --fps 10 --size 160x90 \
+  --backend egl --quiet
+run_tactus "$tmp/o" run "$physics" --until "0.3 s" --frames "$tmp/fo" --fps 10 --size 160x90 \
+  --quiet
+check "runs with --backend egl and osmesa exit 0" test "$(rc "$tmp/e")$(rc "$tmp/o")" = 00
+check "and write byte-identical frames" diff -r "$tmp/fe" "$tmp/fo"
 
 run_tactus "$tmp/a" run "$physics" --until "0.5 s" --frames "$tmp/f" --fps 10 --size 160x90 --quiet
 check "a run with frames exits 0" test "$(rc "$tmp/a")" = 0

@@ -13,13 +13,16 @@
 namespace tactus::test {
 namespace {
 
-// A red box and a sphere floating (no gravity) in front of a fixed camera, no ground.
-std::string write_box_schedule(const std::string& dir, const std::string& duration, bool lit) {
+// A red box and a sphere floating (no gravity) in front of a fixed camera, no ground; the ball
+// moves along +x at 2 m/s. `extra` is appended to the camera's parameters, `tail` to the file.
+std::string write_box_schedule(const std::string& dir, const std::string& duration, bool lit,
+                               const std::string& extra = "", const std::string& tail = "") {
   const std::string scene = dir + "/scene.yaml", schedule = dir + "/frames.yaml";
-  std::ofstream(scene) << "gravity_m_s2: [0, 0, 0]\n"
-                          "bodies:\n"
-                          "  - {name: box, shape: box, size_m: [0.4, 0.4, 0.4], p_m: [0, 0, 0.5]}\n"
-                          "  - {name: ball, shape: sphere, radius_m: 0.2, p_m: [1, 0, 0.5]}\n";
+  std::ofstream(scene)
+      << "gravity_m_s2: [0, 0, 0]\n"
+         "bodies:\n"
+         "  - {name: box, shape: box, size_m: [0.4, 0.4, 0.4], p_m: [0, 0, 0.5]}\n"
+         "  - {name: ball, shape: sphere, radius_m: 0.2, p_m: [1, 0, 0.5], v_m_s: [2, 0, 0]}\n";
   std::ofstream(schedule)
       << "tactus: 1\n"
          "run: {duration: "
@@ -34,7 +37,8 @@ std::string write_box_schedule(const std::string& dir, const std::string& durati
          "    params: {camera_eye_m: [0.5, -3, 0.5], camera_target_m: [0.5, 0, 0.5],\n"
          "             show_contacts: false, show_normals: false, show_vibration: false,\n"
          "             show_time: false, lighting: "
-      << (lit ? "true" : "false") << ", colours: {box: [1, 0, 0]}}\n";
+      << (lit ? "true" : "false") << ", colours: {box: [1, 0, 0]}" << extra << "}\n"
+      << tail;
   return schedule;
 }
 
@@ -153,6 +157,117 @@ TEST(VizFrames, ARendererDeclaredFirstChangesNoDigest) {
   System drawn = elaborate(parse_schedule(with, file), viz_registry());
   ASSERT_EQ(drawn.instances.size(), plain.instances.size() + 1);
   EXPECT_EQ(run_system(drawn, "", until).digest, run_system(plain, "", until).digest);
+}
+
+// A held object is drawn halfway to (255, 225, 70), with "HELD EPS=…" in (255, 240, 163) to the
+// right of its centre; before the grasp it has its own colour.
+TEST(VizFrames, AHeldObjectIsHighlightedWithItsEpsilon) {
+  const std::string dir = fresh_dir("held"), out = dir + "/frames";
+  const std::string schedule = write_box_schedule(
+      dir, "0.3 s", false, "",
+      "timeline:\n  - {at: 0.15 s, set: cam.box_grasp, value: [1, 1, 0.25, 0, 0]}\n");
+  System sys = frames_system(schedule, {.dir = out, .fps = 10, .size_px = {{320, 180}}});
+  run_system(sys);
+  ASSERT_EQ(frame_files(out).size(), 3u);
+  const auto box = viz::project(box_camera(), 320, 180, {0, 0, 0.5});
+  ASSERT_TRUE(box);
+  const int x = int((*box)[0]), y = int((*box)[1]);
+  EXPECT_EQ(read_png(out + "/frame_000001.png").at(x - 10, y + 10), (viz::Colour{255, 0, 0}));
+  const Image held = read_png(out + "/frame_000002.png");
+  EXPECT_EQ(held.at(x - 10, y + 10), (viz::Colour{255, 113, 35}));  // (0 + 225) / 2 rounded up
+  // The label's first glyph, H, fills its left column: font pixels of 3 x 3 from (x+16, y-8).
+  EXPECT_EQ(held.at(x + 17, y - 6), (viz::Colour{255, 240, 163}));
+}
+
+// camera_follow moves the camera with a body: the moving ball stays where it was in the image.
+TEST(VizFrames, ACameraThatFollowsABodyKeepsItInPlace) {
+  const auto ball_pixel_in_last_frame = [](const std::string& extra) {
+    const std::string dir = fresh_dir("follow"), out = dir + "/frames";
+    System sys = frames_system(write_box_schedule(dir, "0.3 s", false, extra),
+                               {.dir = out, .fps = 10, .size_px = {{320, 180}}});
+    run_system(sys);
+    const auto ball = viz::project(box_camera(), 320, 180, {1, 0, 0.5});  // where it starts
+    EXPECT_TRUE(ball);
+    return read_png(out + "/frame_000002.png").at(int((*ball)[0]), int((*ball)[1]));
+  };
+  // At 0.2 s the ball has moved 0.4 m, twice its radius.
+  EXPECT_EQ(ball_pixel_in_last_frame(""), viz::SceneStyle{}.background);
+  EXPECT_EQ(ball_pixel_in_last_frame(", camera_follow: ball"), viz::colour_from_name("ball"));
+}
+
+TEST(VizFrames, FollowingAnUnknownBodyIsRefusedWithFileAndLine) {
+  const std::string dir = fresh_dir("follow_bad");
+  try {
+    frames_system(write_box_schedule(dir, "0.3 s", false, ", camera_follow: bal"),
+                  {.dir = dir + "/f"});
+    FAIL() << "no error";
+  } catch (const SpecError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(dir + "/frames.yaml:11:", 0), 0u) << what;
+    const std::string tail =
+        "instance 'cam', parameter 'camera_follow': no moving body named "
+        "'bal' in " +
+        dir + "/scene.yaml";
+    EXPECT_EQ(what.substr(what.size() - std::min(what.size(), tail.size())), tail);
+  }
+}
+
+// A frame that cannot be written stops the run with the file's name, from the writer's thread.
+TEST(VizFrames, AFrameThatCannotBeWrittenIsARunError) {
+  const std::string dir = fresh_dir("gone"), out = dir + "/frames";
+  System sys = frames_system(write_box_schedule(dir, "0.3 s", false),
+                             {.dir = out, .fps = 10, .size_px = {{64, 36}}});
+  std::filesystem::remove_all(out);  // after the check at elaboration, before the run
+  try {
+    run_system(sys);
+    FAIL() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write " + out + "/frame_000000.png: No such file or directory");
+  }
+}
+
+// With hand_skin the hand is drawn as the skinned mesh posed by hand.kinematics' links instead
+// of its proxies: a different picture, in the same place (the skin lies on the proxies).
+TEST(VizFrames, ASkinnedHandIsDrawnWhereItsProxiesAre) {
+  const auto skin_pixels = [](bool skinned) {
+    std::string text = file_text(source_path("schedules/hand.yaml"));
+    const std::string scenes = source_path("schedules/scenes/");
+    for (size_t at = text.find("scenes/"); at != std::string::npos;
+         at = text.find("scenes/", at + scenes.size()))
+      text.replace(at, 7, scenes);
+    const std::string first = "instances:\n";
+    text.replace(text.find(first), first.size(),
+                 first + "  - {name: camera, impl: viz.frames, params: {lighting: false, " +
+                     "camera_eye_m: [0.3, -0.6, 0.6], camera_target_m: [0.2, 0, 0.45], " +
+                     "show_time: false, show_vibration: false, show_contacts: false, " +
+                     "show_normals: false" +
+                     (skinned ? ", hand_skin: " + source_path("models/assets/hand") : "") + "}}\n");
+    const std::string dir = fresh_dir(skinned ? "skin" : "proxies");
+    std::ofstream(dir + "/hand.yaml") << text;
+    System sys =
+        frames_system(dir + "/hand.yaml", {.dir = dir + "/f", .fps = 10, .size_px = {{320, 180}}});
+    run_system(sys, "", Time{Duration::millis(1000).ns});
+    const Image img = read_png(dir + "/f/frame_000009.png");
+    std::vector<char> hand(img.rgb.size() / 3);
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        hand[size_t(y * img.width + x)] = img.at(x, y) == viz::SceneStyle{}.hand;
+    return hand;
+  };
+  const std::vector<char> proxies = skin_pixels(false), skin = skin_pixels(true);
+  size_t both = 0, either = 0, n_proxies = 0, n_skin = 0;
+  for (size_t i = 0; i < skin.size(); ++i) {
+    both += proxies[i] && skin[i];
+    either += proxies[i] || skin[i];
+    n_proxies += proxies[i];
+    n_skin += skin[i];
+  }
+  ASSERT_GT(n_proxies, 500u);
+  ASSERT_GT(n_skin, 500u);
+  EXPECT_NE(skin, proxies);
+  // Measured 0.83 (1890 of 2269 pixels); the skin is meatier than the capsules and the palm.
+  EXPECT_GT(double(both) / double(either), 0.5) << both << " of " << either;
 }
 
 }  // namespace

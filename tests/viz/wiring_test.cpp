@@ -24,7 +24,7 @@ bool has_connection(const Schedule& s, const std::string& from, const std::strin
   });
 }
 
-TEST(VizWiring, ConnectsHandProxiesContactsAndAmplitude) {
+TEST(VizWiring, ConnectsHandProxiesLinksContactsAndAmplitude) {
   Schedule s = load_schedule(source_path("schedules/hand.yaml"));
   const size_t before = s.connections.size();
   viz::add_frames(s, {.dir = fresh_dir("out"), .fps = 25, .size_px = {{640, 360}}},
@@ -36,12 +36,22 @@ TEST(VizWiring, ConnectsHandProxiesContactsAndAmplitude) {
   EXPECT_EQ(viz.params["physics"].Scalar(), "world");
   EXPECT_EQ(viz.params["fps"].as<int>(), 25);
   EXPECT_EQ(viz.params["width"].as<int>(), 640);
-  EXPECT_EQ(s.connections.size(), before + 3);  // the scene has no moving body but the hand
+  EXPECT_EQ(s.connections.size(), before + 4);  // the scene has no moving body but the hand
   EXPECT_TRUE(has_connection(s, "hand.proxies", "viz.hand_proxies"));
+  EXPECT_TRUE(has_connection(s, "hand.links", "viz.hand_links"));
   EXPECT_TRUE(has_connection(s, "world.contacts", "viz.contacts"));
   EXPECT_TRUE(has_connection(s, "haptics.amplitude", "viz.amplitude"));
   const System sys = elaborate(std::move(s), viz_registry());
   EXPECT_EQ(sys.instances.back().rate, Rate(25));
+}
+
+// grasp.yaml: its classifier's objects (every dynamic body) go to <object>_grasp.
+TEST(VizWiring, ConnectsTheClassifiersObjects) {
+  Schedule s = load_schedule(source_path("schedules/grasp.yaml"));
+  viz::add_frames(s, {.dir = fresh_dir("out")}, scene_loaders());
+  EXPECT_TRUE(has_connection(s, "grasp.cube", "camera.cube_grasp"));
+  EXPECT_TRUE(has_connection(s, "grasp.ball", "camera.ball_grasp"));
+  EXPECT_NO_THROW(elaborate(std::move(s), viz_registry()));
 }
 
 TEST(VizWiring, ConnectsEveryMovingBody) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kernel/elaborate.h"
+#include "kernel/executor.h"
 #include "viz/wiring.h"
 
 namespace tactus::cli {
@@ -40,6 +41,23 @@ struct Overrides {
 System load_system(const std::string& file, const Overrides& o = {});
 
 int run(const RunArgs& args);
+
+// How a run ended, for report_run.
+struct RunEnd {
+  bool finished = false;  // false: stopped early (Ctrl-C, the window closed)
+  bool complete = false;  // it reached the schedule's duration
+  double wall_s = 0;      // wall-clock time spent running
+  int64_t overruns = 0;   // real-time pacing: instants more than 1 ms late
+  double max_lateness_s = 0;
+};
+// What `tactus run` prints at the end of a run (only the digest when `quiet`); the exit code:
+// kOk, or kFailed if an expectation failed.
+int report_run(const System& sys, const Executor& ex, const RunEnd& end,
+               const std::vector<ExpectResult>& results, bool quiet);
+// A digest as 16 hex digits.
+std::string hex(uint64_t v);
+// `--until TEXT` ("" = the end) as a time within a run of duration `end`; SpecError if not.
+Time parse_until(const std::string& text, Duration end);
 
 // `tactus view SCHEDULE`: the run in a GLFW window (docs/rendering.md).
 struct ViewArgs {

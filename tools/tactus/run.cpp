@@ -58,13 +58,53 @@ System load_system(const std::string& file, const Overrides& o) {
   return elaborate(std::move(s), registry());
 }
 
-namespace {
-
 std::string hex(uint64_t v) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
   return buf;
 }
+
+Time parse_until(const std::string& text, Duration end) {
+  if (text.empty()) return Time{end.ns};
+  Time t;
+  try {
+    t = Time{parse_duration(text).ns};
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(std::string("--until: ") + e.what());
+  }
+  if (t > Time{end.ns})
+    throw SpecError("--until " + text + " is past the end of the run (" + format_duration(end) +
+                    "); raise run.duration in the schedule");
+  return t;
+}
+
+int report_run(const System& sys, const Executor& ex, const RunEnd& end,
+               const std::vector<ExpectResult>& results, bool quiet) {
+  const double sim_s = (ex.reached() - Time{}).to_seconds();
+  bool all_passed = true;
+  for (const auto& r : results) all_passed = all_passed && r.passed;
+  if (!quiet) {
+    std::printf("tactus: %s: %s simulated in %.3f s wall (%.1fx real time), %llu instants%s\n",
+                sys.schedule.file.c_str(), format_time(ex.reached()).c_str(), end.wall_s,
+                end.wall_s > 0 ? sim_s / end.wall_s : 0.0,
+                static_cast<unsigned long long>(ex.instants()),
+                end.finished ? "" : " — interrupted");
+    if (end.overruns > 0)
+      std::printf("  real time: %lld overruns, worst %.3f ms late\n",
+                  static_cast<long long>(end.overruns), end.max_lateness_s * 1e3);
+    if (!end.complete && !sys.schedule.expects.empty())
+      std::printf("  expectations not checked: the run stopped before %s\n",
+                  format_duration(sys.schedule.duration).c_str());
+    for (const auto& r : results)
+      std::printf("  expect %-4s %s: %s\n", r.passed ? "ok" : "FAIL", r.name.c_str(),
+                  r.detail.c_str());
+    for (const auto& f : ex.output_files()) std::printf("  wrote %s\n", f.c_str());
+  }
+  std::printf("digest %s\n", hex(ex.digest()).c_str());
+  return all_passed ? kOk : kFailed;
+}
+
+namespace {
 
 void write_summary(const std::string& path, const System& sys, Executor& ex, const Pacer& pacer,
                    const std::vector<ExpectResult>& results, bool complete) {
@@ -135,18 +175,7 @@ int run(const RunArgs& a) {
       if (given) throw SpecError(std::string(flag) + " needs --frames DIR or --video FILE");
   System sys = load_system(a.schedule, o);
   const Time end{sys.schedule.duration.ns};
-  Time until = end;
-  if (!a.until.empty()) {
-    try {
-      until = Time{parse_duration(a.until).ns};
-    } catch (const std::invalid_argument& e) {
-      throw SpecError(std::string("--until: ") + e.what());
-    }
-    if (until > end)
-      throw SpecError("--until " + a.until + " is past the end of the run (" +
-                      format_duration(sys.schedule.duration) +
-                      "); raise run.duration in the schedule");
-  }
+  const Time until = parse_until(a.until, sys.schedule.duration);
   // Fail before the run on unwritable outputs.
   for (const std::string* p : {&a.summary, &a.checkpoint})
     if (!p->empty() && !std::ofstream(*p, std::ios::app))
@@ -184,27 +213,9 @@ int run(const RunArgs& a) {
   if (complete) results = ex.expectations();
   if (!a.summary.empty()) write_summary(a.summary, sys, ex, pacer, results, complete);
 
-  const double sim_s = (ex.reached() - Time{}).to_seconds(), wall_s = pacer.wall_s();
-  bool all_passed = true;
-  for (const auto& r : results) all_passed = all_passed && r.passed;
-  if (!a.quiet) {
-    std::printf("tactus: %s: %s simulated in %.3f s wall (%.1fx real time), %llu instants%s\n",
-                sys.schedule.file.c_str(), format_time(ex.reached()).c_str(), wall_s,
-                wall_s > 0 ? sim_s / wall_s : 0.0, static_cast<unsigned long long>(ex.instants()),
-                finished ? "" : " — interrupted");
-    if (pacer.overruns() > 0)
-      std::printf("  real time: %lld overruns, worst %.3f ms late\n",
-                  static_cast<long long>(pacer.overruns()), pacer.max_lateness_s() * 1e3);
-    if (!complete && !sys.schedule.expects.empty())
-      std::printf("  expectations not checked: the run stopped before %s\n",
-                  format_duration(sys.schedule.duration).c_str());
-    for (const auto& r : results)
-      std::printf("  expect %-4s %s: %s\n", r.passed ? "ok" : "FAIL", r.name.c_str(),
-                  r.detail.c_str());
-    for (const auto& f : ex.output_files()) std::printf("  wrote %s\n", f.c_str());
-  }
-  std::printf("digest %s\n", hex(ex.digest()).c_str());
-  return all_passed ? kOk : kFailed;
+  return report_run(sys, ex,
+                    {finished, complete, pacer.wall_s(), pacer.overruns(), pacer.max_lateness_s()},
+                    results, a.quiet);
 }
 
 }  // namespace tactus::cli
