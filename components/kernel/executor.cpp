@@ -144,11 +144,19 @@ Executor::Executor(System& sys, ExecOptions opts)
 
 Executor::~Executor() = default;
 
+template <class F>
+void Executor::call(const Slot* s, F f) {
+  if (opts_.calls == nullptr) return f();
+  opts_.calls->enter(s->instance);
+  f();
+  opts_.calls->leave(s->instance);
+}
+
 void Executor::initialize() {
   for (auto& s : slots_) {
     s->ctx.now_ = reached_;
     s->ctx.k_ = s->k;
-    s->c->initialize(s->ctx);
+    call(s.get(), [&] { s->c->initialize(s->ctx); });
   }
 }
 
@@ -189,20 +197,21 @@ void Executor::step(Time now) {
   }
   const size_t first_event = events_.size();
   for (Slot* s : due_)
-    if (!s->observer) s->c->evaluate(s->ctx);
+    if (!s->observer) call(s, [s] { s->c->evaluate(s->ctx); });
   for (Slot* s : due_)
-    if (!s->observer) s->c->update(s->ctx);
+    if (!s->observer) call(s, [s] { s->c->update(s->ctx); });
   for (Slot* s : due_)
     for (OutputBase* o : s->c->outputs()) o->commit();
   record(now);
   checker_.after_commit(now, due_flags_);
   for (Slot* s : due_)
-    if (s->observer) {
-      s->c->evaluate(s->ctx);
-      s->c->update(s->ctx);
-    }
+    if (s->observer)
+      call(s, [s] {
+        s->c->evaluate(s->ctx);
+        s->c->update(s->ctx);
+      });
   for (Slot* s : due_)
-    if (!s->observer) s->c->emit(s->ctx);
+    if (!s->observer) call(s, [s] { s->c->emit(s->ctx); });
   if (events_.size() != first_event) digest_events(first_event);
   for (Slot* s : due_) s->next = s->rate.activation(++s->k);
   ++instants_;

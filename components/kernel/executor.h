@@ -35,10 +35,20 @@ class RunHooks {
   virtual bool before_instant(Time now) = 0;
 };
 
+// Watches every call of a component (`tactus run --profile` times them). Must not touch the
+// system. enter/leave bracket each initialize, evaluate, update and emit of an instance.
+class CallHooks {
+ public:
+  virtual ~CallHooks() = default;
+  virtual void enter(int instance) = 0;
+  virtual void leave(int instance) = 0;
+};
+
 struct ExecOptions {
   std::string trace_file;  // overrides the schedule's trace.file when not ""
   std::string profile;     // build profile written into trace headers and checkpoints
   RunHooks* hooks = nullptr;
+  CallHooks* calls = nullptr;
 };
 
 class Executor {
@@ -79,6 +89,8 @@ class Executor {
  private:
   struct Slot;
   void step(Time now);
+  template <class F>
+  void call(const Slot* s, F f);
   Time next_instant() const;
   void record(Time now);
   void digest_events(size_t first);

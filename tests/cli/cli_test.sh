@@ -140,4 +140,17 @@ for sub in run validate graph list "trace diff" "trace export"; do
   check "$sub --help exits 0" test $? = 0
 done
 
+# --profile: a line per instance (eight in demo.yaml), busiest first, then the kernel's share.
+run_tactus "$tmp/prof" run "$src/schedules/demo.yaml" --profile --quiet
+check "--profile exits 0" test "$(rc "$tmp/prof")" = 0
+check "and prints the table's head" has "$tmp/prof.out" "^profile: wall time per instance over "
+check "a line per instance with its activations" \
+  test "$(grep -cE '^  [a-z]+ +[a-z.]+ +[0-9]+ +[0-9.]+ +[0-9.]+ +[0-9.]+%$' "$tmp/prof.out")" = 8
+check "source ran 10000 times (1 kHz for 10 s)" has "$tmp/prof.out" "^  source  *signal.sine  *10000 "
+check "and the rest" has "$tmp/prof.out" "^  kernel, trace, digests, pacing "
+check "the shares add up to 100 % (within rounding)" test "$(grep -oE '[0-9.]+%$' "$tmp/prof.out" |
+  awk '{ s += $1 } END { print (s >= 99.5 && s <= 100.5) ? "yes" : s }')" = yes
+check "the digest is that of a run without --profile" \
+  test "$(digest_of "$tmp/prof")" = "$("$bin" run "$src/schedules/demo.yaml" --quiet | tail -1 | cut -d' ' -f2)"
+
 finish

@@ -26,6 +26,7 @@ struct RunArgs {
   std::string frames, video, size, backend;
   std::optional<int64_t> fps;
   bool realtime = false, quiet = false, progress = true;
+  bool profile = false;  // print the wall time spent per instance
 };
 
 // register_all's implementations and the renderers of viz/.

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"osmesa", "egl"}));
   run_cmd->add_flag("--realtime", ra.realtime, "Pace simulated time to the wall clock");
   run_cmd->add_flag("--quiet", ra.quiet, "Print only the digest");
+  run_cmd->add_flag("--profile", ra.profile, "Print the wall time spent in each instance");
   bool no_progress = false;
   run_cmd->add_flag("--no-progress", no_progress, "Do not print progress lines");
 

@@ -1,6 +1,6 @@
 // Run hooks of the command line: real-time pacing, progress lines and Ctrl-C. With hw/ (device
-// time stamps and timeouts) the only place that reads the wall clock; it sleeps and counts, and
-// never changes a result.
+// time stamps and timeouts) and the window's pacing (view.cpp) the only place that reads the
+// wall clock; it sleeps and counts, and never changes a result.
 #pragma once
 
 #include <chrono>

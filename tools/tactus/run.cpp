@@ -7,6 +7,7 @@
 #include "json.h"
 #include "kernel/executor.h"
 #include "pacer.h"
+#include "profile.h"
 #include "register_all.h"
 #include "viz/register.h"
 
@@ -183,9 +184,12 @@ int run(const RunArgs& a) {
   ExecOptions opts;
   opts.trace_file = a.trace;
   opts.profile = TACTUS_PROFILE;
+  Profiler profiler(sys.instances.size());
+  if (a.profile) opts.calls = &profiler;
   Executor ex(sys, opts);
   ex.initialize();
   if (!a.resume.empty()) ex.load_checkpoint(a.resume);
+  profiler.start();
   // The pacer's clock starts after initialisation (device opening) and checkpoint loading.
   Pacer pacer(a.realtime || sys.schedule.realtime, a.progress && !a.quiet, ex.reached(), until);
   ex.set_hooks(&pacer);
@@ -213,6 +217,7 @@ int run(const RunArgs& a) {
   if (complete) results = ex.expectations();
   if (!a.summary.empty()) write_summary(a.summary, sys, ex, pacer, results, complete);
 
+  if (a.profile) profiler.print(sys, ex, pacer.wall_s());
   return report_run(sys, ex,
                     {finished, complete, pacer.wall_s(), pacer.overruns(), pacer.max_lateness_s()},
                     results, a.quiet);
