@@ -81,6 +81,12 @@ add_executable(tactus_paper_tests paper/paper_schedule_test.cpp devices/device_s
 target_link_libraries(tactus_paper_tests PRIVATE tactus_test_support tactus_grasp GTest::gtest_main)
 gtest_discover_tests(tactus_paper_tests DISCOVERY_TIMEOUT 60)
 
+# Golden digests of every schedule for this build profile (schedules/golden/), and the tool.
+add_test(NAME golden_digests COMMAND bash ${PROJECT_SOURCE_DIR}/tools/golden.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} ${TACTUS_PROFILE})
+add_test(NAME golden_tool COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+
 # No wall clock or global randomness in what the simulation runs.
 add_test(NAME determinism_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/determinism_lint.sh
          ${PROJECT_SOURCE_DIR})
