@@ -66,6 +66,8 @@ add_test(NAME cli_devices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/devices_c
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/grasp_cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 
 # Schedules with devices, in their three variants: simulated, adapters against emulators, replay.
 add_test(NAME variants_hand COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh

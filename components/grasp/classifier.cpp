@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "kernel/suggest.h"
@@ -163,6 +164,7 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
   next_ = machines_;
   transitions_.resize(objects_.size());
   separating_.assign(objects_.size(), 0);
+  tallies_.resize(objects_.size());
   separating_next_ = separating_;
 }
 
@@ -200,11 +202,17 @@ void Classifier::update(Context& ctx) {
   for (size_t i = 0; i < objects_.size(); ++i) {
     const GraspStateMachine& n = next_[i];
     const double object = objects_[i].body;
-    if (transitions_[i] == GraspStateMachine::kGrasp)
+    Tally& tally = tallies_[i];
+    if (transitions_[i] == GraspStateMachine::kGrasp) {
       ctx.event("grasp", {{"object", object}, {"epsilon", n.epsilon()}});
-    if (transitions_[i] == GraspStateMachine::kRelease)
+      ++tally.grasps;
+      tally.best_epsilon = std::max(tally.best_epsilon, n.epsilon());
+    }
+    if (transitions_[i] == GraspStateMachine::kRelease) {
       ctx.event("release",
                 {{"object", object}, {"epsilon", n.epsilon()}, {"opened", n.opened() ? 1.0 : 0.0}});
+      ++tally.releases;
+    }
   }
   machines_ = next_;
   separating_ = separating_next_;
@@ -214,6 +222,9 @@ void Classifier::save(ByteWriter& w) const {
   for (size_t i = 0; i < machines_.size(); ++i) {
     machines_[i].save(w);
     w.u8(separating_[i]);
+    w.i64(tallies_[i].grasps);
+    w.i64(tallies_[i].releases);
+    w.f64(tallies_[i].best_epsilon);
   }
 }
 
@@ -221,7 +232,26 @@ void Classifier::load(ByteReader& r) {
   for (size_t i = 0; i < machines_.size(); ++i) {
     machines_[i].load(r);
     separating_[i] = static_cast<char>(r.u8());
+    tallies_[i].grasps = r.i64();
+    tallies_[i].releases = r.i64();
+    tallies_[i].best_epsilon = r.f64();
   }
+}
+
+std::vector<std::string> Classifier::report() const {
+  std::vector<std::string> lines;
+  for (size_t i = 0; i < objects_.size(); ++i) {
+    const Tally& t = tallies_[i];
+    if (t.grasps == 0) continue;
+    char text[160];
+    std::snprintf(text, sizeof text, "%s grasped %lld time%s (best epsilon %.4f), released %lld",
+                  scene_.bodies[static_cast<size_t>(objects_[i].body)].name.c_str(),
+                  static_cast<long long>(t.grasps), t.grasps == 1 ? "" : "s", t.best_epsilon,
+                  static_cast<long long>(t.releases));
+    lines.push_back(text);
+  }
+  if (lines.empty()) lines.push_back("no grasp");
+  return lines;
 }
 
 }  // namespace tactus::grasp

@@ -75,8 +75,15 @@ class Classifier final : public Component {
   void update(Context& ctx) override;
   void save(ByteWriter& w) const override;
   void load(ByteReader& r) override;
+  // Per object that was ever grasped: how often it was grasped and released, and the best
+  // epsilon at a grasp.
+  std::vector<std::string> report() const override;
 
  private:
+  struct Tally {
+    int64_t grasps = 0, releases = 0;
+    double best_epsilon = 0;
+  };
   struct Object {
     int body = 0;         // scene index
     double radius_m = 0;  // r
@@ -95,6 +102,7 @@ class Classifier final : public Component {
   std::vector<GraspStateMachine> machines_, next_;          // committed, and evaluate()'s
   std::vector<GraspStateMachine::Transition> transitions_;  // evaluate()'s, for the events
   std::vector<char> separating_, separating_next_;          // released, the hand still touching it
+  std::vector<Tally> tallies_;                              // per object, for report()
 };
 
 }  // namespace tactus::grasp

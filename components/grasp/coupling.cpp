@@ -118,6 +118,7 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
       cfg.path("scene", "", "the physics scene file, the one physics.ode reads");
   const std::string object =
       cfg.text("object", "", "the held body: a dynamic body of the scene (required)");
+  object_name_ = object;
   step_ = cfg.duration("step", Duration::millis(5), "physics.ode's step; the instance's period");
   const std::string integration = cfg.text(
       "integration", "explicit", "explicit (equation 7) or implicit (backward Euler, any gains)");
@@ -192,6 +193,7 @@ void Coupling::update(Context& ctx) {
                    format_duration(ctx.now() - last_) + " apart but the step is " +
                    format_duration(step_) + "; leave `rate:` out (it follows `step`, which " +
                    "must be physics.ode's)");
+  if (held_ && !held_next_) releases_.push_back({ctx.now(), norm(target_.value().v_m_s)});
   held_ = held_next_;
   X_PO_ = X_PO_next_;
   stepped_ = true;
@@ -203,6 +205,11 @@ void Coupling::save(ByteWriter& w) const {
   encode(w, X_PO_);
   w.u8(stepped_);
   w.i64(last_.ns);
+  w.u64(releases_.size());
+  for (const Release& r : releases_) {
+    w.i64(r.t.ns);
+    w.f64(r.speed_m_s);
+  }
 }
 
 void Coupling::load(ByteReader& r) {
@@ -210,6 +217,22 @@ void Coupling::load(ByteReader& r) {
   decode(r, X_PO_);
   stepped_ = r.u8();
   last_ = Time{r.i64()};
+  releases_.resize(r.u64());
+  for (Release& x : releases_) {
+    x.t = Time{r.i64()};
+    x.speed_m_s = r.f64();
+  }
+}
+
+std::vector<std::string> Coupling::report() const {
+  std::vector<std::string> lines;
+  for (const Release& x : releases_) {
+    char text[120];
+    std::snprintf(text, sizeof text, "released %s at %s, leaving at %.3f m/s", object_name_.c_str(),
+                  format_time(x.t).c_str(), x.speed_m_s);
+    lines.push_back(text);
+  }
+  return lines;
 }
 
 }  // namespace tactus::grasp

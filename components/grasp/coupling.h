@@ -85,6 +85,8 @@ class Coupling final : public Component {
   void update(Context& ctx) override;
   void save(ByteWriter& w) const override;
   void load(ByteReader& r) override;
+  // Each release: when, and the speed the release gave the object (the hand's at its COM).
+  std::vector<std::string> report() const override;
 
  private:
   Duration step_;
@@ -106,6 +108,12 @@ class Coupling final : public Component {
   devices::Pose X_PO_, X_PO_next_;
   bool stepped_ = false;
   Time last_{};
+  struct Release {
+    Time t;
+    double speed_m_s;
+  };
+  std::vector<Release> releases_;  // for report()
+  std::string object_name_;
 };
 
 }  // namespace tactus::grasp

@@ -1,6 +1,7 @@
 #include "haptics/penetration.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "kernel/value.h"
@@ -99,6 +100,47 @@ void Penetration::evaluate(Context&) {
   }
   depth_m_.set(d);
   active_.set(active);
+}
+
+void Penetration::update(Context&) {
+  ++activations_;
+  const devices::Amplitudes& a = amplitude_.value();
+  for (int r = 0; r < kRegions; ++r) {
+    vibrating_[r] += a[r] > 0;
+    peak_[r] = std::max(peak_[r], a[r]);
+  }
+}
+
+void Penetration::save(ByteWriter& w) const {
+  w.i64(activations_);
+  for (int r = 0; r < kRegions; ++r) {
+    w.i64(vibrating_[r]);
+    w.f64(peak_[r]);
+  }
+}
+
+void Penetration::load(ByteReader& r) {
+  activations_ = r.i64();
+  for (int k = 0; k < kRegions; ++k) {
+    vibrating_[k] = r.i64();
+    peak_[k] = r.f64();
+  }
+}
+
+std::vector<std::string> Penetration::report() const {
+  std::string line;
+  for (int r = 0; r < kRegions; ++r) {
+    if (vibrating_[r] == 0) continue;
+    char part[64];
+    const std::string_view name = devices::kActuatorNames[r];
+    std::snprintf(part, sizeof part, "%s%.*s %.0f %% %.2f", line.empty() ? "" : ", ",
+                  static_cast<int>(name.size()), name.data(),
+                  100.0 * static_cast<double>(vibrating_[r]) / static_cast<double>(activations_),
+                  peak_[r]);
+    line += part;
+  }
+  return {line.empty() ? "no actuator vibrated"
+                       : "vibration (share of the activations, peak amplitude): " + line};
 }
 
 }  // namespace tactus::haptics

@@ -40,8 +40,14 @@
 //                       reaches 1; the gain is then 1 / (saturation_depth_m − dead_zone_m).
 //                       Giving both gain_per_m and saturation_depth_m is an error.
 // Checked: gain_per_m ≥ 0, dead_zone_m ≥ 0, saturation_depth_m ≥ 0 and, if positive, greater
-// than dead_zone_m. State: none (nothing to save); the outputs are a pure function of the input.
+// than dead_zone_m. The outputs are a pure function of the input; the state is only a tally
+// for report() (per actuator, the activations it vibrated in and its peak amplitude), saved in
+// checkpoints.
 #pragma once
+
+#include <array>
+#include <string>
+#include <vector>
 
 #include "devices/types.h"
 #include "kernel/component.h"
@@ -66,6 +72,11 @@ class Penetration final : public Component {
  public:
   explicit Penetration(Config& cfg);
   void evaluate(Context& ctx) override;
+  void update(Context& ctx) override;
+  void save(ByteWriter& w) const override;
+  void load(ByteReader& r) override;
+  // Which actuators vibrated, for what share of the activations, and their peak amplitude.
+  std::vector<std::string> report() const override;
   const PenetrationLaw& law() const { return law_; }
 
  private:
@@ -74,6 +85,9 @@ class Penetration final : public Component {
   Output<devices::Amplitudes> amplitude_;
   Output<devices::Amplitudes> depth_m_;
   Output<int32_t> active_;
+  int64_t activations_ = 0;
+  std::array<int64_t, devices::kActuators> vibrating_{};
+  devices::Amplitudes peak_{};
 };
 
 }  // namespace tactus::haptics

@@ -83,6 +83,9 @@ class Component {
   // Full state beyond ports and random streams (the kernel saves those itself).
   virtual void save(ByteWriter&) const {}
   virtual void load(ByteReader&) {}
+  // A few lines for the person who ran the schedule: what happened, in words and numbers
+  // (`tactus run` prints them after the run). Reads state only; nothing in the run depends on it.
+  virtual std::vector<std::string> report() const { return {}; }
 
  protected:
   Rng& make_rng(std::string_view stream);

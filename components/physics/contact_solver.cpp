@@ -93,6 +93,7 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   }
   tunnelling_.assign(world_->body_count(), 0);
   energy_J_ = world_->kinetic_energy_J();
+  for (size_t i = 0; i < world_->body_count(); ++i) start_.push_back(world_->state(i));
   set_default_rate(Rate(1'000'000'000, step_.ns));
   set_no_feedthrough();
 }
@@ -208,6 +209,26 @@ void ContactSolver::load(ByteReader& r) {
   stepped_ = r.u8();
   last_ = Time{r.i64()};
   energy_J_ = world_->kinetic_energy_J();
+}
+
+std::vector<std::string> ContactSolver::report() const {
+  int dynamic = 0, moved = 0, turned = 0;
+  for (size_t i = 0; i < states_.size(); ++i) {
+    if (!states_[i] || !wrenches_[i]) continue;
+    const BodyState now = world_->state(i);
+    const BodyState& was = start_[i];
+    ++dynamic;
+    Vec3 d;
+    for (size_t a = 0; a < 3; ++a) d[a] = now.p_m[a] - was.p_m[a];
+    moved += norm(d) > 0.02;
+    double dot = 0;
+    for (size_t a = 0; a < 4; ++a) dot += now.q[a] * was.q[a];
+    turned += 2 * std::acos(std::min(1.0, std::abs(dot))) > std::atan(1.0);  // 45 deg = pi/4
+  }
+  if (dynamic == 0) return {};
+  return {std::to_string(dynamic) + " dynamic bodies: " + std::to_string(moved) +
+          " moved more than 2 cm from where they started, " + std::to_string(turned) +
+          " turned more than 45 deg"};
 }
 
 }  // namespace tactus::physics

@@ -53,6 +53,9 @@ class ContactSolver final : public Component {
   void update(Context& ctx) override;
   void save(ByteWriter& w) const override;
   void load(ByteReader& r) override;
+  // How many dynamic bodies moved more than 2 cm from where the scene put them, and how many
+  // turned more than 45 degrees (toppled, for boxes standing on a face).
+  std::vector<std::string> report() const override;
 
  private:
   void check(Context& ctx, double energy_before_J);
@@ -74,7 +77,8 @@ class ContactSolver final : public Component {
   std::vector<int> hand_of_;                                // per ODE body: its hand or -1
   std::vector<char> tunnelling_;
   bool stepped_ = false;
-  double energy_J_ = 0;  // kinetic energy of the current state (derived, not saved)
+  double energy_J_ = 0;           // kinetic energy of the current state (derived, not saved)
+  std::vector<BodyState> start_;  // per ODE body: where the scene puts it (for report())
   Time last_{};
 };
 

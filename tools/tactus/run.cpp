@@ -93,6 +93,9 @@ int report_run(const System& sys, const Executor& ex, const RunEnd& end,
     if (end.overruns > 0)
       std::printf("  real time: %lld overruns, worst %.3f ms late\n",
                   static_cast<long long>(end.overruns), end.max_lateness_s * 1e3);
+    for (const auto& in : sys.instances)
+      for (const std::string& line : in.component->report())
+        std::printf("  %s: %s\n", in.name.c_str(), line.c_str());
     if (!end.complete && !sys.schedule.expects.empty())
       std::printf("  expectations not checked: the run stopped before %s\n",
                   format_duration(sys.schedule.duration).c_str());
