@@ -107,7 +107,13 @@ class Standalone {
     return {out("amplitude"), out("depth_m"),
             *static_cast<const int32_t*>(c_->find_output("active")->next())};
   }
-  const Penetration& component() const { return *c_; }
+  // One activation: evaluate, then update (which keeps the report's tally).
+  void step(const ContactList& list) {
+    map(list);
+    Context ctx;
+    c_->update(ctx);
+  }
+  Penetration& component() { return *c_; }
 
  private:
   Amplitudes out(const char* port) const {
@@ -240,10 +246,27 @@ TEST(PenetrationMap, TheOutputIsAPureFunctionOfTheContacts) {
   const Mapped again = s.map(a);
   EXPECT_EQ(first.amplitude, again.amplitude);
   EXPECT_EQ(first.depth_m, again.depth_m);
+}
+
+// The only state is report()'s tally: per actuator, the activations it vibrated in and its peak.
+TEST(PenetrationMap, ReportsWhichActuatorsVibratedHowOftenAndHowStrongly) {
+  Standalone s;  // 200 per metre
+  EXPECT_EQ(s.component().report(), std::vector<std::string>{"no actuator vibrated"});
+  for (const ContactList& list : {ContactList{{touch(0, 0.002), touch(4, 0.004)}},
+                                  ContactList{{touch(0, 0.001)}}, ContactList{}, ContactList{}})
+    s.step(list);
+  // The thumb in 2 of 4 activations, peak 200 × 0.002 = 0.40; the little finger in 1, 0.80.
+  const std::vector<std::string> expected{
+      "vibration (share of the activations, peak amplitude): thumb 50 % 0.40, little 25 % 0.80"};
+  EXPECT_EQ(s.component().report(), expected);
   Bytes state;
   ByteWriter w(state);
   s.component().save(w);
-  EXPECT_EQ(state.size(), 0u);  // no state to checkpoint
+  EXPECT_EQ(state.size(), 8u + 6u * 16u);  // activations; per actuator a count and a peak
+  Standalone resumed;
+  ByteReader r(state.data(), state.size());
+  resumed.component().load(r);
+  EXPECT_EQ(resumed.component().report(), expected);
 }
 
 TEST(PenetrationMap, TheDeadZoneShiftsAndTheAmplitudeSaturatesAtOne) {
