@@ -6,7 +6,8 @@ add_executable(tactus_bench
   time_digest_bench.cpp
   physics_bench.cpp
   devices_bench.cpp
-  grasp_bench.cpp)
+  grasp_bench.cpp
+  paper_bench.cpp)
 target_link_libraries(tactus_bench PRIVATE
   tactus_components benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(tactus_bench PRIVATE TACTUS_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
