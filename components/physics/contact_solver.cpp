@@ -226,9 +226,9 @@ std::vector<std::string> ContactSolver::report() const {
     turned += 2 * std::acos(std::min(1.0, std::abs(dot))) > std::atan(1.0);  // 45 deg = pi/4
   }
   if (dynamic == 0) return {};
-  return {std::to_string(dynamic) + " dynamic bodies: " + std::to_string(moved) +
-          " moved more than 2 cm from where they started, " + std::to_string(turned) +
-          " turned more than 45 deg"};
+  return {std::to_string(dynamic) + (dynamic == 1 ? " dynamic body: " : " dynamic bodies: ") +
+          std::to_string(moved) + " moved more than 2 cm from where they started, " +
+          std::to_string(turned) + " turned more than 45 deg"};
 }
 
 }  // namespace tactus::physics
