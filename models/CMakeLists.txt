@@ -19,5 +19,5 @@ target_include_directories(tactus_device_models PUBLIC ${PROJECT_SOURCE_DIR}/mod
 # member in the executable, our calls bind to CVODE 6; `--exclude-libs` keeps those copies out
 # of the dynamic symbol table, so Simbody keeps its own.
 target_link_libraries(tactus_device_models PUBLIC tactus_devices tactus_kernel
-                      PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>")
+                      PRIVATE Eigen3::Eigen "$<LINK_LIBRARY:WHOLE_ARCHIVE,SUNDIALS::cvode_static>")
 target_link_options(tactus_device_models INTERFACE "LINKER:--exclude-libs,ALL")

@@ -7,6 +7,8 @@
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <Eigen/Core>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "kernel/value.h"
 
@@ -72,7 +74,9 @@ void check(int flag, const char* call) {
 
 }  // namespace
 
-ErmBank::ErmBank(const ErmParams& p, const SolverOptions& opt) : cv_(std::make_unique<ErmCvode>()) {
+ErmBank::ErmBank(const ErmParams& p, const SolverOptions& opt) : p_(p) {
+  if (opt.method == SolverOptions::Method::kExact) return;
+  cv_ = std::make_unique<ErmCvode>();
   ErmCvode& c = *cv_;
   c.p = p;
   check(SUNContext_Create(nullptr, &c.ctx), "SUNContext_Create");
@@ -86,7 +90,7 @@ ErmBank::ErmBank(const ErmParams& p, const SolverOptions& opt) : cv_(std::make_u
   N_VConst(0.0, c.y);
   c.A = SUNDenseMatrix(n, n, c.ctx);
   c.ls = SUNLinSol_Dense(c.y, c.A, c.ctx);
-  c.mem = CVodeCreate(opt.bdf ? CV_BDF : CV_ADAMS, c.ctx);
+  c.mem = CVodeCreate(opt.method == SolverOptions::Method::kBdf ? CV_BDF : CV_ADAMS, c.ctx);
   if (!c.y || !c.abstol || !c.A || !c.ls || !c.mem)
     throw RunError("haptic.sim: cannot allocate the CVODE solver");
   check(CVodeSetErrHandlerFn(c.mem, keep_error, &c), "CVodeSetErrHandlerFn");
@@ -101,6 +105,26 @@ ErmBank::ErmBank(const ErmParams& p, const SolverOptions& opt) : cv_(std::make_u
 ErmBank::~ErmBank() = default;
 
 void ErmBank::advance(MotorState& x, const std::array<double, kActuators>& volts, double dt_s) {
+  if (!cv_) {
+    const double R = p_.R_ohm, L = p_.L_H, k = p_.k_V_s_per_rad, b = p_.b_N_m_s_per_rad,
+                 J = p_.J_kg_m2;
+    if (dt_s != phi_dt_s_) {
+      Eigen::Matrix2d A;
+      A << -R / L, -k / L, k / J, -b / J;
+      const Eigen::Matrix2d phi = (A * dt_s).exp();
+      phi_ = {phi(0, 0), phi(0, 1), phi(1, 0), phi(1, 1)};
+      phi_dt_s_ = dt_s;
+    }
+    const double g = R * b + k * k;
+    for (int m = 0; m < kActuators; ++m) {
+      // The steady state for this voltage: i* = V b / (R b + k²), ω* = k V / (R b + k²).
+      const double V = volts[m], i_ss = V * b / g, w_ss = k * V / g;
+      const double di = x[2 * m] - i_ss, dw = x[2 * m + 1] - w_ss;
+      x[2 * m] = i_ss + phi_[0] * di + phi_[1] * dw;
+      x[2 * m + 1] = w_ss + phi_[2] * di + phi_[3] * dw;
+    }
+    return;
+  }
   ErmCvode& c = *cv_;
   c.volts = volts;
   std::copy(x.begin(), x.end(), N_VGetArrayPointer(c.y));
@@ -147,11 +171,14 @@ ErmParams params_of(Config& cfg) {
 
 SolverOptions options_of(Config& cfg) {
   SolverOptions o;
-  const std::string method = cfg.text("method", "bdf", "CVODE method: bdf (stiff) or adams");
-  if (method != "bdf" && method != "adams")
-    cfg.fail("method", "expected bdf or adams, got '" + method + "'");
-  o.bdf = method == "bdf";
-  o.rtol = cfg.number("rtol", o.rtol, "1", "CVODE relative tolerance");
+  const std::string method =
+      cfg.text("method", "exact", "exact (the linear model's exact step), or CVODE's bdf or adams");
+  if (method != "exact" && method != "bdf" && method != "adams")
+    cfg.fail("method", "expected exact, bdf or adams, got '" + method + "'");
+  o.method = method == "exact" ? SolverOptions::Method::kExact
+             : method == "bdf" ? SolverOptions::Method::kBdf
+                               : SolverOptions::Method::kAdams;
+  o.rtol = cfg.number("rtol", o.rtol, "1", "CVODE relative tolerance (bdf, adams)");
   o.atol_A = cfg.number("atol_A", o.atol_A, "A", "CVODE absolute tolerance of the currents");
   o.atol_rad_s = cfg.number("atol_rad_s", o.atol_rad_s, "rad/s", "CVODE absolute tolerance of ω");
   const std::pair<const char*, double> tolerances[] = {

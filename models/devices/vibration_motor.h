@@ -12,11 +12,18 @@
 // mechanical time constant J R / (R b + k²) = 39 ms, the no-load current 30 mA and the stall
 // current 300 mA.
 //
-// haptic.sim — at each activation t_k the six motors (one CVODE instance, 12 states) are
-// integrated over (t_{k−1}, t_k] with the voltages acknowledged at t_{k−1} (zero-order hold),
-// stopping exactly at t_k (CVodeSetStopTime). CVODE is re-initialised at every activation from
-// the saved state, so each interval is a pure function of (state, voltages, Δt): a checkpoint
-// (state: i and ω per motor, the held command, t_{k−1}) resumes bit-identically.
+// haptic.sim — at each activation t_k the six motors are advanced over (t_{k−1}, t_k] with the
+// voltages acknowledged at t_{k−1} (zero-order hold), so each interval is a pure function of
+// (state, voltages, Δt) and a checkpoint (state: i and ω per motor, the held command, t_{k−1})
+// resumes bit-identically. `method` chooses how:
+//   exact (default)  the model is linear with constant input over the interval, so each motor's
+//                    step is exact: x(t_k) = x* + e^{A Δt} (x(t_{k−1}) − x*), x* the steady
+//                    state for the voltage, e^{A Δt} (2 × 2, the same for all six motors)
+//                    computed once per distinct Δt (Eigen's matrix exponential).
+//   bdf, adams       SUNDIALS CVODE (one instance, 12 states), re-initialised at every
+//                    activation from the saved state and stopped exactly at t_k
+//                    (CVodeSetStopTime) — the general integrator, for models that are not
+//                    linear; about ten times slower here (docs/performance.md).
 //   in  amplitude     Amplitudes (f64[6])  1      -  commanded, 0..1 (kActuatorNames order)
 //   out acknowledged  Amplitudes (f64[6])  1      -  the quantised command, applied from now on
 //   out vibration     Amplitudes (f64[6])  1      -  (ω/ω_rated)², normalised centripetal force
@@ -49,7 +56,7 @@ struct ErmParams {
 };
 
 struct SolverOptions {
-  bool bdf = true;  // false: Adams–Moulton
+  enum class Method { kExact, kBdf, kAdams } method = Method::kExact;
   double rtol = 1e-8;
   double atol_A = 1e-9;
   double atol_rad_s = 1e-6;
@@ -60,19 +67,22 @@ using MotorState = std::array<double, 2 * kActuators>;
 
 struct ErmCvode;  // the CVODE memory of an ErmBank (vibration_motor.cpp)
 
-// Six ERM motors integrated by one CVODE instance.
+// Six ERM motors, stepped exactly or integrated by one CVODE instance (SolverOptions::method).
 class ErmBank {
  public:
   ErmBank(const ErmParams& p, const SolverOptions& opt);
   ~ErmBank();
   ErmBank(const ErmBank&) = delete;
   ErmBank& operator=(const ErmBank&) = delete;
-  // Advances x by dt_s > 0 with constant voltages, restarting CVODE from x and stopping
-  // exactly at dt_s. Throws RunError if CVODE fails.
+  // Advances x by dt_s > 0 with constant voltages: exactly, or restarting CVODE from x and
+  // stopping exactly at dt_s. Throws RunError if CVODE fails.
   void advance(MotorState& x, const std::array<double, kActuators>& volts, double dt_s);
 
  private:
-  std::unique_ptr<ErmCvode> cv_;
+  ErmParams p_;
+  std::unique_ptr<ErmCvode> cv_;  // null for the exact step
+  double phi_dt_s_ = -1;          // the interval e^{A Δt} was computed for
+  std::array<double, 4> phi_{};   // e^{A Δt}, row-major
 };
 
 // The CyberTouch's byte quantisation of a commanded amplitude: round(255 · clamp(a, 0, 1))/255.

@@ -68,13 +68,15 @@ TEST(ErmMotor, QuantisesLikeTheAmplitudeByte) {
 }
 
 TEST(HapticSim, StepResponseMatchesTheClosedForm) {
-  // Tolerance: 2e-6 of the rated speed (2.2e-3 rad/s). CVODE's local tolerances are rtol 1e-8,
-  // atol 1e-6 rad/s per 1 ms interval; over 1000 restarts the worst error seen is 6.5e-4 rad/s
-  // (BDF) and 1.3e-4 rad/s (Adams).
+  // Tolerance: 2e-6 of the rated speed (2.2e-3 rad/s) for CVODE, whose local tolerances are
+  // rtol 1e-8, atol 1e-6 rad/s per 1 ms interval (over 1000 restarts the worst error seen is
+  // 6.5e-4 rad/s with BDF and 1.3e-4 rad/s with Adams); 1e-12 of it for the exact step, which
+  // differs from the closed form only by rounding, accumulated over the 1000 steps.
   const ErmParams p;
   const double w_rated = p.omega_rated_rad_s();
   const double a[6] = {1, 128 / 255.0, 64 / 255.0, 0, 204 / 255.0, 1};
-  for (const char* method : {"bdf", "adams"}) {
+  for (const char* method : {"exact", "bdf", "adams"}) {
+    const double tolerance = std::string(method) == "exact" ? 1e-12 : 2e-6;
     System sys = test::make_system(haptic("1 kHz", std::string("method: ") + method, ""));
     Executor ex(sys, {"", "test", nullptr});
     ex.initialize();
@@ -86,7 +88,7 @@ TEST(HapticSim, StepResponseMatchesTheClosedForm) {
       const auto& ack = committed<Amplitudes>(sys, "acknowledged");
       for (int m = 0; m < 6; ++m) {
         const double want = step_speed(p, a[m] * p.V_rated_V, t.to_seconds());
-        ASSERT_NEAR(w[m], want, 2e-6 * w_rated)
+        ASSERT_NEAR(w[m], want, tolerance * w_rated)
             << method << " t = " << format_time(t) << " m " << m;
         ASSERT_EQ(vib[m], (w[m] / w_rated) * (w[m] / w_rated));
         ASSERT_EQ(ack[m], a[m]);
@@ -132,15 +134,30 @@ TEST(HapticSim, StopsExactlyAtEachActivation) {
                   committed<Speeds>(slow, "speed_rad_s")[m], 2e-6 * p.omega_rated_rad_s())
           << format_time(t);
   }
-  // And the bank alone: one 12 ms interval against twelve 1 ms ones.
-  ErmBank one(p, {}), many(p, {});
-  MotorState a{}, b{};
-  std::array<double, kActuators> volts{3, 1.5, 0, 0.3, 2, 3};
-  one.advance(a, volts, 0.012);
-  for (int i = 0; i < 12; ++i) many.advance(b, volts, 0.001);
+  // And the bank alone: one 12 ms interval against twelve 1 ms ones, and the exact step
+  // against CVODE (BDF) from a state that is not at rest, within CVODE's tolerance.
   const double stall_A = p.V_rated_V / p.R_ohm;
+  const std::array<double, kActuators> volts{3, 1.5, 0, 0.3, 2, 3};
+  for (const auto method : {SolverOptions::Method::kExact, SolverOptions::Method::kBdf}) {
+    SolverOptions o;
+    o.method = method;
+    ErmBank one(p, o), many(p, o);
+    MotorState a{}, b{};
+    one.advance(a, volts, 0.012);
+    for (int i = 0; i < 12; ++i) many.advance(b, volts, 0.001);
+    for (int s = 0; s < 12; ++s)
+      EXPECT_NEAR(a[s], b[s], s % 2 ? 2e-6 * p.omega_rated_rad_s() : 1e-6 * stall_A) << s;
+  }
+  SolverOptions bdf;
+  bdf.method = SolverOptions::Method::kBdf;
+  ErmBank exact(p, {}), cvode(p, bdf);
+  MotorState x{0.01, 300, 0.2, 900, 0, 50, 0.05, 0, 0.1, 1000, 0.3, 1079}, y = x;
+  for (int i = 0; i < 50; ++i) {
+    exact.advance(x, volts, 0.002);
+    cvode.advance(y, volts, 0.002);
+  }
   for (int s = 0; s < 12; ++s)
-    EXPECT_NEAR(a[s], b[s], s % 2 ? 2e-6 * p.omega_rated_rad_s() : 1e-6 * stall_A) << s;
+    EXPECT_NEAR(x[s], y[s], s % 2 ? 2e-6 * p.omega_rated_rad_s() : 1e-6 * stall_A) << s;
 }
 
 TEST(HapticSim, IsDeterministicAndResumesFromACheckpoint) {
@@ -159,7 +176,8 @@ TEST(HapticSim, IsDeterministicAndResumesFromACheckpoint) {
 
 TEST(HapticSim, RejectsBadParameters) {
   EXPECT_EQ(test::spec_error(haptic("1 kHz", "method: euler", "")),
-            "test.yaml:3:63: instance 'h', parameter 'method': expected bdf or adams, got 'euler'");
+            "test.yaml:3:63: instance 'h', parameter 'method': expected exact, bdf or adams, got "
+            "'euler'");
   EXPECT_EQ(test::spec_error(haptic("1 kHz", "J_kg_m2: 0", "")),
             "test.yaml:3:64: instance 'h', parameter 'J_kg_m2': must be positive, got 0");
 }
