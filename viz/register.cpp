@@ -5,7 +5,9 @@
 namespace tactus::viz {
 
 void register_viz(Registry& reg, physics::SceneLoaders loaders) {
-  reg.add_impl({"viz.frames", "headless OSMesa frames of the physics scene as PNG files (observer)",
+  reg.add_impl({"viz.frames",
+                "the physics scene drawn as PNG frames or a video, headless (observer; tactus view "
+                "shows it)",
                 [loaders](Config& cfg) -> std::unique_ptr<Component> {
                   return std::make_unique<Frames>(cfg, loaders);
                 },

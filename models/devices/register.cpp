@@ -14,7 +14,9 @@ void register_device_models(Registry& reg) {
                     "glove");
   reg.add<TrackerSim>("tracker.sim", "simulated FASTRAK: round-robin stations, noise, range",
                       "tracker");
-  reg.add<HapticSim>("haptic.sim", "six ERM vibration motors integrated with CVODE", "haptic");
+  reg.add<HapticSim>("haptic.sim",
+                     "six ERM vibration motors (exact steps of the linear model, or CVODE)",
+                     "haptic");
 }
 
 }  // namespace tactus::devices
