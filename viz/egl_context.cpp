@@ -14,7 +14,7 @@ namespace tactus::viz {
 
 // clang-format off
 #define TACTUS_EGL_FUNCTIONS(X)                                                                 \
-  X(GetError) X(QueryString) X(Initialize) X(Terminate) X(BindAPI) X(ChooseConfig)             \
+  X(GetError) X(QueryString) X(Initialize) X(BindAPI) X(ChooseConfig)                          \
   X(CreateContext) X(DestroyContext) X(MakeCurrent) X(GetProcAddress)
 // Framebuffer objects (OpenGL 3.0), resolved once the context is current.
 #define TACTUS_FBO_FUNCTIONS(X)                                                                 \
@@ -38,10 +38,11 @@ struct EglContext::Api {
 
 namespace {
 
-// eglInitialize does not count: the display is terminated when the last context that
-// initialised it goes.
+// The surfaceless display is initialised once and never terminated, like OSMesa's library:
+// every context of the process shares it (eglInitialize does not count, so terminating it for
+// one context would pull it from under the others), and Mesa's EGL driver then stays loaded,
+// its process-lifetime allocations attributable (tests/lsan.supp).
 std::mutex g_display_mutex;
-int g_display_users = 0;
 
 template <class F>
 F symbol(void* library, const std::string& library_name, const char* name) {
@@ -102,7 +103,6 @@ EglContext::EglContext(int width_px, int height_px, const std::string& library)
       const std::lock_guard lock(g_display_mutex);
       if (!a.Initialize(display, nullptr, nullptr))
         throw fail("cannot initialise the surfaceless display");
-      ++g_display_users;
       display_ = display;
     }
     if (!has_extension(a.QueryString(display, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context"))
@@ -180,10 +180,6 @@ void EglContext::release() noexcept {
   }
   context_ = nullptr;
   framebuffer_ = colour_ = depth_ = 0;
-  if (display_ != nullptr) {
-    const std::lock_guard lock(g_display_mutex);
-    if (--g_display_users == 0) a.Terminate(display_);
-  }
   display_ = nullptr;
 }
 

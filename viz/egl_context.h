@@ -12,7 +12,7 @@
 // libEGL.so.1 (glvnd) is opened with dlopen and every GL entry point comes from
 // eglGetProcAddress, so a build without EGL installed still starts, and rendering fails with a
 // message that says what is missing and what to install. All contexts of a process share one
-// EGL display, which is terminated when the last context is destroyed.
+// EGL display, initialised once and kept for the process (never terminated).
 #pragma once
 
 #include <cstdint>
@@ -50,8 +50,8 @@ class EglContext final : public RenderContext {
   int width_px_, height_px_;
   void* library_ = nullptr;
   std::unique_ptr<Api> api_;
-  void* display_ = nullptr;  // EGLDisplay, set once initialised (it counts in the shared use)
-  void* context_ = nullptr;  // EGLContext
+  void* display_ = nullptr;                            // EGLDisplay, set once initialised
+  void* context_ = nullptr;                            // EGLContext
   unsigned framebuffer_ = 0, colour_ = 0, depth_ = 0;  // GL object names, 0 = none
   std::vector<uint8_t> pixels_;
   GlApi gl_;

@@ -21,6 +21,12 @@ fi
 # shellcheck source=tests/cli/lib.sh
 source "$src/tests/cli/lib.sh"
 
+# Under `./tactus test --sanitize`: Mesa's GLX driver is unloaded when the window closes
+# (glfwTerminate), and its process-lifetime allocations are then reported from an unknown
+# module that no suppression can name. Leak checking is off for these runs; ASan's and UBSan's
+# other checks stay on.
+[ -n "${ASAN_OPTIONS:-}" ] && export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"
+
 # wait_until SECONDS COMMAND...: polls every 0.1 s; false if COMMAND never succeeded.
 wait_until() {
   local tries=$(($1 * 10)); shift
