@@ -159,8 +159,11 @@ DrawMesh tessellate(const physics::Shape& shape, const Vec3& shift_m) {
                  {r, half, 1, 0},   {r, half, 0, 1},   {0, half, 0, 1}};
       add_lathe(m, profile);
       break;
-    case Shape::kMesh:
-      for (const auto& t : shape.mesh.triangles) {
+    case Shape::kMesh: {
+      const auto& rgb = shape.mesh.triangle_rgb;
+      const bool coloured = rgb.size() == shape.mesh.triangles.size();
+      for (size_t ti = 0; ti < shape.mesh.triangles.size(); ++ti) {
+        const auto& t = shape.mesh.triangles[ti];
         std::array<Vec3, 3> p;
         for (int k = 0; k < 3; ++k)
           for (int a = 0; a < 3; ++a)
@@ -169,8 +172,11 @@ DrawMesh tessellate(const physics::Shape& shape, const Vec3& shift_m) {
                 shift_m[static_cast<size_t>(a)];
         const Vec3 n = face_normal(p[0], p[1], p[2]);
         for (const auto& v : p) add_vertex(m, v, n);
+        if (coloured)
+          for (int k = 0; k < 3; ++k) m.rgb.insert(m.rgb.end(), rgb[ti].begin(), rgb[ti].end());
       }
       break;
+    }
     case Shape::kPlane:
       break;
   }
@@ -203,6 +209,7 @@ SceneDrawer::SceneDrawer(const physics::Scene& scene, SceneStyle style)
     item.normal = b.shape.normal;
     item.offset_m = b.shape.offset_m;
     const auto given = style_.colours.find(b.name);
+    if (given != style_.colours.end()) item.mesh.rgb.clear();  // the schedule's colour wins
     item.colour = given != style_.colours.end() ? given->second
                   : item.plane                  ? style_.ground
                   : in_hand[i]                  ? style_.hand
@@ -212,11 +219,17 @@ SceneDrawer::SceneDrawer(const physics::Scene& scene, SceneStyle style)
   }
 }
 
-void draw_mesh(const GlApi& gl, const DrawMesh& mesh) {
+void draw_mesh(const GlApi& gl, const DrawMesh& mesh, bool flat) {
   if (mesh.vertices() == 0) return;
+  const bool coloured = !flat && !mesh.rgb.empty();
   gl.VertexPointer(3, GL_FLOAT, 0, mesh.xyz_m.data());
   gl.NormalPointer(GL_FLOAT, 0, mesh.normals.data());
+  if (coloured) {
+    gl.EnableClientState(GL_COLOR_ARRAY);
+    gl.ColorPointer(3, GL_FLOAT, 0, mesh.rgb.data());
+  }
   gl.DrawArrays(GL_TRIANGLES, 0, mesh.vertices());
+  if (coloured) gl.DisableClientState(GL_COLOR_ARRAY);
 }
 
 void SceneDrawer::draw_plane(const GlApi& gl, const Item& item, const Camera& camera) const {
@@ -292,7 +305,7 @@ void SceneDrawer::draw(const GlApi& gl, const Camera& camera, int width_px, int 
     }
     gl.PushMatrix();
     gl.MultMatrixd(frame_matrix(states[i]).data());
-    draw_mesh(gl, item.mesh);
+    draw_mesh(gl, item.mesh, mark == kHighlighted);  // a held body in its tint
     gl.PopMatrix();
   }
   gl.DisableClientState(GL_NORMAL_ARRAY);

@@ -39,14 +39,16 @@ Colour highlight(const Colour& c);
 // Per scene body: true if it is one of a hand's proxies.
 std::vector<bool> hand_bodies(const physics::Scene& scene);
 
-// Triangles: three vertices each, positions and unit normals (x, y, z per vertex).
+// Triangles: three vertices each, positions and unit normals (x, y, z per vertex), and
+// optionally a colour per vertex (r, g, b in 0..1; empty: the body's colour).
 struct DrawMesh {
-  std::vector<float> xyz_m, normals;
+  std::vector<float> xyz_m, normals, rgb;
   int vertices() const { return static_cast<int>(xyz_m.size() / 3); }
 };
 
 // The triangles of a shape in its body frame; a mesh's vertices are moved by shift_m (minus
-// its centre of mass for a moving body, whose frame is there). A plane gives no triangles.
+// its centre of mass for a moving body, whose frame is there), and carry its file's material
+// colours if it has them. A plane gives no triangles.
 DrawMesh tessellate(const physics::Shape& shape, const Vec3& shift_m = {0, 0, 0});
 
 struct SceneStyle {
@@ -91,7 +93,8 @@ class SceneDrawer {
   std::vector<physics::BodyState> initial_;
 };
 
-// Draws triangles from `mesh` (vertex and normal arrays).
-void draw_mesh(const GlApi& gl, const DrawMesh& mesh);
+// Draws triangles from `mesh` (vertex and normal arrays, and its colours unless `flat`, which
+// keeps the current colour).
+void draw_mesh(const GlApi& gl, const DrawMesh& mesh, bool flat = false);
 
 }  // namespace tactus::viz

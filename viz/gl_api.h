@@ -14,7 +14,7 @@ namespace tactus::viz {
 
 // clang-format off
 #define TACTUS_GL_FUNCTIONS(X)                                                                  \
-  X(Clear) X(ClearColor) X(Color3ub) X(ColorMaterial) X(DepthFunc) X(Disable)                  \
+  X(Clear) X(ClearColor) X(Color3ub) X(ColorMaterial) X(ColorPointer) X(DepthFunc) X(Disable)  \
   X(DisableClientState) X(DrawArrays) X(Enable) X(EnableClientState) X(Finish) X(GetString)    \
   X(Lightfv) X(LightModelfv) X(LineWidth) X(LoadIdentity) X(LoadMatrixd) X(Materialfv)         \
   X(MatrixMode) X(MultMatrixd) X(NormalPointer) X(PointSize) X(PopMatrix) X(PushMatrix)        \

@@ -202,11 +202,18 @@ double max_distance(const TriMesh& mesh, const Vec3& p) {
 TriMesh concatenate(const std::vector<TriMesh>& parts) {
   TriMesh out;
   if (!parts.empty()) out.name = parts.front().name;
+  const bool coloured = std::any_of(parts.begin(), parts.end(),
+                                    [](const TriMesh& p) { return !p.triangle_rgb.empty(); });
   for (const auto& p : parts) {
     const auto base = static_cast<uint32_t>(out.vertices.size());
     out.vertices.insert(out.vertices.end(), p.vertices.begin(), p.vertices.end());
     for (const auto& t : p.triangles)
       out.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+    if (!coloured) continue;
+    if (p.triangle_rgb.size() == p.triangles.size())
+      out.triangle_rgb.insert(out.triangle_rgb.end(), p.triangle_rgb.begin(), p.triangle_rgb.end());
+    else  // a part without colours: the importers' default grey
+      out.triangle_rgb.insert(out.triangle_rgb.end(), p.triangles.size(), {0.8f, 0.8f, 0.8f});
   }
   return out;
 }

@@ -18,6 +18,9 @@ struct TriMesh {
   std::string name;                                // node or file name, for messages
   std::vector<Vec3> vertices;                      // m, in the mesh frame
   std::vector<std::array<uint32_t, 3>> triangles;  // indices into vertices
+  // Per triangle, the diffuse colour (r, g, b in 0..1) of its material in the model file; empty
+  // when the file gives none. Only drawing uses it.
+  std::vector<std::array<float, 3>> triangle_rgb = {};
 };
 
 // Mass properties of a closed mesh of uniform density, by the divergence theorem (signed

@@ -180,6 +180,17 @@ void collect(const ImportedModel& model, const SceneNode& node, const Mat4& pare
     if (mi < 0 || mi >= static_cast<int>(model.meshes.size())) continue;
     const auto& mesh = model.meshes[mi];
     const auto base = static_cast<uint32_t>(part.vertices.size());
+    const int material = mi < static_cast<int>(model.mesh_material.size())
+                             ? model.mesh_material[static_cast<size_t>(mi)]
+                             : -1;
+    const std::array<double, 4> rgba =
+        material >= 0 ? model.materials[static_cast<size_t>(material)].diffuse_rgba
+                      : Material{}.diffuse_rgba;
+    if (std::any_of(model.mesh_material.begin(), model.mesh_material.end(),
+                    [](int m) { return m >= 0; }))
+      part.triangle_rgb.insert(
+          part.triangle_rgb.end(), mesh.triangles.size(),
+          {static_cast<float>(rgba[0]), static_cast<float>(rgba[1]), static_cast<float>(rgba[2])});
     for (const auto& v : mesh.vertices) part.vertices.push_back(detail::transform_point(world, v));
     for (const auto& t : mesh.triangles) {
       // A mirroring transform turns outward winding inward: swap two corners back.

@@ -109,7 +109,12 @@ ImportedModel read_with_assimp(const std::string& path) {
                                                    : Material{});
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
     const unsigned mat = scene->mMeshes[i] ? scene->mMeshes[i]->mMaterialIndex : ~0u;
-    model.mesh_material.push_back(mat < scene->mNumMaterials ? static_cast<int>(mat) : -1);
+    // assimp invents a material for formats without them: "DefaultMaterial" (STL, OBJ without
+    // MTL) or an unnamed white one (PLY). Neither is a material of the file.
+    const bool real = mat < scene->mNumMaterials && scene->mMaterials[mat] &&
+                      !model.materials[mat].name.empty() &&
+                      model.materials[mat].name != AI_DEFAULT_MATERIAL_NAME;
+    model.mesh_material.push_back(real ? static_cast<int>(mat) : -1);
   }
   if (scene->mRootNode) model.root = convert_node(*scene->mRootNode, scene->mNumMeshes);
   return model;

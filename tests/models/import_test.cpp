@@ -327,6 +327,33 @@ TEST(ImportX3d, KeepsNodeNamesAndTransforms) {
   EXPECT_GT(count_named(k.root, "EscapeButton"), 1u);
 }
 
+// Materials carry through to the merged mesh as one colour per triangle (what the renderer
+// draws); a format without materials (PLY) gives none, not assimp's invented default.
+TEST(ImportMaterials, TriangleColoursFollowTheMaterials) {
+  const std::string path =
+      write("two.wrl",
+            "#VRML V2.0 utf8\n"
+            "Shape { appearance Appearance { material Material { diffuseColor 1 0 0 } }\n"
+            "  geometry Box { size 1 1 1 } }\n"
+            "Transform { translation 2 0 0 children [ Shape { geometry Box { size 1 1 1 } } ] }\n"
+            "Transform { translation 4 0 0 children [ Shape { appearance Appearance {\n"
+            "  material Material { diffuseColor 0 0 1 } } geometry Box { size 1 1 1 } } ] }\n");
+  const TriMesh merged = merged_mesh(import_model(path));
+  ASSERT_EQ(merged.triangles.size(), 36u);
+  ASSERT_EQ(merged.triangle_rgb.size(), 36u);
+  // Each box's 12 triangles in the order of the file; the box without a material in the
+  // default grey (Material{}: 0.8).
+  for (size_t t = 0; t < 36; ++t) {
+    const std::array<float, 3> want = t < 12   ? std::array<float, 3>{1, 0, 0}
+                                      : t < 24 ? std::array<float, 3>{0.8f, 0.8f, 0.8f}
+                                               : std::array<float, 3>{0, 0, 1};
+    EXPECT_EQ(merged.triangle_rgb[t], want) << t;
+  }
+  const ImportedModel ply = import_model(source_path("models/assets/bunny/bun_zipper_res3.ply"));
+  for (int m : ply.mesh_material) EXPECT_EQ(m, -1);
+  EXPECT_TRUE(merged_mesh(ply).triangle_rgb.empty());
+}
+
 TEST(ImportGltf, TwoBoxesHierarchyAndTransforms) {
   const ImportedModel m = import_model(kAssimp + "glTF/TwoBoxes/TwoBoxes.gltf");
   // node_1 (the Y-up rotation) holds BottomBox and TopBox, which share one mesh.

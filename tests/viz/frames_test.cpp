@@ -270,5 +270,49 @@ TEST(VizFrames, ASkinnedHandIsDrawnWhereItsProxiesAre) {
   EXPECT_GT(double(both) / double(either), 0.5) << both << " of " << either;
 }
 
+// A mesh imported from a model file is drawn in its materials' colours (here a VRML file with
+// a red and a blue box), unless the schedule gives the body a colour.
+TEST(VizFrames, AnImportedMeshIsDrawnInItsMaterialsColours) {
+  const auto pixels = [](const std::string& extra) {
+    const std::string dir = fresh_dir("materials"), out = dir + "/frames";
+    std::ofstream(dir + "/two.wrl")
+        << "#VRML V2.0 utf8\n"
+           "Transform { translation -0.3 0 0 children [ Shape { appearance Appearance {\n"
+           "  material Material { diffuseColor 1 0 0 } } geometry Box { size 0.4 0.4 0.4 } } ] }\n"
+           "Transform { translation 0.3 0 0 children [ Shape { appearance Appearance {\n"
+           "  material Material { diffuseColor 0 0 1 } } geometry Box { size 0.4 0.4 0.4 } } ] }\n";
+    std::ofstream(dir + "/scene.yaml")
+        << "gravity_m_s2: [0, 0, 0]\n"
+           "bodies:\n"
+           "  - {name: pair, shape: mesh, mesh: two.wrl, p_m: [0, 0, 0.5], kinematic: true}\n";
+    std::ofstream(dir + "/s.yaml")
+        << "tactus: 1\nrun: {duration: 0.1 s}\ninstances:\n"
+           "  - {name: world, impl: physics.ode, params: {scene: scene.yaml}}\n"
+           "  - {name: cam, impl: viz.frames, params: {camera_eye_m: [0, -3, 0.5],\n"
+           "     camera_target_m: [0, 0, 0.5], lighting: false, show_contacts: false,\n"
+           "     show_normals: false, show_vibration: false, show_time: false" +
+               extra + "}}\n";
+    System sys = frames_system(dir + "/s.yaml", {.dir = out, .fps = 10, .size_px = {{320, 180}}});
+    run_system(sys);
+    viz::Camera c;
+    c.eye_m = {0, -3, 0.5};
+    c.target_m = {0, 0, 0.5};
+    const Image img = read_png(out + "/frame_000000.png");
+    std::array<viz::Colour, 2> at;
+    for (int k = 0; k < 2; ++k) {
+      const auto p = viz::project(c, 320, 180, {k == 0 ? -0.3 : 0.3, 0, 0.5});
+      EXPECT_TRUE(p);
+      at[size_t(k)] = img.at(int((*p)[0]), int((*p)[1]));
+    }
+    return at;
+  };
+  const auto from_file = pixels("");
+  EXPECT_EQ(from_file[0], (viz::Colour{255, 0, 0}));
+  EXPECT_EQ(from_file[1], (viz::Colour{0, 0, 255}));
+  const auto given = pixels(", colours: {pair: [0, 1, 0]}");
+  EXPECT_EQ(given[0], (viz::Colour{0, 255, 0}));
+  EXPECT_EQ(given[1], (viz::Colour{0, 255, 0}));
+}
+
 }  // namespace
 }  // namespace tactus::test
