@@ -69,16 +69,16 @@ add_test(NAME cli_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/grasp_cli_t
 add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 
-# Schedules with devices, in their three variants: simulated, adapters against emulators, replay.
-add_test(NAME variants_hand COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
-         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/hand.yaml
-         glove:glove tracker:tracker touch:haptic)
-add_test(NAME variants_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
-         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/grasp.yaml
-         glove:glove tracker:tracker touch:haptic)
-# The paper's four experiments (schedules/paper/), each in its three variants.
-include(${CMAKE_CURRENT_SOURCE_DIR}/paper/bunny_lift.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/paper/throw_tray.cmake)
+# Schedules with devices, in their three variants: simulated, adapters against emulators, replay
+# (tests/cli/variants_test.sh), among them the paper's four experiments (schedules/paper/,
+# docs/experiments.md). variants_hand, variants_grasp, variants_paper_throw, ...
+foreach(schedule hand grasp paper/bunny paper/lift paper/throw paper/tray paper/tray_sharp)
+  string(REPLACE "/" "_" name "${schedule}")
+  add_test(NAME variants_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
+           $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/${schedule}.yaml
+           glove:glove tracker:tracker touch:haptic)
+endforeach()
+# What the paper schedules' expectations cannot say (release velocities, bounces, the tray).
 add_executable(tactus_paper_tests paper/paper_schedule_test.cpp devices/device_support.cpp)
 target_link_libraries(tactus_paper_tests PRIVATE tactus_test_support tactus_grasp GTest::gtest_main)
 gtest_discover_tests(tactus_paper_tests DISCOVERY_TIMEOUT 60)

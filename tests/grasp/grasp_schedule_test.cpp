@@ -19,37 +19,9 @@ std::string schedule_text() {
   return file_text(source_path("schedules/grasp.yaml"));
 }
 
-struct GraspRun {
-  RunResult result;
-  TraceData trace;
-};
-
-const GraspRun& grasp_run() {
-  static const GraspRun r = [] {
-    const std::string trace = temp_path("grasp.trace");
-    System sys = make_system(schedule_text(), source_path("schedules/grasp.yaml"));
-    GraspRun out;
-    out.result = run_system(sys, trace);
-    out.trace = read_trace(trace);
-    return out;
-  }();
+const TracedRun& grasp_run() {
+  static const TracedRun r = run_traced("schedules/grasp.yaml", "grasp.trace");
   return r;
-}
-
-double field(const Event& e, const std::string& name) {
-  for (const Field& f : e.values)
-    if (f.name == name) return f.value;
-  ADD_FAILURE() << "event " << e.type << " has no field " << name;
-  return NAN;
-}
-
-// The index of time t in a series (exact: every series here is at the 200 Hz physics rate or
-// holds its value at those instants).
-size_t at(const Series& s, Time t) {
-  for (size_t k = 0; k < s.t.size(); ++k)
-    if (s.t[k] >= t) return k;
-  ADD_FAILURE() << "no sample at " << t.ns;
-  return 0;
 }
 
 TEST(GraspSchedule, EveryExpectationHolds) {
@@ -64,14 +36,14 @@ TEST(GraspSchedule, EachObjectIsGraspedAndReleasedOnce) {
     if (e.source != "grasp") continue;
     ++counts[e.type];
     if (e.type == "grasp") {
-      grasped.push_back(field(e, "object"));
-      EXPECT_GT(field(e, "epsilon"), 0.01) << "a grasp needs a margin";
+      grasped.push_back(event_field(e, "object"));
+      EXPECT_GT(event_field(e, "epsilon"), 0.01) << "a grasp needs a margin";
     }
     if (e.type == "release") {
-      released.push_back(field(e, "object"));
+      released.push_back(event_field(e, "object"));
       // As the hand opens in the throw its fingers leave the object before the flexion has
       // fallen open_release_rad: the closure is lost first.
-      EXPECT_EQ(field(e, "opened"), 0.0);
+      EXPECT_EQ(event_field(e, "opened"), 0.0);
     }
   }
   EXPECT_EQ(counts["grasp"], 2);
@@ -87,31 +59,21 @@ TEST(GraspSchedule, EachObjectIsGraspedAndReleasedOnce) {
 // and to O(h |w|^2) for w (ODE's gyroscopic term). Tolerances: 1 % of |v_h| for v, 2 % of |w|
 // plus 0.01 rad/s for w.
 TEST(GraspSchedule, AReleasedObjectLeavesWithTheHandsVelocityAtItsCentreOfMass) {
-  const GraspRun& r = grasp_run();
-  const Series& v = r.trace.ports.at("hand.v_m_s");
-  const Series& w = r.trace.ports.at("hand.w_rad_s");
-  const Series& wrist = r.trace.ports.at("hand.wrist");
+  const TracedRun& r = grasp_run();
   int checked = 0;
   for (const Event& e : r.result.events) {
     if (e.source != "grasp" || e.type != "release") continue;
-    const std::string object = field(e, "object") == 0 ? "world.cube" : "world.ball";
-    const Series& body = r.trace.ports.at(object);
-    const auto vh = v.at<std::array<double, 3>>(at(v, e.t));
-    const auto wh = w.at<std::array<double, 3>>(at(w, e.t));
-    const auto pw = wrist.at<devices::Pose>(at(wrist, e.t)).p_m;
-    const auto before = body.at<physics::BodyState>(at(body, e.t));
-    const auto after = body.at<physics::BodyState>(at(body, e.t + Duration::millis(5)));
-    std::array<double, 3> r_m{}, expected{};
-    for (int k = 0; k < 3; ++k) r_m[k] = before.p_m[k] - pw[k];
-    expected = {vh[0] + wh[1] * r_m[2] - wh[2] * r_m[1], vh[1] + wh[2] * r_m[0] - wh[0] * r_m[2],
-                vh[2] + wh[0] * r_m[1] - wh[1] * r_m[0]};
+    const std::string object = event_field(e, "object") == 0 ? "world.cube" : "world.ball";
+    const Release x = release_at(r.trace, object, e.t);
+    const std::array<double, 3>& expected = x.v_hand_m_s;
     const double speed = std::sqrt(expected[0] * expected[0] + expected[1] * expected[1] +
                                    expected[2] * expected[2]);
+    const auto& wh = x.w_hand_rad_s;
     const double spin = std::sqrt(wh[0] * wh[0] + wh[1] * wh[1] + wh[2] * wh[2]);
     EXPECT_GT(speed, 0.3) << object << ": a throw";
     for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(after.v_m_s[k], expected[k], 0.01 * speed) << object << " v[" << k << "]";
-      EXPECT_NEAR(after.w_rad_s[k], wh[k], 0.02 * spin + 0.01) << object << " w[" << k << "]";
+      EXPECT_NEAR(x.after.v_m_s[k], expected[k], 0.01 * speed) << object << " v[" << k << "]";
+      EXPECT_NEAR(x.after.w_rad_s[k], wh[k], 0.02 * spin + 0.01) << object << " w[" << k << "]";
     }
     ++checked;
   }

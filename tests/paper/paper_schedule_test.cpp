@@ -23,49 +23,17 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 
-struct PaperRun {
-  RunResult result;
-  TraceData trace;
-};
-
-// Runs a schedule of the source tree with every port traced.
-PaperRun run_schedule(const std::string& rel, const std::string& trace_name) {
-  const std::string file = source_path(rel);
-  System sys = make_system(file_text(file), file);
-  const std::string trace = temp_path(trace_name);
-  PaperRun out;
-  out.result = run_system(sys, trace);
-  out.trace = read_trace(trace);
-  return out;
-}
-
-const PaperRun& throw_run() {
-  static const PaperRun r = run_schedule("schedules/paper/throw.yaml", "throw.trace");
+const TracedRun& throw_run() {
+  static const TracedRun r = run_traced("schedules/paper/throw.yaml", "throw.trace");
   return r;
 }
-const PaperRun& tray_run() {
-  static const PaperRun r = run_schedule("schedules/paper/tray.yaml", "tray.trace");
+const TracedRun& tray_run() {
+  static const TracedRun r = run_traced("schedules/paper/tray.yaml", "tray.trace");
   return r;
 }
-const PaperRun& tray_sharp_run() {
-  static const PaperRun r = run_schedule("schedules/paper/tray_sharp.yaml", "tray_sharp.trace");
+const TracedRun& tray_sharp_run() {
+  static const TracedRun r = run_traced("schedules/paper/tray_sharp.yaml", "tray_sharp.trace");
   return r;
-}
-
-double field(const Event& e, const std::string& name) {
-  for (const Field& f : e.values)
-    if (f.name == name) return f.value;
-  ADD_FAILURE() << "event " << e.type << " has no field " << name;
-  return NAN;
-}
-
-// The index of the first sample at or after t (every series here is at the 200 Hz physics
-// rate or holds its value at those instants).
-size_t at(const Series& s, Time t) {
-  for (size_t k = 0; k < s.t.size(); ++k)
-    if (s.t[k] >= t) return k;
-  ADD_FAILURE() << "no sample at " << t.ns;
-  return 0;
 }
 
 Time seconds(double s) {
@@ -115,11 +83,11 @@ TEST(PaperThrow, EachBallIsGraspedThenReleasedByOpeningTheHand) {
   ASSERT_EQ(ev.size(), 6u);
   for (size_t k = 0; k < ev.size(); ++k) {
     EXPECT_EQ(ev[k].type, k % 2 == 0 ? "grasp" : "release") << "event " << k;
-    EXPECT_EQ(field(ev[k], "object"), static_cast<double>(k / 2)) << "event " << k;
+    EXPECT_EQ(event_field(ev[k], "object"), static_cast<double>(k / 2)) << "event " << k;
     if (ev[k].type == "grasp") {
-      EXPECT_GT(field(ev[k], "epsilon"), 0.01) << "a grasp needs a margin";
+      EXPECT_GT(event_field(ev[k], "epsilon"), 0.01) << "a grasp needs a margin";
     } else {
-      EXPECT_EQ(field(ev[k], "opened"), 1.0) << "event " << k;
+      EXPECT_EQ(event_field(ev[k], "opened"), 1.0) << "event " << k;
     }
   }
 }
@@ -129,27 +97,17 @@ TEST(PaperThrow, EachBallIsGraspedThenReleasedByOpeningTheHand) {
 // ball's state at t_r + 5 ms must carry it within 1 % of |v_h|: the release wrench cancels
 // gravity over that step, and the hand's bodies, still touching the ball, stay unpushed.
 TEST(PaperThrow, AReleasedBallLeavesWithTheHandsVelocityAtItsCentre) {
-  const PaperRun& r = throw_run();
-  const Series& v = r.trace.ports.at("hand.v_m_s");
-  const Series& w = r.trace.ports.at("hand.w_rad_s");
-  const Series& wrist = r.trace.ports.at("hand.wrist");
+  const TracedRun& r = throw_run();
   int checked = 0;
   for (const Event& e : grasp_events(r.result)) {
     if (e.type != "release") continue;
-    const std::string ball = ball_port(field(e, "object"));
-    const Series& body = r.trace.ports.at(ball);
-    const auto vh = v.at<Vec3>(at(v, e.t));
-    const auto wh = w.at<Vec3>(at(w, e.t));
-    const auto pw = wrist.at<devices::Pose>(at(wrist, e.t)).p_m;
-    const auto before = body.at<physics::BodyState>(at(body, e.t));
-    const auto after = body.at<physics::BodyState>(at(body, e.t + Duration::millis(5)));
-    const Vec3 d = minus(before.p_m, pw);
-    const Vec3 expected = {vh[0] + wh[1] * d[2] - wh[2] * d[1], vh[1] + wh[2] * d[0] - wh[0] * d[2],
-                           vh[2] + wh[0] * d[1] - wh[1] * d[0]};
+    const std::string ball = ball_port(event_field(e, "object"));
+    const Release x = release_at(r.trace, ball, e.t);
+    const Vec3& expected = x.v_hand_m_s;
     const double speed = norm(expected);
     EXPECT_GT(speed, 2.0) << ball << ": a throw that reaches the wall";
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(after.v_m_s[k], expected[k], 0.01 * speed) << ball << " v[" << k << "]";
+      EXPECT_NEAR(x.after.v_m_s[k], expected[k], 0.01 * speed) << ball << " v[" << k << "]";
     ++checked;
   }
   EXPECT_EQ(checked, 3);
@@ -160,14 +118,14 @@ TEST(PaperThrow, AReleasedBallLeavesWithTheHandsVelocityAtItsCentre) {
 // with restitution 0.5 (the larger of the two materials', docs/scenes.md): each rebound speed
 // is half the impact speed, within 0.05.
 TEST(PaperThrow, EveryBallBouncesOnTheGround) {
-  const PaperRun& r = throw_run();
+  const TracedRun& r = throw_run();
   constexpr double kRadius_m = 0.04;
   for (const Event& e : grasp_events(r.result)) {
     if (e.type != "release") continue;
-    const std::string ball = ball_port(field(e, "object"));
+    const std::string ball = ball_port(event_field(e, "object"));
     const Series& s = r.trace.ports.at(ball);
     int bounces = 0;
-    for (size_t k = at(s, e.t) + 1; k < s.t.size(); ++k) {
+    for (size_t k = first_at(s, e.t) + 1; k < s.t.size(); ++k) {
       const auto a = s.at<physics::BodyState>(k - 1), b = s.at<physics::BodyState>(k);
       if (a.v_m_s[2] < -0.3 && b.v_m_s[2] > 0 && b.p_m[2] < kRadius_m + 0.005) {
         ++bounces;
@@ -183,13 +141,13 @@ TEST(PaperThrow, EveryBallBouncesOnTheGround) {
 // After the three throws at least one brick per throw has been knocked more than its own
 // thickness (0.05 m) from its place.
 TEST(PaperThrow, TheWallStandsUntilHitThenLosesBricks) {
-  const PaperRun& r = throw_run();
+  const TracedRun& r = throw_run();
   int bricks = 0, knocked = 0;
   for (const auto& [name, s] : r.trace.ports) {
     if (name.rfind("world.brick", 0) != 0) continue;
     ++bricks;
     const Vec3 start = s.at<physics::BodyState>(0).p_m;
-    const Vec3 before_hit = s.at<physics::BodyState>(at(s, seconds(2.25))).p_m;
+    const Vec3 before_hit = s.at<physics::BodyState>(first_at(s, seconds(2.25))).p_m;
     const Vec3 end = s.at<physics::BodyState>(s.t.size() - 1).p_m;
     EXPECT_LT(norm(minus(before_hit, start)), 0.002) << name;
     if (norm(minus(end, start)) > 0.05) ++knocked;
@@ -199,13 +157,13 @@ TEST(PaperThrow, TheWallStandsUntilHitThenLosesBricks) {
 }
 
 TEST(PaperTray, EveryExpectationHolds) {
-  for (const PaperRun* run : {&tray_run(), &tray_sharp_run()})
+  for (const TracedRun* run : {&tray_run(), &tray_sharp_run()})
     for (const ExpectResult& e : run->result.expects)
       EXPECT_TRUE(e.passed) << e.name << ": " << e.detail;
 }
 
 // The red box's centre in the tray's frame (tray centre, tray axes) at sample k.
-Vec3 box_on_tray(const PaperRun& r, size_t k) {
+Vec3 box_on_tray(const TracedRun& r, size_t k) {
   const auto tray = r.trace.ports.at("world.tray").at<physics::BodyState>(k);
   const auto box = r.trace.ports.at("world.box").at<physics::BodyState>(k);
   return in_frame(tray.q, minus(box.p_m, tray.p_m));
@@ -217,9 +175,9 @@ Vec3 box_on_tray(const PaperRun& r, size_t k) {
 // its centre half the tray's and half its own height (0.025 + 0.025 m) above the tray's
 // centre within 2 mm.
 TEST(PaperTray, CarriedGentlyTheBoxStaysWhereItSat) {
-  const PaperRun& r = tray_run();
+  const TracedRun& r = tray_run();
   const Series& s = r.trace.ports.at("world.box");
-  const size_t lifted = at(s, seconds(2.1));
+  const size_t lifted = first_at(s, seconds(2.1));
   const Vec3 sat = box_on_tray(r, lifted);
   double worst = 0;
   for (size_t k = lifted; k < s.t.size(); ++k) {
@@ -234,11 +192,11 @@ TEST(PaperTray, CarriedGentlyTheBoxStaysWhereItSat) {
 // moves more than 5.75 cm over the tray (from the tray's centre to its -x edge, half of
 // 0.115 m) and ends below the tray's bottom, having fallen off.
 TEST(PaperTray, CarriedSharplyTheBoxSlidesOffTheTray) {
-  const PaperRun& r = tray_sharp_run();
+  const TracedRun& r = tray_sharp_run();
   const Series& s = r.trace.ports.at("world.box");
-  const Vec3 sat = box_on_tray(r, at(s, seconds(2.1)));
+  const Vec3 sat = box_on_tray(r, first_at(s, seconds(2.1)));
   double farthest = 0;
-  for (size_t k = at(s, seconds(2.1)); k < s.t.size(); ++k) {
+  for (size_t k = first_at(s, seconds(2.1)); k < s.t.size(); ++k) {
     const Vec3 d = minus(box_on_tray(r, k), sat);
     farthest = std::max(farthest, std::hypot(d[0], d[1]));
   }
