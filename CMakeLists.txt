@@ -34,6 +34,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp CONFIG REQUIRED)  # scene meshes (models/) and the skinned hand (viz/)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
+# One include root for the whole tree: includes name a file by its path from here
+# ("components/kernel/port.h", "models/devices/glove_model.h", "hw/serial.h").
+include_directories(${PROJECT_SOURCE_DIR})
+
 add_subdirectory(components)
 add_subdirectory(models)
 add_subdirectory(hw)

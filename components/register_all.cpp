@@ -1,16 +1,16 @@
-#include "register_all.h"
+#include "components/register_all.h"
 
-#include "devices/contracts.h"
-#include "devices/register.h"
-#include "grasp/register.h"
-#include "hand/register.h"
-#include "hand/scene_proxies.h"
-#include "haptics/register.h"
+#include "components/devices/contracts.h"
+#include "models/devices/register.h"
+#include "components/grasp/register.h"
+#include "components/hand/register.h"
+#include "components/hand/scene_proxies.h"
+#include "components/haptics/register.h"
 #include "hw/register.h"
-#include "kernel/replay.h"
-#include "physics/register.h"
-#include "scene/import.h"
-#include "signal/register.h"
+#include "components/kernel/replay.h"
+#include "components/physics/register.h"
+#include "models/scene/import.h"
+#include "components/signal/register.h"
 
 namespace tactus {
 

@@ -1,8 +1,8 @@
 // Every implementation and value type this build knows, in one registry.
 #pragma once
 
-#include "kernel/registry.h"
-#include "physics/scene.h"
+#include "components/kernel/registry.h"
+#include "components/physics/scene.h"
 
 namespace tactus {
 

@@ -1,8 +1,8 @@
 // Running a schedule from your own program: the same steps `tactus run` takes.
 #include <cstdio>
 
-#include "kernel/executor.h"
-#include "register_all.h"
+#include "components/kernel/executor.h"
+#include "components/register_all.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

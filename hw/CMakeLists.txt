@@ -3,5 +3,4 @@
 add_library(tactus_hw STATIC
   cyberglove_adapters.cpp cyberglove_link.cpp emulator_host.cpp fastrak_adapter.cpp
   fastrak_link.cpp line_link.cpp policy.cpp register.cpp serial.cpp)
-target_include_directories(tactus_hw PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_hw PUBLIC tactus_devices tactus_device_models Threads::Threads)

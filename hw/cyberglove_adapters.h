@@ -28,9 +28,9 @@
 #include <deque>
 #include <memory>
 
-#include "devices/calibration.h"
+#include "components/devices/calibration.h"
 #include "hw/cyberglove_link.h"
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 namespace tactus::hw {
 

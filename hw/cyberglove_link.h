@@ -20,8 +20,8 @@
 #include <memory>
 #include <string>
 
-#include "devices/cyberglove_emulator.h"
-#include "devices/cyberglove_protocol.h"
+#include "models/devices/cyberglove_emulator.h"
+#include "components/devices/cyberglove_protocol.h"
 #include "hw/latest.h"
 #include "hw/line_link.h"
 #include "hw/policy.h"

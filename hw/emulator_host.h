@@ -33,7 +33,7 @@
 #include <vector>
 
 #include "hw/serial.h"
-#include "kernel/time.h"
+#include "components/kernel/time.h"
 
 namespace tactus::hw {
 

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "hw/fastrak_link.h"
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 namespace tactus::hw {
 

@@ -12,8 +12,8 @@
 #include <memory>
 #include <vector>
 
-#include "devices/fastrak_emulator.h"
-#include "devices/fastrak_protocol.h"
+#include "models/devices/fastrak_emulator.h"
+#include "components/devices/fastrak_protocol.h"
 #include "hw/latest.h"
 #include "hw/line_link.h"
 #include "hw/policy.h"

@@ -16,10 +16,10 @@
 
 #include <string>
 
-#include "devices/types.h"
+#include "components/devices/types.h"
 #include "hw/emulator_host.h"
 #include "hw/line_link.h"
-#include "kernel/config.h"
+#include "components/kernel/config.h"
 
 namespace tactus::hw {
 

@@ -2,7 +2,7 @@
 // tracker.hw.fastrak) with their contracts.
 #pragma once
 
-#include "kernel/registry.h"
+#include "components/kernel/registry.h"
 
 namespace tactus::hw {
 

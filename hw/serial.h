@@ -13,7 +13,7 @@
 #include <span>
 #include <string>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus::hw {
 

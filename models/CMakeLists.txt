@@ -1,7 +1,6 @@
 # Model import (assimp, Coin3D). Owned by the scene-import work.
 find_package(Coin CONFIG REQUIRED)
 add_library(tactus_models STATIC scene/import.cpp scene/import_assimp.cpp scene/import_coin.cpp)
-target_include_directories(tactus_models PUBLIC ${PROJECT_SOURCE_DIR}/models)
 target_link_libraries(tactus_models PUBLIC tactus_geometry tactus_kernel
                       PRIVATE assimp::assimp Coin::Coin)
 
@@ -11,7 +10,6 @@ add_library(tactus_device_models STATIC
   devices/virtual_user.cpp devices/postures.cpp devices/glove_model.cpp devices/tracker_model.cpp
   devices/vibration_motor.cpp devices/cyberglove_emulator.cpp devices/fastrak_emulator.cpp
   devices/register.cpp)
-target_include_directories(tactus_device_models PUBLIC ${PROJECT_SOURCE_DIR}/models)
 # SUNDIALS goes into the executables whole and static. Simbody's libSimTKmath carries an old
 # SUNDIALS of its own and exports the same names (N_VNew_Serial, N_VClone, ...) with other
 # layouts; linked against the shared CVODE 6, or with only some archive members pulled in,

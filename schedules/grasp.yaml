@@ -7,7 +7,7 @@
 #
 # The hand is palm down (rpy 90, 0, -90 deg: fingers along +x, thumb toward +y). The closing
 # postures were fitted to each object offline: every finger, the thumb and the palm press 2 to
-# 3 mm into it (tests/grasp/classifier_test.cpp checks the closure they give).
+# 3 mm into it (tests/components/grasp/classifier_test.cpp checks the closure they give).
 #
 # `--frames out/grasp` renders it headless (docs/rendering.md). The same file runs with the real
 # adapters against emulators, or replayed (docs/devices.md):

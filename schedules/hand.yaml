@@ -9,7 +9,7 @@
 #
 # The wrist heights are the block's top (0.10 m) plus each extended finger's reach below the
 # wrist (thumb 0.1403, index 0.1814, middle 0.1900, ring 0.1794, little 0.1443 m for this
-# hand, from hand/hand_model.h), minus the 4 mm press; tests/hand/hand_touch_test.cpp checks
+# hand, from hand/hand_model.h), minus the 4 mm press; tests/components/hand/hand_touch_test.cpp checks
 # them against the model.
 #
 # The same file runs three ways, changing only implementation names (docs/devices.md):

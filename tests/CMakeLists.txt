@@ -1,40 +1,44 @@
 include(GoogleTest)
 
-# Components that exist only to probe kernel semantics in tests.
-add_library(tactus_test_support STATIC support/probes.cpp support/run_helpers.cpp)
-target_include_directories(tactus_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Everything the suites share (tests/support/): probe components for kernel semantics, running
+# schedules, device, physics and rendering helpers. The tests mirror the source tree.
+find_package(PNG REQUIRED)
+add_library(tactus_test_support STATIC support/probes.cpp support/run_helpers.cpp
+            support/device_support.cpp support/viz_support.cpp)
 target_link_libraries(tactus_test_support PUBLIC tactus_components tactus_viz GTest::gtest
-                      GTest::gmock)
+                      GTest::gmock PRIVATE PNG::PNG)
 target_compile_definitions(tactus_test_support PUBLIC
   TACTUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TACTUS_BINARY="$<TARGET_FILE:tactus>")
 
 add_executable(tactus_tests
-  kernel/time_test.cpp
-  kernel/value_test.cpp
-  kernel/rng_test.cpp
-  kernel/elaborate_test.cpp
-  kernel/executor_test.cpp
-  kernel/determinism_test.cpp
-  kernel/schedule_errors_test.cpp
-  physics/dynamics_test.cpp
-  physics/solver_test.cpp
-  signal/signal_test.cpp)
+  components/kernel/time_test.cpp
+  components/kernel/value_test.cpp
+  components/kernel/rng_test.cpp
+  components/kernel/elaborate_test.cpp
+  components/kernel/executor_test.cpp
+  components/kernel/determinism_test.cpp
+  components/kernel/schedule_errors_test.cpp
+  components/physics/dynamics_test.cpp
+  components/physics/solver_test.cpp
+  components/signal/signal_test.cpp)
 target_link_libraries(tactus_tests PRIVATE tactus_test_support tactus_models GTest::gtest_main)
 gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
 
 # Geometry and model import, on real files (the bunny, Debian's assimp-testmodels).
-add_executable(tactus_model_tests geometry/trimesh_test.cpp models/import_test.cpp)
+add_executable(tactus_model_tests components/geometry/trimesh_test.cpp
+                                 models/scene/import_test.cpp)
 target_link_libraries(tactus_model_tests PRIVATE tactus_test_support tactus_models
                       GTest::gtest_main)
 gtest_discover_tests(tactus_model_tests DISCOVERY_TIMEOUT 60)
 
 # Devices: protocols, emulators, simulated models, adapters over real pseudo-terminals.
 add_executable(tactus_device_tests
-  devices/cyberglove_protocol_test.cpp devices/cyberglove_emulator_test.cpp
-  devices/fastrak_protocol_test.cpp devices/fastrak_emulator_test.cpp
-  devices/virtual_user_test.cpp devices/sensor_models_test.cpp devices/vibration_motor_test.cpp
-  devices/calibration_test.cpp devices/device_support.cpp devices/adapters_test.cpp
-  devices/faults_test.cpp devices/contracts_test.cpp)
+  components/devices/cyberglove_protocol_test.cpp components/devices/fastrak_protocol_test.cpp
+  components/devices/calibration_test.cpp components/devices/contracts_test.cpp
+  models/devices/cyberglove_emulator_test.cpp models/devices/fastrak_emulator_test.cpp
+  models/devices/virtual_user_test.cpp models/devices/sensor_models_test.cpp
+  models/devices/vibration_motor_test.cpp
+  hw/adapters_test.cpp hw/faults_test.cpp)
 target_link_libraries(tactus_device_tests PRIVATE tactus_test_support tactus_hw
                       tactus_device_models GTest::gtest_main)
 gtest_discover_tests(tactus_device_tests DISCOVERY_TIMEOUT 60)
@@ -45,16 +49,17 @@ add_test(NAME fuzz_parsers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuz
 
 # The virtual hand and the vibrotactile output.
 add_executable(tactus_hand_tests
-  hand/hand_model_test.cpp hand/joint_mapping_test.cpp hand/velocity_test.cpp
-  hand/kinematics_test.cpp hand/hand_touch_test.cpp haptics/penetration_test.cpp
-  devices/device_support.cpp)
+  components/hand/hand_model_test.cpp components/hand/joint_mapping_test.cpp
+  components/hand/velocity_test.cpp components/hand/kinematics_test.cpp
+  components/hand/hand_touch_test.cpp components/haptics/penetration_test.cpp)
 target_link_libraries(tactus_hand_tests PRIVATE tactus_test_support tactus_hand tactus_haptics
                       GTest::gtest_main)
 gtest_discover_tests(tactus_hand_tests DISCOVERY_TIMEOUT 60)
 
 # Grasp analysis: force closure and epsilon against analytic cases and a full qhull hull.
-add_executable(tactus_grasp_tests grasp/analysis_test.cpp grasp/classifier_test.cpp
-  grasp/coupling_test.cpp grasp/grasp_schedule_test.cpp devices/device_support.cpp)
+add_executable(tactus_grasp_tests
+  components/grasp/analysis_test.cpp components/grasp/classifier_test.cpp
+  components/grasp/coupling_test.cpp components/grasp/grasp_schedule_test.cpp)
 target_link_libraries(tactus_grasp_tests PRIVATE tactus_test_support tactus_grasp
                       GTest::gtest_main)
 gtest_discover_tests(tactus_grasp_tests DISCOVERY_TIMEOUT 60)
@@ -79,7 +84,7 @@ foreach(schedule hand grasp paper/bunny paper/lift paper/throw paper/tray paper/
            glove:glove tracker:tracker touch:haptic)
 endforeach()
 # What the paper schedules' expectations cannot say (release velocities, bounces, the tray).
-add_executable(tactus_paper_tests paper/paper_schedule_test.cpp devices/device_support.cpp)
+add_executable(tactus_paper_tests paper/paper_schedule_test.cpp)
 target_link_libraries(tactus_paper_tests PRIVATE tactus_test_support tactus_grasp GTest::gtest_main)
 gtest_discover_tests(tactus_paper_tests DISCOVERY_TIMEOUT 60)
 
@@ -104,9 +109,8 @@ foreach(schedule demo physics devices)
 endforeach()
 
 # The renderer: headless frames (OSMesa), their wiring by --frames, and the command line.
-find_package(PNG REQUIRED)
-add_executable(tactus_viz_tests viz/egl_test.cpp viz/frames_test.cpp viz/hand_skin_test.cpp viz/orbit_test.cpp viz/wiring_test.cpp
-                                viz/viz_support.cpp)
+add_executable(tactus_viz_tests viz/egl_test.cpp viz/frames_test.cpp viz/hand_skin_test.cpp
+                                viz/orbit_test.cpp viz/wiring_test.cpp)
 target_link_libraries(tactus_viz_tests PRIVATE tactus_test_support tactus_cli tactus_viz PNG::PNG
                       GTest::gtest_main)
 gtest_discover_tests(tactus_viz_tests DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,6 @@ add_library(tactus_viz STATIC
   camera.cpp draw.cpp egl_context.cpp frame.cpp frame_writer.cpp frames.cpp gl_api.cpp
   hand_skin.cpp orbit.cpp osmesa_context.cpp overlays.cpp png.cpp register.cpp
   render_context.cpp video.cpp window.cpp wiring.cpp)
-target_include_directories(tactus_viz PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OSMESA_INCLUDE_DIR})
+target_include_directories(tactus_viz PRIVATE ${OSMESA_INCLUDE_DIR})
 target_link_libraries(tactus_viz PUBLIC tactus_physics tactus_devices tactus_grasp tactus_hand
                       PRIVATE PNG::PNG glfw Threads::Threads assimp::assimp ${CMAKE_DL_LIBS})

@@ -8,7 +8,7 @@
 #include <array>
 #include <optional>
 
-#include "physics/scene.h"
+#include "components/physics/scene.h"
 
 namespace tactus::viz {
 

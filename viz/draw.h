@@ -19,8 +19,8 @@
 #include <string_view>
 #include <vector>
 
-#include "physics/scene.h"
-#include "physics/types.h"
+#include "components/physics/scene.h"
+#include "components/physics/types.h"
 #include "viz/camera.h"
 #include "viz/gl_api.h"
 

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus::viz {
 

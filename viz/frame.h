@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "devices/types.h"
-#include "kernel/time.h"
-#include "physics/types.h"
+#include "components/devices/types.h"
+#include "components/kernel/time.h"
+#include "components/physics/types.h"
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/gl_api.h"

@@ -5,7 +5,7 @@
 #include <future>
 #include <utility>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 #include "viz/png.h"
 #include "viz/video.h"
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "kernel/yaml_util.h"
+#include "components/kernel/yaml_util.h"
 #include "viz/video.h"
 
 namespace tactus::viz {

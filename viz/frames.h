@@ -49,10 +49,10 @@
 #include <string>
 #include <vector>
 
-#include "grasp/types.h"
-#include "kernel/component.h"
-#include "physics/scene.h"
-#include "physics/types.h"
+#include "components/grasp/types.h"
+#include "components/kernel/component.h"
+#include "components/physics/scene.h"
+#include "components/physics/types.h"
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/frame.h"

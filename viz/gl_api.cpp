@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus::viz {
 

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <stdexcept>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus::viz {
 namespace {

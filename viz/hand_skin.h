@@ -61,8 +61,8 @@
 #include <string>
 #include <vector>
 
-#include "devices/types.h"
-#include "hand/hand_model.h"
+#include "components/devices/types.h"
+#include "components/hand/hand_model.h"
 #include "viz/draw.h"
 
 namespace tactus::viz {

@@ -3,7 +3,7 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus::viz {
 

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <vector>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus::viz {
 

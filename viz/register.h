@@ -2,8 +2,8 @@
 // The command line's registry adds these to register_all's: components do not depend on viz.
 #pragma once
 
-#include "kernel/registry.h"
-#include "physics/scene.h"
+#include "components/kernel/registry.h"
+#include "components/physics/scene.h"
 
 namespace tactus::viz {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string_view>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus::viz {
 

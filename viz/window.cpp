@@ -2,7 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus::viz {
 

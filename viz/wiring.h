@@ -22,8 +22,8 @@
 #include <optional>
 #include <string>
 
-#include "kernel/schedule.h"
-#include "physics/scene.h"
+#include "components/kernel/schedule.h"
+#include "components/physics/scene.h"
 
 namespace tactus::viz {
 

@@ -1,12 +1,12 @@
-#include "devices/calibration.h"
+#include "components/devices/calibration.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 
-#include "kernel/suggest.h"
-#include "kernel/value.h"
-#include "kernel/yaml_util.h"
+#include "components/kernel/suggest.h"
+#include "components/kernel/value.h"
+#include "components/kernel/yaml_util.h"
 
 namespace tactus::devices {
 namespace {

@@ -39,8 +39,8 @@
 #include <string_view>
 #include <vector>
 
-#include "devices/types.h"
-#include "kernel/config.h"
+#include "components/devices/types.h"
+#include "components/kernel/config.h"
 
 namespace tactus::devices {
 

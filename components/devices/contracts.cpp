@@ -1,7 +1,7 @@
-#include "devices/contracts.h"
+#include "components/devices/contracts.h"
 
-#include "kernel/registry.h"
-#include "kernel/replay.h"
+#include "components/kernel/registry.h"
+#include "components/kernel/replay.h"
 
 namespace tactus::devices {
 

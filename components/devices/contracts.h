@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "devices/types.h"
-#include "kernel/component.h"
+#include "components/devices/types.h"
+#include "components/kernel/component.h"
 
 namespace tactus {
 class Registry;

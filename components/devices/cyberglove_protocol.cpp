@@ -1,4 +1,4 @@
-#include "devices/cyberglove_protocol.h"
+#include "components/devices/cyberglove_protocol.h"
 
 #include <algorithm>
 

@@ -72,7 +72,7 @@
 #include <utility>
 #include <vector>
 
-#include "devices/types.h"
+#include "components/devices/types.h"
 
 namespace tactus::devices::cyberglove {
 

@@ -1,4 +1,4 @@
-#include "devices/fastrak_protocol.h"
+#include "components/devices/fastrak_protocol.h"
 
 #include <algorithm>
 #include <bit>

@@ -56,7 +56,7 @@
 #include <string_view>
 #include <vector>
 
-#include "devices/types.h"
+#include "components/devices/types.h"
 
 namespace tactus::devices::fastrak {
 

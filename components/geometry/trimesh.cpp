@@ -13,7 +13,7 @@
 // follows from the second moments by the parallel-axis shift: C = ∫ρ x xᵀ − m g gᵀ,
 // I = tr(C)·1 − C. r0 is the mean of the vertices, which keeps the products small for meshes far
 // from their origin.
-#include "geometry/trimesh.h"
+#include "components/geometry/trimesh.h"
 
 #include <algorithm>
 #include <cmath>

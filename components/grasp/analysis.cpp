@@ -1,4 +1,4 @@
-#include "grasp/analysis.h"
+#include "components/grasp/analysis.h"
 
 #include <cmath>
 #include <numbers>
@@ -6,9 +6,9 @@
 
 #include <Eigen/Dense>
 
-#include "grasp/hull.h"
-#include "grasp/nearest_facet.h"
-#include "kernel/value.h"
+#include "components/grasp/hull.h"
+#include "components/grasp/nearest_facet.h"
+#include "components/kernel/value.h"
 
 namespace tactus::grasp {
 namespace {

@@ -82,7 +82,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/trimesh.h"
+#include "components/geometry/trimesh.h"
 
 namespace tactus::grasp {
 

@@ -1,11 +1,11 @@
-#include "grasp/classifier.h"
+#include "components/grasp/classifier.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "kernel/suggest.h"
+#include "components/kernel/suggest.h"
 
 namespace tactus::grasp {
 namespace {

@@ -48,13 +48,13 @@
 #include <memory>
 #include <vector>
 
-#include "devices/types.h"
-#include "grasp/analysis.h"
-#include "grasp/state_machine.h"
-#include "grasp/types.h"
-#include "kernel/component.h"
-#include "physics/scene.h"
-#include "physics/types.h"
+#include "components/devices/types.h"
+#include "components/grasp/analysis.h"
+#include "components/grasp/state_machine.h"
+#include "components/grasp/types.h"
+#include "components/kernel/component.h"
+#include "components/physics/scene.h"
+#include "components/physics/types.h"
 
 namespace tactus::grasp {
 

@@ -1,4 +1,4 @@
-#include "grasp/coupling.h"
+#include "components/grasp/coupling.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
-#include "kernel/suggest.h"
-#include "kernel/value.h"
-#include "physics/ode_world.h"
+#include "components/kernel/suggest.h"
+#include "components/kernel/value.h"
+#include "components/physics/ode_world.h"
 
 namespace tactus::grasp {
 namespace {

@@ -52,7 +52,7 @@
 //                place, exactly so in both forms (a fixed point of ODE's step). A hand
 //                accelerating at a adds m a/k_T and, in the explicit form, ODE's
 //                end-of-step velocity update another −(c_T h/2k_T) a
-//                (tests/grasp/coupling_test.cpp derives both).
+//                (tests/components/grasp/coupling_test.cpp derives both).
 //   held 1 → 0   for this one step, the wrench after which ODE's semi-implicit Euler step
 //                (v ← v + h (F/m + g)) leaves the object with the hand's velocity at its COM,
 //                v_h = v_wrist + ω × (p_O − p_wrist), ω_h = ω:
@@ -69,12 +69,12 @@
 
 #include <array>
 
-#include "devices/types.h"
-#include "grasp/impedance.h"
-#include "grasp/types.h"
-#include "kernel/component.h"
-#include "physics/scene.h"
-#include "physics/types.h"
+#include "components/devices/types.h"
+#include "components/grasp/impedance.h"
+#include "components/grasp/types.h"
+#include "components/kernel/component.h"
+#include "components/physics/scene.h"
+#include "components/physics/types.h"
 
 namespace tactus::grasp {
 

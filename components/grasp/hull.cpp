@@ -1,4 +1,4 @@
-#include "grasp/hull.h"
+#include "components/grasp/hull.h"
 
 #include <algorithm>
 #include <csetjmp>

@@ -18,7 +18,7 @@
 
 #include <vector>
 
-#include "grasp/analysis.h"
+#include "components/grasp/analysis.h"
 
 namespace tactus::grasp {
 

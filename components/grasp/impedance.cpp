@@ -1,4 +1,4 @@
-#include "grasp/impedance.h"
+#include "components/grasp/impedance.h"
 
 #include <cmath>
 

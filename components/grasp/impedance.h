@@ -35,8 +35,8 @@
 
 #include <array>
 
-#include "devices/types.h"
-#include "physics/types.h"
+#include "components/devices/types.h"
+#include "components/physics/types.h"
 
 namespace tactus::grasp {
 

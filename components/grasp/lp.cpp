@@ -1,9 +1,9 @@
-#include "grasp/lp.h"
+#include "components/grasp/lp.h"
 
 #include <cmath>
 #include <vector>
 
-#include "grasp/analysis.h"
+#include "components/grasp/analysis.h"
 
 namespace tactus::grasp {
 namespace {

@@ -1,4 +1,4 @@
-#include "grasp/nearest_facet.h"
+#include "components/grasp/nearest_facet.h"
 
 #include <algorithm>
 #include <array>

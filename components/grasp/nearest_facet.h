@@ -49,7 +49,7 @@
 #include <optional>
 #include <vector>
 
-#include "grasp/analysis.h"
+#include "components/grasp/analysis.h"
 
 namespace tactus::grasp {
 

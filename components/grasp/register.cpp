@@ -1,8 +1,8 @@
-#include "grasp/register.h"
+#include "components/grasp/register.h"
 
-#include "grasp/classifier.h"
-#include "grasp/coupling.h"
-#include "grasp/types.h"
+#include "components/grasp/classifier.h"
+#include "components/grasp/coupling.h"
+#include "components/grasp/types.h"
 
 namespace tactus::grasp {
 

@@ -1,4 +1,4 @@
-#include "grasp/state_machine.h"
+#include "components/grasp/state_machine.h"
 
 namespace tactus::grasp {
 

@@ -11,7 +11,7 @@
 
 #include <cstdint>
 
-#include "kernel/bytes.h"
+#include "components/kernel/bytes.h"
 
 namespace tactus::grasp {
 

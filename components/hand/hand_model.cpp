@@ -1,4 +1,4 @@
-#include "hand/hand_model.h"
+#include "components/hand/hand_model.h"
 
 // Simbody 3.7's index types (SimTK_DEFINE_UNIQUE_INDEX_TYPE) compare with one another only
 // through member operator==(int) and a conversion to int, which C++20's reversed candidates make

@@ -109,8 +109,8 @@
 #include <string_view>
 #include <vector>
 
-#include "devices/calibration.h"
-#include "devices/types.h"
+#include "components/devices/calibration.h"
+#include "components/devices/types.h"
 
 namespace tactus::hand {
 

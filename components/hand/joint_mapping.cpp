@@ -1,11 +1,11 @@
-#include "hand/joint_mapping.h"
+#include "components/hand/joint_mapping.h"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "kernel/value.h"
+#include "components/kernel/value.h"
 
 namespace tactus::hand {
 namespace {

@@ -45,8 +45,8 @@
 #include <span>
 #include <utility>
 
-#include "devices/types.h"
-#include "kernel/config.h"
+#include "components/devices/types.h"
+#include "components/kernel/config.h"
 
 namespace tactus::hand {
 

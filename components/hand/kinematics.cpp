@@ -1,8 +1,8 @@
-#include "hand/kinematics.h"
+#include "components/hand/kinematics.h"
 
 #include <Eigen/Geometry>
 
-#include "devices/calibration.h"
+#include "components/devices/calibration.h"
 
 namespace tactus::hand {
 

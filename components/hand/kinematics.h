@@ -48,11 +48,11 @@
 #include <memory>
 #include <vector>
 
-#include "hand/hand_model.h"
-#include "hand/joint_mapping.h"
-#include "hand/velocity.h"
-#include "kernel/component.h"
-#include "physics/types.h"
+#include "components/hand/hand_model.h"
+#include "components/hand/joint_mapping.h"
+#include "components/hand/velocity.h"
+#include "components/kernel/component.h"
+#include "components/physics/types.h"
 
 namespace tactus::hand {
 

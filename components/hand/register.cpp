@@ -1,6 +1,6 @@
-#include "hand/register.h"
+#include "components/hand/register.h"
 
-#include "hand/kinematics.h"
+#include "components/hand/kinematics.h"
 
 namespace tactus::hand {
 

@@ -1,7 +1,7 @@
 // Registers hand.kinematics.
 #pragma once
 
-#include "kernel/registry.h"
+#include "components/kernel/registry.h"
 
 namespace tactus::hand {
 

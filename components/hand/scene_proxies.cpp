@@ -1,8 +1,8 @@
-#include "hand/scene_proxies.h"
+#include "components/hand/scene_proxies.h"
 
 #include <Eigen/Geometry>
 
-#include "hand/hand_model.h"
+#include "components/hand/hand_model.h"
 
 namespace tactus::hand {
 

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "physics/scene.h"
+#include "components/physics/scene.h"
 
 namespace tactus::hand {
 

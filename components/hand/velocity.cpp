@@ -1,4 +1,4 @@
-#include "hand/velocity.h"
+#include "components/hand/velocity.h"
 
 #include <cmath>
 #include <numbers>

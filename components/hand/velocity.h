@@ -33,8 +33,8 @@
 
 #include <Eigen/Dense>
 
-#include "devices/types.h"
-#include "kernel/bytes.h"
+#include "components/devices/types.h"
+#include "components/kernel/bytes.h"
 
 namespace tactus::hand {
 

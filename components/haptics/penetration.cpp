@@ -1,10 +1,10 @@
-#include "haptics/penetration.h"
+#include "components/haptics/penetration.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <string>
 
-#include "kernel/value.h"
+#include "components/kernel/value.h"
 
 namespace tactus::haptics {
 

@@ -49,9 +49,9 @@
 #include <string>
 #include <vector>
 
-#include "devices/types.h"
-#include "kernel/component.h"
-#include "physics/types.h"
+#include "components/devices/types.h"
+#include "components/kernel/component.h"
+#include "components/physics/types.h"
 
 namespace tactus::haptics {
 

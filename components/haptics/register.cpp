@@ -1,6 +1,6 @@
-#include "haptics/register.h"
+#include "components/haptics/register.h"
 
-#include "haptics/penetration.h"
+#include "components/haptics/penetration.h"
 
 namespace tactus::haptics {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "kernel/registry.h"
+#include "components/kernel/registry.h"
 
 namespace tactus::haptics {
 

@@ -1,4 +1,4 @@
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 #include <algorithm>
 

@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "kernel/config.h"
-#include "kernel/port.h"
-#include "kernel/rng.h"
-#include "kernel/time.h"
+#include "components/kernel/config.h"
+#include "components/kernel/port.h"
+#include "components/kernel/rng.h"
+#include "components/kernel/time.h"
 
 namespace tactus {
 

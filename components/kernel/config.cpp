@@ -1,10 +1,10 @@
-#include "kernel/config.h"
+#include "components/kernel/config.h"
 
 #include <deque>
 #include <filesystem>
 
-#include "kernel/value.h"
-#include "kernel/yaml_util.h"
+#include "components/kernel/value.h"
+#include "components/kernel/yaml_util.h"
 
 namespace tactus {
 

@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "kernel/error.h"
-#include "kernel/time.h"
+#include "components/kernel/error.h"
+#include "components/kernel/time.h"
 
 namespace YAML {
 class Node;

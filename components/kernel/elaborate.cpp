@@ -1,9 +1,9 @@
-#include "kernel/elaborate.h"
+#include "components/kernel/elaborate.h"
 
 #include <algorithm>
 #include <set>
 
-#include "kernel/yaml_util.h"
+#include "components/kernel/yaml_util.h"
 
 namespace tactus {
 namespace {

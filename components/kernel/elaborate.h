@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "kernel/component.h"
-#include "kernel/registry.h"
-#include "kernel/schedule.h"
+#include "components/kernel/component.h"
+#include "components/kernel/registry.h"
+#include "components/kernel/schedule.h"
 
 namespace tactus {
 

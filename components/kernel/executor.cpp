@@ -1,4 +1,4 @@
-#include "kernel/executor.h"
+#include "components/kernel/executor.h"
 
 #include <algorithm>
 #include <cerrno>

@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "kernel/elaborate.h"
-#include "kernel/expect.h"
-#include "kernel/trace.h"
+#include "components/kernel/elaborate.h"
+#include "components/kernel/expect.h"
+#include "components/kernel/trace.h"
 
 namespace tactus {
 

@@ -1,4 +1,4 @@
-#include "kernel/expect.h"
+#include "components/kernel/expect.h"
 
 #include <cmath>
 

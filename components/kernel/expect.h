@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "kernel/component.h"
-#include "kernel/elaborate.h"
+#include "components/kernel/component.h"
+#include "components/kernel/elaborate.h"
 
 namespace tactus {
 

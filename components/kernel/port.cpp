@@ -1,8 +1,8 @@
-#include "kernel/port.h"
+#include "components/kernel/port.h"
 
 #include <new>
 
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 namespace tactus {
 

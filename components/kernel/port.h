@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "kernel/value.h"
+#include "components/kernel/value.h"
 
 namespace tactus {
 

@@ -1,8 +1,8 @@
-#include "kernel/registry.h"
+#include "components/kernel/registry.h"
 
 #include <algorithm>
 
-#include "kernel/suggest.h"
+#include "components/kernel/suggest.h"
 
 namespace tactus {
 void Registry::add_impl(Implementation impl) {

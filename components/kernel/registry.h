@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 namespace tactus {
 

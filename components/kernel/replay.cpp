@@ -1,6 +1,6 @@
-#include "kernel/replay.h"
+#include "components/kernel/replay.h"
 
-#include "kernel/registry.h"
+#include "components/kernel/registry.h"
 
 namespace tactus {
 

@@ -12,8 +12,8 @@
 #include <memory>
 #include <vector>
 
-#include "kernel/component.h"
-#include "kernel/trace.h"
+#include "components/kernel/component.h"
+#include "components/kernel/trace.h"
 
 namespace tactus {
 

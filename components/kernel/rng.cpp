@@ -1,4 +1,4 @@
-#include "kernel/rng.h"
+#include "components/kernel/rng.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "kernel/schedule.h"
+#include "components/kernel/schedule.h"
 
 #include <cerrno>
 #include <cstring>
@@ -8,7 +8,7 @@
 
 #include <xxhash.h>
 
-#include "kernel/yaml_util.h"
+#include "components/kernel/yaml_util.h"
 
 namespace tactus {
 namespace {

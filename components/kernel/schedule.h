@@ -12,8 +12,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "kernel/error.h"
-#include "kernel/time.h"
+#include "components/kernel/error.h"
+#include "components/kernel/time.h"
 
 namespace tactus {
 

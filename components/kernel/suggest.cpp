@@ -1,4 +1,4 @@
-#include "kernel/suggest.h"
+#include "components/kernel/suggest.h"
 
 #include <algorithm>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "kernel/time.h"
+#include "components/kernel/time.h"
 
 #include <cctype>
 #include <numeric>

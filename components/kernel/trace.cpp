@@ -1,11 +1,11 @@
-#include "kernel/trace.h"
+#include "components/kernel/trace.h"
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 
-#include "kernel/bytes.h"
-#include "kernel/error.h"
+#include "components/kernel/bytes.h"
+#include "components/kernel/error.h"
 
 namespace tactus {
 namespace {

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "kernel/bytes.h"
-#include "kernel/time.h"
+#include "components/kernel/bytes.h"
+#include "components/kernel/time.h"
 
 namespace tactus {
 

@@ -1,4 +1,4 @@
-#include "kernel/value.h"
+#include "components/kernel/value.h"
 
 #include <charconv>
 #include <memory>

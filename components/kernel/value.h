@@ -24,7 +24,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "kernel/bytes.h"
+#include "components/kernel/bytes.h"
 
 namespace tactus {
 

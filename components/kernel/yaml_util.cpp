@@ -1,4 +1,4 @@
-#include "kernel/yaml_util.h"
+#include "components/kernel/yaml_util.h"
 
 #include <charconv>
 #include <cmath>

@@ -7,7 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "kernel/error.h"
+#include "components/kernel/error.h"
 
 namespace tactus {
 

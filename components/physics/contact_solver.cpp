@@ -1,4 +1,4 @@
-#include "physics/contact_solver.h"
+#include "components/physics/contact_solver.h"
 
 #include <cmath>
 

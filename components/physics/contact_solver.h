@@ -40,9 +40,9 @@
 #include <memory>
 #include <vector>
 
-#include "kernel/component.h"
-#include "physics/ode_world.h"
-#include "physics/scene.h"
+#include "components/kernel/component.h"
+#include "components/physics/ode_world.h"
+#include "components/physics/scene.h"
 
 namespace tactus::physics {
 

@@ -1,4 +1,4 @@
-#include "physics/ode_world.h"
+#include "components/physics/ode_world.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,9 +14,9 @@
 
 #include <ode/ode.h>
 
-#include "kernel/bytes.h"
-#include "physics/scene.h"
-#include "physics/types.h"
+#include "components/kernel/bytes.h"
+#include "components/physics/scene.h"
+#include "components/physics/types.h"
 
 namespace tactus::physics {
 

@@ -1,6 +1,6 @@
-#include "physics/register.h"
+#include "components/physics/register.h"
 
-#include "physics/contact_solver.h"
+#include "components/physics/contact_solver.h"
 
 namespace tactus::physics {
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "kernel/registry.h"
-#include "physics/scene.h"
+#include "components/kernel/registry.h"
+#include "components/physics/scene.h"
 
 namespace tactus::physics {
 

@@ -1,4 +1,4 @@
-#include "physics/scene.h"
+#include "components/physics/scene.h"
 
 #include <cerrno>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "kernel/yaml_util.h"
-#include "physics/types.h"
+#include "components/kernel/yaml_util.h"
+#include "components/physics/types.h"
 
 namespace tactus::physics {
 namespace {

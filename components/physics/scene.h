@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/trimesh.h"
-#include "kernel/error.h"
+#include "components/geometry/trimesh.h"
+#include "components/kernel/error.h"
 
 namespace tactus::physics {
 

@@ -1,4 +1,4 @@
-#include "signal/filters.h"
+#include "components/signal/filters.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,7 +1,7 @@
 // Filters with state: the demonstration of feedthrough and of save/load.
 #pragma once
 
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 namespace tactus::signal {
 

@@ -1,4 +1,4 @@
-#include "signal/math.h"
+#include "components/signal/math.h"
 
 namespace tactus::signal {
 

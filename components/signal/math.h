@@ -1,7 +1,7 @@
 // Arithmetic blocks.
 #pragma once
 
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 namespace tactus::signal {
 

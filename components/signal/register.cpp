@@ -1,9 +1,9 @@
-#include "signal/register.h"
+#include "components/signal/register.h"
 
-#include "signal/filters.h"
-#include "signal/math.h"
-#include "signal/sinks.h"
-#include "signal/sources.h"
+#include "components/signal/filters.h"
+#include "components/signal/math.h"
+#include "components/signal/sinks.h"
+#include "components/signal/sources.h"
 
 namespace tactus::signal {
 

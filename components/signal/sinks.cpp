@@ -1,4 +1,4 @@
-#include "signal/sinks.h"
+#include "components/signal/sinks.h"
 
 #include <algorithm>
 #include <cstdio>

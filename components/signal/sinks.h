@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 namespace tactus::signal {
 

@@ -1,4 +1,4 @@
-#include "signal/sources.h"
+#include "components/signal/sources.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,7 +1,7 @@
 // Signal sources for demonstrations and kernel tests.
 #pragma once
 
-#include "kernel/component.h"
+#include "components/kernel/component.h"
 
 namespace tactus::signal {
 

@@ -1,4 +1,4 @@
-#include "devices/cyberglove_emulator.h"
+#include "models/devices/cyberglove_emulator.h"
 
 #include <algorithm>
 #include <bit>

@@ -64,8 +64,8 @@
 #include <string>
 #include <vector>
 
-#include "devices/cyberglove_protocol.h"
-#include "kernel/time.h"
+#include "components/devices/cyberglove_protocol.h"
+#include "components/kernel/time.h"
 
 namespace tactus::devices {
 

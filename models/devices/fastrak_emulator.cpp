@@ -1,4 +1,4 @@
-#include "devices/fastrak_emulator.h"
+#include "models/devices/fastrak_emulator.h"
 
 #include <algorithm>
 #include <charconv>

@@ -42,9 +42,9 @@
 #include <string>
 #include <vector>
 
-#include "devices/fastrak_protocol.h"
-#include "devices/types.h"
-#include "kernel/time.h"
+#include "components/devices/fastrak_protocol.h"
+#include "components/devices/types.h"
+#include "components/kernel/time.h"
 
 namespace tactus::devices {
 

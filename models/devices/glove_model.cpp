@@ -1,9 +1,9 @@
-#include "devices/glove_model.h"
+#include "models/devices/glove_model.h"
 
 #include <cmath>
 
-#include "devices/postures.h"
-#include "kernel/value.h"
+#include "models/devices/postures.h"
+#include "components/kernel/value.h"
 
 namespace tactus::devices {
 namespace {

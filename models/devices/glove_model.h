@@ -20,9 +20,9 @@
 
 #include <vector>
 
-#include "devices/calibration.h"
-#include "devices/types.h"
-#include "kernel/component.h"
+#include "components/devices/calibration.h"
+#include "components/devices/types.h"
+#include "components/kernel/component.h"
 
 namespace tactus::devices {
 

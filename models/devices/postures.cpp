@@ -1,4 +1,4 @@
-#include "devices/postures.h"
+#include "models/devices/postures.h"
 
 #include <array>
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-#include "devices/types.h"
+#include "components/devices/types.h"
 
 namespace tactus::devices {
 

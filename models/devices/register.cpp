@@ -1,9 +1,9 @@
-#include "devices/register.h"
+#include "models/devices/register.h"
 
-#include "devices/glove_model.h"
-#include "devices/tracker_model.h"
-#include "devices/vibration_motor.h"
-#include "devices/virtual_user.h"
+#include "models/devices/glove_model.h"
+#include "models/devices/tracker_model.h"
+#include "models/devices/vibration_motor.h"
+#include "models/devices/virtual_user.h"
 
 namespace tactus::devices {
 

@@ -1,7 +1,7 @@
 // Registration of the simulated devices and the scripted virtual user.
 #pragma once
 
-#include "kernel/registry.h"
+#include "components/kernel/registry.h"
 
 namespace tactus::devices {
 

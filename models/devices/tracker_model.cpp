@@ -1,9 +1,9 @@
-#include "devices/tracker_model.h"
+#include "models/devices/tracker_model.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "kernel/value.h"
+#include "components/kernel/value.h"
 
 namespace tactus::devices {
 namespace {

@@ -31,9 +31,9 @@
 #include <memory>
 #include <vector>
 
-#include "devices/types.h"
-#include "devices/virtual_user.h"
-#include "kernel/component.h"
+#include "components/devices/types.h"
+#include "models/devices/virtual_user.h"
+#include "components/kernel/component.h"
 
 namespace tactus::devices {
 

@@ -1,4 +1,4 @@
-#include "devices/vibration_motor.h"
+#include "models/devices/vibration_motor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "kernel/value.h"
+#include "components/kernel/value.h"
 
 namespace tactus::devices {
 

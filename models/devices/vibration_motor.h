@@ -37,8 +37,8 @@
 #include <memory>
 #include <string>
 
-#include "devices/types.h"
-#include "kernel/component.h"
+#include "components/devices/types.h"
+#include "components/kernel/component.h"
 
 namespace tactus::devices {
 

@@ -1,13 +1,13 @@
-#include "devices/virtual_user.h"
+#include "models/devices/virtual_user.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 
-#include "devices/calibration.h"
-#include "devices/postures.h"
-#include "kernel/value.h"
-#include "kernel/yaml_util.h"
+#include "components/devices/calibration.h"
+#include "models/devices/postures.h"
+#include "components/kernel/value.h"
+#include "components/kernel/yaml_util.h"
 
 namespace tactus::devices {
 namespace {

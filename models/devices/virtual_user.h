@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "devices/types.h"
-#include "kernel/component.h"
+#include "components/devices/types.h"
+#include "components/kernel/component.h"
 
 namespace YAML {
 class Node;

@@ -1,6 +1,6 @@
 // Model import: choosing the reader, the checks every model passes, scale, merging.
 // The readers are in import_assimp.cpp and import_coin.cpp; docs/import.md describes the rules.
-#include "scene/import.h"
+#include "models/scene/import.h"
 
 #include <algorithm>
 #include <cctype>
@@ -12,8 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kernel/error.h"
-#include "scene/import_detail.h"
+#include "components/kernel/error.h"
+#include "models/scene/import_detail.h"
 
 namespace tactus::models {
 namespace detail {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/trimesh.h"
+#include "components/geometry/trimesh.h"
 
 namespace tactus::models {
 

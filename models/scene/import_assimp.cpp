@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "kernel/error.h"
-#include "scene/import_detail.h"
+#include "components/kernel/error.h"
+#include "models/scene/import_detail.h"
 
 namespace tactus::models::detail {
 namespace {

@@ -41,8 +41,8 @@
 #include <map>
 #include <mutex>
 
-#include "kernel/error.h"
-#include "scene/import_detail.h"
+#include "components/kernel/error.h"
+#include "models/scene/import_detail.h"
 
 namespace tactus::models::detail {
 namespace {

@@ -4,7 +4,7 @@
 #include <array>
 #include <string>
 
-#include "scene/import.h"
+#include "models/scene/import.h"
 
 namespace tactus::models::detail {
 

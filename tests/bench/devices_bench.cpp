@@ -13,13 +13,13 @@
 // Counters: time_per_op (per hand-off / per activation) and bytes_per_second.
 #include <benchmark/benchmark.h>
 
-#include "devices/cyberglove_protocol.h"
-#include "devices/fastrak_protocol.h"
+#include "components/devices/cyberglove_protocol.h"
+#include "components/devices/fastrak_protocol.h"
 #include "hw/cyberglove_link.h"
-#include "kernel/elaborate.h"
-#include "kernel/executor.h"
-#include "kernel/schedule.h"
-#include "register_all.h"
+#include "components/kernel/elaborate.h"
+#include "components/kernel/executor.h"
+#include "components/kernel/schedule.h"
+#include "components/register_all.h"
 
 namespace tactus {
 namespace {

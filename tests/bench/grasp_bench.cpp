@@ -16,7 +16,7 @@ extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
-#include "grasp/analysis.h"
+#include "components/grasp/analysis.h"
 
 namespace tactus {
 namespace {

@@ -13,9 +13,9 @@
 
 #include <cmath>
 
-#include "kernel/executor.h"
-#include "physics/scene.h"
-#include "register_all.h"
+#include "components/kernel/executor.h"
+#include "components/physics/scene.h"
+#include "components/register_all.h"
 
 namespace tactus {
 namespace {

@@ -8,8 +8,8 @@
 // Counter time_per_op: CPU time per single port operation (read, write, or write + commit).
 #include <benchmark/benchmark.h>
 
-#include "kernel/component.h"
-#include "kernel/registry.h"
+#include "components/kernel/component.h"
+#include "components/kernel/registry.h"
 
 namespace tactus {
 namespace {

@@ -15,8 +15,8 @@
 #include <filesystem>
 #include <string>
 
-#include "kernel/executor.h"
-#include "register_all.h"
+#include "components/kernel/executor.h"
+#include "components/register_all.h"
 
 namespace tactus {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <xxhash.h>
 
-#include "kernel/bytes.h"
-#include "kernel/time.h"
+#include "components/kernel/bytes.h"
+#include "components/kernel/time.h"
 
 namespace tactus {
 namespace {

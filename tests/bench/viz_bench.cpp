@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "register_all.h"
+#include "components/register_all.h"
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/osmesa_context.h"

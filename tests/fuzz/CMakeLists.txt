@@ -14,7 +14,7 @@ get_filename_component(TACTUS_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 foreach(device cyberglove fastrak)
   add_executable(${device}_fuzz ${device}_fuzz.cpp
                  ${TACTUS_ROOT}/components/devices/${device}_protocol.cpp)
-  target_include_directories(${device}_fuzz PRIVATE ${TACTUS_ROOT}/components)
+  target_include_directories(${device}_fuzz PRIVATE ${TACTUS_ROOT})
   target_compile_options(${device}_fuzz PRIVATE -g -O1 -Wall -Wextra
                          -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(${device}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -18,7 +18,7 @@
 #include <span>
 #include <vector>
 
-#include "devices/cyberglove_protocol.h"
+#include "components/devices/cyberglove_protocol.h"
 
 namespace cg = tactus::devices::cyberglove;
 

@@ -17,7 +17,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "devices/fastrak_protocol.h"
+#include "components/devices/fastrak_protocol.h"
 
 namespace fk = tactus::devices::fastrak;
 

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "devices/device_support.h"
-#include "devices/types.h"
-#include "physics/types.h"
+#include "tests/support/device_support.h"
+#include "components/devices/types.h"
+#include "components/physics/types.h"
 
 namespace tactus::test {
 namespace {

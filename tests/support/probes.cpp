@@ -1,4 +1,4 @@
-#include "support/probes.h"
+#include "tests/support/probes.h"
 
 namespace tactus::test {
 namespace {

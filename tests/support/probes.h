@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "kernel/component.h"
-#include "kernel/registry.h"
-#include "physics/types.h"
+#include "components/kernel/component.h"
+#include "components/kernel/registry.h"
+#include "components/physics/types.h"
 
 namespace tactus::test {
 

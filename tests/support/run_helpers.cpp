@@ -1,4 +1,4 @@
-#include "support/run_helpers.h"
+#include "tests/support/run_helpers.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "register_all.h"
+#include "components/register_all.h"
 #include "viz/register.h"
-#include "support/probes.h"
+#include "tests/support/probes.h"
 
 namespace tactus::test {
 

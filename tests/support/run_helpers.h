@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "kernel/executor.h"
+#include "components/kernel/executor.h"
 
 namespace tactus::test {
 

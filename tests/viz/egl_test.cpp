@@ -8,9 +8,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "kernel/error.h"
-#include "register_all.h"
-#include "support/run_helpers.h"
+#include "components/kernel/error.h"
+#include "components/register_all.h"
+#include "tests/support/run_helpers.h"
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/egl_context.h"

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "support/run_helpers.h"
+#include "tests/support/run_helpers.h"
 #include "viz/camera.h"
-#include "viz/viz_support.h"
+#include "tests/support/viz_support.h"
 
 namespace tactus::test {
 namespace {

@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "kernel/error.h"
-#include "register_all.h"
-#include "support/run_helpers.h"
+#include "components/kernel/error.h"
+#include "components/register_all.h"
+#include "tests/support/run_helpers.h"
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/osmesa_context.h"
-#include "viz/viz_support.h"
+#include "tests/support/viz_support.h"
 #include "viz/wiring.h"
 
 namespace tactus::test {

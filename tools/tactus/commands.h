@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "kernel/elaborate.h"
-#include "kernel/executor.h"
+#include "components/kernel/elaborate.h"
+#include "components/kernel/executor.h"
 #include "viz/wiring.h"
 
 namespace tactus::cli {

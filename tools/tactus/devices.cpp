@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <thread>
 
-#include "commands.h"
-#include "devices/calibration.h"
-#include "devices/virtual_user.h"
+#include "tools/tactus/commands.h"
+#include "components/devices/calibration.h"
+#include "models/devices/virtual_user.h"
 #include "hw/cyberglove_link.h"
 #include "hw/fastrak_link.h"
-#include "pacer.h"
+#include "tools/tactus/pacer.h"
 
 namespace tactus::cli {
 

@@ -10,11 +10,11 @@
 #include <map>
 #include <sstream>
 
-#include "commands.h"
-#include "grasp/analysis.h"
-#include "json.h"
-#include "kernel/yaml_util.h"
-#include "scene/import.h"
+#include "tools/tactus/commands.h"
+#include "components/grasp/analysis.h"
+#include "tools/tactus/json.h"
+#include "components/kernel/yaml_util.h"
+#include "models/scene/import.h"
 
 namespace tactus::cli {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "commands.h"
+#include "tools/tactus/commands.h"
 
 namespace tactus::cli {
 namespace {

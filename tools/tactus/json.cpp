@@ -1,8 +1,8 @@
-#include "json.h"
+#include "tools/tactus/json.h"
 
 #include <cmath>
 
-#include "kernel/value.h"
+#include "components/kernel/value.h"
 
 namespace tactus::cli {
 

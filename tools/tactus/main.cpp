@@ -3,7 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "commands.h"
+#include "tools/tactus/commands.h"
 
 using namespace tactus;
 using namespace tactus::cli;

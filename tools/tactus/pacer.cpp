@@ -1,4 +1,4 @@
-#include "pacer.h"
+#include "tools/tactus/pacer.h"
 
 #include <unistd.h>
 

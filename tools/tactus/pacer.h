@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdint>
 
-#include "kernel/executor.h"
+#include "components/kernel/executor.h"
 
 namespace tactus::cli {
 

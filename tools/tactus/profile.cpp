@@ -1,4 +1,4 @@
-#include "profile.h"
+#include "tools/tactus/profile.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "kernel/executor.h"
+#include "components/kernel/executor.h"
 
 namespace tactus::cli {
 

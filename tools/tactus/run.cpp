@@ -3,12 +3,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "commands.h"
-#include "json.h"
-#include "kernel/executor.h"
-#include "pacer.h"
-#include "profile.h"
-#include "register_all.h"
+#include "tools/tactus/commands.h"
+#include "tools/tactus/json.h"
+#include "components/kernel/executor.h"
+#include "tools/tactus/pacer.h"
+#include "tools/tactus/profile.h"
+#include "components/register_all.h"
 #include "viz/register.h"
 
 #ifndef TACTUS_PROFILE

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <map>
 
-#include "commands.h"
-#include "kernel/trace.h"
+#include "tools/tactus/commands.h"
+#include "components/kernel/trace.h"
 
 namespace tactus::cli {
 namespace {

@@ -13,9 +13,9 @@
 #include <utility>
 #include <vector>
 
-#include "commands.h"
-#include "kernel/executor.h"
-#include "pacer.h"
+#include "tools/tactus/commands.h"
+#include "components/kernel/executor.h"
+#include "tools/tactus/pacer.h"
 #include "viz/frames.h"
 #include "viz/orbit.h"
 #include "viz/png.h"
