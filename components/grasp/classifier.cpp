@@ -160,12 +160,8 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
         this, PortSpec{n, "", "", "held, force closure, epsilon, regions of " + n});
     objects_.push_back(std::move(o));
   }
-  machines_.resize(objects_.size());
-  next_ = machines_;
+  memory_.reset(std::vector<ObjectMemory>(objects_.size()));
   transitions_.resize(objects_.size());
-  separating_.assign(objects_.size(), 0);
-  tallies_.resize(objects_.size());
-  separating_next_ = separating_;
 }
 
 void Classifier::evaluate(Context&) {
@@ -173,6 +169,8 @@ void Classifier::evaluate(Context&) {
   const double flexion = mean_flexion(joints_.get());
   physics::BodyPairs& off = collisions_off_.value();
   off.pairs.clear();
+  const std::vector<ObjectMemory>& was = memory_.get();
+  std::vector<ObjectMemory>& next = memory_.next();
   for (size_t i = 0; i < objects_.size(); ++i) {
     const Object& o = objects_[i];
     ObjectGrasp g;
@@ -185,14 +183,14 @@ void Classifier::evaluate(Context&) {
       g.force_closure = force_closure(w);
       if (g.force_closure) g.epsilon = epsilon(w);
     }
-    next_[i] = machines_[i];
-    transitions_[i] = next_[i].step(g.force_closure, g.epsilon, flexion, rule_);
-    g.held = next_[i].held();
+    transitions_[i] = next[i].machine.step(g.force_closure, g.epsilon, flexion, rule_);
+    g.held = next[i].machine.held();
     o.out->set(g);
     // After a release the pairs stay off until the hand has let go of the object entirely:
     // fingers still inside it must not kick it away from the velocity it was released with.
-    separating_next_[i] = !g.held && (machines_[i].held() || separating_[i]) && g.contacts > 0;
-    if (g.held || separating_next_[i])
+    next[i].separating =
+        !g.held && (was[i].machine.held() || was[i].separating) && g.contacts > 0;
+    if (g.held || next[i].separating)
       for (size_t b = 0; b < hand_body_.size(); ++b)
         if (hand_body_[b]) off.pairs.push_back({o.body, static_cast<int32_t>(b)});
   }
@@ -200,9 +198,9 @@ void Classifier::evaluate(Context&) {
 
 void Classifier::update(Context& ctx) {
   for (size_t i = 0; i < objects_.size(); ++i) {
-    const GraspStateMachine& n = next_[i];
+    ObjectMemory& tally = memory_.next()[i];
+    const GraspStateMachine& n = tally.machine;
     const double object = objects_[i].body;
-    Tally& tally = tallies_[i];
     if (transitions_[i] == GraspStateMachine::kGrasp) {
       ctx.event("grasp", {{"object", object}, {"epsilon", n.epsilon()}});
       ++tally.grasps;
@@ -214,34 +212,12 @@ void Classifier::update(Context& ctx) {
       ++tally.releases;
     }
   }
-  machines_ = next_;
-  separating_ = separating_next_;
-}
-
-void Classifier::save(ByteWriter& w) const {
-  for (size_t i = 0; i < machines_.size(); ++i) {
-    machines_[i].save(w);
-    w.u8(separating_[i]);
-    w.i64(tallies_[i].grasps);
-    w.i64(tallies_[i].releases);
-    w.f64(tallies_[i].best_epsilon);
-  }
-}
-
-void Classifier::load(ByteReader& r) {
-  for (size_t i = 0; i < machines_.size(); ++i) {
-    machines_[i].load(r);
-    separating_[i] = static_cast<char>(r.u8());
-    tallies_[i].grasps = r.i64();
-    tallies_[i].releases = r.i64();
-    tallies_[i].best_epsilon = r.f64();
-  }
 }
 
 std::vector<std::string> Classifier::report() const {
   std::vector<std::string> lines;
   for (size_t i = 0; i < objects_.size(); ++i) {
-    const Tally& t = tallies_[i];
+    const ObjectMemory& t = memory_.get()[i];
     if (t.grasps == 0) continue;
     char text[160];
     std::snprintf(text, sizeof text, "%s grasped %lld time%s (best epsilon %.4f), released %lld",

@@ -73,16 +73,27 @@ class Classifier final : public Component {
   Classifier(Config& cfg, const physics::SceneLoaders& loaders);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
   // Per object that was ever grasped: how often it was grasped and released, and the best
   // epsilon at a grasp.
   std::vector<std::string> report() const override;
 
  private:
-  struct Tally {
+  // The state of one object: its grasp state machine, whether it is separating from the hand
+  // after a release, and the tally for report().
+  struct ObjectMemory {
+    static constexpr std::string_view type_name = "tactus.grasp.ObjectMemory";
+    GraspStateMachine machine;
+    bool separating = false;  // released, the hand still touching it
     int64_t grasps = 0, releases = 0;
-    double best_epsilon = 0;
+    double best_epsilon = 0;  // at a grasp
+    template <class V>
+    void visit(V& v) {
+      v("machine", machine);
+      v("separating", separating);
+      v("grasps", grasps);
+      v("releases", releases);
+      v("best_epsilon", best_epsilon);
+    }
   };
   struct Object {
     int body = 0;         // scene index
@@ -99,10 +110,9 @@ class Classifier final : public Component {
   Input<devices::JointAngles> joints_;
   Output<physics::BodyPairs> collisions_off_;
   std::vector<Object> objects_;
-  std::vector<GraspStateMachine> machines_, next_;          // committed, and evaluate()'s
+  State<std::vector<ObjectMemory>> memory_{this, "objects",
+                                           "per object: grasp state, separation, report tally"};
   std::vector<GraspStateMachine::Transition> transitions_;  // evaluate()'s, for the events
-  std::vector<char> separating_, separating_next_;          // released, the hand still touching it
-  std::vector<Tally> tallies_;                              // per object, for report()
 };
 
 }  // namespace tactus::grasp

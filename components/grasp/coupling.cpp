@@ -159,14 +159,16 @@ void Coupling::evaluate(Context&) {
   const Vec3& p_wrist = wrist_.get().p_m;
   const Vec3& v_wrist = v_m_s_.get();
   const Vec3& w = w_rad_s_.get();
-  held_next_ = held;
-  X_PO_next_ = held && !held_ ? relative_pose(X_WP, {O.p_m, O.q}) : X_PO_;
+  const Memory& was = memory_.get();
+  Memory& next = memory_.next();
+  next.held = held;
+  if (held && !was.held) next.X_PO = relative_pose(X_WP, {O.p_m, O.q});
   const double h = step_.to_seconds();
   physics::Wrench F;
   physics::BodyState T = O;
   std::array<double, 2> error{0, 0};
   if (held) {
-    const devices::Pose X_WT = compose(X_WP, X_PO_next_);
+    const devices::Pose X_WT = compose(X_WP, next.X_PO);
     T.p_m = X_WT.p_m;
     T.q = X_WT.q;
     T.v_m_s = point_velocity(v_wrist, w, p_wrist, T.p_m);
@@ -176,7 +178,7 @@ void Coupling::evaluate(Context&) {
             ? implicit_wrench(gains_, e, mass_kg_, world_inertia(I_kg_m2_, O.q), gravity_m_s2_, h)
             : explicit_wrench(gains_, e);
     error = {norm(e.d_m), norm(e.theta_rad)};
-  } else if (held_) {
+  } else if (was.held) {
     T.v_m_s = point_velocity(v_wrist, w, p_wrist, O.p_m);
     T.w_rad_s = w;
     F = release_wrench(O, T.v_m_s, T.w_rad_s, mass_kg_, world_inertia(I_kg_m2_, O.q), gravity_m_s2_,
@@ -188,48 +190,24 @@ void Coupling::evaluate(Context&) {
 }
 
 void Coupling::update(Context& ctx) {
-  if (stepped_ && ctx.now() - last_ != step_)
+  const Memory& was = memory_.get();
+  Memory& next = memory_.next();
+  if (was.stepped && ctx.now() - Time{was.last_ns} != step_)
     throw RunError("grasp.coupling '" + name() + "': activations are " +
-                   format_duration(ctx.now() - last_) + " apart but the step is " +
+                   format_duration(ctx.now() - Time{was.last_ns}) + " apart but the step is " +
                    format_duration(step_) + "; leave `rate:` out (it follows `step`, which " +
                    "must be physics.ode's)");
-  if (held_ && !held_next_) releases_.push_back({ctx.now(), norm(target_.value().v_m_s)});
-  held_ = held_next_;
-  X_PO_ = X_PO_next_;
-  stepped_ = true;
-  last_ = ctx.now();
-}
-
-void Coupling::save(ByteWriter& w) const {
-  w.u8(held_);
-  encode(w, X_PO_);
-  w.u8(stepped_);
-  w.i64(last_.ns);
-  w.u64(releases_.size());
-  for (const Release& r : releases_) {
-    w.i64(r.t.ns);
-    w.f64(r.speed_m_s);
-  }
-}
-
-void Coupling::load(ByteReader& r) {
-  held_ = r.u8();
-  decode(r, X_PO_);
-  stepped_ = r.u8();
-  last_ = Time{r.i64()};
-  releases_.resize(r.u64());
-  for (Release& x : releases_) {
-    x.t = Time{r.i64()};
-    x.speed_m_s = r.f64();
-  }
+  if (was.held && !next.held) next.releases.push_back({ctx.now().ns, norm(target_.value().v_m_s)});
+  next.stepped = true;
+  next.last_ns = ctx.now().ns;
 }
 
 std::vector<std::string> Coupling::report() const {
   std::vector<std::string> lines;
-  for (const Release& x : releases_) {
+  for (const Release& x : memory_.get().releases) {
     char text[120];
     std::snprintf(text, sizeof text, "released %s at %s, leaving at %.3f m/s", object_name_.c_str(),
-                  format_time(x.t).c_str(), x.speed_m_s);
+                  format_time(Time{x.t_ns}).c_str(), x.speed_m_s);
     lines.push_back(text);
   }
   return lines;

@@ -83,8 +83,6 @@ class Coupling final : public Component {
   Coupling(Config& cfg, const physics::SceneLoaders& loaders);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
   // Each release: when, and the speed the release gave the object (the hand's at its COM).
   std::vector<std::string> report() const override;
 
@@ -102,17 +100,33 @@ class Coupling final : public Component {
   Output<physics::Wrench> wrench_;
   Output<physics::BodyState> target_;
   Output<std::array<double, 2>> error_;
-  // State: whether the object is held and its frozen pose in the palm frame; the last
-  // activation (for the step check). What evaluate() computed and update() commits.
-  bool held_ = false, held_next_ = false;
-  devices::Pose X_PO_, X_PO_next_;
-  bool stepped_ = false;
-  Time last_{};
   struct Release {
-    Time t;
-    double speed_m_s;
+    static constexpr std::string_view type_name = "tactus.grasp.Release";
+    int64_t t_ns = 0;
+    double speed_m_s = 0;  // the object's, leaving the hand
+    template <class V>
+    void visit(V& v) {
+      v("t_ns", t_ns);
+      v("speed_m_s", speed_m_s);
+    }
   };
-  std::vector<Release> releases_;  // for report()
+  struct Memory {
+    static constexpr std::string_view type_name = "tactus.grasp.CouplingMemory";
+    bool held = false;
+    devices::Pose X_PO;            // the object's frozen pose in the palm frame, while held
+    bool stepped = false;          // an activation has happened (for the step check)
+    int64_t last_ns = 0;           // the time of the last activation
+    std::vector<Release> releases;  // for report()
+    template <class V>
+    void visit(V& v) {
+      v("held", held);
+      v("X_PO", X_PO);
+      v("stepped", stepped);
+      v("last_ns", last_ns);
+      v("releases", releases);
+    }
+  };
+  State<Memory> memory_{this, "memory", "held, the object's pose in the palm, the releases"};
   std::string object_name_;
 };
 

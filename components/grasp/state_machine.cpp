@@ -19,22 +19,4 @@ GraspStateMachine::Transition GraspStateMachine::step(bool closed, double epsilo
   return kRelease;
 }
 
-void GraspStateMachine::save(ByteWriter& w) const {
-  w.u8(held_ ? 1 : 0);
-  w.u8(opened_ ? 1 : 0);
-  w.i64(closed_run_);
-  w.i64(open_run_);
-  w.f64(flexion_at_grasp_);
-  w.f64(epsilon_);
-}
-
-void GraspStateMachine::load(ByteReader& r) {
-  held_ = r.u8() != 0;
-  opened_ = r.u8() != 0;
-  closed_run_ = static_cast<int32_t>(r.i64());
-  open_run_ = static_cast<int32_t>(r.i64());
-  flexion_at_grasp_ = r.f64();
-  epsilon_ = r.f64();
-}
-
 }  // namespace tactus::grasp

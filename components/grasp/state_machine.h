@@ -5,13 +5,13 @@
 //                 hand opens: its flexion falls more than `open_release_rad` below the
 //                 flexion it had at the grasp.
 // A step while held that is closed resets the release count; a step while free that is not
-// closed resets the grasp count. Plain data; the classifier copies it to compute the next
-// state and commits it in update().
+// closed resets the grasp count. Plain data with a visit, so the classifier declares it as
+// state (kernel/state.h) and the kernel commits it.
 #pragma once
 
 #include <cstdint>
 
-#include "components/kernel/bytes.h"
+#include <string_view>
 
 namespace tactus::grasp {
 
@@ -23,6 +23,7 @@ struct GraspRule {
 
 class GraspStateMachine {
  public:
+  static constexpr std::string_view type_name = "tactus.grasp.GraspStateMachine";
   enum Transition { kNone, kGrasp, kRelease };
   // One step: whether the contacts are force closed, their epsilon (used only if closed) and
   // the hand's flexion (rad, any monotone measure of how closed the hand is).
@@ -32,8 +33,15 @@ class GraspStateMachine {
   double epsilon() const { return epsilon_; }
   // At a release: true if the hand opened, false if closure was lost.
   bool opened() const { return opened_; }
-  void save(ByteWriter& w) const;
-  void load(ByteReader& r);
+  template <class V>
+  void visit(V& v) {
+    v("held", held_);
+    v("opened", opened_);
+    v("closed_run", closed_run_);
+    v("open_run", open_run_);
+    v("flexion_at_grasp_rad", flexion_at_grasp_);
+    v("epsilon", epsilon_);
+  }
 
  private:
   bool held_ = false, opened_ = false;

@@ -79,7 +79,8 @@ Kinematics::Kinematics(Config& cfg)
       w_rad_s_(this, {"w_rad_s", "rad/s", "W", "angular velocity of the hand (equation 6)"}),
       links_(this, {"links", "m", "W", "every link frame (HandModel::LinkId order)"}),
       proxies_(this, {"proxies", "SI", "W", "every collision proxy's pose and velocity"}),
-      velocity_(min_cos_pitch_) {
+      memory_(this, "memory", "the last glove sample, the last tracker time, the velocity estimator",
+              Memory{.velocity = HandVelocity(min_cos_pitch_)}) {
   if (sensors_ != 18 && sensors_ != 22) cfg.fail("sensors", "expected 18 or 22");
   if (!(min_cos_pitch_ >= 0 && min_cos_pitch_ <= 1)) cfg.fail("min_cos_pitch", "expected 0..1");
   for (const JointInfo& j : model_->joints()) limits_[j.glove] = {j.min_rad, j.max_rad};
@@ -93,10 +94,10 @@ Kinematics::Kinematics(Config& cfg)
 
 void Kinematics::evaluate(Context& ctx) {
   const auto& info = model_->joints();
-  GloveSample& g = glove_next_;
-  g = glove_;
+  const Memory& was = memory_.get();
+  Memory& g = memory_.next();
   const int64_t stamp = glove_time_ns_.get();
-  if (stamp >= 0 && (!glove_.seen || stamp != glove_.stamp_ns)) {  // a new sample
+  if (stamp >= 0 && (!was.seen || stamp != was.stamp_ns)) {  // a new sample
     const std::vector<double>& a = angles_rad_.get();
     if (static_cast<int>(a.size()) != sensors_)
       throw RunError("hand.kinematics '" + name() + "': angles_rad has " +
@@ -104,20 +105,21 @@ void Kinematics::evaluate(Context& ctx) {
                      std::to_string(sensors_) + "; set sensors to the glove's count");
     const devices::JointAngles joints = map_glove(a, sensors_, mapping_, &limits_);
     for (int i = 0; i < HandModel::kJoints; ++i) g.q[i] = joints[info[i].glove];
-    const double dt = glove_.seen ? (ctx.now() - glove_.seen_at).to_seconds() : 0;
+    const double dt = was.seen ? (ctx.now() - Time{was.seen_at_ns}).to_seconds() : 0;
     for (int i = 0; i < HandModel::kJoints; ++i)
-      g.qdot[i] = dt > 0 ? (g.q[i] - glove_.q[i]) / dt : 0;
+      g.qdot[i] = dt > 0 ? (g.q[i] - was.q[i]) / dt : 0;
     g.seen = true;
     g.stamp_ns = stamp;
-    g.seen_at = ctx.now();
+    g.seen_at_ns = ctx.now().ns;
   }
   devices::JointAngles& joints = joints_rad_.value();
   for (int i = 0; i < HandModel::kJoints; ++i) joints[info[i].glove] = g.q[i];
   // Simbody realises the tree only for a new glove sample (or after a restore): between
   // samples only the wrist moves, which the composition with X_WH below takes care of.
-  if (!model_current_ || g.stamp_ns != glove_.stamp_ns || g.seen != glove_.seen) {
+  const int64_t sample = g.seen ? g.stamp_ns : -1;
+  if (model_sample_ != sample) {
     model_->set_state(g.q, &g.qdot);
-    model_current_ = true;
+    model_sample_ = sample;
   }
 
   const devices::TrackerSample& s = tracker_.get();
@@ -128,17 +130,14 @@ void Kinematics::evaluate(Context& ctx) {
   std::vector<devices::Pose>& links = links_.value();
   for (int l = 0; l < model_->links(); ++l)
     links[static_cast<size_t>(l)] = compose(X_WH, model_->link_pose(l));
-  HandVelocity next = velocity_;
-  tracker_stamp_next_ = tracker_stamp_ns_;
   const bool tracked = s.sample_time_ns >= 0;
-  if (tracked && s.sample_time_ns != tracker_stamp_ns_) {  // a new sample
-    next.update(ctx.now().ns, X_WH);
-    tracker_stamp_next_ = s.sample_time_ns;
+  if (tracked && s.sample_time_ns != was.tracker_stamp_ns) {  // a new sample
+    g.velocity.update(ctx.now().ns, X_WH);
+    g.tracker_stamp_ns = s.sample_time_ns;
   }
-  const HandVelocity::Twist& tw = next.twist();
+  const HandVelocity::Twist& tw = g.velocity.twist();
   v_m_s_.set(tw.v_mps);
   w_rad_s_.set(tw.omega_radps);
-  velocity_next_ = next;
   // Without a tracker sample the hand is nowhere: no proxy targets, so the contact solver
   // leaves the proxies where the scene put them.
   physics::HandProxies& out = proxies_.value();
@@ -162,33 +161,6 @@ void Kinematics::evaluate(Context& ctx) {
     b.w_rad_s = arr(w_hand + R_WH * w_link);
     b.v_m_s = arr(vec(tw.v_mps) + w_hand.cross(p_WP - p_WH) + R_WH * (v_link + w_link.cross(r_H)));
   }
-}
-
-void Kinematics::update(Context&) {
-  glove_ = glove_next_;
-  tracker_stamp_ns_ = tracker_stamp_next_;
-  velocity_ = velocity_next_;
-}
-
-void Kinematics::save(ByteWriter& w) const {
-  w.u8(glove_.seen ? 1 : 0);
-  w.i64(glove_.stamp_ns);
-  w.i64(glove_.seen_at.ns);
-  w.i64(tracker_stamp_ns_);
-  for (double q : glove_.q) w.f64(q);
-  for (double q : glove_.qdot) w.f64(q);
-  velocity_.save(w);
-}
-
-void Kinematics::load(ByteReader& r) {
-  model_current_ = false;
-  glove_.seen = r.u8() != 0;
-  glove_.stamp_ns = r.i64();
-  glove_.seen_at = Time{r.i64()};
-  tracker_stamp_ns_ = r.i64();
-  for (double& q : glove_.q) q = r.f64();
-  for (double& q : glove_.qdot) q = r.f64();
-  velocity_.load(r);
 }
 
 }  // namespace tactus::hand

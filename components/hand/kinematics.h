@@ -60,9 +60,6 @@ class Kinematics final : public Component {
  public:
   explicit Kinematics(Config& cfg);
   void evaluate(Context& ctx) override;
-  void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
 
  private:
   std::unique_ptr<HandModel> model_;
@@ -80,22 +77,32 @@ class Kinematics final : public Component {
   Output<std::array<double, 3>> v_m_s_, w_rad_s_;
   Output<std::vector<devices::Pose>> links_;
   Output<physics::HandProxies> proxies_;
-  // State: the last glove sample (joints in model order, its time, the rates it gave) and the
-  // velocity estimator.
-  struct GloveSample {
-    bool seen = false;
-    int64_t stamp_ns = 0;  // the glove's sample_time_ns
-    Time seen_at{};        // the activation that first saw it
-    std::array<double, HandModel::kJoints> q{}, qdot{};
+  // State: the last glove sample (joints in model order, its time, the rates it gave), the
+  // last tracker sample's time and the velocity estimator.
+  struct Memory {
+    static constexpr std::string_view type_name = "tactus.hand.KinematicsMemory";
+    bool seen = false;       // a glove sample has arrived
+    int64_t stamp_ns = 0;    // the glove's sample_time_ns
+    int64_t seen_at_ns = 0;  // the activation that first saw it
+    std::array<double, HandModel::kJoints> q{}, qdot{};  // rad, rad/s
+    int64_t tracker_stamp_ns = -1;  // the last tracker sample's sample_time_ns
+    HandVelocity velocity;
+    template <class V>
+    void visit(V& v) {
+      v("seen", seen);
+      v("stamp_ns", stamp_ns);
+      v("seen_at_ns", seen_at_ns);
+      v("q", q);
+      v("qdot", qdot);
+      v("tracker_stamp_ns", tracker_stamp_ns);
+      v("velocity", velocity);
+    }
   };
-  GloveSample glove_;
-  bool model_current_ = false;     // model_ holds glove_'s joints and rates
-  int64_t tracker_stamp_ns_ = -1;  // the last tracker sample's sample_time_ns
-  HandVelocity velocity_;
-  // What evaluate() computed and update() commits.
-  GloveSample glove_next_;
-  int64_t tracker_stamp_next_ = -1;
-  HandVelocity velocity_next_;
+  State<Memory> memory_;
+  // Which glove sample model_ holds (its stamp, -1 for none seen yet); kNoSample before the
+  // first set_state. Simbody's state is a cache of the declared state, not state itself.
+  static constexpr int64_t kNoSample = INT64_MIN;
+  int64_t model_sample_ = kNoSample;
 };
 
 }  // namespace tactus::hand

@@ -126,24 +126,4 @@ void HandVelocity::reset() {
   twist_ = Twist{};
 }
 
-void HandVelocity::save(ByteWriter& w) const {
-  w.u8(has_prev_ ? 1 : 0);
-  w.i64(prev_t_ns_);
-  for (double x : prev_.p_m) w.f64(x);
-  for (double x : prev_.q) w.f64(x);
-  for (double x : twist_.v_mps) w.f64(x);
-  for (double x : twist_.omega_radps) w.f64(x);
-  w.u8(static_cast<uint8_t>(twist_.method));
-}
-
-void HandVelocity::load(ByteReader& r) {
-  has_prev_ = r.u8() != 0;
-  prev_t_ns_ = r.i64();
-  for (double& x : prev_.p_m) x = r.f64();
-  for (double& x : prev_.q) x = r.f64();
-  for (double& x : twist_.v_mps) x = r.f64();
-  for (double& x : twist_.omega_radps) x = r.f64();
-  twist_.method = static_cast<Method>(r.u8());
-}
-
 }  // namespace tactus::hand

@@ -34,7 +34,6 @@
 #include <Eigen/Dense>
 
 #include "components/devices/types.h"
-#include "components/kernel/bytes.h"
 
 namespace tactus::hand {
 
@@ -70,10 +69,11 @@ Vec3 omega_from_quaternions(const Quat& q0, const Quat& q1, double dt_s);
 Vec3 linear_velocity(const Vec3& p0_m, const Vec3& p1_m, double dt_s);
 
 // The hand frame's twist, estimated from successive pose samples. Deterministic; update()
-// does not allocate.
+// does not allocate. Its state is a value (visit), so a component declares it as State.
 class HandVelocity {
  public:
-  enum class Method {
+  static constexpr std::string_view type_name = "tactus.hand.HandVelocity";
+  enum class Method : uint8_t {
     kNone,      // fewer than two samples so far: v = ω = 0
     kRpy,       // equation 6 on differenced roll-pitch-yaw
     kRotation,  // the rotation-matrix form (near pitch ±90°)
@@ -95,9 +95,16 @@ class HandVelocity {
   const Twist& twist() const { return twist_; }
   // Forgets the previous sample: the next update() returns a zero twist.
   void reset();
-  // The whole state, for checkpoints.
-  void save(ByteWriter& w) const;
-  void load(ByteReader& r);
+  // The whole state (the threshold is a parameter, not state).
+  template <class V>
+  void visit(V& v) {
+    v("has_prev", has_prev_);
+    v("prev_t_ns", prev_t_ns_);
+    v("prev", prev_);
+    v("v_mps", twist_.v_mps);
+    v("omega_radps", twist_.omega_radps);
+    v("method", twist_.method);
+  }
 
  private:
   double min_cos_pitch_;

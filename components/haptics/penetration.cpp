@@ -103,40 +103,27 @@ void Penetration::evaluate(Context&) {
 }
 
 void Penetration::update(Context&) {
-  ++activations_;
+  VibrationTally& t = tally_.next();
+  ++t.activations;
   const devices::Amplitudes& a = amplitude_.value();
   for (int r = 0; r < kRegions; ++r) {
-    vibrating_[r] += a[r] > 0;
-    peak_[r] = std::max(peak_[r], a[r]);
-  }
-}
-
-void Penetration::save(ByteWriter& w) const {
-  w.i64(activations_);
-  for (int r = 0; r < kRegions; ++r) {
-    w.i64(vibrating_[r]);
-    w.f64(peak_[r]);
-  }
-}
-
-void Penetration::load(ByteReader& r) {
-  activations_ = r.i64();
-  for (int k = 0; k < kRegions; ++k) {
-    vibrating_[k] = r.i64();
-    peak_[k] = r.f64();
+    t.vibrating[r] += a[r] > 0;
+    t.peak[r] = std::max(t.peak[r], a[r]);
   }
 }
 
 std::vector<std::string> Penetration::report() const {
+  const VibrationTally& t = tally_.get();
   std::string line;
   for (int r = 0; r < kRegions; ++r) {
-    if (vibrating_[r] == 0) continue;
+    if (t.vibrating[r] == 0) continue;
     char part[64];
     const std::string_view name = devices::kActuatorNames[r];
     std::snprintf(part, sizeof part, "%s%.*s %.0f %% %.2f", line.empty() ? "" : ", ",
                   static_cast<int>(name.size()), name.data(),
-                  100.0 * static_cast<double>(vibrating_[r]) / static_cast<double>(activations_),
-                  peak_[r]);
+                  100.0 * static_cast<double>(t.vibrating[r]) /
+                      static_cast<double>(t.activations),
+                  t.peak[r]);
     line += part;
   }
   return {line.empty() ? "no actuator vibrated"

@@ -61,6 +61,20 @@ static_assert(kRegions == devices::kActuators, "one actuator per hand region");
 // d_r of every region: the deepest penetration of its contacts, 0 where it has none.
 devices::Amplitudes deepest_per_region(const physics::ContactList& contacts);
 
+// What report() tells: per actuator, the activations it vibrated in and its peak amplitude.
+struct VibrationTally {
+  static constexpr std::string_view type_name = "tactus.haptics.VibrationTally";
+  int64_t activations = 0;
+  std::array<int64_t, devices::kActuators> vibrating{};
+  devices::Amplitudes peak{};
+  template <class V>
+  void visit(V& v) {
+    v("activations", activations);
+    v("vibrating", vibrating);
+    v("peak", peak);
+  }
+};
+
 // The amplitude law a(d) of one actuator.
 struct PenetrationLaw {
   double gain_per_m = 200;
@@ -73,8 +87,6 @@ class Penetration final : public Component {
   explicit Penetration(Config& cfg);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
   // Which actuators vibrated, for what share of the activations, and their peak amplitude.
   std::vector<std::string> report() const override;
   const PenetrationLaw& law() const { return law_; }
@@ -85,9 +97,8 @@ class Penetration final : public Component {
   Output<devices::Amplitudes> amplitude_;
   Output<devices::Amplitudes> depth_m_;
   Output<int32_t> active_;
-  int64_t activations_ = 0;
-  std::array<int64_t, devices::kActuators> vibrating_{};
-  devices::Amplitudes peak_{};
+  State<VibrationTally> tally_{this, "tally", "activations, and per actuator those it vibrated in "
+                                              "and its peak amplitude (for report())"};
 };
 
 }  // namespace tactus::haptics

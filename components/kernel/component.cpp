@@ -4,6 +4,30 @@
 
 namespace tactus {
 
+void encode_event(ByteWriter& w, const Event& e) {
+  w.i64(e.t.ns);
+  w.str(e.source);
+  w.str(e.type);
+  w.u32(static_cast<uint32_t>(e.values.size()));
+  for (const auto& f : e.values) {
+    w.str(f.name);
+    w.f64(f.value);
+  }
+}
+
+Event decode_event(ByteReader& r) {
+  Event e;
+  e.t = Time{r.i64()};
+  e.source = r.str();
+  e.type = r.str();
+  const uint32_t n = r.u32();
+  for (uint32_t i = 0; i < n; ++i) {
+    std::string name = r.str();
+    e.values.push_back({std::move(name), r.f64()});
+  }
+  return e;
+}
+
 Component::Component(Config& cfg) : name_(cfg.instance()), seed_(cfg.seed()) {}
 
 Component::~Component() = default;
@@ -62,6 +86,20 @@ void Component::add_port(OutputBase* p) {
       throw SpecError("component '" + name_ + "' declares output '" + p->name() + "' twice");
   p->index_ = static_cast<int>(outputs_.size());
   outputs_.push_back(p);
+}
+
+void Component::add_state(StateBase* s) {
+  for (const auto* q : states_)
+    if (q->name() == s->name())
+      throw SpecError("component '" + name_ + "' declares state '" + s->name() + "' twice");
+  states_.push_back(s);
+}
+
+StateBase::StateBase(Component* owner, std::string name, std::string doc, const TypeInfo& type,
+                     void* next, void* committed)
+    : name_(std::move(name)), doc_(std::move(doc)), type_(&type), next_(next),
+      committed_(committed) {
+  owner->add_state(this);
 }
 
 }  // namespace tactus

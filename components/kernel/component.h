@@ -10,9 +10,11 @@
 //   -- the kernel commits every output of the instant at once, then runs observers --
 //   emit(ctx)      side effects (hardware writes), after the commit; never changes outputs
 //
-// plus initialize(ctx) once before the first instant, finish() once after the run's last
-// instant (flush buffered output; a failure there is a RunError), and save/load of the full
-// state for checkpoints. Observers (set_observer) have only inputs, see committed values, and run
+// plus initialize(ctx) once before the first instant and finish() once after the run's last
+// instant (flush buffered output; a failure there is a RunError). A component's state is
+// declared as State<T> members (kernel/state.h): the kernel commits it after update, saves it
+// in checkpoints and digests it; save/load remain for state foreign to the kernel (an ODE
+// world, a CVODE integrator). Observers (set_observer) have only inputs, see committed values, and run
 // after the commit; they never drive the simulation.
 #pragma once
 
@@ -25,6 +27,7 @@
 #include "components/kernel/config.h"
 #include "components/kernel/port.h"
 #include "components/kernel/rng.h"
+#include "components/kernel/state.h"
 #include "components/kernel/time.h"
 
 namespace tactus {
@@ -36,6 +39,9 @@ struct Event {
   std::string type;
   std::vector<Field> values;
 };
+// The canonical bytes of an event (digests and checkpoints).
+void encode_event(ByteWriter& w, const Event& e);
+Event decode_event(ByteReader& r);
 
 // What a component sees of the run during a call.
 class Context {
@@ -74,13 +80,16 @@ class Component {
   // True if any output depends on input `u` within one instant.
   bool feeds_any(const InputBase& u) const;
   const std::vector<std::unique_ptr<Rng>>& rngs() const { return rngs_; }
+  // Declared state (State<T> members), in declaration order.
+  const std::vector<StateBase*>& states() const { return states_; }
 
   virtual void initialize(Context&) {}
   virtual void evaluate(Context&) {}
   virtual void update(Context&) {}
   virtual void emit(Context&) {}
   virtual void finish() {}
-  // Full state beyond ports and random streams (the kernel saves those itself).
+  // State foreign to the kernel (an ODE world, a CVODE integrator): the kernel saves ports,
+  // random streams and declared state itself, and restores them before it calls load().
   virtual void save(ByteWriter&) const {}
   virtual void load(ByteReader&) {}
   // A few lines for the person who ran the schedule: what happened, in words and numbers
@@ -99,8 +108,10 @@ class Component {
  private:
   friend class OutputBase;
   friend class InputBase;
+  friend class StateBase;
   void add_port(InputBase* p);
   void add_port(OutputBase* p);
+  void add_state(StateBase* s);
   std::string name_;
   uint64_t seed_;
   std::vector<InputBase*> inputs_;
@@ -110,6 +121,7 @@ class Component {
   std::optional<Rate> default_rate_;
   bool observer_ = false;
   std::vector<std::unique_ptr<Rng>> rngs_;
+  std::vector<StateBase*> states_;
 };
 
 }  // namespace tactus

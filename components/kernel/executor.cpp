@@ -1,44 +1,29 @@
 #include "components/kernel/executor.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 
 #include <xxhash.h>
 
+#include "components/kernel/checkpoint.h"
+
 namespace tactus {
 namespace {
-
-constexpr char kCheckpointMagic[8] = {'T', 'A', 'C', 'T', 'U', 'S', 'C', 'P'};
-constexpr uint32_t kCheckpointVersion = 1;
 
 uint64_t hash(const Bytes& b, uint64_t seed, size_t from = 0) {
   return XXH3_64bits_withSeed(b.data() + from, b.size() - from, seed);
 }
 
-void encode_event(ByteWriter& w, const Event& e) {
-  w.i64(e.t.ns);
-  w.str(e.source);
-  w.str(e.type);
-  w.u32(static_cast<uint32_t>(e.values.size()));
-  for (const auto& f : e.values) {
-    w.str(f.name);
-    w.f64(f.value);
-  }
+std::string encoded(const TypeInfo& t, const void* v) {
+  Bytes b;
+  ByteWriter w(b);
+  t.encode(v, w);
+  return {reinterpret_cast<const char*>(b.data()), b.size()};
 }
 
-Event decode_event(ByteReader& r) {
-  Event e;
-  e.t = Time{r.i64()};
-  e.source = r.str();
-  e.type = r.str();
-  const uint32_t n = r.u32();
-  for (uint32_t i = 0; i < n; ++i) {
-    std::string name = r.str();
-    e.values.push_back({std::move(name), r.f64()});
-  }
-  return e;
+void decode_into(const TypeInfo& t, const std::string& bytes, void* v) {
+  ByteReader r(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+  t.decode(r, v);
+  if (!r.at_end()) throw DecodeError("a value of type " + t.name + " left bytes unread");
 }
 
 }  // namespace
@@ -178,7 +163,9 @@ bool Executor::run_until(Time end) {
   return true;
 }
 
+// The crunch loop of one instant. Its phases are the rules of executor.h, in this order.
 void Executor::step(Time now) {
+  // 1. Stimuli: timeline entries due at or before now set their inputs.
   checker_.before_instant(now);
   while (next_stimulus_ < sys_.timeline.size() && sys_.timeline[next_stimulus_].at <= now) {
     const Stimulus& st = sys_.timeline[next_stimulus_++];
@@ -196,23 +183,34 @@ void Executor::step(Time now) {
     }
   }
   const size_t first_event = events_.size();
+  // 2. Evaluate, then update, every due instance in the compiled order.
   for (Slot* s : due_)
     if (!s->observer) call(s, [s] { s->c->evaluate(s->ctx); });
   for (Slot* s : due_)
     if (!s->observer) call(s, [s] { s->c->update(s->ctx); });
-  for (Slot* s : due_)
+  // 3. Commit: every output and declared state of the due instances at once.
+  for (Slot* s : due_) {
+    if (s->observer) continue;
     for (OutputBase* o : s->c->outputs()) o->commit();
+    for (StateBase* x : s->c->states()) x->commit();
+  }
+  // 4. Record: fold the committed values into the digests, the trace and the journals.
   record(now);
   checker_.after_commit(now, due_flags_);
+  // 5. Observe: due observers read the committed values (and commit their own state).
   for (Slot* s : due_)
-    if (s->observer)
+    if (s->observer) {
       call(s, [s] {
         s->c->evaluate(s->ctx);
         s->c->update(s->ctx);
       });
+      for (StateBase* x : s->c->states()) x->commit();
+    }
+  // 6. Emit: side effects of the due instances; then the instant's events are digested.
   for (Slot* s : due_)
     if (!s->observer) call(s, [s] { s->c->emit(s->ctx); });
   if (events_.size() != first_event) digest_events(first_event);
+  // 7. Advance: each due instance's next activation.
   for (Slot* s : due_) s->next = s->rate.activation(++s->k);
   ++instants_;
 }
@@ -240,6 +238,7 @@ void Executor::record(Time now) {
     s->digest = hash(rec_, s->digest, from);
   }
   if (simulated) digest_ = hash(rec_, digest_);  // an instant only observers saw is not folded
+  digest_states();
   if (trace_ && traced) {
     trace_->begin(now);
     for (const Span& sp : spans_)
@@ -261,6 +260,15 @@ void Executor::record(Time now) {
     }
     i += n;
   }
+}
+
+void Executor::digest_states() {
+  state_bytes_.clear();
+  ByteWriter w(state_bytes_);
+  for (const Slot* s : due_)
+    if (!s->observer)
+      for (const StateBase* x : s->c->states()) x->encode(w);
+  if (!state_bytes_.empty()) state_digest_ = hash(state_bytes_, state_digest_);
 }
 
 void Executor::digest_events(size_t first) {
@@ -307,109 +315,94 @@ std::vector<std::string> Executor::output_files() const {
 }
 
 void Executor::save_checkpoint(const std::string& path) const {
-  Bytes b;
-  ByteWriter w(b);
-  w.bytes(kCheckpointMagic, sizeof kCheckpointMagic);
-  w.u32(kCheckpointVersion);
-  w.u64(sys_.schedule.digest);
-  w.u64(sys_.schedule.seed);
-  w.str(opts_.profile);
-  w.i64(reached_.ns);
-  w.u64(instants_);
-  w.u64(digest_);
-  w.u64(next_stimulus_);
-  w.u32(static_cast<uint32_t>(by_instance_.size()));
-  Bytes state;
+  Checkpoint cp;
+  cp.schedule_digest = sys_.schedule.digest;
+  cp.seed = sys_.schedule.seed;
+  cp.profile = opts_.profile;
+  cp.reached_ns = reached_.ns;
+  cp.instants = instants_;
+  cp.digest = digest_;
+  cp.state_digest = state_digest_;
+  cp.next_stimulus = next_stimulus_;
   for (const Slot* s : by_instance_) {
-    w.i64(s->k);
-    w.u64(s->digest);
-    w.u32(static_cast<uint32_t>(s->c->rngs().size()));
-    for (const auto& rng : s->c->rngs()) w.u64(rng->counter());
-    for (const OutputBase* o : s->c->outputs()) {
-      state.clear();
-      ByteWriter sw(state);
-      o->type().encode(o->committed(), sw);
-      w.str(std::string_view(reinterpret_cast<const char*>(state.data()), state.size()));
-    }
-    for (InputBase* in : s->c->inputs()) {
-      state.clear();
-      ByteWriter sw(state);
-      in->type().encode(in->default_value(), sw);
-      w.str(std::string_view(reinterpret_cast<const char*>(state.data()), state.size()));
-    }
-    state.clear();
-    ByteWriter sw(state);
-    s->c->save(sw);
-    w.str(std::string_view(reinterpret_cast<const char*>(state.data()), state.size()));
+    InstanceCheckpoint& ic = cp.instances.emplace_back();
+    ic.k = s->k;
+    ic.digest = s->digest;
+    for (const auto& rng : s->c->rngs()) ic.rng_counters.push_back(rng->counter());
+    for (const OutputBase* o : s->c->outputs())
+      ic.outputs.push_back(encoded(o->type(), o->committed()));
+    for (InputBase* in : s->c->inputs())
+      ic.inputs.push_back(encoded(in->type(), in->default_value()));
+    for (const StateBase* x : s->c->states()) ic.states.push_back(encoded(x->type(), x->committed()));
+    Bytes foreign;
+    ByteWriter fw(foreign);
+    s->c->save(fw);
+    ic.foreign.assign(reinterpret_cast<const char*>(foreign.data()), foreign.size());
   }
-  w.u32(static_cast<uint32_t>(events_.size()));
-  for (const auto& e : events_) encode_event(w, e);
-  checker_.save(w);
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
-  if (!out) throw RunError("cannot write checkpoint " + path + ": " + std::strerror(errno));
+  cp.events = events_;
+  Bytes expect;
+  ByteWriter ew(expect);
+  checker_.save(ew);
+  cp.expectations.assign(reinterpret_cast<const char*>(expect.data()), expect.size());
+  write_checkpoint(path, cp);
 }
 
 void Executor::load_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw SpecError(SourceLoc{path},
-                    std::string("cannot open checkpoint: ") + std::strerror(errno));
-  const std::vector<uint8_t> b((std::istreambuf_iterator<char>(in)),
-                               std::istreambuf_iterator<char>());
-  ByteReader r(b);
+  const Checkpoint cp = read_checkpoint(path);
+  const SourceLoc at{path};
+  if (cp.schedule_digest != sys_.schedule.digest)
+    throw SpecError(at, "checkpoint was made from a different schedule file than " +
+                            sys_.schedule.file);
+  if (cp.seed != sys_.schedule.seed)
+    throw SpecError(at, "checkpoint was made with another seed; pass the same --seed");
+  if (cp.profile != opts_.profile)
+    throw SpecError(at, "checkpoint was made by a '" + cp.profile + "' build; this build is '" +
+                            opts_.profile + "'");
+  if (cp.instances.size() != by_instance_.size())
+    throw SpecError(at, "checkpoint has " + std::to_string(cp.instances.size()) +
+                            " instances, the schedule " + std::to_string(by_instance_.size()));
   try {
-    if (std::memcmp(r.bytes(sizeof kCheckpointMagic), kCheckpointMagic, 8) != 0 ||
-        r.u32() != kCheckpointVersion)
-      throw SpecError(SourceLoc{path}, "not a tactus checkpoint (or from another version)");
-    if (r.u64() != sys_.schedule.digest)
-      throw SpecError(SourceLoc{path},
-                      "checkpoint was made from a different schedule file "
-                      "than " +
-                          sys_.schedule.file);
-    if (r.u64() != sys_.schedule.seed)
-      throw SpecError(SourceLoc{path},
-                      "checkpoint was made with another seed; pass the same "
-                      "--seed");
-    const std::string profile = r.str();
-    if (profile != opts_.profile)
-      throw SpecError(SourceLoc{path}, "checkpoint was made by a '" + profile +
-                                           "' build; this build is '" + opts_.profile + "'");
-    reached_ = Time{r.i64()};
-    instants_ = r.u64();
-    digest_ = r.u64();
-    next_stimulus_ = r.u64();
-    if (r.u32() != by_instance_.size()) throw DecodeError("instance count differs");
-    for (Slot* s : by_instance_) {
-      s->k = r.i64();
+    for (size_t i = 0; i < by_instance_.size(); ++i) {
+      Slot* s = by_instance_[i];
+      const InstanceCheckpoint& ic = cp.instances[i];
+      Component& c = *s->c;
+      if (ic.rng_counters.size() != c.rngs().size() || ic.outputs.size() != c.outputs().size() ||
+          ic.inputs.size() != c.inputs().size() || ic.states.size() != c.states().size())
+        throw DecodeError("instance '" + c.name() + "' has other ports, streams or state");
+      s->k = ic.k;
       s->next = s->rate.activation(s->k);
-      s->digest = r.u64();
-      if (r.u32() != s->c->rngs().size()) throw DecodeError("random stream count differs");
-      for (const auto& rng : s->c->rngs()) rng->set_counter(r.u64());
-      for (OutputBase* o : s->c->outputs()) {
-        const std::string v = r.str();
-        ByteReader vr(reinterpret_cast<const uint8_t*>(v.data()), v.size());
-        o->type().decode(vr, o->next_mut());
+      s->digest = ic.digest;
+      for (size_t j = 0; j < ic.rng_counters.size(); ++j)
+        c.rngs()[j]->set_counter(ic.rng_counters[j]);
+      for (size_t j = 0; j < ic.outputs.size(); ++j) {
+        OutputBase* o = c.outputs()[j];
+        decode_into(o->type(), ic.outputs[j], o->next_mut());
         o->commit();
       }
-      for (InputBase* inp : s->c->inputs()) {
-        const std::string v = r.str();
-        ByteReader vr(reinterpret_cast<const uint8_t*>(v.data()), v.size());
-        inp->type().decode(vr, inp->default_value());
+      for (size_t j = 0; j < ic.inputs.size(); ++j) {
+        InputBase* in = c.inputs()[j];
+        decode_into(in->type(), ic.inputs[j], in->default_value());
       }
-      const std::string state = r.str();
-      ByteReader sr(reinterpret_cast<const uint8_t*>(state.data()), state.size());
-      s->c->load(sr);
-      if (!sr.at_end())
-        throw DecodeError("instance '" + s->c->name() + "' left state bytes unread");
+      for (size_t j = 0; j < ic.states.size(); ++j) {
+        ByteReader r(reinterpret_cast<const uint8_t*>(ic.states[j].data()), ic.states[j].size());
+        c.states()[j]->decode(r);
+        if (!r.at_end()) throw DecodeError("state '" + c.states()[j]->name() + "' of instance '" + c.name() + "' left bytes unread");
+      }
+      ByteReader fr(reinterpret_cast<const uint8_t*>(ic.foreign.data()), ic.foreign.size());
+      c.load(fr);
+      if (!fr.at_end()) throw DecodeError("instance '" + c.name() + "' left state bytes unread");
     }
-    events_.clear();
-    const uint32_t n = r.u32();
-    for (uint32_t i = 0; i < n; ++i) events_.push_back(decode_event(r));
-    checker_.load(r);
+    ByteReader er(reinterpret_cast<const uint8_t*>(cp.expectations.data()), cp.expectations.size());
+    checker_.load(er);
   } catch (const DecodeError& e) {
-    throw SpecError(SourceLoc{path}, std::string("corrupt or mismatched checkpoint: ") + e.what());
+    throw SpecError(at, std::string("corrupt or mismatched checkpoint: ") + e.what());
   }
+  reached_ = Time{cp.reached_ns};
+  instants_ = cp.instants;
+  digest_ = cp.digest;
+  state_digest_ = cp.state_digest;
+  next_stimulus_ = cp.next_stimulus;
+  events_ = cp.events;
 }
 
 }  // namespace tactus

@@ -1,20 +1,28 @@
 // The executor: runs an elaborated system, one instant at a time, deterministically.
 //
 // The instants are the union of every instance's activation times. At each instant `now`:
-//   1. timeline stimuli due at or before now set their inputs;
-//   2. the instances due now are evaluated in the compiled order, then updated;
-//   3. every output of those instances is committed at once;
-//   4. the committed values are folded into the digests and written to trace and journals;
-//   5. observers due now run (they read committed values);
-//   6. the instances due now emit their side effects; the instant's events are digested;
-//   7. each due instance's activation index k advances; its next time is rate.activation(k).
+//   1. stimuli:  timeline stimuli due at or before now set their inputs;
+//   2. evaluate, update: the instances due now are evaluated in the compiled order, then
+//                updated;
+//   3. commit:   every output and declared state (kernel/state.h) of those instances is
+//                committed at once;
+//   4. record:   the committed values are folded into the digests and written to trace and
+//                journals;
+//   5. observe:  observers due now run (they read committed values);
+//   6. emit:     the instances due now emit their side effects; the instant's events are
+//                digested;
+//   7. advance:  each due instance's activation index k advances; its next time is
+//                rate.activation(k).
 // Nothing here reads a clock: pacing and progress belong to RunHooks, which only watch.
 //
 // Digests (xxHash3-64, chained: h = XXH3(bytes, seed = h)): the run digest starts from a hash
 // of the wiring's names, types and rates and folds, per instant, the time and the canonical
 // bytes of every due output, then the instant's events. Each instance has its own digest of
 // its outputs and events. Implementation names are not part of either, so replaying a
-// journal in place of the recorded instance reproduces the digest.
+// journal in place of the recorded instance reproduces the digest. The state digest folds, per
+// instant, the committed declared state of every due instance: two runs (or a run and its
+// resumption from a checkpoint) that agree in it agree in what they will do, not only in what
+// they showed. A replay has other state, so only the run digest is comparable across a replay.
 #pragma once
 
 #include <memory>
@@ -80,6 +88,7 @@ class Executor {
   void load_checkpoint(const std::string& path);
 
   uint64_t digest() const { return digest_; }
+  uint64_t state_digest() const { return state_digest_; }
   uint64_t instants() const { return instants_; }
   const std::vector<Event>& events() const { return events_; }
   uint64_t instance_digest(int instance) const;
@@ -93,6 +102,7 @@ class Executor {
   void call(const Slot* s, F f);
   Time next_instant() const;
   void record(Time now);
+  void digest_states();
   void digest_events(size_t first);
   System& sys_;
   ExecOptions opts_;
@@ -112,7 +122,9 @@ class Executor {
   std::vector<Event> events_;
   size_t next_stimulus_ = 0;
   Time reached_{};
+  Bytes state_bytes_;
   uint64_t digest_ = 0;
+  uint64_t state_digest_ = 0;
   uint64_t instants_ = 0;
 };
 

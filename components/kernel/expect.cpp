@@ -43,7 +43,7 @@ void ExpectChecker::after_commit(Time now, const std::vector<char>& due) {
     c.hi = std::max(c.hi, v);
     if (!c.violated && !(v >= c.spec->min && v <= c.spec->max)) {
       c.violated = true;
-      c.violated_at = now;
+      c.violated_at_ns = now.ns;
       c.value = v;
     }
   }
@@ -72,7 +72,7 @@ std::vector<ExpectResult> ExpectChecker::finish(Time end, const std::vector<Even
           r.detail = what + " had no activation in [" + format_time(e.from) + ", " +
                      format_time(e.to) + "]";
         else if (c.violated)
-          r.detail = what + " = " + format_number(c.value) + " at " + format_time(c.violated_at) +
+          r.detail = what + " = " + format_number(c.value) + " at " + format_time(Time{c.violated_at_ns}) +
                      ", outside " + bounds;
         else
           r.detail = what + " stayed in [" + format_number(c.lo) + ", " + format_number(c.hi) +
@@ -107,30 +107,11 @@ std::vector<ExpectResult> ExpectChecker::finish(Time end, const std::vector<Even
   return out;
 }
 
-void ExpectChecker::save(ByteWriter& w) const {
-  w.u32(static_cast<uint32_t>(checks_.size()));
-  for (const auto& c : checks_) {
-    w.u8(c.sampled);
-    w.f64(c.value);
-    w.u8(c.violated);
-    w.i64(c.violated_at.ns);
-    w.f64(c.lo);
-    w.f64(c.hi);
-    w.u8(c.field_missing);
-  }
-}
+void ExpectChecker::save(ByteWriter& w) const { encode(w, checks_); }
 
 void ExpectChecker::load(ByteReader& r) {
   if (r.u32() != checks_.size()) throw DecodeError("checkpoint holds other expectations");
-  for (auto& c : checks_) {
-    c.sampled = r.u8();
-    c.value = r.f64();
-    c.violated = r.u8();
-    c.violated_at = Time{r.i64()};
-    c.lo = r.f64();
-    c.hi = r.f64();
-    c.field_missing = r.u8();
-  }
+  for (auto& c : checks_) decode(r, c);  // the progress fields; what is checked stays
 }
 
 }  // namespace tactus

@@ -36,16 +36,29 @@ class ExpectChecker {
   void load(ByteReader& r);
 
  private:
+  // One expectation: what it checks, and what the run has shown of it so far (the fields
+  // `visit` lists, which checkpoints save).
   struct Check {
+    static constexpr std::string_view type_name = "tactus.ExpectProgress";
     const ExpectSpec* spec;
     const OutputBase* port = nullptr;
     int instance = -1;
     bool sampled = false;  // kValueAt: taken; kRange: at least one sample
     double value = 0;      // kValueAt: the sample; kRange: the first violating value
     bool violated = false;
-    Time violated_at{};
+    int64_t violated_at_ns = 0;
     double lo = INFINITY, hi = -INFINITY;  // kRange: extremes seen
     bool field_missing = false;
+    template <class V>
+    void visit(V& v) {
+      v("sampled", sampled);
+      v("value", value);
+      v("violated", violated);
+      v("violated_at_ns", violated_at_ns);
+      v("lo", lo);
+      v("hi", hi);
+      v("field_missing", field_missing);
+    }
   };
   double field(const Check& c, bool& missing) const;
   std::vector<Check> checks_;

@@ -1,7 +1,8 @@
 // Port value types and their canonical encoding.
 //
-// A port value is a plain type: bool, a fixed-width integer, float, double, std::string,
-// std::array<T, N>, std::vector<T>, or a struct that names itself and lists its fields:
+// A port value is a plain type: bool, a fixed-width integer, an enum (as its underlying
+// integer), float, double, std::string, std::array<T, N>, std::vector<T>, or a struct that
+// names itself and lists its fields:
 //
 //   struct Vec3 {
 //     static constexpr std::string_view type_name = "tactus.Vec3";
@@ -52,7 +53,9 @@ namespace detail {
 
 template <class T>
 constexpr std::string_view scalar_schema() {
-  if constexpr (std::is_same_v<T, bool>)
+  if constexpr (std::is_enum_v<T>)
+    return scalar_schema<std::underlying_type_t<T>>();
+  else if constexpr (std::is_same_v<T, bool>)
     return "bool";
   else if constexpr (std::is_same_v<T, double>)
     return "f64";
@@ -142,7 +145,9 @@ struct SchemaVisitor {
 
 template <class T>
 void encode(ByteWriter& w, const T& x) {
-  if constexpr (std::is_same_v<T, bool>)
+  if constexpr (std::is_enum_v<T>)
+    encode(w, static_cast<std::underlying_type_t<T>>(x));
+  else if constexpr (std::is_same_v<T, bool>)
     w.u8(x ? 1 : 0);
   else if constexpr (std::is_integral_v<T>)
     w.le(static_cast<std::make_unsigned_t<T>>(x));
@@ -166,7 +171,11 @@ void encode(ByteWriter& w, const T& x) {
 
 template <class T>
 void decode(ByteReader& r, T& x) {
-  if constexpr (std::is_same_v<T, bool>) {
+  if constexpr (std::is_enum_v<T>) {
+    std::underlying_type_t<T> u;
+    decode(r, u);
+    x = static_cast<T>(u);
+  } else if constexpr (std::is_same_v<T, bool>) {
     const uint8_t b = r.u8();
     if (b > 1) throw DecodeError("bool byte must be 0 or 1, got " + std::to_string(b));
     x = b == 1;
@@ -193,7 +202,9 @@ void decode(ByteReader& r, T& x) {
 
 template <class T>
 void flatten(const T& x, std::string& path, std::vector<Field>& out) {
-  if constexpr (detail::is_scalar_v<T>) {
+  if constexpr (std::is_enum_v<T>) {
+    out.push_back({path, static_cast<double>(static_cast<std::underlying_type_t<T>>(x))});
+  } else if constexpr (detail::is_scalar_v<T>) {
     out.push_back({path, static_cast<double>(x)});
   } else if constexpr (std::is_same_v<T, std::string>) {
     // Text carries no number; it appears in diffs through the encoded bytes only.
@@ -214,7 +225,12 @@ void flatten(const T& x, std::string& path, std::vector<Field>& out) {
 // if the numbers run out.
 template <class T>
 bool assign(T& x, std::span<const double>& vals) {
-  if constexpr (detail::is_scalar_v<T>) {
+  if constexpr (std::is_enum_v<T>) {
+    std::underlying_type_t<T> u{};
+    if (!assign(u, vals)) return false;
+    x = static_cast<T>(u);
+    return true;
+  } else if constexpr (detail::is_scalar_v<T>) {
     if (vals.empty()) return false;
     x = static_cast<T>(vals.front());
     vals = vals.subspan(1);

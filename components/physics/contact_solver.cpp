@@ -91,7 +91,7 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
           this, PortSpec{b.name + "_wrench", "SI", "W", "force at the COM and torque"}, Wrench{}));
     }
   }
-  tunnelling_.assign(world_->body_count(), 0);
+  memory_.reset({.tunnelling = std::vector<uint8_t>(world_->body_count(), 0)});
   energy_J_ = world_->kinetic_energy_J();
   for (size_t i = 0; i < world_->body_count(); ++i) start_.push_back(world_->state(i));
   set_default_rate(Rate(1'000'000'000, step_.ns));
@@ -114,19 +114,21 @@ void ContactSolver::evaluate(Context&) {
 }
 
 void ContactSolver::update(Context& ctx) {
-  if (stepped_ && ctx.now() - last_ != step_)
+  const Memory& was = memory_.get();
+  Memory& next = memory_.next();
+  if (was.stepped && ctx.now() - Time{was.last_ns} != step_)
     throw RunError("physics '" + name() + "': activations are " +
-                   format_duration(ctx.now() - last_) + " apart but the step is " +
+                   format_duration(ctx.now() - Time{was.last_ns}) + " apart but the step is " +
                    format_duration(step_) + "; leave `rate:` out (it follows `step`)");
   const auto& off = collisions_off_.get().pairs;
-  if (off != applied_off_.pairs) {
+  if (off != was.applied_off.pairs) {
     try {
       world_->set_disabled_pairs(off);
     } catch (const std::out_of_range& e) {
       throw RunError("physics '" + name() + "': collisions_off at " + format_time(ctx.now()) +
                      ": " + e.what());
     }
-    applied_off_.pairs = off;
+    next.applied_off.pairs = off;
   }
   for (size_t i = 0; i < states_.size(); ++i) {
     if (targets_[i]) world_->set_state(i, targets_[i]->get());
@@ -138,8 +140,8 @@ void ContactSolver::update(Context& ctx) {
   const double energy_before_J = energy_J_;
   world_->step(step_.to_seconds(), static_cast<unsigned long>(rng_.next_u64() >> 32));
   energy_J_ = world_->kinetic_energy_J();
-  stepped_ = true;
-  last_ = ctx.now();
+  next.stepped = true;
+  next.last_ns = ctx.now().ns;
   check(ctx, energy_before_J);
 }
 
@@ -178,9 +180,9 @@ void ContactSolver::check(Context& ctx, double energy_before_J) {
                      format_number(speed) + " m/s at " + format_time(t) + ", above max_speed_m_s " +
                      format_number(max_speed_m_s_));
     const bool risk = speed * h > world_->min_radius_m(i);
-    if (risk && !tunnelling_[i])
+    if (risk && !memory_.get().tunnelling[i])
       ctx.event("tunnelling_risk", {{"body", static_cast<double>(i)}, {"speed_m_s", speed}});
-    tunnelling_[i] = risk;
+    memory_.next().tunnelling[i] = risk;
   }
   const double rise_J = energy_J_ - energy_before_J;
   if (rise_J > energy_jump_J_)
@@ -191,23 +193,16 @@ void ContactSolver::check(Context& ctx, double energy_before_J) {
 
 void ContactSolver::save(ByteWriter& w) const {
   world_->save(w);
-  encode(w, applied_off_);
   encode(w, world_->contacts());
-  for (char c : tunnelling_) w.u8(static_cast<uint8_t>(c));
-  w.u8(stepped_);
-  w.i64(last_.ns);
 }
 
 void ContactSolver::load(ByteReader& r) {
   world_->load(r);
-  decode(r, applied_off_);
-  world_->set_disabled_pairs(applied_off_.pairs);
+  // The kernel restored the declared state before calling load().
+  world_->set_disabled_pairs(memory_.get().applied_off.pairs);
   std::vector<Contact> contacts;
   decode(r, contacts);
   world_->restore_contacts(std::move(contacts));
-  for (char& c : tunnelling_) c = static_cast<char>(r.u8());
-  stepped_ = r.u8();
-  last_ = Time{r.i64()};
   energy_J_ = world_->kinetic_energy_J();
 }
 

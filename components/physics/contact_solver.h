@@ -51,6 +51,7 @@ class ContactSolver final : public Component {
   ContactSolver(Config& cfg, const SceneLoaders& loaders);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
+  // The ODE world and its contacts: state foreign to the kernel.
   void save(ByteWriter& w) const override;
   void load(ByteReader& r) override;
   // How many dynamic bodies moved more than 2 cm from where the scene put them, and how many
@@ -69,17 +70,28 @@ class ContactSolver final : public Component {
   Output<ContactList> contacts_;
   Output<Diagnostics> diagnostics_;
   Input<BodyPairs> collisions_off_;
-  BodyPairs applied_off_;                                   // the pairs last given to the world
   std::vector<std::unique_ptr<Output<BodyState>>> states_;  // per ODE body; null: hand proxy
   std::vector<std::unique_ptr<Input<BodyState>>> targets_;  // per ODE body; null if dynamic
   std::vector<std::unique_ptr<Input<Wrench>>> wrenches_;    // per ODE body; null if kinematic
   std::vector<std::unique_ptr<Input<HandProxies>>> hands_;  // per scene hand
   std::vector<int> hand_of_;                                // per ODE body: its hand or -1
-  std::vector<char> tunnelling_;
-  bool stepped_ = false;
+  struct Memory {
+    static constexpr std::string_view type_name = "tactus.physics.SolverMemory";
+    BodyPairs applied_off;            // the pairs last given to the world
+    std::vector<uint8_t> tunnelling;  // per ODE body: at risk of tunnelling at the last step
+    bool stepped = false;             // a step has happened (for the step check)
+    int64_t last_ns = 0;              // the time of the last step
+    template <class V>
+    void visit(V& v) {
+      v("applied_off", applied_off);
+      v("tunnelling", tunnelling);
+      v("stepped", stepped);
+      v("last_ns", last_ns);
+    }
+  };
+  State<Memory> memory_{this, "memory", "collision pairs off, tunnelling flags, the last step"};
   double energy_J_ = 0;           // kinetic energy of the current state (derived, not saved)
   std::vector<BodyState> start_;  // per ODE body: where the scene puts it (for report())
-  Time last_{};
 };
 
 }  // namespace tactus::physics

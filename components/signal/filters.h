@@ -1,4 +1,4 @@
-// Filters with state: the demonstration of feedthrough and of save/load.
+// Filters with state: the demonstration of feedthrough and of declared state.
 #pragma once
 
 #include "components/kernel/component.h"
@@ -11,22 +11,31 @@ namespace tactus::signal {
 //
 //   in  u  f64  unit param  frame -  the signal to smooth
 //   out y  f64  unit param  frame -  the smoothed signal (feedthrough from u)
-// Parameters: cutoff_Hz, unit. State: y_{k-1}, time of the last activation.
+// Parameters: cutoff_Hz, unit. State `memory`: y_{k-1}, the time of the last activation.
 class Lowpass final : public Component {
  public:
   explicit Lowpass(Config& cfg);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
+
+  struct Memory {
+    static constexpr std::string_view type_name = "tactus.signal.LowpassMemory";
+    bool started = false;  // false until the first activation
+    double y = 0;          // the last output
+    int64_t t_ns = 0;      // the time of the last activation
+    template <class V>
+    void visit(V& v) {
+      v("started", started);
+      v("y", y);
+      v("t_ns", t_ns);
+    }
+  };
 
  private:
   double cutoff_Hz_;
   Input<double> u_;
   Output<double> y_;
-  bool started_ = false;
-  double y_prev_ = 0;
-  Time t_prev_{};
+  State<Memory> memory_{this, "memory", "the last output and the time of its activation"};
 };
 
 // filter.integrator — y = ∫ u dt by the rectangle rule on the activation lattice:
@@ -35,21 +44,31 @@ class Lowpass final : public Component {
 //
 //   in  u  f64  unit param "unit_in"   frame -
 //   out y  f64  unit param "unit_out"  frame -  the integral up to the previous activation
-// Parameters: initial, unit_in, unit_out. State: y, u and time of the last activation.
+// Parameters: initial, unit_in, unit_out. State `memory`: y, u and the time of the last
+// activation.
 class Integrator final : public Component {
  public:
   explicit Integrator(Config& cfg);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
+
+  struct Memory {
+    static constexpr std::string_view type_name = "tactus.signal.IntegratorMemory";
+    double y = 0;       // the integral up to the last activation
+    double u = 0;       // the input at the last activation
+    int64_t t_ns = 0;   // the time of the last activation
+    template <class V>
+    void visit(V& v) {
+      v("y", y);
+      v("u", u);
+      v("t_ns", t_ns);
+    }
+  };
 
  private:
   Input<double> u_;
   Output<double> y_;
-  double y_state_;
-  double u_prev_ = 0;
-  Time t_prev_{};
+  State<Memory> memory_;
 };
 
 }  // namespace tactus::signal

@@ -16,36 +16,18 @@ Stats::Stats(Config& cfg)
 
 void Stats::evaluate(Context&) {
   const double u = u_.get();
-  mean_.set((sum_ + u) / static_cast<double>(n_ + 1));
-  min_.set(std::min(lo_, u));
-  max_.set(std::max(hi_, u));
-  count_.set(n_ + 1);
+  const Tally& t = tally_.get();
+  mean_.set((t.sum + u) / static_cast<double>(t.n + 1));
+  min_.set(std::min(t.lo, u));
+  max_.set(std::max(t.hi, u));
+  count_.set(t.n + 1);
 }
 
 void Stats::update(Context& ctx) {
   const double u = u_.get();
-  if (n_ > 0 && prev_ < level_ && u >= level_) ctx.event("crossing", {{"value", u}});
-  sum_ += u;
-  lo_ = std::min(lo_, u);
-  hi_ = std::max(hi_, u);
-  prev_ = u;
-  ++n_;
-}
-
-void Stats::save(ByteWriter& w) const {
-  w.f64(sum_);
-  w.f64(lo_);
-  w.f64(hi_);
-  w.f64(prev_);
-  w.i64(n_);
-}
-
-void Stats::load(ByteReader& r) {
-  sum_ = r.f64();
-  lo_ = r.f64();
-  hi_ = r.f64();
-  prev_ = r.f64();
-  n_ = r.i64();
+  const Tally& t = tally_.get();
+  if (t.n > 0 && t.prev < level_ && u >= level_) ctx.event("crossing", {{"value", u}});
+  tally_.next() = {t.sum + u, std::min(t.lo, u), std::max(t.hi, u), u, t.n + 1};
 }
 
 Print::Print(Config& cfg)

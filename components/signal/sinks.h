@@ -22,16 +22,28 @@ class Stats final : public Component {
   explicit Stats(Config& cfg);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
+
+  struct Tally {
+    static constexpr std::string_view type_name = "tactus.signal.StatsTally";
+    double sum = 0, lo = INFINITY, hi = -INFINITY;  // of the samples so far
+    double prev = 0;                                 // the last sample
+    int64_t n = 0;                                   // samples so far
+    template <class V>
+    void visit(V& v) {
+      v("sum", sum);
+      v("lo", lo);
+      v("hi", hi);
+      v("prev", prev);
+      v("n", n);
+    }
+  };
 
  private:
   double level_;
   Input<double> u_;
   Output<double> mean_, min_, max_;
   Output<int64_t> count_;
-  double sum_ = 0, lo_ = INFINITY, hi_ = -INFINITY, prev_ = 0;
-  int64_t n_ = 0;
+  State<Tally> tally_{this, "tally", "sum, extremes and count of the samples, the last sample"};
 };
 
 // observe.print — an observer that prints its input's committed value at its rate:

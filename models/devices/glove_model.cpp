@@ -34,8 +34,8 @@ GloveSim::GloveSim(Config& cfg)
       status_(this, {"status", "", "", "connected, wrist switch, light"}),
       sample_time_ns_(this, {"sample_time_ns", "ns", "", "when the delivered sample was taken"}),
       health_(this, {"health", "", "", "ok; samples counts the activations"}),
-      lagged_(cal_.sensors()),
-      lagged_next_(cal_.sensors()) {
+      memory_(this, "memory", "the lagged angle per sensor and the time of the last activation",
+              {.lagged = std::vector<double>(static_cast<size_t>(cal_.sensors()))}) {
   if (!(lag_s_ >= 0)) cfg.fail("lag_s", "must not be negative, got " + format_number(lag_s_));
   if (!(noise_counts_ >= 0))
     cfg.fail("noise_counts", "must not be negative, got " + format_number(noise_counts_));
@@ -43,15 +43,18 @@ GloveSim::GloveSim(Config& cfg)
 
 void GloveSim::evaluate(Context& ctx) {
   const JointAngles& u = hand_rad_.get();
-  const double dt_s = (ctx.now() - t_prev_).to_seconds();
-  const double alpha = !started_ || lag_s_ == 0 ? 1.0 : 1.0 - std::exp(-dt_s / lag_s_);
+  const Memory& was = memory_.get();
+  std::vector<double>& lagged = memory_.next().lagged;
+  const double dt_s = (ctx.now() - Time{was.t_ns}).to_seconds();
+  const double alpha = !was.started || lag_s_ == 0 ? 1.0 : 1.0 - std::exp(-dt_s / lag_s_);
   auto& raw = raw_counts_.value();
   auto& angles = angles_rad_.value();
   for (int i = 0; i < cal_.sensors(); ++i) {
     const double target = u[cal_.sensor_joints()[i]];
-    lagged_next_[i] = alpha == 1.0 ? target : lagged_[i] + alpha * (target - lagged_[i]);
+    const double y = was.lagged[i];
+    lagged[i] = alpha == 1.0 ? target : y + alpha * (target - y);
     const double noise = noise_counts_ > 0 ? noise_counts_ * rng_.normal() : 0.0;
-    raw[i] = quantise_counts(cal_.raw(i, lagged_next_[i]) + noise);
+    raw[i] = quantise_counts(cal_.raw(i, lagged[i]) + noise);
     angles[i] = cal_.angle(i, raw[i]);
   }
   status_.set({true, wrist_switch_, wrist_switch_});
@@ -62,21 +65,8 @@ void GloveSim::evaluate(Context& ctx) {
 }
 
 void GloveSim::update(Context& ctx) {
-  lagged_.swap(lagged_next_);
-  t_prev_ = ctx.now();
-  started_ = true;
-}
-
-void GloveSim::save(ByteWriter& w) const {
-  w.u8(started_);
-  w.i64(t_prev_.ns);
-  for (const double y : lagged_) w.f64(y);
-}
-
-void GloveSim::load(ByteReader& r) {
-  started_ = r.u8();
-  t_prev_ = Time{r.i64()};
-  for (double& y : lagged_) y = r.f64();
+  memory_.next().started = true;
+  memory_.next().t_ns = ctx.now().ns;
 }
 
 }  // namespace tactus::devices

@@ -31,8 +31,19 @@ class GloveSim final : public Component {
   explicit GloveSim(Config& cfg);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
+
+  struct Memory {
+    static constexpr std::string_view type_name = "tactus.devices.GloveSimMemory";
+    bool started = false;        // false until the first activation
+    int64_t t_ns = 0;            // the time of the last activation
+    std::vector<double> lagged;  // rad, per sensor: the lagged joint angle it measured
+    template <class V>
+    void visit(V& v) {
+      v("started", started);
+      v("t_ns", t_ns);
+      v("lagged", lagged);
+    }
+  };
 
  private:
   GloveCalibration cal_;
@@ -45,9 +56,7 @@ class GloveSim final : public Component {
   Output<GloveStatus> status_;
   Output<int64_t> sample_time_ns_;
   Output<Health> health_;
-  bool started_ = false;
-  std::vector<double> lagged_, lagged_next_;
-  Time t_prev_{};
+  State<Memory> memory_;
 };
 
 }  // namespace tactus::devices

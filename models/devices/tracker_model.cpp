@@ -46,8 +46,8 @@ TrackerSim::TrackerSim(Config& cfg)
       noise_rad_(cfg.number("noise_rad", 0.0026, "rad", "orientation noise (σ) per axis")),
       range_m_(cfg.number("range_m", 0.76, "m", "motion box radius; beyond it error 'x'")),
       rng_(make_rng("noise")),
-      last_slot_(stations_, -1),
-      last_slot_next_(stations_, -1) {
+      last_slot_(this, "last_slot", "per station, the update slot of its latest sample (-1: none)",
+                 std::vector<int64_t>(static_cast<size_t>(stations_), -1)) {
   if (!(noise_m_ >= 0)) cfg.fail("noise_m", "must not be negative, got " + format_number(noise_m_));
   if (!(noise_rad_ >= 0))
     cfg.fail("noise_rad", "must not be negative, got " + format_number(noise_rad_));
@@ -89,30 +89,18 @@ TrackerSample TrackerSim::measure(const Pose& truth, Time slot) {
 
 void TrackerSim::evaluate(Context& ctx) {
   const int64_t last = slots_.first_at_or_after(ctx.now() + Duration{1}) - 1;  // slot 0 is at 0
+  std::vector<int64_t>& latest = last_slot_.next();
   for (int s = 0; s < stations_; ++s) {
-    last_slot_next_[s] = last_slot_[s];
     if (last < s) continue;
     const int64_t mine = last - (last - s) % stations_;
-    if (mine <= last_slot_[s]) continue;
+    if (mine <= last_slot_.get()[s]) continue;
     samples_[s]->set(measure(poses_[s]->get(), slots_.activation(mine)));
-    last_slot_next_[s] = mine;
+    latest[s] = mine;
   }
   Health h;
   h.samples = static_cast<uint64_t>(last) + 1;
   h.age_ns = (ctx.now() - slots_.activation(last)).ns;
   health_->set(h);
-}
-
-void TrackerSim::update(Context&) {
-  last_slot_ = last_slot_next_;
-}
-
-void TrackerSim::save(ByteWriter& w) const {
-  for (const int64_t j : last_slot_) w.i64(j);
-}
-
-void TrackerSim::load(ByteReader& r) {
-  for (int64_t& j : last_slot_) j = r.i64();
 }
 
 }  // namespace tactus::devices

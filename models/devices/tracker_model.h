@@ -44,9 +44,6 @@ class TrackerSim final : public Component {
  public:
   explicit TrackerSim(Config& cfg);
   void evaluate(Context& ctx) override;
-  void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
 
  private:
   TrackerSample measure(const Pose& truth, Time slot);
@@ -57,7 +54,7 @@ class TrackerSim final : public Component {
   std::vector<std::unique_ptr<Input<Pose>>> poses_;
   std::vector<std::unique_ptr<Output<TrackerSample>>> samples_;
   std::unique_ptr<Output<Health>> health_;
-  std::vector<int64_t> last_slot_, last_slot_next_;
+  State<std::vector<int64_t>> last_slot_;
 };
 
 }  // namespace tactus::devices

@@ -206,17 +206,18 @@ HapticSim::HapticSim(Config& cfg)
 }
 
 void HapticSim::evaluate(Context& ctx) {
-  x_next_ = x_;
-  const bool at_rest = std::all_of(x_.begin(), x_.end(), [](double v) { return v == 0; }) &&
-                       std::all_of(held_.begin(), held_.end(), [](double a) { return a == 0; });
-  if (started_ && !at_rest) {
+  const Memory& was = memory_.get();
+  MotorState& x = memory_.next().x;
+  const bool at_rest = std::all_of(was.x.begin(), was.x.end(), [](double v) { return v == 0; }) &&
+                       std::all_of(was.held.begin(), was.held.end(), [](double a) { return a == 0; });
+  if (was.started && !at_rest) {
     std::array<double, kActuators> volts{};
-    for (int m = 0; m < kActuators; ++m) volts[m] = held_[m] * p_.V_rated_V;
-    bank_->advance(x_next_, volts, (ctx.now() - t_prev_).to_seconds());
+    for (int m = 0; m < kActuators; ++m) volts[m] = was.held[m] * p_.V_rated_V;
+    bank_->advance(x, volts, (ctx.now() - Time{was.t_ns}).to_seconds());
   }
   const double w_rated = p_.omega_rated_rad_s();
   for (int m = 0; m < kActuators; ++m) {
-    const double w = x_next_[2 * m + 1];
+    const double w = x[2 * m + 1];
     acknowledged_.value()[m] = quantise_amplitude(amplitude_.get()[m]);
     speed_rad_s_.value()[m] = w;
     vibration_.value()[m] = (w / w_rated) * (w / w_rated);
@@ -227,24 +228,10 @@ void HapticSim::evaluate(Context& ctx) {
 }
 
 void HapticSim::update(Context& ctx) {
-  x_ = x_next_;
-  held_ = acknowledged_.get();
-  t_prev_ = ctx.now();
-  started_ = true;
-}
-
-void HapticSim::save(ByteWriter& w) const {
-  w.u8(started_);
-  w.i64(t_prev_.ns);
-  for (const double v : x_) w.f64(v);
-  for (const double a : held_) w.f64(a);
-}
-
-void HapticSim::load(ByteReader& r) {
-  started_ = r.u8();
-  t_prev_ = Time{r.i64()};
-  for (double& v : x_) v = r.f64();
-  for (double& a : held_) a = r.f64();
+  Memory& next = memory_.next();
+  next.held = acknowledged_.get();
+  next.t_ns = ctx.now().ns;
+  next.started = true;
 }
 
 }  // namespace tactus::devices

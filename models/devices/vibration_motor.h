@@ -93,8 +93,21 @@ class HapticSim final : public Component {
   explicit HapticSim(Config& cfg);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
-  void save(ByteWriter& w) const override;
-  void load(ByteReader& r) override;
+
+  struct Memory {
+    static constexpr std::string_view type_name = "tactus.devices.HapticSimMemory";
+    bool started = false;  // false until the first activation
+    int64_t t_ns = 0;      // the time of the last activation
+    MotorState x{};        // per motor: current (A) and speed (rad/s)
+    Amplitudes held{};     // the command acknowledged at the last activation
+    template <class V>
+    void visit(V& v) {
+      v("started", started);
+      v("t_ns", t_ns);
+      v("x", x);
+      v("held", held);
+    }
+  };
 
  private:
   ErmParams p_;
@@ -104,10 +117,7 @@ class HapticSim final : public Component {
   Output<Amplitudes> vibration_;
   Output<std::array<double, kActuators>> speed_rad_s_;
   Output<Health> health_;
-  bool started_ = false;
-  MotorState x_{}, x_next_{};
-  Amplitudes held_{};  // the command acknowledged at the last activation
-  Time t_prev_{};
+  State<Memory> memory_{this, "motors", "the motors' currents and speeds, the held command"};
 };
 
 }  // namespace tactus::devices

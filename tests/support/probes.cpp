@@ -35,12 +35,12 @@ Echo::Echo(Config& cfg)
 }
 
 void Echo::evaluate(Context& ctx) {
-  y_.set(feedthrough_ ? u_.get() : held_);
+  y_.set(feedthrough_ ? u_.get() : held_.get());
   probe_log().push_back(fmt("eval", name(), ctx.now(), y_.get()));
 }
 
 void Echo::update(Context& ctx) {
-  held_ = u_.get();
+  held_.next() = u_.get();
   probe_log().push_back(fmt("update", name(), ctx.now(), u_.get()));
 }
 
@@ -48,6 +48,7 @@ void Echo::emit(Context& ctx) {
   // After the commit, the committed value equals what evaluate produced.
   const double committed = *static_cast<const double*>(y_.committed());
   probe_log().push_back(fmt("emit", name(), ctx.now(), committed));
+  probe_log().push_back(fmt("held", name(), ctx.now(), held_.get()));
 }
 
 Watch::Watch(Config& cfg) : Component(cfg), u_(this, {"u", "V", "", "watched value"}) {

@@ -24,21 +24,20 @@ class Counter final : public Component {
 };
 
 // test.echo — in u (f64, unit param), out y (f64): y = u (feedthrough: true) or the u of the
-// previous activation (feedthrough: false). Logs "eval", "update" and "emit" with values.
+// previous activation (feedthrough: false), which it keeps as declared state `held`. Logs
+// "eval" (y), "update" (u), "emit" (the committed y) and "held" (the committed state, in emit).
 class Echo final : public Component {
  public:
   explicit Echo(Config& cfg);
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
   void emit(Context& ctx) override;
-  void save(ByteWriter& w) const override { w.f64(held_); }
-  void load(ByteReader& r) override { held_ = r.f64(); }
 
  private:
   bool feedthrough_;
   Input<double> u_;
   Output<double> y_;
-  double held_ = 0;
+  State<double> held_{this, "held", "u at the last activation"};
 };
 
 // test.watch — an observer that logs "observe instance t value" of its f64 input.

@@ -40,6 +40,7 @@ namespace {
 RunResult result_of(Executor& ex, const System& sys) {
   RunResult r;
   r.digest = ex.digest();
+  r.state_digest = ex.state_digest();
   r.instants = ex.instants();
   for (size_t i = 0; i < sys.instances.size(); ++i)
     r.instance_digests.push_back(ex.instance_digest(static_cast<int>(i)));

@@ -20,7 +20,7 @@ System make_system(const std::string& yaml, const std::string& name = "test.yaml
 std::string spec_error(const std::string& yaml, const std::string& name = "test.yaml");
 
 struct RunResult {
-  uint64_t digest = 0, instants = 0;
+  uint64_t digest = 0, state_digest = 0, instants = 0;
   std::vector<uint64_t> instance_digests;
   std::vector<Event> events;
   std::vector<ExpectResult> expects;

@@ -111,6 +111,9 @@ int list(const std::vector<std::string>& names) {
       }
       for (const auto* out : c->outputs())
         std::printf("  out  %s — %s\n", port_line(*out).c_str(), out->spec().doc.c_str());
+      for (const StateBase* x : c->states())
+        std::printf("  state %s: %s %s — %s\n", x->name().c_str(), x->type().name.c_str(),
+                    x->type().schema.c_str(), x->doc().c_str());
     } else {
       std::printf("  ports: depend on its parameters (%s)\n", why.c_str());
     }

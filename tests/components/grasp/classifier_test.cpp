@@ -51,7 +51,8 @@ TEST(GraspStateMachine, OpeningTheHandReleasesAtOnceEvenWhileClosed) {
   EXPECT_EQ(m.step(true, 0.1, 0.94, rule), T::kGrasp);
 }
 
-TEST(GraspStateMachine, SavesAndLoadsItsWholeState) {
+// Its visit lists the whole state: encoded and decoded, a copy continues identically.
+TEST(GraspStateMachine, ItsEncodingHoldsItsWholeState) {
   const GraspRule rule{2, 2, 0.25};
   GraspStateMachine a;
   a.step(true, 0.4, 1.0, rule);
@@ -59,10 +60,10 @@ TEST(GraspStateMachine, SavesAndLoadsItsWholeState) {
   a.step(false, 0, 1.0, rule);
   Bytes bytes;
   ByteWriter w(bytes);
-  a.save(w);
+  encode(w, a);
   GraspStateMachine b;
   ByteReader r(bytes);
-  b.load(r);
+  decode(r, b);
   // Both continue identically: one more open step releases.
   EXPECT_EQ(a.step(false, 0, 1.0, rule), T::kRelease);
   EXPECT_EQ(b.step(false, 0, 1.0, rule), T::kRelease);

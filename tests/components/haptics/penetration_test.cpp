@@ -107,11 +107,12 @@ class Standalone {
     return {out("amplitude"), out("depth_m"),
             *static_cast<const int32_t*>(c_->find_output("active")->next())};
   }
-  // One activation: evaluate, then update (which keeps the report's tally).
+  // One activation: evaluate, then update (which keeps the report's tally), then the commit.
   void step(const ContactList& list) {
     map(list);
     Context ctx;
     c_->update(ctx);
+    for (StateBase* x : c_->states()) x->commit();
   }
   Penetration& component() { return *c_; }
 
@@ -259,13 +260,17 @@ TEST(PenetrationMap, ReportsWhichActuatorsVibratedHowOftenAndHowStrongly) {
   const std::vector<std::string> expected{
       "vibration (share of the activations, peak amplitude): thumb 50 % 0.40, little 25 % 0.80"};
   EXPECT_EQ(s.component().report(), expected);
-  Bytes state;
-  ByteWriter w(state);
-  s.component().save(w);
+  // The tally is the one declared state, and there is no other (nothing foreign to save).
+  ASSERT_EQ(s.component().states().size(), 1u);
+  Bytes foreign, state;
+  ByteWriter fw(foreign), w(state);
+  s.component().save(fw);
+  EXPECT_TRUE(foreign.empty());
+  s.component().states()[0]->encode(w);
   EXPECT_EQ(state.size(), 8u + 6u * 16u);  // activations; per actuator a count and a peak
   Standalone resumed;
   ByteReader r(state.data(), state.size());
-  resumed.component().load(r);
+  resumed.component().states()[0]->decode(r);
   EXPECT_EQ(resumed.component().report(), expected);
 }
 

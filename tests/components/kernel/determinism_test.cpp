@@ -106,6 +106,9 @@ TEST(Determinism, CheckpointAtHalfTimeThenRestoreGivesTheSameFinalDigest) {
   const auto resumed = test::resumed_run(
       [] { return elaborate(demo_schedule(), test::test_registry()); }, Time{5'000'000'000});
   EXPECT_EQ(resumed.digest, whole.digest);
+  // The declared state (the filters', the statistics') continues as it was, too.
+  EXPECT_NE(whole.state_digest, 0u);
+  EXPECT_EQ(resumed.state_digest, whole.state_digest);
   EXPECT_EQ(resumed.instants, whole.instants);
   EXPECT_EQ(resumed.instance_digests, whole.instance_digests);
   const auto& expects = resumed.expects;
@@ -146,6 +149,25 @@ TEST(Determinism, ACheckpointFromAnotherScheduleIsRefused) {
   } catch (const SpecError& e) {
     EXPECT_EQ(std::string(e.what()),
               ck + ": checkpoint was made from a different schedule file than other.yaml");
+  }
+}
+
+TEST(Determinism, ACheckpointOfAnotherFormatVersionIsRefusedWithWhatToDo) {
+  const std::string ck = test::temp_path("v1.ckpt");
+  {
+    std::ofstream f(ck, std::ios::binary);
+    const char v1[12] = {'T', 'A', 'C', 'T', 'U', 'S', 'C', 'P', 1, 0, 0, 0};
+    f.write(v1, sizeof v1);
+  }
+  System sys = elaborate(demo_schedule(), test::test_registry());
+  Executor ex(sys, {"", "test", nullptr});
+  try {
+    ex.load_checkpoint(ck);
+    FAIL() << "loaded a version-1 checkpoint";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              ck + ": checkpoint format version 1; this build reads version 2 only: make it "
+                   "again with `tactus run ... --checkpoint FILE`");
   }
 }
 

@@ -29,7 +29,27 @@ connections: [a.y -> b.u, b.y -> w.u]
 )");
   EXPECT_EQ(log,
             (std::vector<std::string>{"eval a 0 2", "eval b 0 2", "update a 0 2", "update b 0 2",
-                                      "observe w 0 2", "emit a 0 2", "emit b 0 2"}));
+                                      "observe w 0 2", "emit a 0 2", "held a 0 2", "emit b 0 2",
+                                      "held b 0 2"}));
+}
+
+// Declared state (kernel/state.h): evaluate reads the committed state; what update writes
+// is committed with the outputs, before emit, and is what the next activation reads.
+TEST(Instant, DeclaredStateIsCommittedAfterUpdateAndReadByTheNextActivation) {
+  const auto log = run_and_log(R"(run: {duration: 30 ms}
+instances:
+  - {name: ramp, impl: filter.integrator, rate: 100 Hz, params: {unit_in: V, unit_out: V},
+     defaults: {u: 100}}
+  - {name: e, impl: test.echo, rate: 100 Hz, params: {feedthrough: false}}
+connections: [ramp.y -> e.u]
+)");
+  std::vector<std::string> seen;
+  for (const auto& l : log)
+    if (l.rfind("eval", 0) == 0 || l.rfind("held", 0) == 0) seen.push_back(l);
+  // ramp.y is 0, 1, 2 V; e's output is the u of its last activation (0 before the first).
+  EXPECT_EQ(seen, (std::vector<std::string>{"eval e 0 0", "held e 0 0", "eval e 10000000 0",
+                                            "held e 10000000 1", "eval e 20000000 1",
+                                            "held e 20000000 2"}));
 }
 
 TEST(Instant, DirectSeesThisInstantDelayedSeesTheLastCommit) {
