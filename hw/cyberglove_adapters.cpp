@@ -30,9 +30,8 @@ GloveAdapter::GloveAdapter(Config& cfg)
       health_(this, {"health", "", "", "state, sample age, counters"}),
       fresh_("glove '" + cfg.instance() + "'", read_policy(cfg, Duration::millis(100))) {
   const LineParams line = read_line(cfg, 115200);
-  const std::string mode = cfg.text("mode", "poll", "poll ('G' per activation) or stream ('S')");
-  if (mode != "poll" && mode != "stream") cfg.fail("mode", "expected poll or stream");
-  stream_ = mode == "stream";
+  stream_ = cfg.choice("mode", {"poll", "stream"}, "poll",
+                       "poll ('G' per activation) or stream ('S')") == "stream";
   wait_ = cfg.flag("wait", true, "poll mode: wait (up to timeout) for each polled record");
   const bool reboot = cfg.flag("reboot", false, "reboot the interface unit (^R) first");
   const bool stamps = cfg.flag("timestamps", false, "ask for the unit's time stamp (D 1)");

@@ -10,16 +10,14 @@ FastrakAdapter::FastrakAdapter(Config& cfg)
       fresh_("tracker '" + cfg.instance() + "'", read_policy(cfg, Duration::millis(100))) {
   const LineParams line = read_line(cfg, 9600);
   const int64_t stations =
-      cfg.integer("stations", 1, "", "receivers to read, 1..4 (stations 1..N)");
-  if (stations < 1 || stations > 4) cfg.fail("stations", "expected 1 to 4");
-  const std::string mode = cfg.text("mode", "poll", "poll ('P' per activation) or continuous");
-  if (mode != "poll" && mode != "continuous") cfg.fail("mode", "expected poll or continuous");
-  continuous_ = mode == "continuous";
+      cfg.integer("stations", 1, "", "receivers to read (stations 1..N)", between(1, 4));
+  continuous_ = cfg.choice("mode", {"poll", "continuous"}, "poll",
+                           "poll ('P' per activation) or continuous") == "continuous";
   wait_ = cfg.flag("wait", true, "poll mode: wait (up to timeout) for the polled records");
-  const std::string format = cfg.text("format", "binary", "binary (IEEE floats) or ascii");
-  if (format != "binary" && format != "ascii") cfg.fail("format", "expected binary or ascii");
-  const std::string units = cfg.text("units", "cm", "cm or inches, as the device reports");
-  if (units != "cm" && units != "inches") cfg.fail("units", "expected cm or inches");
+  const std::string format =
+      cfg.choice("format", {"binary", "ascii"}, "binary", "binary (IEEE floats) or ascii");
+  const std::string units =
+      cfg.choice("units", {"cm", "inches"}, "cm", "cm or inches, as the device reports");
   const std::vector<double> items =
       cfg.numbers("items", {2, 4, 11, 1}, "", "the output list (FASTRAK item numbers)");
   FastrakLink::Setup setup;

@@ -7,11 +7,8 @@ namespace tactus::hw {
 namespace {
 
 Policy::Action action(Config& cfg, std::string_view name, const char* def, std::string_view help) {
-  const std::string a = cfg.text(name, def, help);
-  if (a == "hold") return Policy::kHold;
-  if (a == "zero") return Policy::kZero;
-  if (a == "stop") return Policy::kStop;
-  cfg.fail(name, "expected hold, zero or stop, got '" + a + "'");
+  const std::string a = cfg.choice(name, {"hold", "zero", "stop"}, def, help);
+  return a == "hold" ? Policy::kHold : a == "zero" ? Policy::kZero : Policy::kStop;
 }
 
 }  // namespace
@@ -37,9 +34,9 @@ LineParams read_line(Config& cfg, int default_baud) {
 
 Policy read_policy(Config& cfg, Duration default_timeout) {
   Policy p;
-  p.timeout = cfg.duration("timeout", default_timeout,
-                           "wall-clock time without a fresh sample before health is a fault");
-  if (p.timeout.ns <= 0) cfg.fail("timeout", "must be positive");
+  p.timeout =
+      cfg.duration("timeout", default_timeout,
+                   "wall-clock time without a fresh sample before health is a fault", above(0));
   p.on_timeout = action(cfg, "on_timeout", "hold",
                         "past the timeout: hold (last sample), zero (zeros) or stop (end the run)");
   p.on_disconnect = action(cfg, "on_disconnect", "stop",

@@ -18,6 +18,7 @@ add_executable(tactus_tests
   components/kernel/executor_test.cpp
   components/kernel/determinism_test.cpp
   components/kernel/schedule_errors_test.cpp
+  components/kernel/config_test.cpp
   components/physics/dynamics_test.cpp
   components/physics/solver_test.cpp
   components/signal/signal_test.cpp)

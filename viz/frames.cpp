@@ -69,12 +69,15 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
   cfg.text("physics", "world", "the physics.ode instance whose ports `--frames` connects");
   output_.dir = cfg.path("dir", "", "directory for frame_NNNNNN.png (\"\" = no PNG files)");
   output_.video = cfg.path("video", "", "video file written through ffmpeg (\"\" = none)");
-  const std::string backend =
-      cfg.text("backend", "osmesa", "headless OpenGL: osmesa or egl (docs/rendering.md)");
-  const int64_t fps = cfg.integer("fps", 30, "Hz", "frames per simulated second");
-  const int64_t width = cfg.integer("width", 1280, "px", "frame width");
-  const int64_t height = cfg.integer("height", 720, "px", "frame height");
-  const double fov_deg = cfg.number("camera_fov_deg", 45, "deg", "vertical field of view");
+  output_.backend = cfg.choice("backend", {"osmesa", "egl"}, "osmesa",
+                               "headless OpenGL (docs/rendering.md)") == "egl"
+                        ? Backend::kEgl
+                        : Backend::kOsMesa;
+  const int64_t fps = cfg.integer("fps", 30, "Hz", "frames per simulated second", between(1, 1000));
+  const int64_t width = cfg.integer("width", 1280, "px", "frame width", between(1, 16384));
+  const int64_t height = cfg.integer("height", 720, "px", "frame height", between(1, 16384));
+  const double fov_deg =
+      cfg.number("camera_fov_deg", 45, "deg", "vertical field of view", strictly_between(0, 180));
   const auto eye = cfg.numbers("camera_eye_m", {}, "m", "camera position in W (default: auto)");
   const auto target =
       cfg.numbers("camera_target_m", {}, "m", "point looked at in W (default: auto)");
@@ -93,12 +96,6 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
       cfg.number("normal_length_m", 0.05, "m", "length of a contact normal");
   SceneStyle style = style_of(cfg, lighting);
   if (file.empty()) cfg.fail("scene", "required: the physics instance's scene file");
-  if (!parse_backend(backend, output_.backend))
-    cfg.fail("backend", "expected osmesa or egl, got '" + backend + "'");
-  if (fps < 1 || fps > 1000) cfg.fail("fps", "must be in 1..1000");
-  if (width < 1 || width > 16384) cfg.fail("width", "must be in 1..16384");
-  if (height < 1 || height > 16384) cfg.fail("height", "must be in 1..16384");
-  if (!(fov_deg > 0 && fov_deg < 180)) cfg.fail("camera_fov_deg", "must be in (0, 180)");
   for (const auto* v : {&eye, &target})
     if (!v->empty() && v->size() != 3)
       cfg.fail(v == &eye ? "camera_eye_m" : "camera_target_m", "expected [x, y, z] or nothing");

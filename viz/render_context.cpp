@@ -10,16 +10,6 @@ std::string RenderContext::version() const {
   return v == nullptr ? "" : reinterpret_cast<const char*>(v);
 }
 
-bool parse_backend(const std::string& name, Backend& out) {
-  if (name == "osmesa")
-    out = Backend::kOsMesa;
-  else if (name == "egl")
-    out = Backend::kEgl;
-  else
-    return false;
-  return true;
-}
-
 const char* backend_name(Backend b) {
   return b == Backend::kEgl ? "egl" : "osmesa";
 }

@@ -31,8 +31,6 @@ class RenderContext {
 
 // The headless back-ends, by the name a schedule or `--backend` gives.
 enum class Backend { kOsMesa, kEgl };
-// "osmesa" or "egl"; nullopt-like failure is reported by the caller: returns false if unknown.
-bool parse_backend(const std::string& name, Backend& out);
 const char* backend_name(Backend b);
 
 // A headless context of the given size; throws RunError naming the missing library or

@@ -266,10 +266,9 @@ GloveCalibration calibration_param(Config& cfg, int sensors, const std::string& 
                                    Hand default_hand) {
   const std::string file =
       cfg.path("calibration", "", "calibration file (format: docs/devices.md); \"\": the default");
-  const std::string hand = cfg.text("hand", default_hand == Hand::kLeft ? "left" : "right",
-                                    "right or left; used without a calibration");
-  if (hand != "right" && hand != "left")
-    cfg.fail("hand", "expected right or left, got '" + hand + "'");
+  const std::string hand =
+      cfg.choice("hand", {"right", "left"}, default_hand == Hand::kLeft ? "left" : "right",
+                 "right or left; used without a calibration");
   if (file.empty()) return GloveCalibration(sensors, hand == "left" ? Hand::kLeft : Hand::kRight);
   GloveCalibration cal = GloveCalibration::load(file);
   if (cal.sensors() != sensors)

@@ -101,32 +101,28 @@ std::vector<GraspContact> hand_contacts(const physics::ContactList& list, int ob
 
 Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
     : Component(cfg),
-      edges_(static_cast<int>(
-          cfg.integer("friction_edges", 8, "", "edges of each linearised friction cone"))),
+      edges_(static_cast<int>(cfg.integer("friction_edges", 8, "",
+                                          "edges of each linearised friction cone",
+                                          between(kMinEdges, kMaxEdges)))),
       merge_m_(cfg.number("merge_distance_m", 0.01, "m",
-                          "contacts of one region closer than this count as one")),
+                          "contacts of one region closer than this count as one", at_least(0))),
       contacts_(this, {"contacts", "SI", "W", "the contact solver's contacts"}),
       joints_(this, {"joints_rad", "rad", "", "the hand's joint angles (for the open rule)"}),
       collisions_off_(this, {"collisions_off", "", "", "(held object, hand body) pairs"}) {
-  rule_.grasp_steps = static_cast<int>(cfg.integer(
-      "grasp_steps", rule_.grasp_steps, "", "consecutive force-closed activations that grasp"));
-  rule_.release_steps =
-      static_cast<int>(cfg.integer("release_steps", rule_.release_steps, "",
-                                   "consecutive activations without closure that release"));
+  rule_.grasp_steps =
+      static_cast<int>(cfg.integer("grasp_steps", rule_.grasp_steps, "",
+                                   "consecutive force-closed activations that grasp", at_least(1)));
+  rule_.release_steps = static_cast<int>(
+      cfg.integer("release_steps", rule_.release_steps, "",
+                  "consecutive activations without closure that release", at_least(1)));
   rule_.open_release_rad = cfg.number("open_release_rad", rule_.open_release_rad, "rad",
                                       "release when the mean finger flexion falls this far "
-                                      "below the flexion at the grasp");
+                                      "below the flexion at the grasp",
+                                      above(0));
   const std::string file = cfg.path("scene", "", "the physics.ode instance's scene file");
   const std::string names =
       cfg.text("objects", "", "space-separated body names (default: every dynamic body)");
   if (file.empty()) cfg.fail("scene", "required: the scene file the physics.ode instance reads");
-  if (edges_ < kMinEdges || edges_ > kMaxEdges)
-    cfg.fail("friction_edges", "expected " + std::to_string(kMinEdges) + " to " +
-                                   std::to_string(kMaxEdges) + ", got " + std::to_string(edges_));
-  if (rule_.grasp_steps < 1) cfg.fail("grasp_steps", "expected at least 1");
-  if (rule_.release_steps < 1) cfg.fail("release_steps", "expected at least 1");
-  if (!(merge_m_ >= 0)) cfg.fail("merge_distance_m", "must not be negative");
-  if (!(rule_.open_release_rad > 0)) cfg.fail("open_release_rad", "must be positive");
   scene_ = physics::load_scene(file, loaders);
   hand_body_.assign(scene_.bodies.size(), 0);
   for (const physics::HandSpec& h : scene_.hands)

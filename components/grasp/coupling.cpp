@@ -46,20 +46,12 @@ const physics::Body& find_object(Config& cfg, const physics::Scene& s, const std
 
 Gains gains_of(Config& cfg) {
   Gains g;
-  g.k_T_N_m = cfg.number("k_T_N_m", 1000.0, "N/m", "translational stiffness");
-  g.c_T_N_s_m = cfg.number("c_T_N_s_m", 25.0, "N s/m", "translational damping");
-  g.k_R_N_m_rad = cfg.number("k_R_N_m_rad", 0.6, "N m/rad", "rotational stiffness");
-  g.c_R_N_m_s_rad = cfg.number("c_R_N_m_s_rad", 0.015, "N m s/rad", "rotational damping");
+  g.k_T_N_m = cfg.number("k_T_N_m", 1000.0, "N/m", "translational stiffness", at_least(0));
+  g.c_T_N_s_m = cfg.number("c_T_N_s_m", 25.0, "N s/m", "translational damping", at_least(0));
+  g.k_R_N_m_rad = cfg.number("k_R_N_m_rad", 0.6, "N m/rad", "rotational stiffness", at_least(0));
+  g.c_R_N_m_s_rad =
+      cfg.number("c_R_N_m_s_rad", 0.015, "N m s/rad", "rotational damping", at_least(0));
   return g;
-}
-
-void check_gains(Config& cfg, const Gains& g) {
-  const std::pair<const char*, double> gains[] = {{"k_T_N_m", g.k_T_N_m},
-                                                  {"c_T_N_s_m", g.c_T_N_s_m},
-                                                  {"k_R_N_m_rad", g.k_R_N_m_rad},
-                                                  {"c_R_N_m_s_rad", g.c_R_N_m_s_rad}};
-  for (const auto& [name, v] : gains)
-    if (!(v >= 0)) cfg.fail(name, "must not be negative, got " + format_number(v));
 }
 
 // Four significant digits, for messages; `down` rounds toward zero so that a bound printed
@@ -119,17 +111,14 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
   const std::string object =
       cfg.text("object", "", "the held body: a dynamic body of the scene (required)");
   object_name_ = object;
-  step_ = cfg.duration("step", Duration::millis(5), "physics.ode's step; the instance's period");
-  const std::string integration = cfg.text(
-      "integration", "explicit", "explicit (equation 7) or implicit (backward Euler, any gains)");
+  step_ = cfg.duration("step", Duration::millis(5), "physics.ode's step; the instance's period",
+                       above(0));
+  implicit_ =
+      cfg.choice("integration", {"explicit", "implicit"}, "explicit",
+                 "explicit (equation 7) or implicit (backward Euler, any gains)") == "implicit";
   gains_ = gains_of(cfg);
   if (file.empty()) cfg.fail("scene", "required: the scene file physics.ode reads");
   if (object.empty()) cfg.fail("object", "required: the name of the body this instance holds");
-  if (step_.ns <= 0) cfg.fail("step", "must be positive");
-  if (integration != "explicit" && integration != "implicit")
-    cfg.fail("integration", "expected explicit or implicit, got '" + integration + "'");
-  implicit_ = integration == "implicit";
-  check_gains(cfg, gains_);
   const physics::Scene scene = physics::load_scene(file, loaders);
   const physics::Body& body = find_object(cfg, scene, object);
   const physics::MassInertia mi = physics::mass_inertia(body);
@@ -149,7 +138,7 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
          I_min, "smallest principal moment I = " + brief(I_min) + " kg m^2", "I"},
         step_);
   }
-  set_default_rate(Rate(1'000'000'000, step_.ns));
+  set_fixed_step(step_, "step");
 }
 
 void Coupling::evaluate(Context&) {
@@ -188,23 +177,14 @@ void Coupling::evaluate(Context&) {
 }
 
 void Coupling::update(Context& ctx) {
-  if (stepped_ && ctx.now() - last_ != step_)
-    throw RunError("grasp.coupling '" + name() + "': activations are " +
-                   format_duration(ctx.now() - last_) + " apart but the step is " +
-                   format_duration(step_) + "; leave `rate:` out (it follows `step`, which " +
-                   "must be physics.ode's)");
   if (held_ && !held_next_) releases_.push_back({ctx.now(), norm(target_.value().v_m_s)});
   held_ = held_next_;
   X_PO_ = X_PO_next_;
-  stepped_ = true;
-  last_ = ctx.now();
 }
 
 void Coupling::save(ByteWriter& w) const {
   w.u8(held_);
   encode(w, X_PO_);
-  w.u8(stepped_);
-  w.i64(last_.ns);
   w.u64(releases_.size());
   for (const Release& r : releases_) {
     w.i64(r.t.ns);
@@ -215,8 +195,6 @@ void Coupling::save(ByteWriter& w) const {
 void Coupling::load(ByteReader& r) {
   held_ = r.u8();
   decode(r, X_PO_);
-  stepped_ = r.u8();
-  last_ = Time{r.i64()};
   releases_.resize(r.u64());
   for (Release& x : releases_) {
     x.t = Time{r.i64()};

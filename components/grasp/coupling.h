@@ -61,10 +61,11 @@
 //                that step add their impulses to it, and ODE's gyroscopic term makes ω exact
 //                only to O(h |ω|²). `target` carries (p_O, q_O, v_h, ω_h).
 //   not held     zero wrench.
-// Checked at elaboration: scene and object given, object a dynamic body, step > 0, gains not
-// negative, and for `explicit` h² k_T/m + 2 h c_T/m < 4 and h² k_R/I_min + 2 h c_R/I_min < 4
-// (I_min the smallest principal moment); the error gives the largest stable stiffness.
-// State (saved for checkpoints): held, X_PO, and the time of the last activation.
+// Checked at elaboration: scene and object given, object a dynamic body, step > 0, no `rate:`
+// other than 1 / step, gains not negative, and for `explicit` h² k_T/m + 2 h c_T/m < 4 and
+// h² k_R/I_min + 2 h c_R/I_min < 4 (I_min the smallest principal moment); the error gives the
+// largest stable stiffness.
+// State (saved for checkpoints): held and X_PO.
 #pragma once
 
 #include <array>
@@ -102,12 +103,10 @@ class Coupling final : public Component {
   Output<physics::Wrench> wrench_;
   Output<physics::BodyState> target_;
   Output<std::array<double, 2>> error_;
-  // State: whether the object is held and its frozen pose in the palm frame; the last
-  // activation (for the step check). What evaluate() computed and update() commits.
+  // State: whether the object is held and its frozen pose in the palm frame. What evaluate()
+  // computed and update() commits.
   bool held_ = false, held_next_ = false;
   devices::Pose X_PO_, X_PO_next_;
-  bool stepped_ = false;
-  Time last_{};
   struct Release {
     Time t;
     double speed_m_s;

@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "components/kernel/value.h"
-
 namespace tactus::hand {
 namespace {
 
@@ -65,20 +63,14 @@ JointAngles map_glove(std::span<const double> sensor_angles_rad, int sensors,
 
 MappingParams mapping_params(Config& cfg) {
   MappingParams p;
-  const std::string rule = cfg.text(
-      "dip_rule", "linear",
+  const std::string rule = cfg.choice(
+      "dip_rule", {"linear", "mean"}, "linear",
       "18-sensor gloves: how each finger's DIP angle is estimated: linear (dip_ratio · PIP) or "
       "mean ((MCP + PIP) / 2)");
-  if (rule == "linear")
-    p.dip_rule = DipRule::kLinear;
-  else if (rule == "mean")
-    p.dip_rule = DipRule::kMeanMcpPip;
-  else
-    cfg.fail("dip_rule", "expected linear or mean, got '" + rule + "'");
-  p.dip_ratio = cfg.number("dip_ratio", p.dip_ratio, "1",
-                           "18-sensor gloves, dip_rule linear: DIP angle per rad of PIP");
-  if (!(p.dip_ratio >= 0.0 && p.dip_ratio <= 1.0))
-    cfg.fail("dip_ratio", "expected a ratio from 0 to 1, got " + format_number(p.dip_ratio));
+  p.dip_rule = rule == "linear" ? DipRule::kLinear : DipRule::kMeanMcpPip;
+  p.dip_ratio =
+      cfg.number("dip_ratio", p.dip_ratio, "1",
+                 "18-sensor gloves, dip_rule linear: DIP angle per rad of PIP", between(0, 1));
   p.thumb_coupling = cfg.number("thumb_coupling", p.thumb_coupling, "1",
                                 "thumb roll (CMC rotation) added per rad of thumb abduction");
   p.gain = list_param(cfg, "joint_gains", 1.0, "1",

@@ -46,14 +46,11 @@ devices::Pose pose_param(Config& cfg, const std::string& prefix, std::string_vie
 
 HandDimensions dimensions_param(Config& cfg) {
   HandDimensions d;
-  d.length_m = cfg.number("length_m", d.length_m, "m", "hand length, wrist crease to middle tip");
-  d.breadth_m = cfg.number("breadth_m", d.breadth_m, "m", "palm breadth across the knuckles");
-  if (!(d.length_m > 0.05 && d.length_m < 0.4))
-    cfg.fail("length_m", "expected a hand length between 0.05 and 0.4 m");
-  if (!(d.breadth_m > 0.02 && d.breadth_m < 0.2))
-    cfg.fail("breadth_m", "expected a palm breadth between 0.02 and 0.2 m");
-  const std::string hand = cfg.text("hand", "right", "right or left");
-  if (hand != "right" && hand != "left") cfg.fail("hand", "expected right or left");
+  d.length_m = cfg.number("length_m", d.length_m, "m", "hand length, wrist crease to middle tip",
+                          strictly_between(0.05, 0.4));
+  d.breadth_m = cfg.number("breadth_m", d.breadth_m, "m", "palm breadth across the knuckles",
+                           strictly_between(0.02, 0.2));
+  const std::string hand = cfg.choice("hand", {"right", "left"}, "right", "right or left");
   d.side = hand == "left" ? devices::Hand::kLeft : devices::Hand::kRight;
   return d;
 }
@@ -64,11 +61,12 @@ Kinematics::Kinematics(Config& cfg)
     : Component(cfg),
       model_(std::make_unique<HandModel>(dimensions_param(cfg))),
       mapping_(mapping_params(cfg)),
-      sensors_(static_cast<int>(cfg.integer("sensors", 18, "", "the glove's sensors: 18 or 22"))),
+      sensors_(static_cast<int>(cfg.integer("sensors", 18, "", "the glove's sensors", {18, 22}))),
       X_TW_(pose_param(cfg, "transmitter", "the tracker's transmitter T in the world")),
       X_HR_(pose_param(cfg, "mount", "the tracker receiver in the wrist frame H")),
       min_cos_pitch_(cfg.number("min_cos_pitch", 0.2, "1",
-                                "use equation 6 while |cos pitch| is at least this")),
+                                "use equation 6 while |cos pitch| is at least this",
+                                between(0, 1))),
       angles_rad_(this, {"angles_rad", "rad", "", "the glove's calibrated sensor angles"}),
       glove_time_ns_(this, {"glove_time_ns", "ns", "", "when the glove took the angles"}),
       tracker_(this, {"tracker", "m", "T", "the wrist receiver's sample"}),
@@ -80,8 +78,6 @@ Kinematics::Kinematics(Config& cfg)
       links_(this, {"links", "m", "W", "every link frame (HandModel::LinkId order)"}),
       proxies_(this, {"proxies", "SI", "W", "every collision proxy's pose and velocity"}),
       velocity_(min_cos_pitch_) {
-  if (sensors_ != 18 && sensors_ != 22) cfg.fail("sensors", "expected 18 or 22");
-  if (!(min_cos_pitch_ >= 0 && min_cos_pitch_ <= 1)) cfg.fail("min_cos_pitch", "expected 0..1");
   for (const JointInfo& j : model_->joints()) limits_[j.glove] = {j.min_rad, j.max_rad};
   links_.value().resize(static_cast<size_t>(model_->links()));
   physics::HandProxies& out = proxies_.value();

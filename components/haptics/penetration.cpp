@@ -27,39 +27,21 @@ double PenetrationLaw::amplitude(double depth_m) const {
 
 namespace {
 
-// True if the schedule gives parameter `name`: Config::where returns the place of its value
-// then, and otherwise the place of the instance's params (the same as for a name that no
-// schedule can give).
-bool given(const Config& cfg, std::string_view name) {
-  const SourceLoc here = cfg.where(name), none = cfg.where("");
-  return here.line != none.line || here.column != none.column;
-}
-
 PenetrationLaw law_of(Config& cfg) {
   PenetrationLaw law;
   law.gain_per_m = cfg.number(
       "gain_per_m", 200.0, "1/m",
-      "amplitude per metre of penetration beyond dead_zone_m (200: full amplitude 5 mm past it)");
-  law.dead_zone_m = cfg.number("dead_zone_m", 0.0, "m",
-                               "penetration below which an actuator stays off (0: none)");
+      "amplitude per metre of penetration beyond dead_zone_m (200: full amplitude 5 mm past it)",
+      at_least(0));
+  law.dead_zone_m =
+      cfg.number("dead_zone_m", 0.0, "m", "penetration below which an actuator stays off (0: none)",
+                 at_least(0));
   const double saturation_m =
       cfg.number("saturation_depth_m", 0.0, "m",
-                 "penetration at which the amplitude reaches 1, instead of gain_per_m (0: unused)");
-  if (!(law.gain_per_m >= 0))
-    cfg.fail("gain_per_m", "must not be negative, got " + format_number(law.gain_per_m) +
-                               "; it is the amplitude per metre of penetration beyond "
-                               "dead_zone_m (e.g. 200: full amplitude 5 mm past it)");
-  if (!(law.dead_zone_m >= 0))
-    cfg.fail("dead_zone_m", "must not be negative, got " + format_number(law.dead_zone_m) +
-                                "; it is the penetration in metres below which an actuator "
-                                "stays off (0: none)");
-  if (!(saturation_m >= 0))
-    cfg.fail("saturation_depth_m",
-             "must not be negative, got " + format_number(saturation_m) +
-                 "; give the penetration in metres at which the amplitude reaches 1, or leave "
-                 "it out to use gain_per_m");
+                 "penetration at which the amplitude reaches 1, instead of gain_per_m (0: unused)",
+                 at_least(0));
   if (saturation_m > 0) {
-    if (given(cfg, "gain_per_m"))
+    if (cfg.has("gain_per_m"))
       cfg.fail("saturation_depth_m",
                "give gain_per_m or saturation_depth_m, not both; saturation_depth_m sets the "
                "gain to 1 / (saturation_depth_m - dead_zone_m)");

@@ -8,6 +8,11 @@ Component::Component(Config& cfg) : name_(cfg.instance()), seed_(cfg.seed()) {}
 
 Component::~Component() = default;
 
+void Component::set_fixed_step(Duration step, std::string param) {
+  default_rate_ = Rate(1'000'000'000, step.ns);
+  fixed_step_ = FixedStep{step, std::move(param)};
+}
+
 const InputBase* Component::find_input(std::string_view name) const {
   for (const auto* p : inputs_)
     if (p->name() == name) return p;

@@ -37,6 +37,13 @@ struct Event {
   std::vector<Field> values;
 };
 
+// The step of a component that advances by exactly that much per activation (an integrator):
+// it runs at 1/step, and elaboration rejects a schedule rate that differs.
+struct FixedStep {
+  Duration step;
+  std::string param;  // the parameter that sets the step, for the message
+};
+
 // What a component sees of the run during a call.
 class Context {
  public:
@@ -68,6 +75,7 @@ class Component {
   const InputBase* find_input(std::string_view name) const;
   const OutputBase* find_output(std::string_view name) const;
   const std::optional<Rate>& default_rate() const { return default_rate_; }
+  const std::optional<FixedStep>& fixed_step() const { return fixed_step_; }
   bool is_observer() const { return observer_; }
   // True if output `y` depends on input `u` within one instant.
   bool feeds(const OutputBase& y, const InputBase& u) const;
@@ -90,6 +98,8 @@ class Component {
  protected:
   Rng& make_rng(std::string_view stream);
   void set_default_rate(Rate r) { default_rate_ = r; }
+  // Runs at exactly 1/step (the default rate); `param` names the parameter that sets the step.
+  void set_fixed_step(Duration step, std::string param);
   void set_observer() { observer_ = true; }
   // Output `y` depends on exactly `from` within one instant.
   void set_feedthrough(const OutputBase& y, std::initializer_list<const InputBase*> from);
@@ -108,6 +118,7 @@ class Component {
   // feedthrough_[y]: the input indices output y depends on; no entry means "all inputs".
   std::vector<std::optional<std::vector<int>>> feedthrough_;
   std::optional<Rate> default_rate_;
+  std::optional<FixedStep> fixed_step_;
   bool observer_ = false;
   std::vector<std::unique_ptr<Rng>> rngs_;
 };

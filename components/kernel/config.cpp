@@ -1,7 +1,10 @@
 #include "components/kernel/config.h"
 
+#include <algorithm>
+#include <cmath>
 #include <deque>
 #include <filesystem>
+#include <stdexcept>
 
 #include "components/kernel/value.h"
 #include "components/kernel/yaml_util.h"
@@ -13,6 +16,48 @@ struct Config::Yaml {
   YAML::Node found;
   std::deque<YAML::Node> trees;  // stable addresses for tree()
 };
+
+bool Range::contains(double v) const {
+  return (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
+}
+
+namespace {
+std::string with_unit(std::string s, std::string_view unit) {
+  return unit.empty() ? s : s + " " + std::string(unit);
+}
+std::string bound(double b, std::string_view unit) {
+  return with_unit(format_number(b), unit);
+}
+// A range's bounds are in seconds for a duration, else in the parameter's unit (not shown).
+std::string_view bounds_unit(const ParamSpec& p) {
+  return p.type == "duration" ? "s" : "";
+}
+}  // namespace
+
+std::string Range::str(std::string_view unit) const {
+  const bool low = std::isfinite(min), high = std::isfinite(max);
+  if (low && high)
+    return with_unit(std::string("in ") + (min_open ? "(" : "[") + format_number(min) + ", " +
+                         format_number(max) + (max_open ? ")" : "]"),
+                     unit);
+  if (low) return (min_open ? "> " : ">= ") + bound(min, unit);
+  if (high) return (max_open ? "< " : "<= ") + bound(max, unit);
+  return "any";
+}
+
+std::string Range::requirement(std::string_view kind, std::string_view unit) const {
+  const bool low = std::isfinite(min), high = std::isfinite(max);
+  if (low && high) return "expected " + std::string(kind) + " " + str(unit);
+  if (low && min == 0) return min_open ? "must be positive" : "must not be negative";
+  if (low) return (min_open ? "must be greater than " : "must be at least ") + bound(min, unit);
+  return (max_open ? "must be less than " : "must be at most ") + bound(max, unit);
+}
+
+std::string ParamSpec::allowed() const {
+  std::string s;
+  for (const auto& c : choices) s += (s.empty() ? "" : " | ") + c;
+  return range ? range->str(bounds_unit(*this)) : s;
+}
 
 Config::Config(std::string instance, uint64_t seed, const void* yaml_params, SourceLoc where,
                std::string base_dir, const Registry& registry)
@@ -27,24 +72,38 @@ Config::Config(std::string instance, uint64_t seed, const void* yaml_params, Sou
 
 Config::~Config() = default;
 
-bool Config::lookup(std::string_view name, std::string_view type, std::string default_text,
-                    std::string_view unit, std::string_view help) {
-  declared_.push_back({std::string(name), std::string(type), std::move(default_text),
-                       std::string(unit), std::string(help)});
-  if (!yaml_->params || !yaml_->params.IsMap()) return false;
-  for (auto it = yaml_->params.begin(); it != yaml_->params.end(); ++it)
+namespace {
+// The value of key `name` in the params map, rebound into `out`; false if there is none.
+bool find_value(const YAML::Node& params, std::string_view name, YAML::Node& out) {
+  if (!params || !params.IsMap()) return false;
+  for (auto it = params.begin(); it != params.end(); ++it)
     if (it->first.Scalar() == name) {
-      yaml_->found.reset(it->second);  // rebind; operator= would write into the tree
+      out.reset(it->second);  // rebind; operator= would write into the tree
       return true;
     }
   return false;
 }
+}  // namespace
+
+bool Config::lookup(std::string_view name, std::string_view type, std::string default_text,
+                    std::string_view unit, std::string_view help) {
+  ParamSpec& p = declared_.emplace_back();
+  p.name = name;
+  p.type = type;
+  p.default_text = std::move(default_text);
+  p.unit = unit;
+  p.help = help;
+  return find_value(yaml_->params, name, yaml_->found);
+}
+
+bool Config::has(std::string_view name) const {
+  YAML::Node v;
+  return find_value(yaml_->params, name, v);
+}
 
 SourceLoc Config::where(std::string_view name) const {
-  if (yaml_->params && yaml_->params.IsMap())
-    for (auto it = yaml_->params.begin(); it != yaml_->params.end(); ++it)
-      if (it->first.Scalar() == name) return loc_of(where_.file, it->second);
-  return where_;
+  YAML::Node v;
+  return find_value(yaml_->params, name, v) ? loc_of(where_.file, v) : where_;
 }
 
 void Config::fail(std::string_view name, const std::string& what) const {
@@ -58,16 +117,44 @@ std::string what_of(const std::string& inst, std::string_view name) {
 }
 }  // namespace
 
+void Config::check_range(const std::optional<Range>& range, double v, const std::string& v_text,
+                         std::string_view kind, bool given) {
+  if (!range) return;
+  ParamSpec& p = declared_.back();
+  p.range = range;
+  if (range->contains(v)) return;
+  if (!given)  // the component's own mistake, which any test of it catches
+    throw std::logic_error("parameter '" + p.name + "': the default " + v_text + " is not " +
+                           p.allowed());
+  // The help says what the number means, which a value in range has to fit.
+  throw SpecError(loc_of(where_.file, yaml_->found),
+                  what_of(instance_, p.name) + ": " + range->requirement(kind, bounds_unit(p)) +
+                      ", got " + v_text + (p.help.empty() ? "" : " — " + p.help));
+}
+
 double Config::number(std::string_view name, double def, std::string_view unit,
-                      std::string_view help) {
+                      std::string_view help, std::optional<Range> range) {
   const bool given = lookup(name, "number", format_number(def), unit, help);
-  return given ? yaml_number(where_.file, yaml_->found, what_of(instance_, name)) : def;
+  const double v = given ? yaml_number(where_.file, yaml_->found, what_of(instance_, name)) : def;
+  check_range(range, v, format_number(v), "a number", given);
+  return v;
 }
 
 int64_t Config::integer(std::string_view name, int64_t def, std::string_view unit,
-                        std::string_view help) {
+                        std::string_view help, std::optional<Range> range) {
   const bool given = lookup(name, "integer", std::to_string(def), unit, help);
-  return given ? yaml_integer(where_.file, yaml_->found, what_of(instance_, name)) : def;
+  const int64_t v = given ? yaml_integer(where_.file, yaml_->found, what_of(instance_, name)) : def;
+  check_range(range, static_cast<double>(v), std::to_string(v), "an integer", given);
+  return v;
+}
+
+int64_t Config::integer(std::string_view name, int64_t def, std::string_view unit,
+                        std::string_view help, std::initializer_list<int64_t> allowed) {
+  const int64_t v = integer(name, def, unit, help);
+  std::vector<std::string> words;
+  for (int64_t a : allowed) words.push_back(std::to_string(a));
+  check_choice(std::move(words), std::to_string(v), false, has(name));
+  return v;
 }
 
 bool Config::flag(std::string_view name, bool def, std::string_view help) {
@@ -88,6 +175,31 @@ std::string Config::text(std::string_view name, std::string def, std::string_vie
   return given ? yaml_text(where_.file, yaml_->found, what_of(instance_, name)) : def;
 }
 
+void Config::check_choice(std::vector<std::string> allowed, const std::string& v, bool quote,
+                          bool given) {
+  ParamSpec& p = declared_.back();
+  p.choices = std::move(allowed);
+  if (std::find(p.choices.begin(), p.choices.end(), v) != p.choices.end()) return;
+  if (!given)  // the component's own mistake, which any test of it catches
+    throw std::logic_error("parameter '" + p.name + "': the default " + v + " is not " +
+                           p.allowed());
+  std::string list;
+  for (size_t i = 0; i < p.choices.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == p.choices.size() ? " or " : ", ") + p.choices[i];
+  throw SpecError(
+      loc_of(where_.file, yaml_->found),
+      what_of(instance_, p.name) + ": expected " + list + ", got " + (quote ? "'" + v + "'" : v));
+}
+
+std::string Config::choice(std::string_view name, std::initializer_list<std::string_view> allowed,
+                           std::string def, std::string_view help) {
+  const bool given = lookup(name, "choice", "\"" + def + "\"", "", help);
+  std::string v =
+      given ? yaml_text(where_.file, yaml_->found, what_of(instance_, name)) : std::move(def);
+  check_choice({allowed.begin(), allowed.end()}, v, true, given);
+  return v;
+}
+
 std::string Config::path(std::string_view name, std::string def, std::string_view help) {
   std::string p = text(name, std::move(def), help);
   declared_.back().type = "path";
@@ -95,16 +207,21 @@ std::string Config::path(std::string_view name, std::string def, std::string_vie
   return (std::filesystem::path(base_dir_) / p).lexically_normal().string();
 }
 
-Duration Config::duration(std::string_view name, Duration def, std::string_view help) {
+Duration Config::duration(std::string_view name, Duration def, std::string_view help,
+                          std::optional<Range> range_s) {
   const bool given = lookup(name, "duration", format_duration(def), "", help);
-  if (!given) return def;
-  const YAML::Node n = yaml_->found;
-  const std::string s = yaml_text(where_.file, n, what_of(instance_, name));
-  try {
-    return parse_duration(s);
-  } catch (const std::invalid_argument& e) {
-    throw SpecError(loc_of(where_.file, n), what_of(instance_, name) + ": " + e.what());
+  Duration d = def;
+  if (given) {
+    const YAML::Node n = yaml_->found;
+    const std::string s = yaml_text(where_.file, n, what_of(instance_, name));
+    try {
+      d = parse_duration(s);
+    } catch (const std::invalid_argument& e) {
+      throw SpecError(loc_of(where_.file, n), what_of(instance_, name) + ": " + e.what());
+    }
   }
+  check_range(range_s, d.to_seconds(), format_duration(d), "a duration", given);
+  return d;
 }
 
 std::vector<double> Config::numbers(std::string_view name, std::vector<double> def,

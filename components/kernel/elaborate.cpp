@@ -131,6 +131,7 @@ class Elaborator {
                                            "' contract: " + problem);
     }
     if (spec.rate) {
+      if (c.fixed_step()) check_fixed_step(spec, *c.fixed_step());
       in.rate = *spec.rate;
     } else if (c.default_rate()) {
       in.rate = *c.default_rate();
@@ -155,6 +156,24 @@ class Elaborator {
     }
     if (!spec.journal.empty()) in.journal = sys_.schedule.resolve(spec.journal);
     sys_.instances.push_back(std::move(in));
+  }
+
+  // A component with a fixed step runs at 1/step; a schedule rate may only add an offset.
+  void check_fixed_step(const InstanceSpec& spec, const FixedStep& fixed) const {
+    const Rate given(spec.rate->num(), spec.rate->den());
+    const Rate own(1'000'000'000, fixed.step.ns);
+    if (given == own) return;
+    const int64_t ns = 1'000'000'000 * given.den();  // the given rate's period: ns / num
+    const std::string other = ns % given.num() == 0
+                                  ? ", or set `" + fixed.param + ": " +
+                                        format_duration(Duration{ns / given.num()}) + "` for " +
+                                        given.to_string()
+                                  : "";
+    throw SpecError(spec.rate_loc, "instance '" + spec.name + "' (" + spec.impl + "): rate " +
+                                       given.to_string() + " differs from " + own.to_string() +
+                                       ", the rate of its " + fixed.param + " " +
+                                       format_duration(fixed.step) + "; leave `rate:` out (it " +
+                                       "follows `" + fixed.param + "`)" + other);
   }
 
   // Writes numbers from the schedule into `dst`, a value of the input's type.

@@ -30,11 +30,12 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
       diagnostics_(this, {"diagnostics", "SI", "", "contact count, kinetic energy, top speed"}),
       collisions_off_(this, {"collisions_off", "", "", "body pairs that do not collide"}, {}) {
   const std::string file = cfg.path("scene", "", "scene file (docs/scenes.md)");
-  step_ = cfg.duration("step", Duration::millis(5), "integration step; the instance's period");
+  step_ = cfg.duration("step", Duration::millis(5), "integration step; the instance's period",
+                       above(0));
   params_.erp = cfg.number("erp", params_.erp, "1", "world error reduction parameter");
   params_.cfm = cfg.number("cfm", params_.cfm, "1", "world constraint force mixing");
-  params_.iterations = static_cast<int>(
-      cfg.integer("iterations", params_.iterations, "", "QuickStep iterations per step"));
+  params_.iterations = static_cast<int>(cfg.integer("iterations", params_.iterations, "",
+                                                    "QuickStep iterations per step", at_least(1)));
   params_.sor = cfg.number("sor", params_.sor, "1", "QuickStep over-relaxation");
   params_.surface_layer_m = cfg.number("surface_layer_m", params_.surface_layer_m, "m",
                                        "ODE's contact surface layer: depth allowed before "
@@ -44,16 +45,13 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
                  "a free body that moves less than this and sleep_angle_rad ...");
   params_.sleep_angle_rad =
       cfg.number("sleep_angle_rad", params_.sleep_angle_rad, "rad", "... and turns less than this");
-  params_.sleep_steps = static_cast<int>(
-      cfg.integer("sleep_steps", params_.sleep_steps, "",
-                  "... over this many steps sleeps until touched or pushed (0: never sleep)"));
+  params_.sleep_steps = static_cast<int>(cfg.integer(
+      "sleep_steps", params_.sleep_steps, "",
+      "... over this many steps sleeps until touched or pushed (0: never sleep)", at_least(0)));
   max_speed_m_s_ = cfg.number("max_speed_m_s", 100.0, "m/s", "a faster body stops the run");
   energy_jump_J_ = cfg.number("energy_jump_J", 1000.0, "J",
                               "a larger rise of kinetic energy in one step stops the run");
   if (file.empty()) cfg.fail("scene", "required: the scene file, e.g. scene: scenes/drop.yaml");
-  if (step_.ns <= 0) cfg.fail("step", "must be positive");
-  if (params_.iterations < 1) cfg.fail("iterations", "must be at least 1");
-  if (params_.sleep_steps < 0) cfg.fail("sleep_steps", "must not be negative");
   scene_ = load_scene(file, loaders);
   world_ = std::make_unique<OdeWorld>(scene_, params_);
   hand_of_.assign(world_->body_count(), -1);
@@ -94,7 +92,7 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   tunnelling_.assign(world_->body_count(), 0);
   energy_J_ = world_->kinetic_energy_J();
   for (size_t i = 0; i < world_->body_count(); ++i) start_.push_back(world_->state(i));
-  set_default_rate(Rate(1'000'000'000, step_.ns));
+  set_fixed_step(step_, "step");
   set_no_feedthrough();
 }
 
@@ -114,10 +112,6 @@ void ContactSolver::evaluate(Context&) {
 }
 
 void ContactSolver::update(Context& ctx) {
-  if (stepped_ && ctx.now() - last_ != step_)
-    throw RunError("physics '" + name() + "': activations are " +
-                   format_duration(ctx.now() - last_) + " apart but the step is " +
-                   format_duration(step_) + "; leave `rate:` out (it follows `step`)");
   const auto& off = collisions_off_.get().pairs;
   if (off != applied_off_.pairs) {
     try {
@@ -138,8 +132,6 @@ void ContactSolver::update(Context& ctx) {
   const double energy_before_J = energy_J_;
   world_->step(step_.to_seconds(), static_cast<unsigned long>(rng_.next_u64() >> 32));
   energy_J_ = world_->kinetic_energy_J();
-  stepped_ = true;
-  last_ = ctx.now();
   check(ctx, energy_before_J);
 }
 
@@ -194,8 +186,6 @@ void ContactSolver::save(ByteWriter& w) const {
   encode(w, applied_off_);
   encode(w, world_->contacts());
   for (char c : tunnelling_) w.u8(static_cast<uint8_t>(c));
-  w.u8(stepped_);
-  w.i64(last_.ns);
 }
 
 void ContactSolver::load(ByteReader& r) {
@@ -206,8 +196,6 @@ void ContactSolver::load(ByteReader& r) {
   decode(r, contacts);
   world_->restore_contacts(std::move(contacts));
   for (char& c : tunnelling_) c = static_cast<char>(r.u8());
-  stepped_ = r.u8();
-  last_ = Time{r.i64()};
   energy_J_ = world_->kinetic_energy_J();
 }
 

@@ -1,8 +1,8 @@
 // physics.ode — the contact solver: rigid bodies, joints and contacts on ODE (paper §3, Alg. 1).
 //
-// Rate: 1 / step (default 200 Hz for the paper's 5 ms); leave `rate:` out. The outputs show
-// the state at the activation's time; update() takes one step to the next activation, so no
-// output depends on an input within an instant (no feedthrough).
+// Rate: 1 / step (default 200 Hz for the paper's 5 ms); leave `rate:` out (elaboration rejects
+// another). The outputs show the state at the activation's time; update() takes one step to
+// the next activation, so no output depends on an input within an instant (no feedthrough).
 //
 //   out contacts      physics.ContactList  unit "SI"  frame W  contacts of the last step, in
 //                                                              canonical order
@@ -76,10 +76,8 @@ class ContactSolver final : public Component {
   std::vector<std::unique_ptr<Input<HandProxies>>> hands_;  // per scene hand
   std::vector<int> hand_of_;                                // per ODE body: its hand or -1
   std::vector<char> tunnelling_;
-  bool stepped_ = false;
   double energy_J_ = 0;           // kinetic energy of the current state (derived, not saved)
   std::vector<BodyState> start_;  // per ODE body: where the scene puts it (for report())
-  Time last_{};
 };
 
 }  // namespace tactus::physics

@@ -7,12 +7,9 @@ namespace tactus::signal {
 
 Lowpass::Lowpass(Config& cfg)
     : Component(cfg),
-      cutoff_Hz_(cfg.number("cutoff_Hz", 5.0, "Hz", "cut-off frequency (-3 dB)")),
+      cutoff_Hz_(cfg.number("cutoff_Hz", 5.0, "Hz", "cut-off frequency (-3 dB)", above(0))),
       u_(this, {"u", cfg.text("unit", "V", "unit of input and output"), "", "signal to smooth"}),
-      y_(this, {"y", u_.spec().unit, "", "smoothed signal"}) {
-  if (!(cutoff_Hz_ > 0))
-    cfg.fail("cutoff_Hz", "must be positive, got " + format_number(cutoff_Hz_));
-}
+      y_(this, {"y", u_.spec().unit, "", "smoothed signal"}) {}
 
 void Lowpass::evaluate(Context& ctx) {
   if (!started_) {

@@ -23,11 +23,9 @@ void Sine::evaluate(Context& ctx) {
 Noise::Noise(Config& cfg)
     : Component(cfg),
       mean_(cfg.number("mean", 0.0, "(unit)", "mean of the noise")),
-      sigma_(cfg.number("sigma", 1.0, "(unit)", "standard deviation of the noise")),
+      sigma_(cfg.number("sigma", 1.0, "(unit)", "standard deviation of the noise", at_least(0))),
       rng_(make_rng("noise")),
-      y_(this, {"y", cfg.text("unit", "V", "unit of the output"), "", "one draw per activation"}) {
-  if (sigma_ < 0) cfg.fail("sigma", "must not be negative, got " + format_number(sigma_));
-}
+      y_(this, {"y", cfg.text("unit", "V", "unit of the output"), "", "one draw per activation"}) {}
 
 void Noise::evaluate(Context&) {
   y_.set(rng_.normal(mean_, sigma_));

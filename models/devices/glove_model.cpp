@@ -9,10 +9,8 @@ namespace tactus::devices {
 namespace {
 
 GloveCalibration calibration_of(Config& cfg) {
-  const int64_t sensors =
-      cfg.integer("sensors", 18, "", "sensor count: 18 (CyberTouch, no DIP sensors) or 22");
-  if (sensors != 18 && sensors != 22)
-    cfg.fail("sensors", "expected 18 or 22, got " + std::to_string(sensors));
+  const int64_t sensors = cfg.integer(
+      "sensors", 18, "", "sensor count: 18 (CyberTouch, no DIP sensors) or 22", {18, 22});
   return calibration_param(cfg, static_cast<int>(sensors), "the simulated glove (`sensors`)");
 }
 
@@ -21,8 +19,10 @@ GloveCalibration calibration_of(Config& cfg) {
 GloveSim::GloveSim(Config& cfg)
     : Component(cfg),
       cal_(calibration_of(cfg)),
-      lag_s_(cfg.number("lag_s", 0.005, "s", "time constant of each sensor's first-order lag")),
-      noise_counts_(cfg.number("noise_counts", 0.5, "counts", "sensor noise (σ) before rounding")),
+      lag_s_(cfg.number("lag_s", 0.005, "s", "time constant of each sensor's first-order lag",
+                        at_least(0))),
+      noise_counts_(cfg.number("noise_counts", 0.5, "counts", "sensor noise (σ) before rounding",
+                               at_least(0))),
       wrist_switch_(cfg.flag("wrist_switch", false, "the wrist switch is on (and so the light)")),
       rng_(make_rng("noise")),
       hand_rad_(this, {"hand_rad", "rad", "", "the hand wearing the glove"},
@@ -35,11 +35,7 @@ GloveSim::GloveSim(Config& cfg)
       sample_time_ns_(this, {"sample_time_ns", "ns", "", "when the delivered sample was taken"}),
       health_(this, {"health", "", "", "ok; samples counts the activations"}),
       lagged_(cal_.sensors()),
-      lagged_next_(cal_.sensors()) {
-  if (!(lag_s_ >= 0)) cfg.fail("lag_s", "must not be negative, got " + format_number(lag_s_));
-  if (!(noise_counts_ >= 0))
-    cfg.fail("noise_counts", "must not be negative, got " + format_number(noise_counts_));
-}
+      lagged_next_(cal_.sensors()) {}
 
 void GloveSim::evaluate(Context& ctx) {
   const JointAngles& u = hand_rad_.get();

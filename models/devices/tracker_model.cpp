@@ -16,19 +16,6 @@ Quat rotation(const std::array<double, 3>& v) {
   return {std::cos(angle / 2), v[0] * s, v[1] * s, v[2] * s};
 }
 
-int stations_of(Config& cfg) {
-  const int64_t n = cfg.integer("stations", 1, "", "receivers in use, 1..4");
-  if (n < 1 || n > 4) cfg.fail("stations", "expected 1..4, got " + std::to_string(n));
-  return static_cast<int>(n);
-}
-
-Rate slots_of(Config& cfg) {
-  const int64_t hz =
-      cfg.integer("update_Hz", 120, "Hz", "system update rate, shared round-robin by the stations");
-  if (hz < 1) cfg.fail("update_Hz", "must be positive, got " + std::to_string(hz));
-  return Rate::hz(hz);
-}
-
 }  // namespace
 
 std::array<double, 3> euler_from_quat(const Quat& q) {
@@ -40,18 +27,19 @@ std::array<double, 3> euler_from_quat(const Quat& q) {
 
 TrackerSim::TrackerSim(Config& cfg)
     : Component(cfg),
-      stations_(stations_of(cfg)),
-      slots_(slots_of(cfg)),
-      noise_m_(cfg.number("noise_m", 0.0008, "m", "position noise (σ) per axis")),
-      noise_rad_(cfg.number("noise_rad", 0.0026, "rad", "orientation noise (σ) per axis")),
-      range_m_(cfg.number("range_m", 0.76, "m", "motion box radius; beyond it error 'x'")),
+      stations_(
+          static_cast<int>(cfg.integer("stations", 1, "", "receivers in use", between(1, 4)))),
+      slots_(Rate::hz(cfg.integer("update_Hz", 120, "Hz",
+                                  "system update rate, shared round-robin by the stations",
+                                  above(0)))),
+      noise_m_(cfg.number("noise_m", 0.0008, "m", "position noise (σ) per axis", at_least(0))),
+      noise_rad_(
+          cfg.number("noise_rad", 0.0026, "rad", "orientation noise (σ) per axis", at_least(0))),
+      range_m_(
+          cfg.number("range_m", 0.76, "m", "motion box radius; beyond it error 'x'", above(0))),
       rng_(make_rng("noise")),
       last_slot_(stations_, -1),
       last_slot_next_(stations_, -1) {
-  if (!(noise_m_ >= 0)) cfg.fail("noise_m", "must not be negative, got " + format_number(noise_m_));
-  if (!(noise_rad_ >= 0))
-    cfg.fail("noise_rad", "must not be negative, got " + format_number(noise_rad_));
-  if (!(range_m_ > 0)) cfg.fail("range_m", "must be positive, got " + format_number(range_m_));
   Pose rest;
   rest.p_m = kDefaultWrist_m;
   TrackerSample none;

@@ -149,42 +149,31 @@ namespace {
 
 ErmParams params_of(Config& cfg) {
   ErmParams p;
-  p.V_rated_V = cfg.number("V_rated_V", p.V_rated_V, "V", "rated voltage (amplitude 1)");
-  p.R_ohm = cfg.number("R_ohm", p.R_ohm, "ohm", "terminal resistance");
-  p.L_H = cfg.number("L_H", p.L_H, "H", "winding inductance");
-  p.k_V_s_per_rad =
-      cfg.number("k_V_s_per_rad", p.k_V_s_per_rad, "V s/rad", "back-EMF = torque constant");
-  p.b_N_m_s_per_rad =
-      cfg.number("b_N_m_s_per_rad", p.b_N_m_s_per_rad, "N m s/rad", "viscous friction");
-  p.J_kg_m2 = cfg.number("J_kg_m2", p.J_kg_m2, "kg m^2", "rotor and eccentric mass inertia");
-  const std::pair<const char*, double> positive[] = {{"V_rated_V", p.V_rated_V},
-                                                     {"R_ohm", p.R_ohm},
-                                                     {"L_H", p.L_H},
-                                                     {"k_V_s_per_rad", p.k_V_s_per_rad},
-                                                     {"J_kg_m2", p.J_kg_m2}};
-  for (const auto& [name, v] : positive)
-    if (!(v > 0)) cfg.fail(name, "must be positive, got " + format_number(v));
-  if (!(p.b_N_m_s_per_rad >= 0))
-    cfg.fail("b_N_m_s_per_rad", "must not be negative, got " + format_number(p.b_N_m_s_per_rad));
+  p.V_rated_V = cfg.number("V_rated_V", p.V_rated_V, "V", "rated voltage (amplitude 1)", above(0));
+  p.R_ohm = cfg.number("R_ohm", p.R_ohm, "ohm", "terminal resistance", above(0));
+  p.L_H = cfg.number("L_H", p.L_H, "H", "winding inductance", above(0));
+  p.k_V_s_per_rad = cfg.number("k_V_s_per_rad", p.k_V_s_per_rad, "V s/rad",
+                               "back-EMF = torque constant", above(0));
+  p.b_N_m_s_per_rad = cfg.number("b_N_m_s_per_rad", p.b_N_m_s_per_rad, "N m s/rad",
+                                 "viscous friction", at_least(0));
+  p.J_kg_m2 =
+      cfg.number("J_kg_m2", p.J_kg_m2, "kg m^2", "rotor and eccentric mass inertia", above(0));
   return p;
 }
 
 SolverOptions options_of(Config& cfg) {
   SolverOptions o;
   const std::string method =
-      cfg.text("method", "exact", "exact (the linear model's exact step), or CVODE's bdf or adams");
-  if (method != "exact" && method != "bdf" && method != "adams")
-    cfg.fail("method", "expected exact, bdf or adams, got '" + method + "'");
+      cfg.choice("method", {"exact", "bdf", "adams"}, "exact",
+                 "exact (the linear model's exact step), or CVODE's bdf or adams");
   o.method = method == "exact" ? SolverOptions::Method::kExact
              : method == "bdf" ? SolverOptions::Method::kBdf
                                : SolverOptions::Method::kAdams;
-  o.rtol = cfg.number("rtol", o.rtol, "1", "CVODE relative tolerance (bdf, adams)");
-  o.atol_A = cfg.number("atol_A", o.atol_A, "A", "CVODE absolute tolerance of the currents");
-  o.atol_rad_s = cfg.number("atol_rad_s", o.atol_rad_s, "rad/s", "CVODE absolute tolerance of ω");
-  const std::pair<const char*, double> tolerances[] = {
-      {"rtol", o.rtol}, {"atol_A", o.atol_A}, {"atol_rad_s", o.atol_rad_s}};
-  for (const auto& [name, v] : tolerances)
-    if (!(v > 0)) cfg.fail(name, "must be positive, got " + format_number(v));
+  o.rtol = cfg.number("rtol", o.rtol, "1", "CVODE relative tolerance (bdf, adams)", above(0));
+  o.atol_A =
+      cfg.number("atol_A", o.atol_A, "A", "CVODE absolute tolerance of the currents", above(0));
+  o.atol_rad_s =
+      cfg.number("atol_rad_s", o.atol_rad_s, "rad/s", "CVODE absolute tolerance of ω", above(0));
   return o;
 }
 

@@ -131,7 +131,11 @@ for impl in signal.sine signal.noise math.sum math.gain filter.lowpass filter.in
   check "list has $impl" has "$tmp/l.out" "^$impl — "
 done
 check "list shows parameters with defaults and help" \
-  has "$tmp/l.out" "param cutoff_Hz: number = 5 Hz — cut-off frequency (-3 dB)"
+  has "$tmp/l.out" "param cutoff_Hz: number > 0 = 5 Hz — cut-off frequency (-3 dB)"
+check "list shows the words of a choice" \
+  has "$tmp/l.out" "param on_timeout: hold | zero | stop = \"hold\" — past the timeout"
+check "list shows an integer's range" \
+  has "$tmp/l.out" "param iterations: integer >= 1 = 20 — QuickStep iterations per step"
 check "list shows ports with units" has "$tmp/l.out" "out  y  f64  unit 'V' — smoothed signal"
 
 for sub in run validate graph list "trace diff" "trace export"; do

@@ -116,7 +116,11 @@ int list(const std::vector<std::string>& names) {
     }
     for (const auto& p : cfg.declared()) {
       const std::string unit = p.unit.empty() ? "" : " " + p.unit;
-      std::printf("  param %s: %s = %s%s — %s\n", p.name.c_str(), p.type.c_str(),
+      // The words of a choice stand for its type; a range follows the type.
+      const std::string allowed = p.allowed();
+      const std::string type =
+          !p.choices.empty() ? allowed : p.type + (allowed.empty() ? "" : " " + allowed);
+      std::printf("  param %s: %s = %s%s — %s\n", p.name.c_str(), type.c_str(),
                   p.default_text.c_str(), unit.c_str(), p.help.c_str());
     }
     std::printf("\n");

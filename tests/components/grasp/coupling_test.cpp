@@ -498,22 +498,23 @@ TEST(Coupling, BadParametersNameTheirPlace) {
             "or implicit, got 'backward'");
   EXPECT_EQ(error("object: box", ", k_T_N_m: -1, integration: implicit"),
             "coupling.yaml:8:48: instance 'couple', parameter 'k_T_N_m': must not be negative, "
-            "got -1");
+            "got -1 — translational stiffness");
   EXPECT_EQ(error("object: box", ", c_R_N_m_s_rad: -0.5"),
             "coupling.yaml:8:54: instance 'couple', parameter 'c_R_N_m_s_rad': must not be "
-            "negative, got -0.5");
+            "negative, got -0.5 — rotational damping");
 }
 
-// A coupling at another rate than 1/step stops the run at its second activation.
-TEST(Coupling, ActivationsThatAreNotAStepApartStopTheRun) {
+// A coupling at another rate than 1/step is rejected before the run; an offset is allowed.
+TEST(Coupling, ARateOtherThanOnePerStepIsRejected) {
   std::string s = schedule(scene_file(false), "5 ms", "", fixed_palm(kJump_m));
-  s.replace(s.find("    impl: grasp.coupling\n"), 25,
-            "    impl: grasp.coupling\n    rate: 100 Hz\n");
-  System sys = build(s);
-  const Ended e = run_to_end(sys, temp_path("rate.trace"));
-  EXPECT_EQ(e.fault,
-            "grasp.coupling 'couple': activations are 0.01 s apart but the step is 0.005 s; "
-            "leave `rate:` out (it follows `step`, which must be physics.ode's)");
+  const std::string impl = "    impl: grasp.coupling\n";
+  s.replace(s.find(impl), impl.size(), impl + "    rate: 100 Hz\n");
+  EXPECT_EQ(spec_error(s),
+            "coupling.yaml:8:11: instance 'couple' (grasp.coupling): rate 100 Hz differs from "
+            "200 Hz, the rate of its step 0.005 s; leave `rate:` out (it follows `step`), or set "
+            "`step: 0.01 s` for 100 Hz");
+  s.replace(s.find("rate: 100 Hz"), 12, "rate: 200 Hz\n    offset: 5 ms");
+  EXPECT_EQ(spec_error(s), "");
 }
 
 // The hand of the tests below: the wrist moving at v = (0.2, −0.1, 0.15) m/s and turning at

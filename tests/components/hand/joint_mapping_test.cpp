@@ -228,8 +228,8 @@ TEST(JointMapping, BadParamsAreRejectedAtTheirPlace) {
             "m.yaml:1:12: instance 'hand', parameter 'dip_rule': expected linear or mean, got "
             "'foo'");
   EXPECT_EQ(params_error("{dip_ratio: 1.5}"),
-            "m.yaml:1:13: instance 'hand', parameter 'dip_ratio': expected a ratio from 0 to 1, "
-            "got 1.5");
+            "m.yaml:1:13: instance 'hand', parameter 'dip_ratio': expected a number in [0, 1], "
+            "got 1.5 — 18-sensor gloves, dip_rule linear: DIP angle per rad of PIP");
   EXPECT_EQ(params_error("{joint_gains: [1, 2, 3]}"),
             "m.yaml:1:15: instance 'hand', parameter 'joint_gains': expected 22 numbers, one "
             "per joint in glove order (thumb_roll .. wrist_yaw), got 3");

@@ -312,17 +312,16 @@ std::string with_params(const std::string& params) {
 TEST(PenetrationParams, BadValuesAreRejectedAtTheirPlaceWithTheFix) {
   // "    params: {" is 13 characters: the first key's value starts at column 14 + key + 2.
   EXPECT_EQ(spec_error(with_params("{gain_per_m: -1}")),
-            "t.yaml:6:26: instance 'feel', parameter 'gain_per_m': must not be negative, got -1; "
-            "it is the amplitude per metre of penetration beyond dead_zone_m (e.g. 200: full "
-            "amplitude 5 mm past it)");
+            "t.yaml:6:26: instance 'feel', parameter 'gain_per_m': must not be negative, got -1 "
+            "— amplitude per metre of penetration beyond dead_zone_m (200: full amplitude 5 mm "
+            "past it)");
   EXPECT_EQ(spec_error(with_params("{dead_zone_m: -0.001}")),
             "t.yaml:6:27: instance 'feel', parameter 'dead_zone_m': must not be negative, got "
-            "-0.001; it is the penetration in metres below which an actuator stays off (0: "
-            "none)");
+            "-0.001 — penetration below which an actuator stays off (0: none)");
   EXPECT_EQ(spec_error(with_params("{saturation_depth_m: -0.005}")),
             "t.yaml:6:34: instance 'feel', parameter 'saturation_depth_m': must not be "
-            "negative, got -0.005; give the penetration in metres at which the amplitude "
-            "reaches 1, or leave it out to use gain_per_m");
+            "negative, got -0.005 — penetration at which the amplitude reaches 1, instead of "
+            "gain_per_m (0: unused)");
   EXPECT_EQ(spec_error(with_params("{dead_zone_m: 0.003, saturation_depth_m: 0.002}")),
             "t.yaml:6:54: instance 'feel', parameter 'saturation_depth_m': must be greater "
             "than dead_zone_m (0.003), got 0.002; the amplitude rises from 0 at dead_zone_m to "

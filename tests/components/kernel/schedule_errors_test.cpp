@@ -65,6 +65,9 @@ const BadCase kCases[] = {
     {"rate_zero.yaml", "@:8:11: instance 'src': rate: rate '0 Hz' must be positive"},
     {"missing_rate.yaml",
      "@:6:5: instance 'src' (signal.sine) has no rate; add e.g. `rate: 100 Hz`"},
+    {"rate_not_fixed_step.yaml",
+     "@:8:11: instance 'world' (physics.ode): rate 100 Hz differs from 200 Hz, the rate of its "
+     "step 0.005 s; leave `rate:` out (it follows `step`), or set `step: 0.01 s` for 100 Hz"},
     {"duplicate_instance.yaml", "@:9:11: instance 'src' is declared twice (first at @:6:5)"},
     {"instance_name_not_identifier.yaml",
      "@:6:11: instance name '2nd-filter' must be an identifier (letters, digits, '_'; not "
@@ -78,7 +81,8 @@ const BadCase kCases[] = {
     {"param_wrong_type.yaml",
      "@:13:18: instance 'lp', parameter 'cutoff_Hz': expected a number, got 'fast'"},
     {"param_rejected.yaml",
-     "@:13:18: instance 'lp', parameter 'cutoff_Hz': must be positive, got -1"},
+     "@:13:18: instance 'lp', parameter 'cutoff_Hz': must be positive, got -1 — cut-off "
+     "frequency (-3 dB)"},
     {"defaults_unknown_input.yaml",
      "@:9:23: instance 'src': defaults: 'scael' is not an input; inputs are: scale"},
     {"connection_unknown_instance.yaml",

@@ -179,7 +179,8 @@ TEST(HapticSim, RejectsBadParameters) {
             "test.yaml:3:63: instance 'h', parameter 'method': expected exact, bdf or adams, got "
             "'euler'");
   EXPECT_EQ(test::spec_error(haptic("1 kHz", "J_kg_m2: 0", "")),
-            "test.yaml:3:64: instance 'h', parameter 'J_kg_m2': must be positive, got 0");
+            "test.yaml:3:64: instance 'h', parameter 'J_kg_m2': must be positive, got 0 — rotor "
+            "and eccentric mass inertia");
 }
 
 }  // namespace
