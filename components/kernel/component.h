@@ -1,7 +1,8 @@
 // The component: the unit every element of tactus is built from.
 //
 // A component declares, in its constructor, its ports (members of type Input<T>/Output<T>),
-// its parameters (through Config), its random streams, optionally a default rate, and its
+// its parameters (through Config), its random streams, optionally a default rate or a fixed
+// step (set_fixed_step: the rate is 1/step, and elaboration rejects another), and its
 // feedthrough: which inputs each output depends on within one instant (default: all). The
 // kernel then calls, at each of the component's activations:
 //
