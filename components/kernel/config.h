@@ -3,11 +3,14 @@
 // A component reads each parameter once, in its constructor, with its default, unit and help
 // text: `double fc = cfg.number("cutoff_Hz", 5.0, "Hz", "cut-off frequency", above(0))`. A
 // number, integer or duration may name the values it allows (a Range: above(0), at_least(0),
-// between(0, 1)), and a choice its closed set of words; a value outside them is a SpecError at
-// the value's file:line:column ("must be positive, got -1", "expected a number in [0, 1], got
-// 2", "expected poll or stream, got 'pol'"). The same calls record the parameter's description,
-// allowed values included, which `tactus list` prints. After construction the elaborator
-// rejects any key in the schedule that no call consumed, listing the known ones.
+// between(0, 1)), and a choice (or an integer) its closed set of values; a value outside them
+// is a SpecError at the value's file:line:column ("must be positive, got -1 — cut-off
+// frequency", "expected a number in [0, 1], got 2 — ...", "expected poll or stream, got
+// 'pol'"). The same calls record the parameter's description, allowed values included, which
+// `tactus list` prints. has() asks whether the schedule gives a parameter (for parameters that
+// exclude each other); fail() reports what no declaration can: checks across parameters or
+// against the files they name. After construction the elaborator rejects any key in the
+// schedule that no call consumed, listing the known ones.
 #pragma once
 
 #include <cstdint>
