@@ -61,10 +61,12 @@
 //                that step add their impulses to it, and ODE's gyroscopic term makes ω exact
 //                only to O(h |ω|²). `target` carries (p_O, q_O, v_h, ω_h).
 //   not held     zero wrench.
-// Checked at elaboration: scene and object given, object a dynamic body, step > 0, gains not
-// negative, and for `explicit` h² k_T/m + 2 h c_T/m < 4 and h² k_R/I_min + 2 h c_R/I_min < 4
-// (I_min the smallest principal moment); the error gives the largest stable stiffness.
-// State (saved for checkpoints): held, X_PO, and the time of the last activation.
+// Checked at elaboration: scene and object given, object a dynamic body, step > 0, no `rate:`
+// other than 1 / step, gains not negative, and for `explicit` h² k_T/m + 2 h c_T/m < 4 and
+// h² k_R/I_min + 2 h c_R/I_min < 4 (I_min the smallest principal moment); the error gives the
+// largest stable stiffness.
+// Declared state `memory` (the kernel commits and saves it): held, X_PO, and the releases for
+// report().
 #pragma once
 
 #include <array>
@@ -114,15 +116,11 @@ class Coupling final : public Component {
     static constexpr std::string_view type_name = "tactus.grasp.CouplingMemory";
     bool held = false;
     devices::Pose X_PO;            // the object's frozen pose in the palm frame, while held
-    bool stepped = false;          // an activation has happened (for the step check)
-    int64_t last_ns = 0;           // the time of the last activation
     std::vector<Release> releases;  // for report()
     template <class V>
     void visit(V& v) {
       v("held", held);
       v("X_PO", X_PO);
-      v("stepped", stepped);
-      v("last_ns", last_ns);
       v("releases", releases);
     }
   };

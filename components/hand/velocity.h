@@ -86,7 +86,8 @@ class HandVelocity {
 
   // Equation 6 is used while |cos θ| ≥ min_cos_pitch at both samples of an interval
   // (default 0.2: |θ| ≤ 78.5°). Throws std::invalid_argument unless 0 ≤ min_cos_pitch ≤ 1.
-  explicit HandVelocity(double min_cos_pitch = 0.2);
+  HandVelocity() : HandVelocity(0.2) {}
+  explicit HandVelocity(double min_cos_pitch);
 
   // Feeds the pose (in W) sampled at t_ns and returns the twist over the interval from the
   // previous sample (v and ω at its midpoint, to O(Δt²)). A sample not later than the

@@ -1,7 +1,8 @@
 // The component: the unit every element of tactus is built from.
 //
 // A component declares, in its constructor, its ports (members of type Input<T>/Output<T>),
-// its parameters (through Config), its random streams, optionally a default rate, and its
+// its parameters (through Config), its random streams, optionally a default rate or a fixed
+// step (set_fixed_step: the rate is 1/step, and elaboration rejects another), and its
 // feedthrough: which inputs each output depends on within one instant (default: all). The
 // kernel then calls, at each of the component's activations:
 //
@@ -43,6 +44,13 @@ struct Event {
 void encode_event(ByteWriter& w, const Event& e);
 Event decode_event(ByteReader& r);
 
+// The step of a component that advances by exactly that much per activation (an integrator):
+// it runs at 1/step, and elaboration rejects a schedule rate that differs.
+struct FixedStep {
+  Duration step;
+  std::string param;  // the parameter that sets the step, for the message
+};
+
 // What a component sees of the run during a call.
 class Context {
  public:
@@ -74,6 +82,7 @@ class Component {
   const InputBase* find_input(std::string_view name) const;
   const OutputBase* find_output(std::string_view name) const;
   const std::optional<Rate>& default_rate() const { return default_rate_; }
+  const std::optional<FixedStep>& fixed_step() const { return fixed_step_; }
   bool is_observer() const { return observer_; }
   // True if output `y` depends on input `u` within one instant.
   bool feeds(const OutputBase& y, const InputBase& u) const;
@@ -99,6 +108,8 @@ class Component {
  protected:
   Rng& make_rng(std::string_view stream);
   void set_default_rate(Rate r) { default_rate_ = r; }
+  // Runs at exactly 1/step (the default rate); `param` names the parameter that sets the step.
+  void set_fixed_step(Duration step, std::string param);
   void set_observer() { observer_ = true; }
   // Output `y` depends on exactly `from` within one instant.
   void set_feedthrough(const OutputBase& y, std::initializer_list<const InputBase*> from);
@@ -119,6 +130,7 @@ class Component {
   // feedthrough_[y]: the input indices output y depends on; no entry means "all inputs".
   std::vector<std::optional<std::vector<int>>> feedthrough_;
   std::optional<Rate> default_rate_;
+  std::optional<FixedStep> fixed_step_;
   bool observer_ = false;
   std::vector<std::unique_ptr<Rng>> rngs_;
   std::vector<StateBase*> states_;

@@ -1,8 +1,8 @@
 // physics.ode — the contact solver: rigid bodies, joints and contacts on ODE (paper §3, Alg. 1).
 //
-// Rate: 1 / step (default 200 Hz for the paper's 5 ms); leave `rate:` out. The outputs show
-// the state at the activation's time; update() takes one step to the next activation, so no
-// output depends on an input within an instant (no feedthrough).
+// Rate: 1 / step (default 200 Hz for the paper's 5 ms); leave `rate:` out (elaboration rejects
+// another). The outputs show the state at the activation's time; update() takes one step to
+// the next activation, so no output depends on an input within an instant (no feedthrough).
 //
 //   out contacts      physics.ContactList  unit "SI"  frame W  contacts of the last step, in
 //                                                              canonical order
@@ -79,17 +79,13 @@ class ContactSolver final : public Component {
     static constexpr std::string_view type_name = "tactus.physics.SolverMemory";
     BodyPairs applied_off;            // the pairs last given to the world
     std::vector<uint8_t> tunnelling;  // per ODE body: at risk of tunnelling at the last step
-    bool stepped = false;             // a step has happened (for the step check)
-    int64_t last_ns = 0;              // the time of the last step
     template <class V>
     void visit(V& v) {
       v("applied_off", applied_off);
       v("tunnelling", tunnelling);
-      v("stepped", stepped);
-      v("last_ns", last_ns);
     }
   };
-  State<Memory> memory_{this, "memory", "collision pairs off, tunnelling flags, the last step"};
+  State<Memory> memory_{this, "memory", "the collision pairs off, the tunnelling flags"};
   double energy_J_ = 0;           // kinetic energy of the current state (derived, not saved)
   std::vector<BodyState> start_;  // per ODE body: where the scene puts it (for report())
 };
