@@ -26,6 +26,7 @@ gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
 
 # Geometry and model import, on real files (the bunny, Debian's assimp-testmodels).
 add_executable(tactus_model_tests components/geometry/trimesh_test.cpp
+                                 components/geometry/spatial_test.cpp
                                  models/scene/import_test.cpp)
 target_link_libraries(tactus_model_tests PRIVATE tactus_test_support tactus_models
                       GTest::gtest_main)

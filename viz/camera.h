@@ -12,7 +12,6 @@
 
 namespace tactus::viz {
 
-using Vec3 = physics::Vec3;
 using Mat4 = std::array<double, 16>;
 
 struct Camera {

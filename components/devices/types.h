@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "components/geometry/spatial.h"
+
 namespace tactus::devices {
 
 // The hand's 22 glove-measured joints, in the 22-sensor CyberGlove's record order.
@@ -26,17 +28,7 @@ inline constexpr int kActuators = 6;
 inline constexpr std::array<std::string_view, kActuators> kActuatorNames = {
     "thumb", "index", "middle", "ring", "little", "palm"};
 
-// A rigid pose: position and orientation of a frame in its parent frame.
-struct Pose {
-  static constexpr std::string_view type_name = "devices.Pose";
-  std::array<double, 3> p_m{};
-  std::array<double, 4> q{1, 0, 0, 0};  // unit quaternion (w, x, y, z)
-  template <class V>
-  void visit(V& v) {
-    v("p_m", p_m);
-    v("q", q);
-  }
-};
+using tactus::Pose;  // devices.Pose: position and orientation of a frame in its parent frame
 
 // What a device implementation reports about itself, every activation.
 struct Health {
@@ -75,12 +67,16 @@ struct GloveStatus {
   }
 };
 
+// The tracker's Euler angles: azimuth about Z, then elevation about the new Y, then roll about
+// the newest X, R = Rz(az) Ry(el) Rx(roll) (components/geometry/spatial.h).
+inline constexpr EulerSeq kTrackerEuler{"zyx"};
+
 // One tracker station's measurement, in the transmitter frame T.
 struct TrackerSample {
   static constexpr std::string_view type_name = "devices.TrackerSample";
   std::array<double, 3> p_m{};
   std::array<double, 4> q{1, 0, 0, 0};  // (w, x, y, z)
-  std::array<double, 3> euler_rad{};    // azimuth (z), elevation (y), roll (x): R = Rz Ry Rx
+  std::array<double, 3> euler_rad{};    // kTrackerEuler: azimuth, elevation, roll
   uint8_t error = ' ';                  // the device's error letter; ' ' is no error
   int64_t sample_time_ns = -1;          // when the sample was taken; -1: no sample yet
   template <class V>

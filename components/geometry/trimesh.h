@@ -10,9 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "components/geometry/spatial.h"
+
 namespace tactus::geometry {
 
-using Vec3 = std::array<double, 3>;
+using tactus::Vec3;
 
 struct TriMesh {
   std::string name;                                // node or file name, for messages

@@ -86,7 +86,6 @@
 
 namespace tactus::grasp {
 
-using Vec3 = std::array<double, 3>;
 using Wrench = std::array<double, 6>;  // [force (1); λ · torque (1)], dimensionless
 
 struct GraspContact {

@@ -160,7 +160,7 @@ void Coupling::evaluate(Context&) {
   const Vec3& v_wrist = v_m_s_.get();
   const Vec3& w = w_rad_s_.get();
   held_next_ = held;
-  X_PO_next_ = held && !held_ ? relative_pose(X_WP, {O.p_m, O.q}) : X_PO_;
+  X_PO_next_ = held && !held_ ? relative(X_WP, {O.p_m, O.q}) : X_PO_;
   const double h = step_.to_seconds();
   physics::Wrench F;
   physics::BodyState T = O;

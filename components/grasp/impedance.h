@@ -40,20 +40,7 @@
 
 namespace tactus::grasp {
 
-using Vec3 = std::array<double, 3>;
-using Quat = std::array<double, 4>;  // w, x, y, z
 using Mat3 = std::array<double, 9>;  // row-major
-
-// X_AB = X_WA⁻¹ · X_WB. The quaternions need not be normalised.
-devices::Pose relative_pose(const devices::Pose& X_WA, const devices::Pose& X_WB);
-// X_WB = X_WA · X_AB, its quaternion normalised.
-devices::Pose compose(const devices::Pose& X_WA, const devices::Pose& X_AB);
-
-// The rotation vector (axis × angle, angle in [0, π]) of the rotation q, normalised first. q
-// and −q give the same vector: the one with w ≥ 0 is used, the shortest path. At exactly π
-// (w = 0) the axis is chosen so that its first non-zero component is positive: a turn of π
-// about z is (0, 0, π), about −z too.
-Vec3 rotation_vector(const Quat& q);
 
 // The velocity of the point p of a rigid motion whose point p_ref moves at v_ref while it
 // turns at ω: v_ref + ω × (p − p_ref).

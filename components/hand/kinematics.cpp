@@ -8,31 +8,6 @@ namespace tactus::hand {
 
 namespace {
 
-Eigen::Quaterniond quat(const devices::Pose& p) {
-  return Eigen::Quaterniond(p.q[0], p.q[1], p.q[2], p.q[3]);
-}
-Eigen::Vector3d vec(const std::array<double, 3>& a) {
-  return {a[0], a[1], a[2]};
-}
-std::array<double, 3> arr(const Eigen::Vector3d& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
-devices::Pose pose(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
-  const Eigen::Quaterniond n = q.normalized();
-  return {arr(p), {n.w(), n.x(), n.y(), n.z()}};
-}
-
-// a·b for poses: b's frame expressed in a's parent.
-devices::Pose compose(const devices::Pose& a, const devices::Pose& b) {
-  return pose(vec(a.p_m) + quat(a) * vec(b.p_m), quat(a) * quat(b));
-}
-
-devices::Pose inverse(const devices::Pose& a) {
-  const Eigen::Quaterniond qi = quat(a).conjugate();
-  return pose(-(qi * vec(a.p_m)), qi);
-}
-
 // A pose parameter: position (m) and roll-pitch-yaw (rad, R = Rz Ry Rx).
 devices::Pose pose_param(Config& cfg, const std::string& prefix, std::string_view what) {
   const auto p = cfg.numbers(prefix + "_p_m", {0, 0, 0}, "m", std::string(what) + ": position");
@@ -40,8 +15,7 @@ devices::Pose pose_param(Config& cfg, const std::string& prefix, std::string_vie
                              std::string(what) + ": roll, pitch, yaw (R = Rz Ry Rx)");
   if (p.size() != 3) cfg.fail(prefix + "_p_m", "expected 3 numbers (x, y, z)");
   if (r.size() != 3) cfg.fail(prefix + "_rpy_rad", "expected 3 numbers (roll, pitch, yaw)");
-  const Eigen::Quaterniond q(rotation_from_rpy({r[0], r[1], r[2]}));
-  return pose({p[0], p[1], p[2]}, q);
+  return {{p[0], p[1], p[2]}, to_quat(quat_from_euler({r[0], r[1], r[2]}, kRollPitchYaw))};
 }
 
 HandDimensions dimensions_param(Config& cfg) {
@@ -145,8 +119,8 @@ void Kinematics::evaluate(Context& ctx) {
   out.bodies.resize(tracked ? model_->proxies().size() : 0);
   if (!tracked) return;
 
-  const Eigen::Quaterniond R_WH = quat(X_WH);
-  const Eigen::Vector3d p_WH = vec(X_WH.p_m), w_hand = vec(tw.omega_radps);
+  const Eigen::Quaterniond R_WH = to_eigen(X_WH.q);
+  const Eigen::Vector3d p_WH = to_eigen(X_WH.p_m), w_hand = to_eigen(tw.omega_radps);
   const auto& proxies = model_->proxies();
   for (size_t i = 0; i < proxies.size(); ++i) {
     const devices::Pose& X_HP = model_->proxy_pose(static_cast<int>(i));
@@ -154,13 +128,14 @@ void Kinematics::evaluate(Context& ctx) {
     const int link = proxies[i].link;
     const auto& lv = model_->link_velocity(link);  // {ω, v of the link origin}, in H
     const Eigen::Vector3d w_link(lv[0], lv[1], lv[2]), v_link(lv[3], lv[4], lv[5]);
-    const Eigen::Vector3d r_H = vec(X_HP.p_m) - vec(model_->link_pose(link).p_m);
-    const Eigen::Vector3d p_WP = vec(X_WP.p_m);
+    const Eigen::Vector3d r_H = to_eigen(X_HP.p_m) - to_eigen(model_->link_pose(link).p_m);
+    const Eigen::Vector3d p_WP = to_eigen(X_WP.p_m);
     physics::BodyState& b = out.bodies[i];
     b.p_m = X_WP.p_m;
     b.q = X_WP.q;
-    b.w_rad_s = arr(w_hand + R_WH * w_link);
-    b.v_m_s = arr(vec(tw.v_mps) + w_hand.cross(p_WP - p_WH) + R_WH * (v_link + w_link.cross(r_H)));
+    b.w_rad_s = to_vec3(w_hand + R_WH * w_link);
+    b.v_m_s = to_vec3(to_eigen(tw.v_mps) + w_hand.cross(p_WP - p_WH) +
+                      R_WH * (v_link + w_link.cross(r_H)));
   }
 }
 

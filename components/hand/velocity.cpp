@@ -7,50 +7,13 @@
 namespace tactus::hand {
 namespace {
 
-Eigen::Quaterniond quat(const Quat& q) {
-  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
-}
-
-Vec3 array(const Eigen::Vector3d& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
 // The angle a − b wrapped to (−π, π].
 double angle_diff(double a, double b) {
   double d = std::remainder(a - b, 2 * std::numbers::pi);
   return d == -std::numbers::pi ? std::numbers::pi : d;
 }
 
-// ω = axis·angle of the rotation dq, divided by dt; the angle in [0, π].
-Vec3 omega_of(Eigen::Quaterniond dq, double dt_s) {
-  if (dq.w() < 0) dq.coeffs() = -dq.coeffs();
-  const double n = dq.vec().norm();
-  // angle / n = 2·atan2(n, w) / n, which tends to 2 / w = 2 as n -> 0.
-  const double scale = n > 0 ? 2 * std::atan2(n, dq.w()) / n : 2.0;
-  return array(dq.vec() * (scale / dt_s));
-}
-
 }  // namespace
-
-Eigen::Matrix3d rotation_from_rpy(const Vec3& rpy) {
-  return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-Vec3 rpy_from_rotation(const Eigen::Matrix3d& r) {
-  const double c_pitch = std::hypot(r(0, 0), r(1, 0));
-  const double pitch = std::atan2(-r(2, 0), c_pitch);
-  // Gimbal lock (roll and yaw below rounding): with ψ = 0, R = Ry(θ) Rx(φ) and
-  // (R11, R12) = (cos φ, −sin φ).
-  if (c_pitch < 1e-10) return {std::atan2(-r(1, 2), r(1, 1)), pitch, 0.0};
-  return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
-}
-
-Vec3 rpy_from_quaternion(const Quat& q) {
-  return rpy_from_rotation(quat(q).toRotationMatrix());
-}
 
 Eigen::Matrix3d rpy_rate_matrix(const Vec3& rpy, Frame frame) {
   const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]);
@@ -69,8 +32,7 @@ Eigen::Matrix3d rpy_rate_matrix(const Vec3& rpy, Frame frame) {
 }
 
 Vec3 omega_from_rpy_rates(const Vec3& rpy, const Vec3& rpy_rates, Frame frame) {
-  return array(rpy_rate_matrix(rpy, frame) *
-               Eigen::Vector3d(rpy_rates[0], rpy_rates[1], rpy_rates[2]));
+  return to_vec3(rpy_rate_matrix(rpy, frame) * to_eigen(rpy_rates));
 }
 
 Vec3 rpy_rates_from_samples(const Vec3& rpy0, const Vec3& rpy1, double dt_s) {
@@ -80,11 +42,11 @@ Vec3 rpy_rates_from_samples(const Vec3& rpy0, const Vec3& rpy1, double dt_s) {
 }
 
 Vec3 omega_from_rotations(const Eigen::Matrix3d& r0, const Eigen::Matrix3d& r1, double dt_s) {
-  return omega_of(Eigen::Quaterniond(r1 * r0.transpose()), dt_s);
+  return to_vec3(rotation_vector(Eigen::Quaterniond(r1 * r0.transpose())) / dt_s);
 }
 
 Vec3 omega_from_quaternions(const Quat& q0, const Quat& q1, double dt_s) {
-  return omega_of(quat(q1) * quat(q0).conjugate(), dt_s);
+  return to_vec3(rotation_vector(to_eigen(q1) * to_eigen(q0).conjugate()) / dt_s);
 }
 
 Vec3 linear_velocity(const Vec3& p0_m, const Vec3& p1_m, double dt_s) {
@@ -101,8 +63,8 @@ const HandVelocity::Twist& HandVelocity::update(int64_t t_ns, const devices::Pos
   if (has_prev_) {
     const double dt = static_cast<double>(t_ns - prev_t_ns_) * 1e-9;
     twist_.v_mps = linear_velocity(prev_.p_m, pose.p_m, dt);
-    const Vec3 rpy0 = rpy_from_quaternion(prev_.q);
-    const Vec3 rpy1 = rpy_from_quaternion(pose.q);
+    const Vec3 rpy0 = euler_from_quat(prev_.q, kRollPitchYaw);
+    const Vec3 rpy1 = euler_from_quat(pose.q, kRollPitchYaw);
     if (std::abs(std::cos(rpy0[1])) >= min_cos_pitch_ &&
         std::abs(std::cos(rpy1[1])) >= min_cos_pitch_) {
       const Vec3 rates = rpy_rates_from_samples(rpy0, rpy1, dt);

@@ -8,7 +8,8 @@
 //   R(Φ) = Rz(ψ) · Ry(θ) · Rx(φ)
 // the tracker's convention (devices::TrackerSample: azimuth ψ, elevation θ, roll φ; note
 // that TrackerSample::euler_rad stores them in the order (ψ, θ, φ), the reverse of Φ here).
-// rpy_from_rotation() returns φ, ψ in (−π, π] and θ in [−π/2, π/2].
+// Conversions are the spatial module's, with kRollPitchYaw (components/geometry/spatial.h):
+// φ, ψ in [−π, π], θ in [−π/2, π/2]; at gimbal lock ψ = 0 and φ carries roll ∓ yaw.
 //
 // Equation 6: ω = N(Φ) · Φ̇. From Ṙ Rᵀ = [ω_world]× and R = Rz Ry Rx,
 //   ω_world = ψ̇ ez + Rz(ψ) θ̇ ey + Rz(ψ) Ry(θ) φ̇ ex, so
@@ -34,22 +35,12 @@
 #include <Eigen/Dense>
 
 #include "components/devices/types.h"
+#include "components/geometry/spatial.h"
 #include "components/kernel/bytes.h"
 
 namespace tactus::hand {
 
-using Vec3 = std::array<double, 3>;
-using Quat = std::array<double, 4>;  // (w, x, y, z)
-
 enum class Frame { kWorld, kBody };
-
-// R(Φ) = Rz(ψ) Ry(θ) Rx(φ) for rpy = (φ, θ, ψ) rad.
-Eigen::Matrix3d rotation_from_rpy(const Vec3& rpy);
-// The rpy of R (ranges above). At gimbal lock (|cos θ| < 1e-10) ψ = 0 and φ carries
-// roll ∓ yaw.
-Vec3 rpy_from_rotation(const Eigen::Matrix3d& r);
-// The rpy of the unit quaternion q (normalized first).
-Vec3 rpy_from_quaternion(const Quat& q);
 
 // N(Φ) of equation 6 in the given frame.
 Eigen::Matrix3d rpy_rate_matrix(const Vec3& rpy, Frame frame = Frame::kWorld);

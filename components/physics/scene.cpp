@@ -13,14 +13,6 @@
 namespace tactus::physics {
 namespace {
 
-Quat quat_from_rpy(const Vec3& rpy_rad) {  // q = Rz(yaw) Ry(pitch) Rx(roll)
-  const double cr = std::cos(rpy_rad[0] / 2), sr = std::sin(rpy_rad[0] / 2);
-  const double cp = std::cos(rpy_rad[1] / 2), sp = std::sin(rpy_rad[1] / 2);
-  const double cy = std::cos(rpy_rad[2] / 2), sy = std::sin(rpy_rad[2] / 2);
-  return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-          cr * cp * sy - sr * sp * cy};
-}
-
 bool identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
   for (char c : s)
@@ -96,7 +88,7 @@ class Parser {
     if (const auto v = n["rpy_deg"]) {
       const Vec3 d = vec3(v, where + ": rpy_deg");
       const double k = M_PI / 180.0;
-      x.q = quat_from_rpy({d[0] * k, d[1] * k, d[2] * k});
+      x.q = to_quat(quat_from_euler({d[0] * k, d[1] * k, d[2] * k}, kRollPitchYaw));
     }
     return x;
   }

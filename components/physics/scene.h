@@ -12,18 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "components/geometry/spatial.h"
 #include "components/geometry/trimesh.h"
 #include "components/kernel/error.h"
 
 namespace tactus::physics {
-
-using Vec3 = std::array<double, 3>;
-using Quat = std::array<double, 4>;  // w, x, y, z
-
-struct Pose {
-  Vec3 p_m{0, 0, 0};
-  Quat q{1, 0, 0, 0};
-};
 
 struct Shape {
   enum Kind { kSphere, kBox, kCapsule, kCylinder, kMesh, kPlane } kind = kSphere;

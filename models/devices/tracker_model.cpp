@@ -8,14 +8,6 @@
 namespace tactus::devices {
 namespace {
 
-// The rotation by the rotation vector v (rad).
-Quat rotation(const std::array<double, 3>& v) {
-  const double angle = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (angle == 0) return {1, 0, 0, 0};
-  const double s = std::sin(angle / 2) / angle;
-  return {std::cos(angle / 2), v[0] * s, v[1] * s, v[2] * s};
-}
-
 int stations_of(Config& cfg) {
   const int64_t n = cfg.integer("stations", 1, "", "receivers in use, 1..4");
   if (n < 1 || n > 4) cfg.fail("stations", "expected 1..4, got " + std::to_string(n));
@@ -30,13 +22,6 @@ Rate slots_of(Config& cfg) {
 }
 
 }  // namespace
-
-std::array<double, 3> euler_from_quat(const Quat& q) {
-  const auto [w, x, y, z] = q;
-  const double r00 = 1 - 2 * (y * y + z * z), r10 = 2 * (x * y + w * z);
-  const double r20 = 2 * (x * z - w * y), r21 = 2 * (y * z + w * x), r22 = 1 - 2 * (x * x + y * y);
-  return {std::atan2(r10, r00), std::asin(std::clamp(-r20, -1.0, 1.0)), std::atan2(r21, r22)};
-}
 
 TrackerSim::TrackerSim(Config& cfg)
     : Component(cfg),
@@ -72,15 +57,16 @@ TrackerSim::TrackerSim(Config& cfg)
 TrackerSample TrackerSim::measure(const Pose& truth, Time slot) {
   TrackerSample m;
   m.p_m = truth.p_m;
-  m.q = quat_normalised(truth.q);
+  Eigen::Quaterniond q = to_eigen(truth.q).normalized();
   if (noise_m_ > 0)
     for (double& c : m.p_m) c += noise_m_ * rng_.normal();
   if (noise_rad_ > 0) {
-    std::array<double, 3> d{};
-    for (double& c : d) c = noise_rad_ * rng_.normal();
-    m.q = quat_normalised(quat_multiply(m.q, rotation(d)));
+    Eigen::Vector3d d;
+    for (int i = 0; i < 3; ++i) d[i] = noise_rad_ * rng_.normal();
+    q = (q * from_rotation_vector(d)).normalized();
   }
-  m.euler_rad = euler_from_quat(m.q);
+  m.q = to_quat(q);
+  m.euler_rad = euler_from_quat(m.q, kTrackerEuler);
   const auto& p = truth.p_m;
   m.error = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) > range_m_ ? 'x' : ' ';
   m.sample_time_ns = slot.ns;

@@ -14,7 +14,7 @@
 //   p_m       p + noise_m · N(0, 1) per axis
 //   q         q/|q| ⊗ exp(δ/2), δ = noise_rad · N(0, 1) per axis (a small rotation about the
 //             receiver's axes)
-//   euler_rad (azimuth, elevation, roll) of q with R = Rz(az)·Ry(el)·Rx(roll)
+//   euler_rad (azimuth, elevation, roll) of q with R = Rz(az)·Ry(el)·Rx(roll) (kTrackerEuler)
 //   error     'x' (out of the motion box) if |p| > range_m, else ' '; the sample is still
 //             delivered, as the device does
 //
@@ -32,13 +32,10 @@
 #include <vector>
 
 #include "components/devices/types.h"
-#include "models/devices/virtual_user.h"
 #include "components/kernel/component.h"
+#include "models/devices/virtual_user.h"
 
 namespace tactus::devices {
-
-// (azimuth, elevation, roll) of q for R = Rz(az)·Ry(el)·Rx(roll); elevation in [−π/2, π/2].
-std::array<double, 3> euler_from_quat(const Quat& q);
 
 class TrackerSim final : public Component {
  public:

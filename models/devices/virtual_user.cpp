@@ -5,9 +5,9 @@
 #include <fstream>
 
 #include "components/devices/calibration.h"
-#include "models/devices/postures.h"
 #include "components/kernel/value.h"
 #include "components/kernel/yaml_util.h"
+#include "models/devices/postures.h"
 
 namespace tactus::devices {
 namespace {
@@ -48,7 +48,7 @@ void read_wrist(const std::string& file, const YAML::Node& n, const std::string&
     throw SpecError(loc_of(file, n["q"]), what + ": give rpy_rad or q, not both");
   if (n["rpy_rad"]) {
     const auto rpy = yaml_numbers_n<3>(file, n["rpy_rad"], what + " rpy_rad");
-    wrist.q = quat_from_rpy(rpy[0], rpy[1], rpy[2]);
+    wrist.q = to_quat(quat_from_euler(rpy, kRollPitchYaw));
   }
   if (n["q"]) {
     const auto q = yaml_numbers_n<4>(file, n["q"], what + " q");
@@ -57,47 +57,11 @@ void read_wrist(const std::string& file, const YAML::Node& n, const std::string&
       throw SpecError(loc_of(file, n["q"]), what +
                                                 ": q is (nearly) zero; give a unit quaternion "
                                                 "[w, x, y, z]");
-    wrist.q = quat_normalised(q);
+    wrist.q = to_quat(to_eigen(q).normalized());
   }
 }
 
 }  // namespace
-
-Quat quat_multiply(const Quat& a, const Quat& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-
-Quat quat_normalised(const Quat& q) {
-  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  return {q[0] / n, q[1] / n, q[2] / n, q[3] / n};
-}
-
-Quat quat_from_rpy(double roll_rad, double pitch_rad, double yaw_rad) {
-  const Quat qx{std::cos(roll_rad / 2), std::sin(roll_rad / 2), 0, 0};
-  const Quat qy{std::cos(pitch_rad / 2), 0, std::sin(pitch_rad / 2), 0};
-  const Quat qz{std::cos(yaw_rad / 2), 0, 0, std::sin(yaw_rad / 2)};
-  return quat_multiply(qz, quat_multiply(qy, qx));
-}
-
-Quat slerp(const Quat& a, const Quat& b_in, double s) {
-  Quat b = b_in;
-  double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-  if (dot < 0) {
-    for (double& c : b) c = -c;
-    dot = -dot;
-  }
-  double wa = 1 - s, wb = s;
-  if (dot < 0.9995) {  // otherwise the arc is short enough for a normalised lerp
-    const double theta = std::acos(dot);
-    wa = std::sin((1 - s) * theta) / std::sin(theta);
-    wb = std::sin(s * theta) / std::sin(theta);
-  }
-  return quat_normalised(
-      {wa * a[0] + wb * b[0], wa * a[1] + wb * b[1], wa * a[2] + wb * b[2], wa * a[3] + wb * b[3]});
-}
 
 double min_jerk(double tau) {
   const double t = std::clamp(tau, 0.0, 1.0);

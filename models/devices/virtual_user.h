@@ -35,14 +35,6 @@ class Node;
 
 namespace tactus::devices {
 
-using Quat = std::array<double, 4>;  // (w, x, y, z)
-
-Quat quat_multiply(const Quat& a, const Quat& b);
-Quat quat_normalised(const Quat& q);
-// R = Rz(yaw)·Ry(pitch)·Rx(roll).
-Quat quat_from_rpy(double roll_rad, double pitch_rad, double yaw_rad);
-// Spherical interpolation from a (s = 0) to b (s = 1) along the shorter arc.
-Quat slerp(const Quat& a, const Quat& b, double s);
 // The minimum-jerk profile 10τ³ − 15τ⁴ + 6τ⁵, τ clamped to [0, 1].
 double min_jerk(double tau);
 

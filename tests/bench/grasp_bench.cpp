@@ -26,7 +26,7 @@ std::vector<grasp::Wrench> fibonacci_grasp(int contacts) {
   const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
   for (int i = 0; i < contacts; ++i) {
     const double z = 1 - (2 * i + 1.0) / contacts, rho = std::sqrt(1 - z * z);
-    const grasp::Vec3 p{rho * std::cos(golden * i), rho * std::sin(golden * i), z};
+    const Vec3 p{rho * std::cos(golden * i), rho * std::sin(golden * i), z};
     c.push_back({p, {-p[0], -p[1], -p[2]}, 0.6, std::nullopt});
   }
   return grasp::edge_wrenches(c, grasp::GraspObject{{0, 0, 0}, 1.0}, 8);

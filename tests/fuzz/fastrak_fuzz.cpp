@@ -1,4 +1,4 @@
-// libFuzzer target for the FASTRAK host-side parser (components/devices/fastrak_protocol.cpp).
+// libFuzzer target for the FASTRAK host-side parser (components/devices/fastrak_parser.cpp).
 //
 // Input layout: byte 0 = flags (bit 0 binary, bit 1 centimetres, bits 2-3 = stations - 1);
 // then per station a list length (mod 9) and that many item selectors (mod the item table);
@@ -9,8 +9,7 @@
 // chunked and one-shot feeding give the same results; in binary mode a delivered record
 // re-encodes to bytes that parse back to the same record.
 //
-// Build: clang++ -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -Icomponents
-//        tests/fuzz/fastrak_fuzz.cpp components/devices/fastrak_protocol.cpp
+// Build: tests/fuzz/CMakeLists.txt (the fastrak_*.cpp protocol sources and the spatial module).
 // Seeds: tests/fuzz/corpus/fastrak/.
 #include <cmath>
 #include <cstdint>

@@ -36,32 +36,8 @@ HandDimensions dims(devices::Hand side) {
   return d;
 }
 
-Q mul(const Q& a, const Q& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-V3 rotate(const Q& q, const V3& v) {
-  const Q r = mul(mul(q, {0, v[0], v[1], v[2]}), {q[0], -q[1], -q[2], -q[3]});
-  return {r[1], r[2], r[3]};
-}
-V3 act(const devices::Pose& X, const V3& v) {
-  const V3 r = rotate(X.q, v);
-  return {r[0] + X.p_m[0], r[1] + X.p_m[1], r[2] + X.p_m[2]};
-}
-devices::Pose compose(const devices::Pose& a, const devices::Pose& b) {
-  return {act(a, b.p_m), mul(a.q, b.q)};
-}
-devices::Pose inverse(const devices::Pose& X) {
-  const Q qi{X.q[0], -X.q[1], -X.q[2], -X.q[3]};
-  const V3 p = rotate(qi, X.p_m);
-  return {{-p[0], -p[1], -p[2]}, qi};
-}
-Q axis_angle(V3 axis, double angle_rad) {
-  const double n = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-  const double s = std::sin(angle_rad / 2) / n;
-  return {std::cos(angle_rad / 2), axis[0] * s, axis[1] * s, axis[2] * s};
+Q axis_angle(const V3& axis, double angle_rad) {
+  return to_quat(from_rotation_vector(to_eigen(axis).normalized() * angle_rad));
 }
 double dist(const V3& a, const V3& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
@@ -80,7 +56,7 @@ std::vector<devices::Pose> links_W(const HandModel& model, const devices::Pose& 
 // A proxy's point nearest to p, and p's signed distance to the proxy's surface (negative
 // inside); both in H with the proxy at pose X.
 double signed_distance(const HandModel::Proxy& proxy, const devices::Pose& X, const V3& p_H) {
-  const V3 p = act(inverse(X), p_H);  // in the proxy's frame
+  const V3 p = transform(inverse(X), p_H);  // in the proxy's frame
   if (proxy.shape == HandModel::Proxy::kCapsule) {
     const double z = std::clamp(p[2], -proxy.size[1], proxy.size[1]);
     return std::hypot(p[0], p[1], p[2] - z) - proxy.size[0];
@@ -216,7 +192,8 @@ TEST(HandSkin, CoversTheProxiesAtRest) {
       for (int v = 0; v < skin.vertices(); ++v) {
         if (skin.weight(v, proxy.link) < 0.9) continue;
         const V3 p = skin.vertex_W_m(v);
-        if (proxy.link == hand::kPalm && std::abs(act(inverse(X_W_proxy), p)[2]) > proxy.size[2])
+        if (proxy.link == hand::kPalm &&
+            std::abs(transform(inverse(X_W_proxy), p)[2]) > proxy.size[2])
           continue;
         const double d = signed_distance(proxy, X_W_proxy, p);
         EXPECT_GE(d, lo) << "vertex " << v;
@@ -227,7 +204,7 @@ TEST(HandSkin, CoversTheProxiesAtRest) {
     }
     // The skin reaches each fingertip: its nearest vertex is within 3 mm [0.4, 2.3].
     for (int f = 0; f < HandModel::kFingers; ++f) {
-      const V3 tip = act(kX_WH, model.fingertip(f));
+      const V3 tip = transform(kX_WH, model.fingertip(f));
       double nearest = 1;
       for (int v = 0; v < skin.vertices(); ++v)
         nearest = std::min(nearest, dist(skin.vertex_W_m(v), tip));
@@ -254,13 +231,13 @@ TEST(HandSkin, ARigidMotionOfEveryLinkMovesTheSkinByIt) {
   const DrawMesh before = skin.pose(X);
   const DrawMesh& after = skin.pose(TX);
   for (int v = 0; v < skin.vertices(); ++v) {
-    EXPECT_LT(dist(skin.vertex_W_m(v), act(T, p[v])), 1e-9) << "vertex " << v;
+    EXPECT_LT(dist(skin.vertex_W_m(v), transform(T, p[v])), 1e-9) << "vertex " << v;
     EXPECT_LT(dist(skin.normal_W(v), rotate(T.q, n[v])), 1e-9) << "vertex " << v;
   }
   for (int c = 0; c < after.vertices(); ++c) {
     const V3 b{before.xyz_m[3 * c], before.xyz_m[3 * c + 1], before.xyz_m[3 * c + 2]};
     const V3 a{after.xyz_m[3 * c], after.xyz_m[3 * c + 1], after.xyz_m[3 * c + 2]};
-    ASSERT_LT(dist(a, act(T, b)), 1e-6) << "corner " << c;
+    ASSERT_LT(dist(a, transform(T, b)), 1e-6) << "corner " << c;
   }
 }
 
@@ -293,7 +270,7 @@ TEST(HandSkin, BendingTheIndexPipMovesOnlyItsSkin) {
       ++moved;
     }
     if (skin.weight(v, hand::kIndexDistal) == 1) {
-      EXPECT_LT(dist(p1, act(D, p0[v])), 1e-12) << "vertex " << v;
+      EXPECT_LT(dist(p1, transform(D, p0[v])), 1e-12) << "vertex " << v;
       EXPECT_LT(p1[1] - p0[v][1], -0.02) << "vertex " << v;
       ++rigid;
     }
@@ -330,9 +307,9 @@ TEST(HandSkin, LeftIsTheMirrorOfRight) {
   left.pose(links_W(model_left, kX_WH));
   // The mirror through H's yz plane, in W.
   const auto mirror = [](const V3& a_W, bool direction) {
-    V3 a = direction ? rotate(inverse(kX_WH).q, a_W) : act(inverse(kX_WH), a_W);
+    V3 a = direction ? rotate(inverse(kX_WH).q, a_W) : transform(inverse(kX_WH), a_W);
     a[0] = -a[0];
-    return direction ? rotate(kX_WH.q, a) : act(kX_WH, a);
+    return direction ? rotate(kX_WH.q, a) : transform(kX_WH, a);
   };
   std::vector<V3> p, n;
   for (int k = 0; k < right.vertices(); ++k) {
@@ -385,7 +362,7 @@ TEST(HandSkin, NormalsAreUnitAndPointOut) {
         const devices::Pose X_proxy_W = inverse(compose(kX_WH, model.proxy_pose(i)));
         for (int v = 0; v < skin.vertices(); ++v) {
           if (skin.weight(v, proxy.link) < 0.9) continue;
-          const V3 p = act(X_proxy_W, skin.vertex_W_m(v)),
+          const V3 p = transform(X_proxy_W, skin.vertex_W_m(v)),
                    n = rotate(X_proxy_W.q, skin.normal_W(v));
           const V3 r{p[0], p[1], p[2] - std::clamp(p[2], -proxy.size[1], proxy.size[1])};
           EXPECT_GT((r[0] * n[0] + r[1] * n[1] + r[2] * n[2]) / norm(r), 0.3)

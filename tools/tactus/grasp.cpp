@@ -10,11 +10,11 @@
 #include <map>
 #include <sstream>
 
-#include "tools/tactus/commands.h"
 #include "components/grasp/analysis.h"
-#include "tools/tactus/json.h"
 #include "components/kernel/yaml_util.h"
 #include "models/scene/import.h"
+#include "tools/tactus/commands.h"
+#include "tools/tactus/json.h"
 
 namespace tactus::cli {
 namespace {
@@ -48,7 +48,7 @@ double number(const std::string& file, const YAML::Node& n, const std::string& w
   return yaml_number(file, n, what);
 }
 
-grasp::Vec3 vector3(const std::string& file, const YAML::Node& n, const std::string& what) {
+Vec3 vector3(const std::string& file, const YAML::Node& n, const std::string& what) {
   if (!n.IsSequence() || n.size() != 3)
     throw SpecError(loc_of(file, n), what + ": expected a list of 3 numbers, got " + yaml_kind(n));
   return {number(file, n[0], what), number(file, n[1], what), number(file, n[2], what)};

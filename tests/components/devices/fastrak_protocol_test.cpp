@@ -22,27 +22,6 @@ std::string text(const std::vector<uint8_t>& b) {
   return {b.begin(), b.end()};
 }
 
-using Mat = std::array<std::array<double, 3>, 3>;
-Mat mul(const Mat& a, const Mat& b) {
-  Mat r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
-// R = Rz(az) Ry(el) Rx(roll), built from the elementary rotations.
-Mat rz_ry_rx(double az, double el, double roll) {
-  const Mat rz{{{std::cos(az), -std::sin(az), 0}, {std::sin(az), std::cos(az), 0}, {0, 0, 1}}};
-  const Mat ry{{{std::cos(el), 0, std::sin(el)}, {0, 1, 0}, {-std::sin(el), 0, std::cos(el)}}};
-  const Mat rx{
-      {{1, 0, 0}, {0, std::cos(roll), -std::sin(roll)}, {0, std::sin(roll), std::cos(roll)}}};
-  return mul(rz, mul(ry, rx));
-}
-void expect_mat_near(const Mat& a, const Mat& b, double tol) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(a[i][j], b[i][j], tol) << i << "," << j;
-}
-
 TEST(FastrakProtocol, RecordSizesFromTheBrief) {
   EXPECT_EQ(record_size({false, false, {2, 4, 1}}), 47u);
   EXPECT_EQ(record_size({true, false, {2, 4, 1}}), 29u);
@@ -234,35 +213,11 @@ TEST(FastrakProtocol, StatusRecordLayout) {
   EXPECT_FALSE(decode_status("2 S" + enc.substr(3)));
 }
 
-TEST(FastrakProtocol, EulerQuaternionRoundTripAgainstMatrix) {
-  for (double az = -170; az <= 180; az += 35)
-    for (double el = -85; el <= 85; el += 17)
-      for (double roll = -175; roll <= 180; roll += 40) {
-        const std::array<double, 3> e{az * kPi / 180, el * kPi / 180, roll * kPi / 180};
-        const auto q = euler_to_quaternion(e);
-        expect_mat_near(quaternion_to_matrix(q), rz_ry_rx(e[0], e[1], e[2]), 1e-12);
-        const auto back = quaternion_to_euler(q);
-        for (int i = 0; i < 3; ++i)  // +-180 deg are the same angle
-          EXPECT_NEAR(std::remainder(back[i] - e[i], 2 * kPi), 0.0, 1e-9)
-              << az << " " << el << " " << roll;
-      }
-}
-
-TEST(FastrakProtocol, GimbalCaseReportsZeroRollAndTheSameRotation) {
-  for (double el : {90.0, -90.0}) {
-    const std::array<double, 3> e{30 * kPi / 180, el * kPi / 180, 50 * kPi / 180};
-    const auto back = quaternion_to_euler(euler_to_quaternion(e));
-    EXPECT_EQ(back[2], 0.0);
-    EXPECT_NEAR(back[1], e[1], 1e-6);
-    expect_mat_near(rz_ry_rx(back[0], back[1], back[2]), rz_ry_rx(e[0], e[1], e[2]), 1e-9);
-  }
-}
-
 TEST(FastrakProtocol, FromPoseUsesDeviceUnitsAndTheManualsCosines) {
   Pose pose;
   pose.p_m = {0.0254, 0.254, -1.0};
   const double az = 30 * kPi / 180, el = 20 * kPi / 180, roll = -40 * kPi / 180;
-  pose.q = euler_to_quaternion({az, el, roll});
+  pose.q = to_quat(quat_from_euler({az, el, roll}, kTrackerEuler));
   for (double& c : pose.q) c = -c;  // same rotation, w < 0: reported with w >= 0
   const Record in = from_pose(pose, ' ', {false, false, {2, 4, 5, 6, 7, 11}});
   EXPECT_NEAR((*in.position)[0], 1.0, 1e-12);

@@ -16,24 +16,26 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "tests/support/device_support.h"
 #include "components/grasp/impedance.h"
 #include "components/kernel/elaborate.h"
 #include "components/kernel/schedule.h"
 #include "components/register_all.h"
+#include "tests/support/device_support.h"
 
 namespace tactus::test {
 namespace {
 
 using grasp::Mat3;
-using grasp::Quat;
-using grasp::Vec3;
 using physics::BodyState;
 
 constexpr double kPi = 3.14159265358979323846;
 
+Vec3 rotation_vector(const Quat& q) {
+  return to_vec3(tactus::rotation_vector(to_eigen(q)));
+}
+
 Vec3 rotvec_deg(const Quat& q) {
-  const Vec3 r = grasp::rotation_vector(q);
+  const Vec3 r = rotation_vector(q);
   return {r[0] * 180 / kPi, r[1] * 180 / kPi, r[2] * 180 / kPi};
 }
 
@@ -56,7 +58,7 @@ TEST(CouplingMath, RotationVectorTakesTheShortestPath) {
   for (const Quat& q : {about({0, 0, 1}, 190 * kPi / 180), about({0.6, 0, 0.8}, 2.0),
                         about({0, 1, 0}, -0.3), Quat{0, 0, 0, 1}, Quat{0, 0.6, -0.8, 0}}) {
     const Quat minus{-q[0], -q[1], -q[2], -q[3]};
-    EXPECT_EQ(grasp::rotation_vector(q), grasp::rotation_vector(minus));
+    EXPECT_EQ(rotation_vector(q), rotation_vector(minus));
   }
   // A non-unit quaternion is normalised first.
   const Vec3 big = rotvec_deg({2 * std::cos(0.25), 0, 2 * std::sin(0.25), 0});
@@ -66,9 +68,9 @@ TEST(CouplingMath, RotationVectorTakesTheShortestPath) {
 // Small angles keep full relative precision (no 1 − cos cancellation): 1e-9 rad to 1e-15
 // relative, and the identity gives exactly 0.
 TEST(CouplingMath, RotationVectorOfSmallAnglesIsExact) {
-  EXPECT_EQ(grasp::rotation_vector({1, 0, 0, 0}), (Vec3{0, 0, 0}));
+  EXPECT_EQ(rotation_vector({1, 0, 0, 0}), (Vec3{0, 0, 0}));
   for (double a : {1e-9, -3e-7, 1e-4}) {
-    const Vec3 r = grasp::rotation_vector(about({0, 0.6, 0.8}, a));
+    const Vec3 r = rotation_vector(about({0, 0.6, 0.8}, a));
     EXPECT_NEAR(r[1], 0.6 * a, 1e-15 * std::abs(a)) << a;
     EXPECT_NEAR(r[2], 0.8 * a, 1e-15 * std::abs(a)) << a;
   }
@@ -77,9 +79,9 @@ TEST(CouplingMath, RotationVectorOfSmallAnglesIsExact) {
 // Exactly 180° (w = 0): the axis is chosen with its first non-zero component positive, so a
 // half turn about −z is (0, 0, +π), and about (0, −0.6, 0.8) it is (0, 0.6, −0.8) π.
 TEST(CouplingMath, RotationVectorOfAHalfTurnHasAFixedSign) {
-  EXPECT_EQ(grasp::rotation_vector({0, 0, 0, -1}), (Vec3{0, 0, kPi}));
-  EXPECT_EQ(grasp::rotation_vector({0, 0, 0, 1}), (Vec3{0, 0, kPi}));
-  const Vec3 r = grasp::rotation_vector({0, 0, -0.6, 0.8});
+  EXPECT_EQ(rotation_vector({0, 0, 0, -1}), (Vec3{0, 0, kPi}));
+  EXPECT_EQ(rotation_vector({0, 0, 0, 1}), (Vec3{0, 0, kPi}));
+  const Vec3 r = rotation_vector({0, 0, -0.6, 0.8});
   EXPECT_NEAR(r[1], 0.6 * kPi, 1e-15);
   EXPECT_NEAR(r[2], -0.8 * kPi, 1e-15);
 }

@@ -13,12 +13,11 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 Eigen::Vector3d vec(const Vec3& a) {
-  return {a[0], a[1], a[2]};
+  return to_eigen(a);
 }
 
 Quat quat_of(const Eigen::Matrix3d& r) {
-  const Eigen::Quaterniond q(r);
-  return {q.w(), q.x(), q.y(), q.z()};
+  return to_quat(Eigen::Quaterniond(r));
 }
 
 devices::Pose pose_of(const Vec3& p, const Eigen::Matrix3d& r) {
@@ -46,22 +45,23 @@ Eigen::Vector3d axis_angle_rate(const Eigen::Matrix3d& r0, const Eigen::Matrix3d
 }
 
 TEST(Velocity, RotationFromRpyIsRzRyRx) {
-  EXPECT_TRUE(rotation_from_rpy({0.3, -0.2, 0.5}).isApprox(rzyx(0.3, -0.2, 0.5), 1e-15));
+  EXPECT_TRUE(
+      rotation_from_euler({0.3, -0.2, 0.5}, kRollPitchYaw).isApprox(rzyx(0.3, -0.2, 0.5), 1e-15));
 }
 
 TEST(Velocity, RpyRoundTripsThroughQuaternions) {
   for (const Vec3& rpy : {Vec3{0.3, -0.2, 0.5}, Vec3{-3.0, 1.2, 2.9}, Vec3{1.0, -1.5, -2.0}}) {
-    const Vec3 back = rpy_from_quaternion(quat_of(rzyx(rpy[0], rpy[1], rpy[2])));
+    const Vec3 back = euler_from_quat(quat_of(rzyx(rpy[0], rpy[1], rpy[2])), kRollPitchYaw);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], rpy[i], 1e-12);
   }
   // At pitch ±90° only roll ∓ yaw is defined; yaw is reported as 0.
   for (const double pitch : {kPi / 2, -kPi / 2}) {
     const Eigen::Matrix3d lock = rzyx(0.7, pitch, 0.2);
-    const Vec3 rpy = rpy_from_rotation(lock);
+    const Vec3 rpy = euler_from_rotation(lock, kRollPitchYaw);
     EXPECT_NEAR(rpy[0], pitch > 0 ? 0.5 : 0.9, 1e-12);
     EXPECT_NEAR(rpy[1], pitch, 1e-12);
     EXPECT_EQ(rpy[2], 0.0);
-    EXPECT_TRUE(rotation_from_rpy(rpy).isApprox(lock, 1e-12));
+    EXPECT_TRUE(rotation_from_euler(rpy, kRollPitchYaw).isApprox(lock, 1e-12));
   }
 }
 
@@ -143,7 +143,8 @@ TEST(Velocity, NearPitch90TheFallbackGivesTheTrueOmega) {
   EXPECT_LT((vec(tw.omega_radps) - w * axis).norm(), 1e-9);
   // Differenced Euler angles there are far off (measured 0.045 rad/s with N at the
   // mid-interval angles): the reason for the fallback.
-  const Vec3 rpy0 = rpy_from_rotation(r0), rpy1 = rpy_from_rotation(about_axis(axis, w, t, r0));
+  const Vec3 rpy0 = euler_from_rotation(r0, kRollPitchYaw),
+             rpy1 = euler_from_rotation(about_axis(axis, w, t, r0), kRollPitchYaw);
   const Vec3 rates = rpy_rates_from_samples(rpy0, rpy1, t);
   Vec3 mid;
   for (int i = 0; i < 3; ++i) mid[i] = rpy0[i] + 0.5 * rates[i] * t;
@@ -165,12 +166,13 @@ TEST(Velocity, TheSwitchAtTheThresholdIsContinuous) {
     return Vec3{phi0[0] + rates[0] * t, phi0[1] + rates[1] * t, phi0[2] + rates[2] * t};
   };
   HandVelocity hv;
-  hv.update(0, pose_of({}, rotation_from_rpy(phi(0))));
+  hv.update(0, pose_of({}, rotation_from_euler(phi(0), kRollPitchYaw)));
   int rpy_steps = 0, rotation_steps = 0;
   Eigen::Vector3d w1 = Eigen::Vector3d::Zero(), w2 = Eigen::Vector3d::Zero();  // the last two
   for (int k = 1; k <= 120; ++k) {
     const double t = k * dt;
-    const HandVelocity::Twist& tw = hv.update(k * dt_ns, pose_of({}, rotation_from_rpy(phi(t))));
+    const HandVelocity::Twist& tw =
+        hv.update(k * dt_ns, pose_of({}, rotation_from_euler(phi(t), kRollPitchYaw)));
     const Eigen::Vector3d w = vec(tw.omega_radps);
     const Eigen::Vector3d truth = vec(omega_from_rpy_rates(phi(t - dt / 2), rates));
     EXPECT_LT((w - truth).norm(), 2e-6) << "step " << k;

@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "components/devices/calibration.h"
+#include "components/kernel/value.h"
 #include "models/devices/postures.h"
 #include "models/devices/tracker_model.h"
-#include "components/kernel/value.h"
 #include "tests/support/run_helpers.h"
 
 namespace tactus::devices {
@@ -178,7 +178,7 @@ Mat of_quat(const Quat& q) {
   for (int j = 0; j < 3; ++j) {
     Quat e{0, 0, 0, 0};
     e[1 + j] = 1;
-    const Quat r = quat_multiply(quat_multiply(q, e), conj);
+    const Quat r = to_quat(to_eigen(q) * to_eigen(e) * to_eigen(conj));
     for (int i = 0; i < 3; ++i) m[i][j] = r[1 + i];
   }
   return m;
@@ -187,8 +187,10 @@ Mat of_quat(const Quat& q) {
 TEST(TrackerSim, EulerAnglesRebuildTheRotation) {
   Rng rng = Rng::with_key(42);
   for (int n = 0; n < 1000; ++n) {
-    const Quat q = quat_normalised({rng.normal(), rng.normal(), rng.normal(), rng.normal()});
-    const auto [az, el, roll] = euler_from_quat(q);
+    Quat q;
+    for (double& c : q) c = rng.normal();
+    q = to_quat(to_eigen(q).normalized());
+    const auto [az, el, roll] = euler_from_quat(q, kTrackerEuler);
     ASSERT_LE(std::fabs(el), std::numbers::pi / 2);
     const Mat want = of_quat(q), got = mul(rz(az), mul(ry(el), rx(roll)));
     for (int i = 0; i < 3; ++i)
@@ -196,11 +198,11 @@ TEST(TrackerSim, EulerAnglesRebuildTheRotation) {
   }
   // A known case: azimuth 30°, elevation −20°, roll 45°.
   const Mat m = mul(rz(0.5236), mul(ry(-0.3491), rx(0.7854)));
-  const Quat q = quat_from_rpy(0.7854, -0.3491, 0.5236);
+  const Quat q = to_quat(quat_from_euler({0.5236, -0.3491, 0.7854}, kTrackerEuler));
   const Mat from_q = of_quat(q);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(from_q[i][j], m[i][j], 1e-12);
-  const auto e = euler_from_quat(q);
+  const auto e = euler_from_quat(q, kTrackerEuler);
   EXPECT_NEAR(e[0], 0.5236, 1e-12);
   EXPECT_NEAR(e[1], -0.3491, 1e-12);
   EXPECT_NEAR(e[2], 0.7854, 1e-12);
@@ -242,7 +244,7 @@ TEST(TrackerSim, StationsShareTheUpdateSlotsRoundRobin) {
     const auto& out = committed<TrackerSample>(sys, "t", "station1");
     ASSERT_EQ(out.sample_time_ns, t.ns);
     EXPECT_EQ(out.p_m, (std::array<double, 3>{0.35, 0, -0.15}));
-    EXPECT_EQ(out.euler_rad, euler_from_quat(out.q));
+    EXPECT_EQ(out.euler_rad, euler_from_quat(out.q, kTrackerEuler));
     EXPECT_EQ(out.error, ' ');
   });
 }
@@ -284,7 +286,7 @@ instances:
     const auto& s = committed<TrackerSample>(sys, "t", "station1");
     const std::array<double, 3> p0{0.2, 0.1, 0};
     // The small rotation truth⁻¹ · measured, as a rotation vector ≈ 2 (x, y, z).
-    const Quat d = quat_multiply({truth[0], -truth[1], -truth[2], -truth[3]}, s.q);
+    const Quat d = to_quat(to_eigen(truth).conjugate() * to_eigen(s.q));
     const double sign = d[0] < 0 ? -1 : 1;
     for (int i = 0; i < 3; ++i) {
       const double e[2] = {s.p_m[i] - p0[i], 2 * sign * d[1 + i]};

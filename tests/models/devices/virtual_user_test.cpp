@@ -24,6 +24,11 @@ Script script(const std::string& yaml) {
 }
 
 // The angle between two orientations (rad).
+// The rotation of roll, pitch, yaw (rad).
+Quat rpy(double roll_rad, double pitch_rad, double yaw_rad) {
+  return to_quat(quat_from_euler({roll_rad, pitch_rad, yaw_rad}, kRollPitchYaw));
+}
+
 double angle_between(const Quat& a, const Quat& b) {
   const double d = std::fabs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
   return 2 * std::acos(std::min(1.0, d));
@@ -60,18 +65,18 @@ TEST(MinJerk, ScriptStartsAndEndsWithZeroVelocityAndAcceleration) {
 }
 
 TEST(Slerp, TakesTheShorterArc) {
-  const Quat a = quat_from_rpy(0, 0, 3.0), b = quat_from_rpy(0, 0, -3.0);
+  const Quat a = rpy(0, 0, 3.0), b = rpy(0, 0, -3.0);
   // 3 rad and −3 rad about z are 2π − 6 ≈ 0.283 rad apart the short way (through π).
   EXPECT_NEAR(angle_between(a, b), 2 * std::numbers::pi - 6, 1e-12);
   const Quat mid = slerp(a, b, 0.5);
-  EXPECT_NEAR(angle_between(mid, quat_from_rpy(0, 0, std::numbers::pi)), 0, 1e-7);
+  EXPECT_NEAR(angle_between(mid, rpy(0, 0, std::numbers::pi)), 0, 1e-7);
   EXPECT_NEAR(angle_between(a, mid), std::numbers::pi - 3, 1e-7);
   // q and −q are the same rotation: no motion at all.
-  const Quat q = quat_from_rpy(0.3, -0.2, 1.0);
+  const Quat q = rpy(0.3, -0.2, 1.0);
   const Quat neg{-q[0], -q[1], -q[2], -q[3]};
   EXPECT_NEAR(angle_between(slerp(q, neg, 0.5), q), 0, 1e-7);
   // Along the arc the angle grows as s: a quarter of the way is a quarter of the angle.
-  const Quat c = quat_from_rpy(1.2, 0, 0);
+  const Quat c = rpy(1.2, 0, 0);
   EXPECT_NEAR(angle_between(Quat{1, 0, 0, 0}, slerp({1, 0, 0, 0}, c, 0.25)), 0.3, 1e-12);
 }
 
@@ -79,7 +84,7 @@ TEST(Script, OrientationFollowsTheMinimumJerkProfile) {
   const Script s = script("[{at: 0 s}, {at: 2 s, wrist: {rpy_rad: [0, 0, 1.0]}}]");
   for (const double t : {0.0, 0.3, 1.0, 1.7, 2.0}) {
     const Quat q = s.at(sec(t)).wrist.q;
-    EXPECT_NEAR(angle_between(q, quat_from_rpy(0, 0, min_jerk(t / 2))), 0, 1e-7) << t;
+    EXPECT_NEAR(angle_between(q, rpy(0, 0, min_jerk(t / 2))), 0, 1e-7) << t;
   }
 }
 
