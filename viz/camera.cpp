@@ -7,20 +7,6 @@ namespace tactus::viz {
 
 namespace {
 
-Vec3 sub(const Vec3& a, const Vec3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-double dot(const Vec3& a, const Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 normalized(const Vec3& a) {
-  const double n = std::sqrt(dot(a, a));
-  return n > 0 ? Vec3{a[0] / n, a[1] / n, a[2] / n} : Vec3{0, 0, 0};
-}
-
 // A point's clip coordinates (x, y, z, w).
 std::array<double, 4> transform(const Mat4& m, const std::array<double, 4>& p) {
   std::array<double, 4> r{};
@@ -32,32 +18,24 @@ std::array<double, 4> transform(const Mat4& m, const std::array<double, 4>& p) {
 }  // namespace
 
 double Camera::distance_m() const {
-  const Vec3 d = sub(eye_m, target_m);
-  return std::sqrt(dot(d, d));
+  return (to_eigen(eye_m) - to_eigen(target_m)).norm();
+}
+
+ViewAxes view_axes(const Camera& c) {
+  const Eigen::Vector3d f = (to_eigen(c.target_m) - to_eigen(c.eye_m)).normalized();
+  Eigen::Vector3d s = f.cross(to_eigen(c.up)).normalized();
+  if (s.squaredNorm() == 0)
+    s = f.cross(std::abs(f.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY())
+            .normalized();
+  return {to_vec3(s), to_vec3(s.cross(f)), to_vec3(f)};
 }
 
 Mat4 view_matrix(const Camera& c) {
-  const Vec3 f = normalized(sub(c.target_m, c.eye_m));
-  Vec3 s = normalized(cross(f, c.up));
-  if (dot(s, s) == 0)
-    s = normalized(cross(f, std::abs(f[2]) < 0.9 ? Vec3{0, 0, 1} : Vec3{0, 1, 0}));
-  const Vec3 u = cross(s, f);
-  return {s[0],
-          u[0],
-          -f[0],
-          0,
-          s[1],
-          u[1],
-          -f[1],
-          0,
-          s[2],
-          u[2],
-          -f[2],
-          0,
-          -dot(s, c.eye_m),
-          -dot(u, c.eye_m),
-          dot(f, c.eye_m),
-          1};
+  const ViewAxes a = view_axes(c);
+  const Eigen::Vector3d s = to_eigen(a.right), u = to_eigen(a.up), f = to_eigen(a.forward),
+                        eye = to_eigen(c.eye_m);
+  return {s[0], u[0], -f[0], 0, s[1],        u[1],        -f[1],      0,
+          s[2], u[2], -f[2], 0, -s.dot(eye), -u.dot(eye), f.dot(eye), 1};
 }
 
 Mat4 projection_matrix(const Camera& c, double aspect) {
@@ -87,17 +65,15 @@ Camera default_camera(const physics::Scene& scene, double fov_y_deg) {
   for (const auto& p : points)
     for (int k = 0; k < 3; ++k) centre[k] += p[k] / static_cast<double>(points.size());
   double radius_m = 0.25;  // at least a quarter metre, plus a margin for the bodies' size
-  for (const auto& p : points) {
-    const Vec3 d = sub(p, centre);
-    radius_m = std::max(radius_m, std::sqrt(dot(d, d)) + 0.15);
-  }
+  for (const auto& p : points)
+    radius_m = std::max(radius_m, (to_eigen(p) - to_eigen(centre)).norm() + 0.15);
   Camera c;
   c.fov_y_deg = fov_y_deg;
   c.target_m = centre;
   const double pi = std::acos(-1.0);
   // 0.7: the sphere is a loose bound (most scenes are wider than tall, and so is the image).
   const double distance_m = 0.7 * radius_m / std::sin(fov_y_deg * pi / 360);
-  const Vec3 dir = normalized({0.35, -1, 0.55});
+  const Vec3 dir = to_vec3(Eigen::Vector3d(0.35, -1, 0.55).normalized());
   for (int k = 0; k < 3; ++k) c.eye_m[k] = centre[k] + distance_m * dir[k];
   return c;
 }

@@ -25,7 +25,14 @@ struct Camera {
   double far_m() const { return distance_m() * 100; }
 };
 
-// World to eye coordinates (gluLookAt's matrix).
+// The image's right and up directions and the viewing direction, unit vectors in W. When up
+// is parallel to the viewing direction, right is taken from W's z (or y, looking along z).
+struct ViewAxes {
+  Vec3 right, up, forward;
+};
+ViewAxes view_axes(const Camera& c);
+
+// World to eye coordinates (gluLookAt's matrix), from view_axes().
 Mat4 view_matrix(const Camera& c);
 // Eye to clip coordinates for a width / height aspect (gluPerspective's matrix).
 Mat4 projection_matrix(const Camera& c, double aspect);

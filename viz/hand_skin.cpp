@@ -120,21 +120,9 @@ Affine from_assimp(const aiMatrix4x4& m) {  // row-major, translation in a4 b4 c
 
 // A pose's rotation (row-major) and origin; the quaternion is normalised first.
 std::array<double, 12> frame(const devices::Pose& X) {
-  const auto& q = X.q;
-  const double s = 1 / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  const double w = q[0] * s, x = q[1] * s, y = q[2] * s, z = q[3] * s;
-  return {1 - 2 * (y * y + z * z),
-          2 * (x * y - w * z),
-          2 * (x * z + w * y),
-          2 * (x * y + w * z),
-          1 - 2 * (x * x + z * z),
-          2 * (y * z - w * x),
-          2 * (x * z - w * y),
-          2 * (y * z + w * x),
-          1 - 2 * (x * x + y * y),
-          X.p_m[0],
-          X.p_m[1],
-          X.p_m[2]};
+  const Eigen::Matrix3d R = to_eigen(X.q).normalized().toRotationMatrix();
+  return {R(0, 0), R(0, 1), R(0, 2), R(1, 0),  R(1, 1),  R(1, 2),
+          R(2, 0), R(2, 1), R(2, 2), X.p_m[0], X.p_m[1], X.p_m[2]};
 }
 
 Affine to_affine(const devices::Pose& X) {

@@ -5,10 +5,6 @@
 namespace tactus {
 namespace {
 
-Eigen::Quaterniond unit(const Quat& q) {
-  return to_eigen(q).normalized();
-}
-
 // The rotation by `angle_rad` about axis 0 (x), 1 (y) or 2 (z).
 Eigen::Quaterniond about(int axis, double angle_rad) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::Unit(axis)));
@@ -17,28 +13,28 @@ Eigen::Quaterniond about(int axis, double angle_rad) {
 }  // namespace
 
 Pose compose(const Pose& X_AB, const Pose& X_BC) {
-  const Eigen::Quaterniond q_AB = unit(X_AB.q);
+  const Eigen::Quaterniond q_AB = to_eigen(X_AB.q);
   return {to_vec3(to_eigen(X_AB.p_m) + q_AB * to_eigen(X_BC.p_m)),
-          to_quat((q_AB * unit(X_BC.q)).normalized())};
+          to_quat((q_AB * to_eigen(X_BC.q)).normalized())};
 }
 
 Pose inverse(const Pose& X_AB) {
-  const Eigen::Quaterniond q_BA = unit(X_AB.q).conjugate();
-  return {to_vec3(-(q_BA * to_eigen(X_AB.p_m))), to_quat(q_BA)};
+  const Eigen::Quaterniond q_BA = to_eigen(X_AB.q).conjugate();
+  return {to_vec3(-(q_BA * to_eigen(X_AB.p_m))), to_quat(q_BA.normalized())};
 }
 
 Pose relative(const Pose& X_WA, const Pose& X_WB) {
-  const Eigen::Quaterniond q_AW = unit(X_WA.q).conjugate();
+  const Eigen::Quaterniond q_AW = to_eigen(X_WA.q).conjugate();
   return {to_vec3(q_AW * (to_eigen(X_WB.p_m) - to_eigen(X_WA.p_m))),
-          to_quat((q_AW * unit(X_WB.q)).normalized())};
+          to_quat((q_AW * to_eigen(X_WB.q)).normalized())};
 }
 
 Vec3 rotate(const Quat& q_AB, const Vec3& v_B) {
-  return to_vec3(unit(q_AB) * to_eigen(v_B));
+  return to_vec3(to_eigen(q_AB) * to_eigen(v_B));
 }
 
 Vec3 transform(const Pose& X_AB, const Vec3& p_B) {
-  return to_vec3(to_eigen(X_AB.p_m) + unit(X_AB.q) * to_eigen(p_B));
+  return to_vec3(to_eigen(X_AB.p_m) + to_eigen(X_AB.q) * to_eigen(p_B));
 }
 
 Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) {
@@ -118,7 +114,7 @@ Vec3 euler_from_rotation(const Eigen::Matrix3d& R, EulerSeq seq) {
 }
 
 Vec3 euler_from_quat(const Quat& q, EulerSeq seq) {
-  return euler_from_rotation(unit(q).toRotationMatrix(), seq);
+  return euler_from_rotation(to_eigen(q).normalized().toRotationMatrix(), seq);
 }
 
 }  // namespace tactus

@@ -65,14 +65,15 @@ inline Quat to_quat(const Eigen::Quaterniond& q) {
   return {q.w(), q.x(), q.y(), q.z()};
 }
 
-// ---- Rigid poses. Quaternions are normalised first; results are normalised.
+// ---- Rigid poses. The quaternions must be unit (they are not normalised again: Eigen's
+// rotation of a vector assumes it); the quaternions returned are normalised.
 // X_AC = X_AB · X_BC.
 Pose compose(const Pose& X_AB, const Pose& X_BC);
 // X_BA = X_AB⁻¹.
 Pose inverse(const Pose& X_AB);
 // X_AB = X_WA⁻¹ · X_WB: frame B seen from frame A, both given in W.
 Pose relative(const Pose& X_WA, const Pose& X_WB);
-// v_A = R_AB v_B (a direction: no translation); q_AB normalised first.
+// v_A = R_AB v_B (a direction: no translation).
 Vec3 rotate(const Quat& q_AB, const Vec3& v_B);
 // p_A = X_AB · p_B (a point).
 Vec3 transform(const Pose& X_AB, const Vec3& p_B);
