@@ -130,8 +130,7 @@ Eigen::Matrix3d random_rotation(std::mt19937_64& rng) {
 }
 
 Vec3 apply(const Eigen::Matrix3d& r, const Eigen::Vector3d& t, const Vec3& p) {
-  const Eigen::Vector3d q = r * Eigen::Vector3d(p[0], p[1], p[2]) + t;
-  return {q.x(), q.y(), q.z()};
+  return to_vec3(r * to_eigen(p) + t);
 }
 
 // ---- Wrenches and conventions

@@ -106,8 +106,7 @@ TEST(CouplingMath, ImplicitWrenchSolvesTheBackwardEulerStep) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) Jm(r, c) = J[3 * r + c];
   const Eigen::Vector3d tau(w.tau_N_m[0], w.tau_N_m[1], w.tau_N_m[2]);
-  const Eigen::Vector3d w1 =
-      Eigen::Vector3d(e.w_rad_s[0], e.w_rad_s[1], e.w_rad_s[2]) + h * Jm.inverse() * tau;
+  const Eigen::Vector3d w1 = to_eigen(e.w_rad_s) + h * Jm.inverse() * tau;
   for (int i = 0; i < 3; ++i) {
     const double v1 = e.v_m_s[i] + h * (w.f_N[i] / m + gravity[i]);
     const double F = g.k_T_N_m * (e.d_m[i] - h * v1) - g.c_T_N_s_m * v1;
@@ -150,14 +149,13 @@ class TwistHand final : public Component {
         w_rad_s_(this, {"w_rad_s", "rad/s", "W", "angular velocity"}) {}
   void evaluate(Context& ctx) override {
     const double t = ctx.now().to_seconds();
-    const Eigen::Vector3d w(w_[0], w_[1], w_[2]),
-        p = Eigen::Vector3d(p0_[0], p0_[1], p0_[2]) + t * Eigen::Vector3d(v_[0], v_[1], v_[2]);
+    const Eigen::Vector3d w(w_[0], w_[1], w_[2]), p = to_eigen(p0_) + t * to_eigen(v_);
     const Eigen::Quaterniond q_WH(Eigen::AngleAxisd(w.norm() * t, w.normalized()));
     const Eigen::Vector3d r(palm_rot_[0], palm_rot_[1], palm_rot_[2]);
     const Eigen::Quaterniond q_HP(Eigen::AngleAxisd(r.norm(), r.normalized()));
     Eigen::Quaterniond q_WP = q_WH * q_HP;
     if (flip_ && ctx.activation() % 2 == 1) q_WP.coeffs() = -q_WP.coeffs();
-    const Eigen::Vector3d p_WP = p + q_WH * Eigen::Vector3d(palm_p_[0], palm_p_[1], palm_p_[2]);
+    const Eigen::Vector3d p_WP = p + q_WH * to_eigen(palm_p_);
     wrist_.set({{p.x(), p.y(), p.z()}, {q_WH.w(), q_WH.x(), q_WH.y(), q_WH.z()}});
     palm_.set({{p_WP.x(), p_WP.y(), p_WP.z()}, {q_WP.w(), q_WP.x(), q_WP.y(), q_WP.z()}});
     v_m_s_.set(v_);
@@ -632,7 +630,7 @@ TEST(Coupling, AHeldBodyFollowsTheHandAtItsFrozenOffset) {
   const auto in_palm = [](const devices::Pose& P, const Vec3& p, const Quat& q) {
     const Eigen::Quaterniond q_WP(P.q[0], P.q[1], P.q[2], P.q[3]);
     const Eigen::Vector3d p_PO = q_WP.conjugate() * (ev(p) - ev(P.p_m));
-    Eigen::Quaterniond q_PO = q_WP.conjugate() * Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    Eigen::Quaterniond q_PO = q_WP.conjugate() * to_eigen(q);
     if (q_PO.w() < 0) q_PO.coeffs() = -q_PO.coeffs();
     return std::pair{p_PO, q_PO};
   };

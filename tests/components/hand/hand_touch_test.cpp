@@ -10,14 +10,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "tests/support/device_support.h"
-#include "models/devices/postures.h"
 #include "components/hand/hand_model.h"
 #include "components/hand/joint_mapping.h"
 #include "components/haptics/penetration.h"
 #include "components/physics/ode_world.h"
 #include "components/physics/scene.h"
 #include "components/register_all.h"
+#include "models/devices/postures.h"
+#include "tests/support/device_support.h"
 
 namespace tactus::test {
 namespace {
@@ -190,8 +190,8 @@ std::array<double, 6> reach_m(hand::HandModel& model, const devices::JointAngles
   for (size_t i = 0; i < model.proxies().size(); ++i) {
     const auto& p = model.proxies()[i];
     const auto& X = model.proxy_pose(static_cast<int>(i));
-    const Eigen::Quaterniond R(X.q[0], X.q[1], X.q[2], X.q[3]);
-    const Eigen::Vector3d c(X.p_m[0], X.p_m[1], X.p_m[2]);
+    const Eigen::Quaterniond R = to_eigen(X.q);
+    const Eigen::Vector3d c = to_eigen(X.p_m);
     double lowest = 0;
     if (p.shape == hand::HandModel::Proxy::kCapsule) {
       const Eigen::Vector3d a = R * Eigen::Vector3d(0, 0, p.size[1]);

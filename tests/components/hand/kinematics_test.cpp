@@ -8,10 +8,10 @@
 #include <Eigen/Geometry>
 
 #include "components/devices/calibration.h"
-#include "tests/support/device_support.h"
 #include "components/hand/hand_model.h"
 #include "components/hand/velocity.h"
 #include "components/physics/types.h"
+#include "tests/support/device_support.h"
 
 namespace tactus::test {
 namespace {
@@ -141,10 +141,8 @@ TEST(Kinematics, ProxiesSitInTheirLinkFrames) {
       const devices::Pose& X_WL = L[static_cast<size_t>(proxy.link)];
       const Eigen::Quaterniond q_WL(X_WL.q[0], X_WL.q[1], X_WL.q[2], X_WL.q[3]);
       const auto& X_LP = proxy.X_link_proxy;
-      const Eigen::Vector3d p = Eigen::Vector3d(X_WL.p_m[0], X_WL.p_m[1], X_WL.p_m[2]) +
-                                q_WL * Eigen::Vector3d(X_LP.p_m[0], X_LP.p_m[1], X_LP.p_m[2]);
-      const Eigen::Quaterniond q =
-          q_WL * Eigen::Quaterniond(X_LP.q[0], X_LP.q[1], X_LP.q[2], X_LP.q[3]);
+      const Eigen::Vector3d p = to_eigen(X_WL.p_m) + q_WL * to_eigen(X_LP.p_m);
+      const Eigen::Quaterniond q = q_WL * to_eigen(X_LP.q);
       for (int a = 0; a < 3; ++a) EXPECT_NEAR(P.bodies[i].p_m[a], p[a], 1e-12) << k << " " << i;
       EXPECT_NEAR(std::abs(q.normalized().dot(Eigen::Quaterniond(
                       P.bodies[i].q[0], P.bodies[i].q[1], P.bodies[i].q[2], P.bodies[i].q[3]))),
