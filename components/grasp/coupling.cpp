@@ -151,7 +151,7 @@ void Coupling::evaluate(Context&) {
   const Memory& was = memory_.get();
   Memory& next = memory_.next();
   next.held = held;
-  if (held && !was.held) next.X_PO = relative_pose(X_WP, {O.p_m, O.q});
+  if (held && !was.held) next.X_PO = relative(X_WP, {O.p_m, O.q});
   const double h = step_.to_seconds();
   physics::Wrench F;
   physics::BodyState T = O;
