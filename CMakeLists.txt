@@ -42,6 +42,7 @@ add_subdirectory(components)
 add_subdirectory(models)
 add_subdirectory(hw)
 add_subdirectory(viz)
+add_subdirectory(tools/app)
 add_subdirectory(tools/tactus)
 add_subdirectory(examples)
 

@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "components/kernel/executor.h"
-#include "components/register_all.h"
+#include "tools/app/registry.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -10,8 +10,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    tactus::Registry registry;  // every implementation and value type of this build
-    tactus::register_all(registry);
+    // Every implementation and value type of this build (tools/app/registry.h).
+    const tactus::Registry registry = tactus::app::make_registry();
     tactus::System system = tactus::elaborate(tactus::load_schedule(argv[1]), registry);
 
     tactus::Executor executor(system, {.trace_file = "", .profile = "example", .hooks = nullptr});

@@ -36,10 +36,10 @@ FastrakAdapter::FastrakAdapter(Config& cfg)
   for (int st = 1; st <= stations; ++st) {
     const std::string n = std::to_string(st);
     poses_.push_back(std::make_unique<Input<devices::Pose>>(
-        this, PortSpec{"pose" + n, "m", "T", "station " + n + "'s true pose, for an emulator"},
+        this, PortSpec{"pose" + n, "", "T", "station " + n + "'s true pose, for an emulator"},
         devices::Pose{}));
     stations_.push_back(std::make_unique<Output<devices::TrackerSample>>(
-        this, PortSpec{"station" + n, "m", "T", "station " + n + "'s newest record"}));
+        this, PortSpec{"station" + n, "", "T", "station " + n + "'s newest record"}));
   }
   try {
     link_ = std::make_unique<FastrakLink>(line, setup);

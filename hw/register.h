@@ -6,6 +6,6 @@
 
 namespace tactus::hw {
 
-void register_adapters(Registry& reg);
+void register_hw(Registry& reg);
 
 }  // namespace tactus::hw

@@ -5,7 +5,7 @@ include(GoogleTest)
 find_package(PNG REQUIRED)
 add_library(tactus_test_support STATIC support/probes.cpp support/run_helpers.cpp
             support/device_support.cpp support/viz_support.cpp)
-target_link_libraries(tactus_test_support PUBLIC tactus_components tactus_viz GTest::gtest
+target_link_libraries(tactus_test_support PUBLIC tactus_app GTest::gtest
                       GTest::gmock PRIVATE PNG::PNG)
 target_compile_definitions(tactus_test_support PUBLIC
   TACTUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TACTUS_BINARY="$<TARGET_FILE:tactus>")
@@ -101,6 +101,15 @@ add_test(NAME determinism_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/det
 # The examples run as documented.
 add_test(NAME example_embed COMMAND tactus_embed ${PROJECT_SOURCE_DIR}/examples/minimal.yaml)
 add_test(NAME example_minimal COMMAND tactus run ${PROJECT_SOURCE_DIR}/examples/minimal.yaml --quiet)
+# The embedding example runs every schedule of schedules/ and schedules/paper/ with the one
+# registry (tools/app/registry.h), expectations passing: embed_demo, embed_paper_lift, ...
+file(GLOB embed_schedules RELATIVE ${PROJECT_SOURCE_DIR}/schedules CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/schedules/*.yaml ${PROJECT_SOURCE_DIR}/schedules/paper/*.yaml)
+foreach(schedule ${embed_schedules})
+  string(REGEX REPLACE "\\.yaml$" "" name "${schedule}")
+  string(REPLACE "/" "_" name "${name}")
+  add_test(NAME embed_${name} COMMAND tactus_embed ${PROJECT_SOURCE_DIR}/schedules/${schedule})
+endforeach()
 
 # Every runnable schedule is a regression test: its expectations must pass.
 foreach(schedule demo physics devices)

@@ -61,7 +61,7 @@ std::string check_video_file(const std::string& file) {
 
 Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
     : Component(cfg),
-      contacts_(this, {"contacts", "SI", "W", "contacts to draw as dots and normals"},
+      contacts_(this, {"contacts", "", "W", "contacts to draw as dots and normals"},
                 physics::ContactList{}),
       amplitude_(this, {"amplitude", "1", "", "vibration per actuator, 0..1 (thumb .. palm)"},
                  devices::Amplitudes{}) {
@@ -128,10 +128,10 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
   const std::vector<bool> in_hand = hand_bodies(scene_);
   for (const auto& h : scene_.hands) {
     hands_.push_back(std::make_unique<Input<physics::HandProxies>>(
-        this, PortSpec{h.name + "_proxies", "SI", "W", "the proxies of hand " + h.name},
+        this, PortSpec{h.name + "_proxies", "", "W", "the proxies of hand " + h.name},
         physics::HandProxies{}));
     links_.push_back(std::make_unique<Input<std::vector<devices::Pose>>>(
-        this, PortSpec{h.name + "_links", "m", "W", "every link frame of hand " + h.name},
+        this, PortSpec{h.name + "_links", "", "W", "every link frame of hand " + h.name},
         std::vector<devices::Pose>{}));
     if (!skin_dir.empty())
       skins_.emplace_back(
@@ -146,7 +146,7 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
     if (moving && b.name == follow) follow_ = static_cast<int>(i);
     bodies_.push_back(
         moving ? std::make_unique<Input<physics::BodyState>>(
-                     this, PortSpec{b.name, "SI", "W", "pose of body " + b.name}, latest_.states[i])
+                     this, PortSpec{b.name, "", "W", "pose of body " + b.name}, latest_.states[i])
                : nullptr);
     grasps_.push_back(moving && !b.kinematic
                           ? std::make_unique<Input<grasp::ObjectGrasp>>(

@@ -4,14 +4,11 @@
 
 namespace tactus::viz {
 
-void register_viz(Registry& reg, physics::SceneLoaders loaders) {
-  reg.add_impl({"viz.frames",
-                "the physics scene drawn as PNG frames or a video, headless (observer; tactus view "
-                "shows it)",
-                [loaders](Config& cfg) -> std::unique_ptr<Component> {
-                  return std::make_unique<Frames>(cfg, loaders);
-                },
-                "", ""});
+void register_viz(Registry& reg, const physics::SceneLoaders& loaders) {
+  reg.add<Frames>("viz.frames", "viz/frames.h",
+                  "the physics scene drawn as PNG frames or a video, headless (observer; tactus "
+                  "view shows it)",
+                  loaders);
 }
 
 }  // namespace tactus::viz

@@ -1,5 +1,5 @@
 // Registers the renderers (viz.frames); scenes read meshes and build hands through `loaders`.
-// The command line's registry adds these to register_all's: components do not depend on viz.
+// tools/app/registry.h calls it with the rest: components do not depend on viz.
 #pragma once
 
 #include "components/kernel/registry.h"
@@ -7,6 +7,6 @@
 
 namespace tactus::viz {
 
-void register_viz(Registry& reg, physics::SceneLoaders loaders);
+void register_viz(Registry& reg, const physics::SceneLoaders& loaders);
 
 }  // namespace tactus::viz

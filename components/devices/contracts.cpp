@@ -34,9 +34,9 @@ std::vector<Contract> make_contracts() {
         health}},
       {"tracker",
        "a 6-DOF motion tracker (FASTRAK); stations 2..4 add pose2/station2 and so on",
-       {in("pose1", "m", "T", "station 1's receiver (simulated and emulated trackers)",
+       {in("pose1", "", "T", "station 1's receiver (simulated and emulated trackers)",
            type_of<Pose>()),
-        out("station1", "m", "T", "station 1's measured pose", type_of<TrackerSample>()), health}},
+        out("station1", "", "T", "station 1's measured pose", type_of<TrackerSample>()), health}},
       {"haptic",
        "vibrotactile actuators (CyberTouch): thumb, index, middle, ring, little, palm",
        {in("amplitude", "1", "", "commanded amplitude 0..1 per actuator", type_of<Amplitudes>()),
@@ -103,7 +103,7 @@ std::string check_contract(const Component& c, const Contract& contract) {
   return "";
 }
 
-void register_contracts(Registry& reg) {
+void register_devices(Registry& reg) {
   reg.add_type<Pose>();
   reg.add_type<Health>();
   reg.add_type<GloveStatus>();
@@ -120,17 +120,12 @@ void register_contracts(Registry& reg) {
     std::vector<IgnoredInput> inputs;
     for (const auto& p : c.ports)
       if (p.input) inputs.push_back({p.spec, p.type});
-    reg.add_impl({c.name + ".replay",
-                  "plays back a journal recorded from any " + c.name + " implementation",
-                  [inputs](Config& cfg) -> std::unique_ptr<Component> {
-                    return std::make_unique<Replay>(cfg, inputs);
-                  },
-                  c.name, ""});
-    reg.add_impl({c.name + ".null", "no " + c.name + ": zero outputs, health 'absent'",
-                  [&c](Config& cfg) -> std::unique_ptr<Component> {
-                    return std::make_unique<NullDevice>(cfg, c);
-                  },
-                  c.name, ""});
+    reg.add<Replay>(c.name + ".replay", "components/devices/contracts.h",
+                    "plays back a journal recorded from any " + c.name + " implementation", inputs)
+        .contract(c.name);
+    reg.add<NullDevice>(c.name + ".null", "components/devices/contracts.h",
+                        "no " + c.name + ": zero outputs, health 'absent'", std::cref(c))
+        .contract(c.name);
   }
 }
 

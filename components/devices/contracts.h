@@ -58,6 +58,6 @@ std::string check_contract(const Component& c, const Contract& contract);
 
 // Registers the port value types, the contract checks, and the `replay` and `null`
 // implementations of every contract.
-void register_contracts(Registry& reg);
+void register_devices(Registry& reg);
 
 }  // namespace tactus::devices

@@ -105,7 +105,7 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
           cfg.integer("friction_edges", 8, "", "edges of each linearised friction cone"))),
       merge_m_(cfg.number("merge_distance_m", 0.01, "m",
                           "contacts of one region closer than this count as one")),
-      contacts_(this, {"contacts", "SI", "W", "the contact solver's contacts"}),
+      contacts_(this, {"contacts", "", "W", "the contact solver's contacts"}),
       joints_(this, {"joints_rad", "rad", "", "the hand's joint angles (for the open rule)"}),
       collisions_off_(this, {"collisions_off", "", "", "(held object, hand body) pairs"}) {
   rule_.grasp_steps = static_cast<int>(cfg.integer(
@@ -155,7 +155,7 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
     o.body = body;
     o.radius_m = max_radius_m(scene_.bodies[static_cast<size_t>(body)]);
     o.state = std::make_unique<Input<physics::BodyState>>(
-        this, PortSpec{n + "_state", "SI", "W", "the pose and velocity of " + n + "'s COM"});
+        this, PortSpec{n + "_state", "", "W", "the pose and velocity of " + n + "'s COM"});
     o.out = std::make_unique<Output<ObjectGrasp>>(
         this, PortSpec{n, "", "", "held, force closure, epsilon, regions of " + n});
     objects_.push_back(std::move(o));

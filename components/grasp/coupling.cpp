@@ -106,14 +106,14 @@ void check_stable(Config& cfg, const std::string& object, const Axis& a, Duratio
 Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
     : Component(cfg),
       grasp_(this, {"grasp", "", "", "the classifier's grasp of the object (held)"}),
-      object_(this, {"object", "SI", "W", "the object's COM pose and velocity (physics.ode)"}),
-      palm_(this, {"palm", "m", "W", "the palm frame (hand.kinematics' palm_frame)"}),
-      wrist_(this, {"wrist", "m", "W", "the wrist frame (hand.kinematics' wrist)"}),
+      object_(this, {"object", "", "W", "the object's COM pose and velocity (physics.ode)"}),
+      palm_(this, {"palm", "", "W", "the palm frame (hand.kinematics' palm_frame)"}),
+      wrist_(this, {"wrist", "", "W", "the wrist frame (hand.kinematics' wrist)"}),
       v_m_s_(this, {"v_m_s", "m/s", "W", "the wrist frame's linear velocity"}),
       w_rad_s_(this, {"w_rad_s", "rad/s", "W", "the hand's angular velocity"}),
-      wrench_(this, {"wrench", "SI", "W", "force at the object's COM and torque"}),
-      target_(this, {"target", "SI", "W", "the held pose and velocity the spring pulls toward"}),
-      error_(this, {"error", "SI", "", "[|d| m, |theta| rad] from the target while held"}) {
+      wrench_(this, {"wrench", "", "W", "force at the object's COM and torque"}),
+      target_(this, {"target", "", "W", "the held pose and velocity the spring pulls toward"}),
+      error_(this, {"error", "", "", "[|d| m, |theta| rad] from the target while held"}) {
   const std::string file =
       cfg.path("scene", "", "the physics scene file, the one physics.ode reads");
   const std::string object =

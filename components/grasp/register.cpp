@@ -6,20 +6,14 @@
 
 namespace tactus::grasp {
 
-void register_grasp(Registry& reg, physics::SceneLoaders loaders) {
+void register_grasp(Registry& reg, const physics::SceneLoaders& loaders) {
   reg.add_type<ObjectGrasp>();
-  reg.add_impl({"grasp.classifier",
-                "force closure per object from the hand's contacts, and the grasp state",
-                [loaders](Config& cfg) -> std::unique_ptr<Component> {
-                  return std::make_unique<Classifier>(cfg, loaders);
-                },
-                "", ""});
-  reg.add_impl({"grasp.coupling",
-                "pulls a held object to its place in the hand with a 6-DOF spring-damper",
-                [loaders](Config& cfg) -> std::unique_ptr<Component> {
-                  return std::make_unique<Coupling>(cfg, loaders);
-                },
-                "", ""});
+  reg.add<Classifier>("grasp.classifier", "components/grasp/classifier.h",
+                      "force closure per object from the hand's contacts, and the grasp state",
+                      loaders);
+  reg.add<Coupling>("grasp.coupling", "components/grasp/coupling.h",
+                    "pulls a held object to its place in the hand with a 6-DOF spring-damper",
+                    loaders);
 }
 
 }  // namespace tactus::grasp

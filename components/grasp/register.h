@@ -7,6 +7,6 @@ namespace tactus::grasp {
 
 // Registers grasp.classifier, grasp.coupling and the grasp value types; both read the physics
 // scene through `loaders`.
-void register_grasp(Registry& reg, physics::SceneLoaders loaders);
+void register_grasp(Registry& reg, const physics::SceneLoaders& loaders);
 
 }  // namespace tactus::grasp

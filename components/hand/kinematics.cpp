@@ -71,14 +71,14 @@ Kinematics::Kinematics(Config& cfg)
                                 "use equation 6 while |cos pitch| is at least this")),
       angles_rad_(this, {"angles_rad", "rad", "", "the glove's calibrated sensor angles"}),
       glove_time_ns_(this, {"glove_time_ns", "ns", "", "when the glove took the angles"}),
-      tracker_(this, {"tracker", "m", "T", "the wrist receiver's sample"}),
+      tracker_(this, {"tracker", "", "T", "the wrist receiver's sample"}),
       joints_rad_(this, {"joints_rad", "rad", "", "joint angles (kGloveJointNames slots)"}),
-      wrist_(this, {"wrist", "m", "W", "the wrist frame H in the world"}),
-      palm_(this, {"palm_frame", "m", "W", "the palm frame in the world"}),
+      wrist_(this, {"wrist", "", "W", "the wrist frame H in the world"}),
+      palm_(this, {"palm_frame", "", "W", "the palm frame in the world"}),
       v_m_s_(this, {"v_m_s", "m/s", "W", "linear velocity of the wrist frame"}),
       w_rad_s_(this, {"w_rad_s", "rad/s", "W", "angular velocity of the hand (equation 6)"}),
-      links_(this, {"links", "m", "W", "every link frame (HandModel::LinkId order)"}),
-      proxies_(this, {"proxies", "SI", "W", "every collision proxy's pose and velocity"}),
+      links_(this, {"links", "", "W", "every link frame (HandModel::LinkId order)"}),
+      proxies_(this, {"proxies", "", "W", "every collision proxy's pose and velocity"}),
       velocity_(min_cos_pitch_) {
   if (sensors_ != 18 && sensors_ != 22) cfg.fail("sensors", "expected 18 or 22");
   if (!(min_cos_pitch_ >= 0 && min_cos_pitch_ <= 1)) cfg.fail("min_cos_pitch", "expected 0..1");

@@ -78,7 +78,7 @@ PenetrationLaw law_of(Config& cfg) {
 Penetration::Penetration(Config& cfg)
     : Component(cfg),
       law_(law_of(cfg)),
-      contacts_(this, {"contacts", "SI", "W", "contacts with their hand region and depth"}),
+      contacts_(this, {"contacts", "", "W", "contacts with their hand region and depth"}),
       amplitude_(this, {"amplitude", "1", "",
                         "commanded vibration per actuator, 0..1 (thumb, index, middle, ring, "
                         "little, palm)"}),

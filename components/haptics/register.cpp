@@ -5,7 +5,7 @@
 namespace tactus::haptics {
 
 void register_haptics(Registry& reg) {
-  reg.add<Penetration>("haptics.penetration",
+  reg.add<Penetration>("haptics.penetration", "components/haptics/penetration.h",
                        "vibrotactile amplitude per hand region, proportional to penetration depth");
 }
 

@@ -33,6 +33,20 @@ std::vector<const PortBase*> as_bases(const std::vector<P*>& v) {
   return {v.begin(), v.end()};
 }
 
+// A record's fields carry their own units (in their names and the type's doc), so a port of a
+// record type (or of an array or list of records) has unit "": the type alone fixes them.
+void check_record_units(const Component& c, const InstanceSpec& spec) {
+  std::vector<const PortBase*> ports = as_bases(c.inputs());
+  for (const auto* o : c.outputs()) ports.push_back(o);
+  for (const PortBase* p : ports)
+    if (p->type().schema.find('{') != std::string::npos && !p->spec().unit.empty())
+      throw SpecError(
+          spec.loc, "instance '" + spec.name + "' (" + spec.impl + "): port '" + p->name() + "' (" +
+                        p->type().name + ") has unit '" + p->spec().unit +
+                        "', but its value is a record whose fields carry their own units: declare "
+                        "the port with unit \"\"");
+}
+
 class Elaborator {
  public:
   Elaborator(System& sys, const Registry& reg) : sys_(sys), reg_(reg), f_(sys.schedule.file) {}
@@ -123,6 +137,7 @@ class Elaborator {
     in.component = impl->make(cfg);
     cfg.check_all_used(spec.impl);
     Component& c = *in.component;
+    check_record_units(c, spec);
     if (!impl->contract.empty() && reg_.contract_check()) {
       const std::string problem = reg_.contract_check()(c, impl->contract);
       if (!problem.empty())

@@ -5,10 +5,11 @@
 #include "components/kernel/suggest.h"
 
 namespace tactus {
-void Registry::add_impl(Implementation impl) {
+Registration Registry::add_impl(Implementation impl) {
   const std::string name = impl.name;
-  if (!impls_.emplace(name, std::move(impl)).second)
-    throw SpecError("implementation '" + name + "' registered twice");
+  const auto [it, inserted] = impls_.emplace(name, std::move(impl));
+  if (!inserted) throw SpecError("implementation '" + name + "' registered twice");
+  return Registration(it->second);
 }
 
 void Registry::add_type(const TypeInfo& t) {

@@ -26,8 +26,8 @@ double norm(const std::array<double, 3>& v) {
 ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
     : Component(cfg),
       rng_(make_rng("ode")),
-      contacts_(this, {"contacts", "SI", "W", "contacts of the last step, canonical order"}),
-      diagnostics_(this, {"diagnostics", "SI", "", "contact count, kinetic energy, top speed"}),
+      contacts_(this, {"contacts", "", "W", "contacts of the last step, canonical order"}),
+      diagnostics_(this, {"diagnostics", "", "", "contact count, kinetic energy, top speed"}),
       collisions_off_(this, {"collisions_off", "", "", "body pairs that do not collide"}, {}) {
   const std::string file = cfg.path("scene", "", "scene file (docs/scenes.md)");
   step_ = cfg.duration("step", Duration::millis(5), "integration step; the instance's period");
@@ -63,7 +63,7 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
       hand_of_[static_cast<size_t>(hs.first_body + k)] = static_cast<int>(h);
     hands_.push_back(std::make_unique<Input<HandProxies>>(
         this,
-        PortSpec{hs.name + "_proxies", "SI", "W",
+        PortSpec{hs.name + "_proxies", "", "W",
                  "targets of hand '" + hs.name + "''s " + std::to_string(hs.body_count) +
                      " proxy bodies (hand.kinematics' proxies)"},
         HandProxies{}));
@@ -77,18 +77,18 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
       continue;
     }
     states_.push_back(std::make_unique<Output<BodyState>>(
-        this, PortSpec{b.name, "SI", "W", "pose and velocity of " + b.name + "'s COM"},
+        this, PortSpec{b.name, "", "W", "pose and velocity of " + b.name + "'s COM"},
         world_->state(i)));
     if (b.kinematic) {
       BodyState rest = world_->state(i);
       rest.v_m_s = rest.w_rad_s = {0, 0, 0};
       targets_.push_back(std::make_unique<Input<BodyState>>(
-          this, PortSpec{b.name + "_target", "SI", "W", "pose and velocity to take"}, rest));
+          this, PortSpec{b.name + "_target", "", "W", "pose and velocity to take"}, rest));
       wrenches_.push_back(nullptr);
     } else {
       targets_.push_back(nullptr);
       wrenches_.push_back(std::make_unique<Input<Wrench>>(
-          this, PortSpec{b.name + "_wrench", "SI", "W", "force at the COM and torque"}, Wrench{}));
+          this, PortSpec{b.name + "_wrench", "", "W", "force at the COM and torque"}, Wrench{}));
     }
   }
   tunnelling_.assign(world_->body_count(), 0);

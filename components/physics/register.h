@@ -7,6 +7,6 @@ namespace tactus::physics {
 
 // Registers physics.ode and the physics value types; scenes read meshes and build hands
 // through `loaders`.
-void register_components(Registry& reg, SceneLoaders loaders);
+void register_physics(Registry& reg, const SceneLoaders& loaders);
 
 }  // namespace tactus::physics

@@ -6,6 +6,6 @@ namespace tactus::signal {
 
 // Registers signal.sine, signal.noise, math.sum, math.gain, filter.lowpass,
 // filter.integrator, sink.stats and observe.print.
-void register_components(Registry& reg);
+void register_signal(Registry& reg);
 
 }  // namespace tactus::signal

@@ -7,16 +7,18 @@
 
 namespace tactus::devices {
 
-void register_device_models(Registry& reg) {
-  reg.add<ScriptedUser>("user.scripted",
+void register_models(Registry& reg) {
+  reg.add<ScriptedUser>("user.scripted", "models/devices/virtual_user.h",
                         "scripted virtual user: keyframed postures and wrist poses, minimum jerk");
-  reg.add<GloveSim>("glove.sim", "simulated CyberGlove: lag, noise, 8-bit counts, calibration",
-                    "glove");
-  reg.add<TrackerSim>("tracker.sim", "simulated FASTRAK: round-robin stations, noise, range",
-                      "tracker");
-  reg.add<HapticSim>("haptic.sim",
-                     "six ERM vibration motors (exact steps of the linear model, or CVODE)",
-                     "haptic");
+  reg.add<GloveSim>("glove.sim", "models/devices/glove_model.h",
+                    "simulated CyberGlove: lag, noise, 8-bit counts, calibration")
+      .contract("glove");
+  reg.add<TrackerSim>("tracker.sim", "models/devices/tracker_model.h",
+                      "simulated FASTRAK: round-robin stations, noise, range")
+      .contract("tracker");
+  reg.add<HapticSim>("haptic.sim", "models/devices/vibration_motor.h",
+                     "six ERM vibration motors (exact steps of the linear model, or CVODE)")
+      .contract("haptic");
 }
 
 }  // namespace tactus::devices

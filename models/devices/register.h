@@ -6,7 +6,7 @@
 namespace tactus::devices {
 
 // user.scripted, glove.sim ("glove"), tracker.sim ("tracker"), haptic.sim ("haptic"). The
-// value types of devices/types.h are registered by register_contracts().
-void register_device_models(Registry& reg);
+// value types of devices/types.h are registered by register_devices().
+void register_models(Registry& reg);
 
 }  // namespace tactus::devices

@@ -59,9 +59,9 @@ TrackerSim::TrackerSim(Config& cfg)
   for (int s = 1; s <= stations_; ++s) {
     const std::string n = std::to_string(s);
     poses_.push_back(std::make_unique<Input<Pose>>(
-        this, PortSpec{"pose" + n, "m", "T", "station " + n + "'s receiver"}, rest));
+        this, PortSpec{"pose" + n, "", "T", "station " + n + "'s receiver"}, rest));
     samples_.push_back(std::make_unique<Output<TrackerSample>>(
-        this, PortSpec{"station" + n, "m", "T", "station " + n + "'s latest sample"}, none));
+        this, PortSpec{"station" + n, "", "T", "station " + n + "'s latest sample"}, none));
   }
   health_ = std::make_unique<Output<Health>>(
       this, PortSpec{"health", "", "", "ok; samples = update slots so far"});

@@ -203,7 +203,7 @@ Script script_of(Config& cfg) {
 ScriptedUser::ScriptedUser(Config& cfg)
     : Component(cfg),
       script_(script_of(cfg)),
-      wrist_(this, {"wrist", "m", "T", "the wrist in the transmitter frame"},
+      wrist_(this, {"wrist", "", "T", "the wrist in the transmitter frame"},
              script_.at(Time{0}).wrist),
       hand_rad_(this, {"hand_rad", "rad", "", "the 22 joint angles (kGloveJointNames order)"},
                 script_.at(Time{0}).hand_rad) {}

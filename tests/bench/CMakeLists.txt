@@ -9,7 +9,7 @@ add_executable(tactus_bench
   grasp_bench.cpp
   paper_bench.cpp)
 target_link_libraries(tactus_bench PRIVATE
-  tactus_components benchmark::benchmark benchmark::benchmark_main)
+  tactus_app benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(tactus_bench PRIVATE TACTUS_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(tactus_bench PROPERTIES
   OUTPUT_NAME tactus-bench

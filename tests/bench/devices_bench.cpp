@@ -15,11 +15,11 @@
 
 #include "components/devices/cyberglove_protocol.h"
 #include "components/devices/fastrak_protocol.h"
-#include "hw/cyberglove_link.h"
 #include "components/kernel/elaborate.h"
 #include "components/kernel/executor.h"
 #include "components/kernel/schedule.h"
-#include "components/register_all.h"
+#include "hw/cyberglove_link.h"
+#include "tools/app/registry.h"
 
 namespace tactus {
 namespace {
@@ -85,8 +85,7 @@ void BM_FastrakParse(benchmark::State& state) {
 BENCHMARK(BM_FastrakParse);
 
 void BM_GlovePollOverPty(benchmark::State& state) {
-  Registry reg;
-  register_all(reg);
+  const Registry reg = app::make_registry();
   System sys = elaborate(parse_schedule(R"(
 run: {duration: 100000 s}
 instances:
@@ -113,8 +112,7 @@ BENCHMARK(BM_GlovePollOverPty)->UseRealTime();
 // contact solver's step with the proxies as kinematic bodies.
 void BM_HandStep(benchmark::State& state) {
   const int64_t level = state.range(0);
-  Registry reg;
-  register_all(reg);
+  const Registry reg = app::make_registry();
   std::string yaml = R"(
 run: {duration: 100000 s}
 instances:

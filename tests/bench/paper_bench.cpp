@@ -10,19 +10,13 @@
 #include <string>
 
 #include "components/kernel/executor.h"
-#include "components/register_all.h"
-#include "viz/register.h"
+#include "tools/app/registry.h"
 
 namespace tactus {
 namespace {
 
 const Registry& paper_registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_all(r);
-    viz::register_viz(r, scene_loaders());  // the schedules' cameras (they draw nothing here)
-    return r;
-  }();
+  static const Registry reg = app::make_registry();  // with viz: the schedules' cameras
   return reg;
 }
 

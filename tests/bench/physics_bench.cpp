@@ -15,7 +15,7 @@
 
 #include "components/kernel/executor.h"
 #include "components/physics/scene.h"
-#include "components/register_all.h"
+#include "tools/app/registry.h"
 
 namespace tactus {
 namespace {
@@ -24,7 +24,7 @@ const std::string kScene = std::string(TACTUS_BENCH_DIR) + "/physics_scene.yaml"
 constexpr int kStepsPerIteration = 20;  // 100 ms of simulated time
 
 physics::Scene load() {
-  return physics::load_scene(kScene, scene_loaders());
+  return physics::load_scene(kScene, app::scene_loaders());
 }
 
 struct Bare {
@@ -129,8 +129,7 @@ BENCHMARK(BM_Physics_BareOde)->Unit(benchmark::kMillisecond);
 
 // Arg: sleep_steps (0: never sleep, doing the bare loop's work; 40: the default).
 void BM_Physics_Component(benchmark::State& state) {
-  Registry reg;
-  register_all(reg);
+  const Registry reg = app::make_registry();
   System sys = elaborate(
       parse_schedule("run: {duration: 100000 s}\ninstances:\n  - {name: world, impl: physics.ode, "
                      "params: {scene: " +

@@ -16,7 +16,7 @@
 #include <string>
 
 #include "components/kernel/executor.h"
-#include "components/register_all.h"
+#include "tools/app/registry.h"
 
 namespace tactus {
 namespace {
@@ -36,9 +36,8 @@ class Pass final : public Component {
 
 const Registry& bench_registry() {
   static const Registry reg = [] {
-    Registry r;
-    register_all(r);
-    r.add<Pass>("bench.pass", "y = u (benchmark only)");
+    Registry r = app::make_registry();
+    r.add<Pass>("bench.pass", "tests/bench/scheduler_bench.cpp", "y = u (benchmark only)");
     return r;
   }();
   return reg;

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "components/register_all.h"
+#include "tools/app/registry.h"
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/osmesa_context.h"
@@ -30,7 +30,7 @@ physics::Scene bench_scene() {
             std::to_string(0.12 * (i % 10)) + ", " + std::to_string(0.12 * (i / 10) - 0.3) +
             ", 0.05]}\n";
   text += "hands:\n  - {name: hand, side: right, p_m: [0.5, 0, 0.5]}\n";
-  return physics::parse_scene(text, TACTUS_BENCH_DIR "/viz_scene.yaml", scene_loaders());
+  return physics::parse_scene(text, TACTUS_BENCH_DIR "/viz_scene.yaml", app::scene_loaders());
 }
 
 struct Setup {

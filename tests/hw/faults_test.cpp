@@ -10,9 +10,9 @@
 
 #include "components/devices/calibration.h"
 #include "components/devices/contracts.h"
-#include "tests/support/device_support.h"
 #include "hw/serial.h"
-#include "components/register_all.h"
+#include "tests/support/device_support.h"
+#include "tools/app/registry.h"
 
 namespace tactus::test {
 namespace {

@@ -63,7 +63,9 @@ Mover::Mover(Config& cfg)
       x0_m_(cfg.number("x0_m", 0.0, "m", "start x")),
       z_m_(cfg.number("z_m", 0.0, "m", "height")),
       vx_m_s_(cfg.number("vx_m_s", 1.0, "m/s", "speed along x")),
-      pose_(this, {"pose", "SI", "W", "moving pose"}) {}
+      pose_(this,
+            {"pose", cfg.text("unit", "", "the pose's unit (a record's: only \"\" elaborates)"),
+             "W", "moving pose"}) {}
 
 void Mover::evaluate(Context& ctx) {
   physics::BodyState s;
@@ -85,11 +87,13 @@ void Pairs::evaluate(Context& ctx) {
 }
 
 void register_probes(Registry& reg) {
-  reg.add<Pairs>("test.pairs", "one body pair that stops colliding at a time");
-  reg.add<Mover>("test.mover", "a pose moving along x at constant speed");
-  reg.add<Counter>("test.counter", "activation index and time");
-  reg.add<Echo>("test.echo", "echo with switchable feedthrough; logs its phases");
-  reg.add<Watch>("test.watch", "observer that logs its input");
+  reg.add<Pairs>("test.pairs", "tests/support/probes.h",
+                 "one body pair that stops colliding at a time");
+  reg.add<Mover>("test.mover", "tests/support/probes.h", "a pose moving along x at constant speed");
+  reg.add<Counter>("test.counter", "tests/support/probes.h", "activation index and time");
+  reg.add<Echo>("test.echo", "tests/support/probes.h",
+                "echo with switchable feedthrough; logs its phases");
+  reg.add<Watch>("test.watch", "tests/support/probes.h", "observer that logs its input");
 }
 
 }  // namespace tactus::test

@@ -6,17 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "components/register_all.h"
-#include "viz/register.h"
 #include "tests/support/probes.h"
+#include "tools/app/registry.h"
 
 namespace tactus::test {
 
 const Registry& test_registry() {
   static const Registry reg = [] {
-    Registry r;
-    register_all(r);
-    viz::register_viz(r, scene_loaders());  // as the command line has it
+    Registry r = app::make_registry();
     register_probes(r);
     return r;
   }();

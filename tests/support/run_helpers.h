@@ -10,7 +10,7 @@
 
 namespace tactus::test {
 
-// register_all(), the renderers (viz/) and the probes.
+// app::make_registry() (as the command line has it) and the probes.
 const Registry& test_registry();
 
 // Parses `yaml` as if it were the file `name` and elaborates it. Throws SpecError.

@@ -7,15 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "tools/tactus/commands.h"
-#include "components/register_all.h"
 #include "tests/support/run_helpers.h"
+#include "tools/app/registry.h"
 
 namespace tactus::test {
-
-const Registry& viz_registry() {
-  return cli::registry();
-}
 
 std::string fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::path(temp_path("_")).parent_path() / name;
@@ -26,8 +21,8 @@ std::string fresh_dir(const std::string& name) {
 
 System frames_system(const std::string& schedule_file, const viz::FramesRequest& request) {
   Schedule s = load_schedule(schedule_file);
-  viz::add_frames(s, request, scene_loaders());
-  return elaborate(std::move(s), viz_registry());
+  viz::add_frames(s, request, app::scene_loaders());
+  return elaborate(std::move(s), test_registry());
 }
 
 viz::Colour Image::at(int column, int row) const {

@@ -1,4 +1,5 @@
-// Rendering tests: a registry with the renderers, fresh directories, and PNG frames read back.
+// Rendering tests: fresh directories, the renderer added as --frames adds it, and PNG frames
+// read back.
 #pragma once
 
 #include <cstdint>
@@ -10,9 +11,6 @@
 #include "viz/wiring.h"
 
 namespace tactus::test {
-
-// The command line's registry: register_all() plus viz::register_viz().
-const Registry& viz_registry();
 
 // An empty directory under the test's temporary directory.
 std::string fresh_dir(const std::string& name);

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "components/kernel/error.h"
-#include "components/register_all.h"
 #include "tests/support/run_helpers.h"
+#include "tools/app/registry.h"
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/egl_context.h"
@@ -34,7 +34,7 @@ physics::Scene box_scene() {
       "bodies:\n"
       "  - {name: box, shape: box, size_m: [0.4, 0.4, 0.4], p_m: [0, 0, 0.5]}\n"
       "  - {name: ball, shape: sphere, radius_m: 0.2, p_m: [1, 0, 0.5]}\n",
-      source_path("egl_box_scene.yaml"), scene_loaders());
+      source_path("egl_box_scene.yaml"), app::scene_loaders());
 }
 
 viz::Camera box_camera() {
@@ -58,7 +58,7 @@ physics::Scene busy_scene() {
             std::to_string(0.12 * (i % 4)) + ", " + std::to_string(0.12 * (i / 4) - 0.3) +
             ", 0.05]}\n";
   text += "hands:\n  - {name: hand, side: right, p_m: [0.5, 0, 0.5]}\n";
-  return physics::parse_scene(text, source_path("egl_busy_scene.yaml"), scene_loaders());
+  return physics::parse_scene(text, source_path("egl_busy_scene.yaml"), app::scene_loaders());
 }
 
 std::vector<uint8_t> draw_busy(viz::RenderContext& c) {

@@ -118,7 +118,7 @@ TEST(VizFrames, TwoIdenticalRunsWriteIdenticalBytes) {
 TEST(VizFrames, RenderingDoesNotChangeTheSimulation) {
   const std::string schedule = source_path("schedules/hand.yaml");
   const Time until{Duration::millis(1700).ns};
-  System plain = elaborate(load_schedule(schedule), viz_registry());
+  System plain = elaborate(load_schedule(schedule), test_registry());
   const RunResult a = run_system(plain, "", until);
   System drawn =
       frames_system(schedule, {.dir = fresh_dir("frames"), .fps = 30, .size_px = {{160, 90}}});
@@ -136,7 +136,7 @@ TEST(VizFrames, RenderingDoesNotChangeTheSimulation) {
 TEST(VizFrames, RunDigestIsTheSameWithAndWithoutFrames) {
   const std::string schedule = source_path("schedules/hand.yaml");
   const Time until{Duration::millis(500).ns};
-  System plain = elaborate(load_schedule(schedule), viz_registry());
+  System plain = elaborate(load_schedule(schedule), test_registry());
   System drawn =
       frames_system(schedule, {.dir = fresh_dir("frames"), .fps = 30, .size_px = {{160, 90}}});
   EXPECT_EQ(run_system(drawn, "", until).digest, run_system(plain, "", until).digest);
@@ -153,8 +153,8 @@ TEST(VizFrames, ARendererDeclaredFirstChangesNoDigest) {
       text.find(first), first.size(),
       first + "  - {name: camera, impl: viz.frames, params: {scene: scenes/hand_touch.yaml}}\n");
   const Time until{Duration::millis(500).ns};
-  System plain = elaborate(parse_schedule(text, file), viz_registry());
-  System drawn = elaborate(parse_schedule(with, file), viz_registry());
+  System plain = elaborate(parse_schedule(text, file), test_registry());
+  System drawn = elaborate(parse_schedule(with, file), test_registry());
   ASSERT_EQ(drawn.instances.size(), plain.instances.size() + 1);
   EXPECT_EQ(run_system(drawn, "", until).digest, run_system(plain, "", until).digest);
 }

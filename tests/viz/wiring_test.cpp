@@ -7,12 +7,12 @@
 #include <gtest/gtest.h>
 
 #include "components/kernel/error.h"
-#include "components/register_all.h"
 #include "tests/support/run_helpers.h"
+#include "tests/support/viz_support.h"
+#include "tools/app/registry.h"
 #include "viz/camera.h"
 #include "viz/draw.h"
 #include "viz/osmesa_context.h"
-#include "tests/support/viz_support.h"
 #include "viz/wiring.h"
 
 namespace tactus::test {
@@ -28,7 +28,7 @@ TEST(VizWiring, ConnectsHandProxiesLinksContactsAndAmplitude) {
   Schedule s = load_schedule(source_path("schedules/hand.yaml"));
   const size_t before = s.connections.size();
   viz::add_frames(s, {.dir = fresh_dir("out"), .fps = 25, .size_px = {{640, 360}}},
-                  scene_loaders());
+                  app::scene_loaders());
   const InstanceSpec& viz = s.instances.back();
   EXPECT_EQ(viz.name, "viz");
   EXPECT_EQ(viz.impl, "viz.frames");
@@ -41,26 +41,26 @@ TEST(VizWiring, ConnectsHandProxiesLinksContactsAndAmplitude) {
   EXPECT_TRUE(has_connection(s, "hand.links", "viz.hand_links"));
   EXPECT_TRUE(has_connection(s, "world.contacts", "viz.contacts"));
   EXPECT_TRUE(has_connection(s, "haptics.amplitude", "viz.amplitude"));
-  const System sys = elaborate(std::move(s), viz_registry());
+  const System sys = elaborate(std::move(s), test_registry());
   EXPECT_EQ(sys.instances.back().rate, Rate(25));
 }
 
 // grasp.yaml: its classifier's objects (every dynamic body) go to <object>_grasp.
 TEST(VizWiring, ConnectsTheClassifiersObjects) {
   Schedule s = load_schedule(source_path("schedules/grasp.yaml"));
-  viz::add_frames(s, {.dir = fresh_dir("out")}, scene_loaders());
+  viz::add_frames(s, {.dir = fresh_dir("out")}, app::scene_loaders());
   EXPECT_TRUE(has_connection(s, "grasp.cube", "camera.cube_grasp"));
   EXPECT_TRUE(has_connection(s, "grasp.ball", "camera.ball_grasp"));
-  EXPECT_NO_THROW(elaborate(std::move(s), viz_registry()));
+  EXPECT_NO_THROW(elaborate(std::move(s), test_registry()));
 }
 
 TEST(VizWiring, ConnectsEveryMovingBody) {
   Schedule s = load_schedule(source_path("schedules/physics.yaml"));
-  viz::add_frames(s, {.dir = fresh_dir("out")}, scene_loaders());
+  viz::add_frames(s, {.dir = fresh_dir("out")}, app::scene_loaders());
   EXPECT_EQ(s.connections.size(), 3u + 55u + 1u);  // drop, bunny, ball, the wall, contacts
   EXPECT_TRUE(has_connection(s, "world.bunny", "viz.bunny"));
   EXPECT_TRUE(has_connection(s, "world.b9_2", "viz.b9_2"));
-  const System sys = elaborate(std::move(s), viz_registry());
+  const System sys = elaborate(std::move(s), test_registry());
   EXPECT_EQ(sys.instances.back().rate, Rate(30));
 }
 
@@ -74,20 +74,20 @@ TEST(VizWiring, ConfiguresTheSchedulesOwnRendererAndKeepsItsConnections) {
                                     "  - {name: cam, impl: viz.frames, params: {fps: 12}}\n"
                                     "connections:\n  - world.ball -> cam.ball\n";
   Schedule s = load_schedule(dir + "/s.yaml");
-  viz::add_frames(s, {.dir = dir + "/frames"}, scene_loaders());
+  viz::add_frames(s, {.dir = dir + "/frames"}, app::scene_loaders());
   ASSERT_EQ(s.instances.size(), 2u);
   EXPECT_EQ(s.instances[1].params["fps"].as<int>(), 12);
   EXPECT_EQ(s.instances[1].params["dir"].Scalar(), dir + "/frames");
   EXPECT_EQ(std::count_if(s.connections.begin(), s.connections.end(),
                           [](const ConnectionSpec& c) { return c.to.str() == "cam.ball"; }),
             1);
-  EXPECT_NO_THROW(elaborate(std::move(s), viz_registry()));
+  EXPECT_NO_THROW(elaborate(std::move(s), test_registry()));
 }
 
 std::string add_frames_error(const std::string& schedule, const std::string& dir) {
   Schedule s = load_schedule(source_path(schedule));
   try {
-    viz::add_frames(s, {.dir = dir}, scene_loaders());
+    viz::add_frames(s, {.dir = dir}, app::scene_loaders());
   } catch (const SpecError& e) {
     return e.what();
   }
@@ -123,7 +123,7 @@ TEST(VizCamera, TheTargetProjectsToTheImageCentreAndPointsBehindToNothing) {
 
 TEST(VizCamera, DefaultLooksAtTheMovingBodies) {
   const auto scene =
-      physics::load_scene(source_path("schedules/scenes/hand_touch.yaml"), scene_loaders());
+      physics::load_scene(source_path("schedules/scenes/hand_touch.yaml"), app::scene_loaders());
   const viz::Camera c = viz::default_camera(scene);
   // The hand's bodies, hanging below its wrist at (0.30, 0.10, 0.45); the static block at
   // (0.40, 0, 0.05) does not count.

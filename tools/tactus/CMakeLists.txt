@@ -1,6 +1,6 @@
 add_library(tactus_cli STATIC devices.cpp grasp.cpp inspect.cpp json.cpp pacer.cpp profile.cpp run.cpp trace_tools.cpp
             view.cpp)
-target_link_libraries(tactus_cli PUBLIC tactus_components tactus_viz)
+target_link_libraries(tactus_cli PUBLIC tactus_app)
 target_compile_definitions(tactus_cli PRIVATE TACTUS_PROFILE="${TACTUS_PROFILE}")
 
 add_executable(tactus main.cpp)

@@ -29,7 +29,7 @@ struct RunArgs {
   bool profile = false;  // print the wall time spent per instance
 };
 
-// register_all's implementations and the renderers of viz/.
+// app::make_registry(), built once.
 const Registry& registry();
 // What the command line changes in a schedule before it is elaborated.
 struct Overrides {

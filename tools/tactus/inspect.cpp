@@ -79,6 +79,7 @@ int list(const std::vector<std::string>& names) {
     if (!names.empty() && std::find(names.begin(), names.end(), impl->name) == names.end())
       continue;
     std::printf("%s — %s\n", impl->name.c_str(), impl->summary.c_str());
+    std::printf("  spec: %s\n", impl->header.c_str());
     if (!impl->contract.empty())
       std::printf("  contract: %s (interchangeable with the other %s.* implementations)\n",
                   impl->contract.c_str(), impl->contract.c_str());

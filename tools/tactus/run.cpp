@@ -3,13 +3,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "components/kernel/executor.h"
+#include "tools/app/registry.h"
 #include "tools/tactus/commands.h"
 #include "tools/tactus/json.h"
-#include "components/kernel/executor.h"
 #include "tools/tactus/pacer.h"
 #include "tools/tactus/profile.h"
-#include "components/register_all.h"
-#include "viz/register.h"
 
 #ifndef TACTUS_PROFILE
 #define TACTUS_PROFILE "unknown"
@@ -18,12 +17,7 @@
 namespace tactus::cli {
 
 const Registry& registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_all(r);
-    viz::register_viz(r, scene_loaders());
-    return r;
-  }();
+  static const Registry reg = app::make_registry();
   return reg;
 }
 
@@ -55,7 +49,7 @@ System load_system(const std::string& file, const Overrides& o) {
       in.impl = v;
       in.impl_loc = SourceLoc{"--impl " + in.name + "=" + v, 0, 0};
     });
-  if (o.frames) viz::add_frames(s, *o.frames, scene_loaders());
+  if (o.frames) viz::add_frames(s, *o.frames, app::scene_loaders());
   return elaborate(std::move(s), registry());
 }
 

@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "components/devices/contracts.h"
-#include "tests/support/device_support.h"
 #include "components/kernel/elaborate.h"
 #include "components/kernel/registry.h"
 #include "components/kernel/schedule.h"
-#include "components/register_all.h"
+#include "tests/support/device_support.h"
+#include "tools/app/registry.h"
 
 namespace tactus::test {
 namespace {
@@ -33,10 +33,13 @@ class NoRaw final : public Component {
 };
 
 std::string error_with(const char* impl) {
-  Registry reg;
-  register_all(reg);
-  reg.add<HalfGlove>("glove.half", "a glove with a wrong unit", "glove");
-  reg.add<NoRaw>("glove.empty", "a glove without ports", "glove");
+  Registry reg = app::make_registry();
+  reg.add<HalfGlove>("glove.half", "tests/components/devices/contracts_test.cpp",
+                     "a glove with a wrong unit")
+      .contract("glove");
+  reg.add<NoRaw>("glove.empty", "tests/components/devices/contracts_test.cpp",
+                 "a glove without ports")
+      .contract("glove");
   const std::string yaml =
       std::string("run: {duration: 1 s}\ninstances:\n  - name: g\n    impl: ") + impl +
       "\n    rate: 10 Hz\n";

@@ -6,8 +6,8 @@
 
 #include "components/grasp/classifier.h"
 #include "components/grasp/state_machine.h"
-#include "components/register_all.h"
 #include "tests/support/run_helpers.h"
+#include "tools/app/registry.h"
 
 namespace tactus::grasp {
 namespace {
@@ -97,7 +97,7 @@ physics::Contact contact(int32_t b1, int32_t b2, int32_t region, std::array<doub
 }
 
 TEST(HandContacts, GroupPerRegionMergeNearbyPointsAndPointIntoTheObject) {
-  const physics::Scene s = physics::parse_scene(kScene, "x.yaml", scene_loaders());
+  const physics::Scene s = physics::parse_scene(kScene, "x.yaml", app::scene_loaders());
   std::vector<char> hand(s.bodies.size(), 0);
   for (int k = 0; k < s.hands[0].body_count; ++k)
     hand[static_cast<size_t>(s.hands[0].first_body + k)] = 1;
@@ -133,7 +133,7 @@ TEST(HandContacts, GroupPerRegionMergeNearbyPointsAndPointIntoTheObject) {
 }
 
 TEST(HandContacts, RadiusIsTheFarthestSurfacePointFromTheCentreOfMass) {
-  const physics::Scene s = physics::parse_scene(kScene, "x.yaml", scene_loaders());
+  const physics::Scene s = physics::parse_scene(kScene, "x.yaml", app::scene_loaders());
   EXPECT_DOUBLE_EQ(max_radius_m(s.bodies[0]), 0.03 * std::sqrt(3.0));
   EXPECT_DOUBLE_EQ(max_radius_m(s.bodies[1]), 0.04);
   EXPECT_DOUBLE_EQ(max_radius_m(s.bodies[2]), 0.06);

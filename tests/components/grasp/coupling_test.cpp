@@ -16,11 +16,11 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "tests/support/device_support.h"
 #include "components/grasp/impedance.h"
 #include "components/kernel/elaborate.h"
 #include "components/kernel/schedule.h"
-#include "components/register_all.h"
+#include "tests/support/device_support.h"
+#include "tools/app/registry.h"
 
 namespace tactus::test {
 namespace {
@@ -142,8 +142,8 @@ class TwistHand final : public Component {
         palm_p_(vec3(cfg, "palm_p_m", "m", "palm origin in H")),
         palm_rot_(vec3(cfg, "palm_rotvec_rad", "rad", "palm orientation in H")),
         flip_(cfg.flag("flip", false, "negate the palm quaternion at odd activations")),
-        palm_(this, {"palm", "m", "W", "palm frame"}),
-        wrist_(this, {"wrist", "m", "W", "wrist frame"}),
+        palm_(this, {"palm", "", "W", "palm frame"}),
+        wrist_(this, {"wrist", "", "W", "wrist frame"}),
         v_m_s_(this, {"v_m_s", "m/s", "W", "wrist velocity"}),
         w_rad_s_(this, {"w_rad_s", "rad/s", "W", "angular velocity"}) {}
   void evaluate(Context& ctx) override {
@@ -176,9 +176,9 @@ class TwistHand final : public Component {
 
 const Registry& registry() {
   static const Registry reg = [] {
-    Registry r;
-    register_all(r);
-    r.add<TwistHand>("test.twist_hand", "a hand moving at a constant twist");
+    Registry r = app::make_registry();
+    r.add<TwistHand>("test.twist_hand", "tests/components/grasp/coupling_test.cpp",
+                     "a hand moving at a constant twist");
     return r;
   }();
   return reg;

@@ -10,14 +10,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "tests/support/device_support.h"
-#include "models/devices/postures.h"
 #include "components/hand/hand_model.h"
 #include "components/hand/joint_mapping.h"
 #include "components/haptics/penetration.h"
 #include "components/physics/ode_world.h"
 #include "components/physics/scene.h"
-#include "components/register_all.h"
+#include "models/devices/postures.h"
+#include "tests/support/device_support.h"
+#include "tools/app/registry.h"
 
 namespace tactus::test {
 namespace {
@@ -25,7 +25,7 @@ namespace {
 using physics::BodyState;
 
 physics::Scene scene(const std::string& yaml) {
-  return physics::parse_scene(yaml, "hand_scene.yaml", scene_loaders());
+  return physics::parse_scene(yaml, "hand_scene.yaml", app::scene_loaders());
 }
 
 std::string scene_error(const std::string& yaml) {
@@ -93,7 +93,7 @@ TEST(HandScene, BadHandEntriesNameTheirPlace) {
             "hand_scene.yaml:2:20: hand 'h': p_m: expected a list of 3 numbers, got a list");
   // Without a hand model (a program that did not link one) the entry is refused.
   try {
-    physics::parse_scene("hands:\n  - {name: h}\n", "x.yaml", {scene_loaders().mesh, {}});
+    physics::parse_scene("hands:\n  - {name: h}\n", "x.yaml", {app::scene_loaders().mesh, {}});
     ADD_FAILURE() << "accepted";
   } catch (const SpecError& e) {
     EXPECT_STREQ(e.what(),

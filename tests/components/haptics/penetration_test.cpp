@@ -11,14 +11,12 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "models/devices/vibration_motor.h"
-#include "components/haptics/register.h"
 #include "components/kernel/elaborate.h"
 #include "components/kernel/registry.h"
 #include "components/kernel/schedule.h"
-#include "components/register_all.h"
-#include "tests/support/probes.h"
+#include "models/devices/vibration_motor.h"
 #include "tests/support/run_helpers.h"
+#include "tools/app/registry.h"
 
 namespace tactus::haptics {
 namespace {
@@ -27,7 +25,7 @@ using devices::Amplitudes;
 using physics::Contact;
 using physics::ContactList;
 
-// test.contacts — out contacts (physics.ContactList, unit "SI", frame W): from time `from` on,
+// test.contacts — out contacts (physics.ContactList, unit "", frame W): from time `from` on,
 // one contact per entry of `regions`, with the depth of the same entry of `depths_m`; none
 // before.
 class ScriptedContacts final : public Component {
@@ -35,7 +33,7 @@ class ScriptedContacts final : public Component {
   explicit ScriptedContacts(Config& cfg)
       : Component(cfg),
         from_(cfg.duration("from", Duration{}, "when the contacts appear")),
-        contacts_(this, {"contacts", "SI", "W", "the scripted contacts"}) {
+        contacts_(this, {"contacts", "", "W", "the scripted contacts"}) {
     const auto regions = cfg.numbers("regions", {}, "", "hand region of each contact");
     const auto depths = cfg.numbers("depths_m", {}, "m", "penetration of each contact");
     if (regions.size() != depths.size()) cfg.fail("depths_m", "one depth per region");
@@ -60,12 +58,9 @@ class ScriptedContacts final : public Component {
 
 const Registry& registry() {
   static const Registry reg = [] {
-    Registry r;
-    register_all(r);
-    // Once register_all() registers haptics itself, registering again would be an error.
-    if (!r.find("haptics.penetration")) register_haptics(r);
-    test::register_probes(r);
-    r.add<ScriptedContacts>("test.contacts", "scripted contacts with hand regions");
+    Registry r = test::test_registry();
+    r.add<ScriptedContacts>("test.contacts", "tests/components/haptics/penetration_test.cpp",
+                            "scripted contacts with hand regions");
     return r;
   }();
   return reg;
@@ -141,7 +136,7 @@ TEST(PenetrationPorts, MatchThePhysicsOutputAndTheHapticContract) {
   ASSERT_EQ(c.outputs().size(), 3u);
   const InputBase& in = *c.find_input("contacts");
   EXPECT_EQ(in.type().name, "physics.ContactList");
-  EXPECT_EQ(in.spec().unit, "SI");
+  EXPECT_EQ(in.spec().unit, "");
   EXPECT_EQ(in.spec().frame, "W");
   EXPECT_FALSE(in.has_default());  // a penetration map without contacts is a wiring mistake
   const OutputBase& a = *c.find_output("amplitude");
@@ -346,7 +341,7 @@ TEST(PenetrationParams, BadValuesAreRejectedAtTheirPlaceWithTheFix) {
 TEST(PenetrationSchedule, AnUnconnectedContactsInputIsAnError) {
   const std::string e = spec_error(with_params("{}"));
   EXPECT_EQ(e,
-            "t.yaml:3:5: input 'feel.contacts' (physics.ContactList, SI, frame W) has no source; "
+            "t.yaml:3:5: input 'feel.contacts' (physics.ContactList, frame W) has no source; "
             "connect it (connections: - SOURCE.OUT -> feel.contacts) or give it a default "
             "(defaults: {contacts: ...})");
 }

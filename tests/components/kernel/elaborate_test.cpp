@@ -112,6 +112,15 @@ connections:
             "combines them");
 }
 
+TEST(Binding, RecordPortsHaveNoUnitOfTheirOwn) {
+  EXPECT_EQ(spec_error("run: {duration: 1 s}\ninstances:\n"
+                       "  - {name: m, impl: test.mover, rate: 10 Hz, params: {unit: SI}}\n",
+                       "r.yaml"),
+            "r.yaml:3:5: instance 'm' (test.mover): port 'pose' (physics.BodyState) has unit "
+            "'SI', but its value is a record whose fields carry their own units: declare the "
+            "port with unit \"\"");
+}
+
 TEST(Binding, UnitsFramesAndTypesMustMatchExactly) {
   const std::string head = R"(run: {duration: 1 s}
 instances:

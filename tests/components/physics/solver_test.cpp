@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/support/physics_support.h"
 #include "components/physics/scene.h"
-#include "components/register_all.h"
 #include "models/scene/import.h"
+#include "tests/support/physics_support.h"
+#include "tools/app/registry.h"
 
 namespace tactus {
 namespace {
@@ -222,7 +222,7 @@ TEST(Models, AStaticModelBecomesOneTrimeshPerNodeAndHoldsWhatFallsOnIt) {
                             std::to_string(top + 0.3) + "]}\n";
   const auto run = run_scene(scene, "2 s", "ball");
   EXPECT_NEAR(run.states.back().second.p_m[2], top + 0.05, 2e-3);
-  const physics::Scene parsed = physics::parse_scene(scene, "x.yaml", scene_loaders());
+  const physics::Scene parsed = physics::parse_scene(scene, "x.yaml", app::scene_loaders());
   ASSERT_EQ(parsed.bodies.size(), 3u);
   EXPECT_EQ(parsed.bodies[1].name, "room/" + parts[0].name);
   EXPECT_EQ(parsed.bodies[2].name, "room/" + parts[1].name);

@@ -1,0 +1,6 @@
+# The application layer: the one registry of every module (tools/app/registry.h), above
+# components/, models/, hw/ and viz/. The command line, tests, benchmarks and examples link it.
+add_library(tactus_app STATIC registry.cpp)
+target_link_libraries(tactus_app PUBLIC tactus_kernel tactus_signal tactus_physics tactus_devices
+                      tactus_device_models tactus_hw tactus_haptics tactus_hand tactus_grasp
+                      tactus_models tactus_viz)
