@@ -1,19 +1,45 @@
 // tracker.hw.fastrak — the Polhemus FASTRAK in the kernel (contract "tracker").
 //
-//   in  pose1..poseN        Pose           m  T  read only when port is 'emulator': the
-//                                                 receivers' true poses the emulator measures
-//   out station1..stationN  TrackerSample  m  T  the newest record of each station, in metres
-//                                                 (inches and centimetres converted), with the
-//                                                 quaternion, the Euler angles in rad and the
-//                                                 error letter; sample_time_ns = arrival, wall
-//                                                 clock since the start of the run
-//   out health              Health         -  -  stale while a station waits for a record,
-//                                                 fault past `timeout`
-// Parameters: port, baud, emulator, timeout, on_timeout, on_disconnect (hw/policy.h);
-// stations (1..4); mode poll | continuous; format binary | ascii; units cm | inches; items
-// (the output list, default 2,4,11,1: position, Euler angles, quaternion, CR LF; 18/19/20 ask
-// for the 16-bit items); wait (poll mode: wait for the polled records, as for the glove).
 // Rate: the schedule's; the device itself updates at 120 Hz divided among the stations.
+// Ports:
+//   in  pose<s>     devices.Pose           unit ""  frame T  read only when port is 'emulator': the
+//                                                            receivers' true poses the emulator
+//                                                            measures, s = 1..stations
+//   out station<s>  devices.TrackerSample  unit ""  frame T  the newest record of each station, in
+//                                                            metres (inches and centimetres
+//                                                            converted), with the quaternion, the
+//                                                            Euler angles in rad and the error
+//                                                            letter; sample_time_ns = arrival, wall
+//                                                            clock since the start of the run
+//   out health      devices.Health         unit ""  frame -  stale while a station waits for a
+//                                                            record, fault past `timeout`
+// timeout, on_timeout and on_disconnect: hw/policy.h.
+// Parameters:
+//   timeout        default 0.1 s           unit ""    range (0, inf)
+//       wall-clock time without a fresh sample before health is a fault
+//   on_timeout     default "hold"          unit ""    range {hold, zero, stop}
+//       past the timeout: hold (last sample), zero (zeros) or stop (end the run)
+//   on_disconnect  default "stop"          unit ""    range {stop, hold, zero}
+//       when the line hangs up
+//   port           default "/dev/ttyUSB0"  unit ""    range -
+//       serial device; 'emulator' starts the device's emulator on a pseudo-terminal
+//   baud           default 9600            unit "Bd"  range -
+//       line speed
+//   emulator       default ""              unit ""    range -
+//       the emulator the run starts and its faults, e.g. 'corrupt=0.01' (hw/emulator_host.h)
+//   stations       default 1               unit ""    range [1, 4]
+//       receivers to read (stations 1..N)
+//   mode           default "poll"          unit ""    range {poll, continuous}
+//       poll ('P' per activation) or continuous
+//   wait           default true            unit ""    range -
+//       poll mode: wait (up to timeout) for the polled records, as for the glove
+//   format         default "binary"        unit ""    range {binary, ascii}
+//       IEEE floats or text records
+//   units          default "cm"            unit ""    range {cm, inches}
+//       as the device reports
+//   items          default [2, 4, 11, 1]   unit ""    range -
+//       the output list: position, Euler angles, quaternion, CR LF; 18/19/20 ask for the 16-bit
+//       items
 #pragma once
 
 #include <memory>

@@ -64,6 +64,11 @@ target_link_libraries(tactus_grasp_tests PRIVATE tactus_test_support tactus_gras
                       GTest::gtest_main)
 gtest_discover_tests(tactus_grasp_tests DISCOVERY_TIMEOUT 60)
 
+# Every implementation's header tables against its declared ports and parameters.
+add_executable(tactus_spec_tests app/specs_test.cpp)
+target_link_libraries(tactus_spec_tests PRIVATE tactus_test_support GTest::gtest_main)
+gtest_discover_tests(tactus_spec_tests DISCOVERY_TIMEOUT 60)
+
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

@@ -8,41 +8,67 @@
 // frames, the first at t = 0 (the half-open interval [0, D)). `tactus run --frames DIR` /
 // `--video FILE` set `dir` / `video` and wire the inputs (wiring.h, docs/rendering.md).
 //
-//   in  <body>          physics.BodyState   unit "SI" frame W  each dynamic and kinematic body
-//                                                              of the scene that is not a
-//                                                              hand's (default: its initial
-//                                                              state)
-//   in  <body>_grasp    grasp.ObjectGrasp   unit ""   frame -  each dynamic body: drawn
-//                                                              highlighted with its epsilon
-//                                                              while held (default: not held)
-//   in  <hand>_proxies  physics.HandProxies unit "SI" frame W  per scene hand: its proxies
-//                                                              (default: none, drawn where the
-//                                                              scene puts them)
-//   in  <hand>_links    [Pose] (17)         unit "m"  frame W  per scene hand: every link frame
-//                                                              (hand.kinematics' `links`), for
-//                                                              the skin (default: none)
-//   in  contacts        physics.ContactList unit "SI" frame W  dots and normals (default none)
-//   in  amplitude       f64[6]              unit "1"  frame -  vibration per actuator, 0..1,
-//                                                              thumb .. palm (default 0)
-//
+// Ports:
+//   in  <body>          physics.BodyState           unit ""   frame W
+//       each dynamic and kinematic body of the scene that is not a hand's (default: its initial
+//       state)
+//   in  <body>_grasp    grasp.ObjectGrasp           unit ""   frame -
+//       each dynamic body: drawn highlighted with its epsilon while held (default: not held)
+//   in  <hand>_proxies  physics.HandProxies         unit ""   frame W
+//       per scene hand: its proxies (default: none, drawn where the scene puts them)
+//   in  <hand>_links    [{p_m: f64[3], q: f64[4]}]  unit ""   frame W
+//       per scene hand: every link frame (17 devices.Pose, hand.kinematics' `links`), for the skin
+//       (default: none)
+//   in  contacts        physics.ContactList         unit ""   frame W
+//       dots and normals (default none)
+//   in  amplitude       f64[6]                      unit "1"  frame -
+//       vibration per actuator, 0..1, thumb .. palm (default 0)
 // Parameters:
-//   scene            the scene file the physics instance reads (required; shapes and colours)
-//   physics          the physics.ode instance to observe (default "world"; the CLI wires it)
-//   dir              where to write the frames ("" = no PNG files); created if missing
-//   video            a video file written through ffmpeg ("" = none)
-//   backend          osmesa (default) or egl: the headless OpenGL back-end
-//   fps              frames per simulated second (default 30)
-//   width, height    pixels (default 1280 × 720)
-//   camera_eye_m, camera_target_m, camera_up   in W (default: viz::default_camera)
-//   camera_fov_deg   vertical field of view (default 45)
-//   camera_follow    a moving body: the camera moves with it ("" = fixed camera)
-//   hand_skin        a folder with right.glb and left.glb (models/assets/hand): draw each hand
-//                    as that skinned mesh (hand_skin.h) once its links arrive ("" = proxies)
-//   colours          map body name -> [r, g, b] in 0..1 (default: draw.h's colour rules)
-//   lighting         false draws every body in its flat colour (default true)
-//   show_contacts, show_normals, show_grasps, show_vibration, show_time   overlays (default
-//                    true each)
-//   normal_length_m  length of a contact normal's line (default 0.05 m)
+//   scene            default ""         unit ""     range -
+//       the scene file the physics instance reads (required; shapes and colours)
+//   physics          default "world"    unit ""     range -
+//       the physics.ode instance to observe (the CLI wires it)
+//   dir              default ""         unit ""     range -
+//       where to write the frames ("" = no PNG files); created if missing
+//   video            default ""         unit ""     range -
+//       a video file written through ffmpeg ("" = none)
+//   backend          default "osmesa"   unit ""     range {osmesa, egl}
+//       the headless OpenGL back-end
+//   fps              default 30         unit "Hz"   range [1, inf)
+//       frames per simulated second
+//   width            default 1280       unit "px"   range [1, inf)
+//       frame width
+//   height           default 720        unit "px"   range [1, inf)
+//       frame height
+//   camera_fov_deg   default 45         unit "deg"  range (0, 180)
+//       vertical field of view
+//   camera_eye_m     default []         unit "m"    range 3 numbers
+//       camera position in W ([]: viz::default_camera)
+//   camera_target_m  default []         unit "m"    range 3 numbers
+//       the point looked at, in W ([]: viz::default_camera)
+//   camera_up        default [0, 0, 1]  unit "1"    range 3 numbers
+//       the direction shown upwards, in W
+//   camera_follow    default ""         unit ""     range -
+//       a moving body: the camera moves with it ("" = fixed camera)
+//   hand_skin        default ""         unit ""     range -
+//       a folder with right.glb and left.glb (models/assets/hand): draw each hand as that skinned
+//       mesh (hand_skin.h) once its links arrive ("" = proxies)
+//   lighting         default true       unit ""     range -
+//       false draws every body in its flat colour
+//   show_contacts    default true       unit ""     range -
+//       overlay: contact points
+//   show_normals     default true       unit ""     range -
+//       overlay: contact normals
+//   show_grasps      default true       unit ""     range -
+//       overlay: held objects, with their epsilon
+//   show_vibration   default true       unit ""     range -
+//       overlay: the six vibration bars
+//   show_time        default true       unit ""     range -
+//       overlay: the simulated time
+//   normal_length_m  default 0.05       unit "m"    range (0, inf)
+//       length of a contact normal's line
+//   colours          default none       unit ""     range -
+//       map body name -> [r, g, b] in 0..1 (default: draw.h's colour rules)
 #pragma once
 
 #include <memory>

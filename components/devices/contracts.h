@@ -8,21 +8,53 @@
 // emulators started by a run read them; real hardware and replays ignore them, so the same
 // connections stay valid whichever implementation is chosen.
 //
-// glove    in  hand_rad        JointAngles (f64[22])  rad  -  the hand wearing the glove
-//          out raw_counts      u8[] (18 or 22)        -    -  sensor bytes, 1..255, record order
-//          out angles_rad      f64[] (18 or 22)       rad  -  calibrated sensor angles
-//          out status          GloveStatus            -    -  connected, wrist switch, light
-//          out sample_time_ns  i64                    ns   -  when the delivered sample was taken
-//          out health          Health                 -    -
-// tracker  in  pose1           Pose                   m    T  station 1's receiver (the wrist)
-//          out station1        TrackerSample          m    T  station 1 (more stations: 2..4)
-//          out health          Health                 -    -
-// haptic   in  amplitude       Amplitudes (f64[6])    1    -  commanded, 0..1 per actuator
-//          out acknowledged    Amplitudes (f64[6])    1    -  what the device confirmed
-//          out health          Health                 -    -
-//
 // Implementations are named `<contract>.<kind>[.<device>]`: glove.sim, glove.hw.cyberglove,
 // glove.replay, glove.null, and so on; `tactus list` shows which contract each one fulfils.
+// Each contract's ports are exactly those of its null device, below.
+//
+// glove.null — no glove: the glove contract's ports, outputs at zero, health 'absent'.
+// Ports:
+//   in  hand_rad        f64[22]              unit "rad"  frame -
+//       the hand wearing the glove (JointAngles)
+//   out raw_counts      [u8]                 unit ""     frame -
+//       sensor bytes 1..255 in record order (18 or 22)
+//   out angles_rad      [f64]                unit "rad"  frame -
+//       calibrated sensor angles in record order (18 or 22)
+//   out status          devices.GloveStatus  unit ""     frame -
+//       glove connected, wrist switch, light
+//   out sample_time_ns  i64                  unit "ns"   frame -
+//       when the delivered sample was taken; -1: none yet
+//   out health          devices.Health       unit ""     frame -
+//       ok/stale/fault/absent, sample age, counters
+// Parameters: none
+//
+// tracker.null — no tracker: the tracker contract's ports (stations 2..4 of a tracker add
+// pose2/station2 and so on), outputs at zero, health 'absent'.
+// Ports:
+//   in  pose1     devices.Pose           unit ""  frame T  station 1's receiver (the wrist)
+//   out station1  devices.TrackerSample  unit ""  frame T  station 1's measured pose
+//   out health    devices.Health         unit ""  frame -  ok/stale/fault/absent, sample age,
+//                                                          counters
+// Parameters: none
+//
+// haptic.null — no haptic device: the haptic contract's ports, outputs at zero, health 'absent'.
+// Ports:
+//   in  amplitude     f64[6]          unit "1"  frame -  commanded amplitude 0..1 per actuator
+//                                                        (Amplitudes)
+//   out acknowledged  f64[6]          unit "1"  frame -  the amplitudes the device confirmed
+//   out health        devices.Health  unit ""   frame -  ok/stale/fault/absent, sample age,
+//                                                        counters
+// Parameters: none
+//
+// glove.replay, tracker.replay, haptic.replay — the `replay` of components/kernel/replay.h that
+// also accepts its contract's inputs (and ignores them), so the recorded instance's connections
+// stay valid.
+// Ports:
+//   in  <input>  *  unit *  frame *  the contract's inputs, as above; ignored
+//   out <port>   *  unit *  frame *  exactly the recorded instance's outputs (names, types, units,
+//                                    frames from the journal header)
+// Parameters:
+//   file  default ""  unit ""  range -  the journal to play back (required)
 #pragma once
 
 #include <string>

@@ -3,6 +3,11 @@
 // Frames: T is the tracker's transmitter frame (the FASTRAK's own axes: +X forward, away from
 // the transmitter cable, +Z down). Joint and sensor orders follow the 22-sensor CyberGlove
 // (see kGloveJointNames); an 18-sensor glove reports the subset kGlove18Sensors.
+//
+// Units: ports of the record types below have unit "" (docs/architecture.md); each field's unit
+// is in its name — p_m in m, euler_rad in rad, age_ns and sample_time_ns in ns; q is a unit
+// quaternion (1); counters, flags, states and the error letter have none. JointAngles are in rad
+// and Amplitudes in 1 (0..1), which their ports say.
 #pragma once
 
 #include <array>

@@ -30,19 +30,36 @@
 // the pairs stay off until the first activation without hand contacts on the object, so that
 // fingers still inside it do not kick it away from the velocity it was released with.
 //
-//   in  contacts        physics.ContactList  SI   W  the contact solver's contacts
-//   in  joints_rad      f64[22]              rad  -  hand.kinematics' joints (the open rule)
-//   in  <object>_state  physics.BodyState    SI   W  per classified object: its COM state
-//   out <object>        grasp.ObjectGrasp    -    -  per classified object: held, closure,
-//                                                    epsilon, touching regions, contacts
-//   out collisions_off  physics.BodyPairs    -    -  (held object, hand body) pairs, for the
-//                                                    contact solver's collisions_off input
 // Rate: the schedule's (the physics step). Feedthrough: every output from `contacts`,
-// `joints_rad` and the states (connect the solver's outputs directly: it has none).
-// Parameters: scene (the physics.ode instance's scene file), objects (space-separated body
-// names; default every dynamic body), friction_edges, merge_distance_m, grasp_steps,
-// release_steps, open_release_rad. State: per object the held flag, the step counters, the
-// flexion at the grasp and the last epsilon, whether a released object is still touched.
+// `joints_rad` and the states (connect the solver's outputs directly: it has none). State: per
+// object the held flag, the step counters, the flexion at the grasp and the last epsilon,
+// whether a released object is still touched.
+// Ports:
+//   in  contacts        physics.ContactList  unit ""     frame W
+//       the contact solver's contacts
+//   in  joints_rad      f64[22]              unit "rad"  frame -
+//       hand.kinematics' joints (the open rule)
+//   in  <object>_state  physics.BodyState    unit ""     frame W
+//       per classified object: its COM state
+//   out <object>        grasp.ObjectGrasp    unit ""     frame -
+//       per classified object: held, closure, epsilon, touching regions, contacts
+//   out collisions_off  physics.BodyPairs    unit ""     frame -
+//       (held object, hand body) pairs, for the contact solver's collisions_off input
+// Parameters:
+//   scene             default ""    unit ""     range -
+//       the physics.ode instance's scene file (required)
+//   objects           default ""    unit ""     range -
+//       space-separated body names ("": every dynamic body)
+//   friction_edges    default 8     unit ""     range [3, inf)
+//       edges of each linearised friction cone
+//   merge_distance_m  default 0.01  unit "m"    range [0, inf)
+//       contacts of one region closer than this count as one
+//   grasp_steps       default 3     unit ""     range [1, inf)
+//       consecutive force-closed activations that grasp
+//   release_steps     default 5     unit ""     range [1, inf)
+//       consecutive activations without closure that release
+//   open_release_rad  default 0.25  unit "rad"  range (0, inf)
+//       release when the mean finger flexion falls this far below the flexion at the grasp
 #pragma once
 
 #include <memory>

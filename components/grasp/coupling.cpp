@@ -113,7 +113,7 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
       w_rad_s_(this, {"w_rad_s", "rad/s", "W", "the hand's angular velocity"}),
       wrench_(this, {"wrench", "", "W", "force at the object's COM and torque"}),
       target_(this, {"target", "", "W", "the held pose and velocity the spring pulls toward"}),
-      error_(this, {"error", "", "", "[|d| m, |theta| rad] from the target while held"}) {
+      error_(this, {"error", "m, rad", "", "[|d| m, |theta| rad] from the target while held"}) {
   const std::string file =
       cfg.path("scene", "", "the physics scene file, the one physics.ode reads");
   const std::string object =

@@ -2,37 +2,46 @@
 // an object, a six-degree-of-freedom spring-damper pulls it to the pose it had in the palm
 // when the grasp began. One instance per graspable object.
 //
-//   in  grasp    grasp.ObjectGrasp  unit ""      frame -  the classifier's `<object>` output;
-//                                                         only `held` is used
-//   in  object   physics.BodyState  unit "SI"    frame W  physics.ode's `<object>` output: the
-//                                                         COM pose (body axes) and velocity
-//   in  palm     devices.Pose       unit "m"     frame W  hand.kinematics' palm_frame
-//   in  wrist    devices.Pose       unit "m"     frame W  hand.kinematics' wrist
-//   in  v_m_s    f64[3]             unit "m/s"   frame W  the wrist frame's linear velocity
-//   in  w_rad_s  f64[3]             unit "rad/s" frame W  the hand's angular velocity
-//   out wrench   physics.Wrench     unit "SI"    frame W  force at the COM and torque: to
-//                                                         physics.ode's `<object>_wrench`
-//   out target   physics.BodyState  unit "SI"    frame W  the pose and velocity the spring
-//                                                         pulls toward (the object's own pose
-//                                                         when not held), for traces
-//   out error    f64[2]             unit "SI"    frame -  [|d| in m, |θ| in rad] while held,
-//                                                         else [0, 0]
 // Rate: 1 / step (leave `rate:` out); activations that are not `step` apart stop the run.
 // Feedthrough: every output from every input. Connect `object` directly from physics.ode (it
 // has no feedthrough) and `wrench` directly back: the wrench computed from the state at t is
 // applied in the step from t to t + h.
 //
+// Ports:
+//   in  grasp    grasp.ObjectGrasp  unit ""        frame -  the classifier's `<object>` output;
+//                                                           only `held` is used
+//   in  object   physics.BodyState  unit ""        frame W  physics.ode's `<object>` output: the
+//                                                           COM pose (body axes) and velocity
+//   in  palm     devices.Pose       unit ""        frame W  hand.kinematics' palm_frame
+//   in  wrist    devices.Pose       unit ""        frame W  hand.kinematics' wrist
+//   in  v_m_s    f64[3]             unit "m/s"     frame W  the wrist frame's linear velocity
+//   in  w_rad_s  f64[3]             unit "rad/s"   frame W  the hand's angular velocity
+//   out wrench   physics.Wrench     unit ""        frame W  force at the COM (N) and torque (N m):
+//                                                           to physics.ode's `<object>_wrench`
+//   out target   physics.BodyState  unit ""        frame W  the pose and velocity the spring pulls
+//                                                           toward (the object's own pose when not
+//                                                           held), for traces
+//   out error    f64[2]             unit "m, rad"  frame -  [|d| in m, |θ| in rad] while held, else
+//                                                           [0, 0]
 // Parameters:
-//   scene           the physics scene file physics.ode reads (required): the object's mass,
-//                   inertia and gravity come from it, exactly as ODE gets them
-//   object          the body, a dynamic body of the scene (required)
-//   step            default 5 ms: physics.ode's step h (both must agree)
-//   integration     explicit (default: equation 7 as written) or implicit (backward Euler,
-//                   stable for any gains); see impedance.h
-//   k_T_N_m         default 1000 N/m      translational stiffness
-//   c_T_N_s_m       default 25 N s/m      translational damping
-//   k_R_N_m_rad     default 0.6 N m/rad   rotational stiffness
-//   c_R_N_m_s_rad   default 0.015 N m s/rad  rotational damping
+//   scene          default ""          unit ""           range -
+//       the physics scene file physics.ode reads (required): the object's mass, inertia and gravity
+//       come from it, exactly as ODE gets them
+//   object         default ""          unit ""           range -
+//       the body, a dynamic body of the scene (required)
+//   step           default 0.005 s     unit ""           range (0, inf)
+//       physics.ode's step h (both must agree)
+//   integration    default "explicit"  unit ""           range {explicit, implicit}
+//       explicit (equation 7 as written) or implicit (backward Euler, stable for any gains); see
+//       impedance.h
+//   k_T_N_m        default 1000        unit "N/m"        range [0, inf)
+//       translational stiffness
+//   c_T_N_s_m      default 25          unit "N s/m"      range [0, inf)
+//       translational damping
+//   k_R_N_m_rad    default 0.6         unit "N m/rad"    range [0, inf)
+//       rotational stiffness
+//   c_R_N_m_s_rad  default 0.015       unit "N m s/rad"  range [0, inf)
+//       rotational damping
 // The defaults suit the paper's hand-sized objects, a 0.2 kg cube of 6 cm (principal moment
 // I = m s²/6 = 1.2e-4 kg m²): both springs get ω₀ = √(k/m) = √(k_R/I) = 70.7 rad/s (11 Hz)
 // and ζ = c/(2√(k m)) = 0.88, a little below critical: an offset settles within

@@ -1,4 +1,6 @@
-// Port value types of the grasp components.
+// Port value types of the grasp components. Ports of ObjectGrasp have unit "": its fields are
+// flags and counts (none), and epsilon is dimensionless (1: a unit total normal force, torques
+// over the object's radius r, grasp/analysis.h).
 #pragma once
 
 #include <cstdint>

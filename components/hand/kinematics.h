@@ -18,30 +18,63 @@
 // a tracker sample `proxies` carries no bodies (the contact solver leaves the proxies where
 // the scene put them) and the velocities are 0; without a glove sample the hand is flat.
 //
-//   in  angles_rad    [f64] (18 or 22)    rad  -  the glove's calibrated sensor angles
-//   in  glove_time_ns i64                 ns   -  when the glove took them (the glove
-//                                                  contract's sample_time_ns)
-//   in  tracker       TrackerSample       m    T  the wrist receiver's sample
-//   out joints_rad    f64[22]             rad  -  joint angles, kGloveJointNames slots
-//                                                  (abduction slots hold absolute abductions,
-//                                                  joint_mapping.h)
-//   out wrist         Pose                m    W  the wrist frame H in the world
-//   out palm_frame    Pose                m    W  the palm frame (centre of the palm box)
-//   out v_m_s         f64[3]              m/s  W  the wrist frame's linear velocity
-//   out w_rad_s       f64[3]              rad/s W the hand's angular velocity (equation 6)
-//   out links         [Pose] (17)         m    W  every link frame (bone base, OpenXR axes), in
-//                                                  HandModel::LinkId order (palm, thumb_metacarpal,
-//                                                  ..., little_distal)
-//   out proxies       physics.HandProxies SI   W  every collision proxy's pose and velocity, in
-//                                                  HandModel::proxies() order (palm,
-//                                                  thumb_metacarpal, ..., little_distal), with
-//                                                  the hand's side and size: the contact
-//                                                  solver's `<hand>_proxies` input
 // Rate: the schedule's (the physics step, typically). Feedthrough: every output from the
-// inputs. Parameters: length_m, breadth_m, hand, sensors, the mapping's (joint_mapping.h),
-// mount_p_m / mount_rpy_rad (the receiver in H), transmitter_p_m / transmitter_rpy_rad (T in
-// W), min_cos_pitch. State: the last glove sample's joints, time and rates, the velocity
-// estimator.
+// inputs. State: the last glove sample's joints, time and rates, the velocity estimator.
+// Ports:
+//   in  angles_rad     [f64]                       unit "rad"    frame -
+//       the glove's calibrated sensor angles (18 or 22)
+//   in  glove_time_ns  i64                         unit "ns"     frame -
+//       when the glove took them (the glove contract's sample_time_ns)
+//   in  tracker        devices.TrackerSample       unit ""       frame T
+//       the wrist receiver's sample
+//   out joints_rad     f64[22]                     unit "rad"    frame -
+//       joint angles, kGloveJointNames slots (abduction slots hold absolute abductions,
+//       joint_mapping.h)
+//   out wrist          devices.Pose                unit ""       frame W
+//       the wrist frame H in the world
+//   out palm_frame     devices.Pose                unit ""       frame W
+//       the palm frame (centre of the palm box)
+//   out v_m_s          f64[3]                      unit "m/s"    frame W
+//       the wrist frame's linear velocity
+//   out w_rad_s        f64[3]                      unit "rad/s"  frame W
+//       the hand's angular velocity (equation 6)
+//   out links          [{p_m: f64[3], q: f64[4]}]  unit ""       frame W
+//       every link frame (17 devices.Pose: bone base, OpenXR axes), in HandModel::LinkId order
+//       (palm, thumb_metacarpal, ..., little_distal)
+//   out proxies        physics.HandProxies         unit ""       frame W
+//       every collision proxy's pose and velocity, in HandModel::proxies() order (palm,
+//       thumb_metacarpal, ..., little_distal), with the hand's side and size: the contact solver's
+//       `<hand>_proxies` input
+// The mapping's parameters: joint_mapping.h.
+// Parameters:
+//   length_m             default 0.19                unit "m"    range (0, inf)
+//       hand length, wrist crease to middle fingertip
+//   breadth_m            default 0.085               unit "m"    range (0, inf)
+//       palm breadth across the knuckles
+//   hand                 default "right"             unit ""     range {right, left}
+//       which hand
+//   dip_rule             default "linear"            unit ""     range {linear, mean}
+//       18-sensor gloves: how each finger's DIP is estimated (joint_mapping.h)
+//   dip_ratio            default 0.6666666666666666  unit "1"    range -
+//       18-sensor gloves, dip_rule linear: DIP = dip_ratio · PIP
+//   thumb_coupling       default 0                   unit "1"    range -
+//       thumb roll (CMC rotation) added per rad of thumb abduction
+//   joint_gains          default [1 × 22]            unit "1"    range 22 numbers
+//       per joint, glove order: joint = gain · angle + offset
+//   joint_offsets_rad    default [0 × 22]            unit "rad"  range 22 numbers
+//       per joint, glove order
+//   sensors              default 18                  unit ""     range {18, 22}
+//       the glove's sensors
+//   transmitter_p_m      default [0, 0, 0]           unit "m"    range 3 numbers
+//       the tracker's transmitter T in the world W: position
+//   transmitter_rpy_rad  default [0, 0, 0]           unit "rad"  range 3 numbers
+//       ... and orientation
+//   mount_p_m            default [0, 0, 0]           unit "m"    range 3 numbers
+//       the tracker receiver in the wrist frame H: position
+//   mount_rpy_rad        default [0, 0, 0]           unit "rad"  range 3 numbers
+//       ... and orientation
+//   min_cos_pitch        default 0.2                 unit "1"    range [0, 1]
+//       use equation 6 while |cos pitch| is above this (hand/velocity.h)
 #pragma once
 
 #include <cstdint>

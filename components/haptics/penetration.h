@@ -14,31 +14,33 @@
 // physics.ode reports a hand body's contacts with static and kinematic geometry too (without
 // pushing anything), so a hand is felt against every object but its own other proxies.
 //
-//   in  contacts  physics.ContactList  unit "SI"  frame W  the contact solver's contacts (the
-//                                                          physics.ode output, which spells its
-//                                                          unit "SI": depths are in m)
-//   out amplitude Amplitudes (f64[6])  unit "1"   frame -  a_r, 0..1 in kActuatorNames order:
-//                                                          the haptic contract's input
-//   out depth_m   Amplitudes (f64[6])  unit "m"   frame -  d_r, the deepest penetration per
-//                                                          region (for traces, expectations)
-//   out active    i32                  unit ""    frame -  bit r set while a_r > 0 (1 thumb,
-//                                                          2 index, 4 middle, 8 ring, 16
-//                                                          little, 32 palm): which actuators
-//                                                          vibrate, for expectations
 // Rate: from the schedule — the physics rate (the contacts change only there, typically
 // 200 Hz) or the haptic device's (typically 1 kHz; between physics steps it reads the held
 // contacts and repeats its output). Feedthrough: every output from `contacts`, so a direct
 // connection from physics.ode (which has none) never closes a loop.
+// Ports:
+//   in  contacts   physics.ContactList  unit ""   frame W  the contact solver's contacts (depths in
+//                                                          m)
+//   out amplitude  f64[6]               unit "1"  frame -  a_r, 0..1 in kActuatorNames order
+//                                                          (Amplitudes): the haptic contract's
+//                                                          input
+//   out depth_m    f64[6]               unit "m"  frame -  d_r, the deepest penetration per region
+//                                                          (for traces, expectations)
+//   out active     i32                  unit ""   frame -  bit r set while a_r > 0 (1 thumb, 2
+//                                                          index, 4 middle, 8 ring, 16 little, 32
+//                                                          palm): which actuators vibrate, for
+//                                                          expectations
 // Parameters:
-//   gain_per_m          default 200 /m: amplitude per metre of penetration beyond the dead zone;
-//                       200 gives full amplitude 5 mm past it, the scale of a fingertip
-//                       pad's compression in a firm grasp (the brief gives no gain; tune it
-//                       to the hand model's penetrations, or set saturation_depth_m)
-//   dead_zone_m         default 0 m: depth below which an actuator stays off (0: every contact
-//                       that penetrates at all is felt)
-//   saturation_depth_m  default 0 m (unused): if positive, the depth at which the amplitude
-//                       reaches 1; the gain is then 1 / (saturation_depth_m − dead_zone_m).
-//                       Giving both gain_per_m and saturation_depth_m is an error.
+//   gain_per_m          default 200  unit "1/m"  range [0, inf)
+//       amplitude per metre of penetration beyond the dead zone; 200 gives full amplitude 5 mm past
+//       it, the scale of a fingertip pad's compression in a firm grasp (the brief gives no gain;
+//       tune it to the hand model's penetrations, or set saturation_depth_m)
+//   dead_zone_m         default 0    unit "m"    range [0, inf)
+//       depth below which an actuator stays off (0: every contact that penetrates at all is felt)
+//   saturation_depth_m  default 0    unit "m"    range [0, inf)
+//       (0: unused) if positive, the depth at which the amplitude reaches 1; the gain is then 1 /
+//       (saturation_depth_m − dead_zone_m). Giving both gain_per_m and saturation_depth_m is an
+//       error.
 // Checked: gain_per_m ≥ 0, dead_zone_m ≥ 0, saturation_depth_m ≥ 0 and, if positive, greater
 // than dead_zone_m. The outputs are a pure function of the input; the state is only a tally
 // for report() (per actuator, the activations it vibrated in and its peak amplitude), saved in

@@ -1,12 +1,16 @@
 // replay — plays a journal back in place of the instance that recorded it.
 //
-// Ports: exactly the recorded instance's outputs (names, types, units, frames from the
-// journal header); no inputs. Rate: the recorded rate (leave `rate:` out of the schedule).
-// At each activation it delivers the values journaled for that instant; if the journal has no
-// record at this instant, or ends early, the run stops with a RunError naming both times.
-// Parameters: file (the journal). A journal is written by any instance with `journal: FILE`.
-// A device contract's replay (glove.replay, ...) also accepts the contract's inputs, so the
-// recorded instance's connections stay valid; it ignores them.
+// Rate: the recorded rate (leave `rate:` out of the schedule). At each activation it delivers
+// the values journaled for that instant; if the journal has no record at this instant, or ends
+// early, the run stops with a RunError naming both times. A journal is written by any instance
+// with `journal: FILE`. A device contract's replay (glove.replay, ...) also accepts the
+// contract's inputs, so the recorded instance's connections stay valid; it ignores them
+// (components/devices/contracts.h).
+// Ports:
+//   out <port>  *  unit *  frame *  exactly the recorded instance's outputs (names, types, units,
+//                                   frames from the journal header); no inputs
+// Parameters:
+//   file  default ""  unit ""  range -  the journal to play back (required)
 #pragma once
 
 #include <memory>

@@ -4,37 +4,61 @@
 // the state at the activation's time; update() takes one step to the next activation, so no
 // output depends on an input within an instant (no feedthrough).
 //
-//   out contacts      physics.ContactList  unit "SI"  frame W  contacts of the last step, in
-//                                                              canonical order
-//   out diagnostics   physics.Diagnostics  unit "SI"  frame -  contact count, kinetic energy,
-//                                                              largest speed
-//   out <body>        physics.BodyState    unit "SI"  frame W  every dynamic and kinematic
-//                                                              body's COM pose and velocity
-//                                                              (except a hand's proxies)
-//   in  collisions_off physics.BodyPairs  unit ""    frame -  body pairs (scene indices) that do
-//                                                              not push each other in the next
-//                                                              step (default none): their
-//                                                              contacts are still reported
-//                                                              (the scene's no_collide pairs
-//                                                              are not collided at all)
-//   in  <body>_target physics.BodyState    unit "SI"  frame W  kinematic bodies: the pose and
-//                                                              velocity to take (default:
-//                                                              the initial pose, at rest)
-//   in  <body>_wrench physics.Wrench       unit "SI"  frame W  dynamic bodies: force at the
-//                                                              COM and torque (default 0)
-//   in  <hand>_proxies physics.HandProxies unit "SI" frame W   per scene hand: the targets of
-//                                                              its proxy bodies, which have no
-//                                                              `_target` input and no output of
-//                                                              their own (default: no targets,
-//                                                              the proxies stay put). Proxies of
-//                                                              another side or size than the
-//                                                              scene's hand stop the run.
-//
-// Parameters: scene (file), step, erp, cfm, iterations, sor, surface_layer_m, sleep_distance_m,
-// sleep_angle_rad, sleep_steps, max_speed_m_s, energy_jump_J (docs/scenes.md).
 // Events: "tunnelling_risk" {body, speed_m_s} when speed × step exceeds a body's smallest
 // radius (once, until it slows down again). A non-finite state, a speed above max_speed_m_s or
 // a kinetic-energy rise above energy_jump_J in one step stops the run, naming body and time.
+// Ports:
+//   in  collisions_off  physics.BodyPairs    unit ""  frame -  body pairs (scene indices) that do
+//                                                              not push each other in the next step
+//                                                              (default none): their contacts are
+//                                                              still reported (the scene's
+//                                                              no_collide pairs are not collided at
+//                                                              all)
+//   in  <hand>_proxies  physics.HandProxies  unit ""  frame W  per scene hand: the targets of its
+//                                                              proxy bodies, which have no
+//                                                              `_target` input and no output of
+//                                                              their own (default: no targets, the
+//                                                              proxies stay put). Proxies of
+//                                                              another side or size than the
+//                                                              scene's hand stop the run.
+//   in  <body>_target   physics.BodyState    unit ""  frame W  kinematic bodies: the pose and
+//                                                              velocity to take (default: the
+//                                                              initial pose, at rest)
+//   in  <body>_wrench   physics.Wrench       unit ""  frame W  dynamic bodies: force at the COM and
+//                                                              torque (default 0)
+//   out contacts        physics.ContactList  unit ""  frame W  contacts of the last step, in
+//                                                              canonical order
+//   out diagnostics     physics.Diagnostics  unit ""  frame -  contact count, kinetic energy,
+//                                                              largest speed
+//   out <body>          physics.BodyState    unit ""  frame W  every dynamic and kinematic body's
+//                                                              COM pose and velocity (except a
+//                                                              hand's proxies)
+// docs/scenes.md describes the parameters.
+// Parameters:
+//   scene             default ""       unit ""     range -
+//       scene file (required)
+//   step              default 0.005 s  unit ""     range (0, inf)
+//       integration step; the instance's period
+//   erp               default 0.2      unit "1"    range [0, 1]
+//       world error reduction parameter
+//   cfm               default 1e-10    unit "1"    range [0, inf)
+//       world constraint force mixing
+//   iterations        default 20       unit ""     range [1, inf)
+//       QuickStep iterations per step
+//   sor               default 1.3      unit "1"    range (0, 2)
+//       QuickStep over-relaxation
+//   surface_layer_m   default 0        unit "m"    range [0, inf)
+//       ODE's contact surface layer: depth allowed before contacts push apart
+//   sleep_distance_m  default 0.003    unit "m"    range [0, inf)
+//       a free body that moves less than this and sleep_angle_rad ...
+//   sleep_angle_rad   default 0.01     unit "rad"  range [0, inf)
+//       ... and turns less than this ...
+//   sleep_steps       default 40       unit ""     range [0, inf)
+//       ... over this many steps sleeps until touched or pushed (0: never sleep)
+//   max_speed_m_s     default 100      unit "m/s"  range (0, inf)
+//       a faster body stops the run
+//   energy_jump_J     default 1000     unit "J"    range (0, inf)
+//       a larger rise of kinetic energy in one step stops the run
 #pragma once
 
 #include <memory>

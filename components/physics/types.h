@@ -1,4 +1,8 @@
-// Port value types of the contact solver. All in SI units, expressed in the world frame W.
+// Port value types of the contact solver, expressed in the world frame W. Ports of these record
+// types have unit "" (docs/architecture.md): each field's unit is in its name and below —
+// p_m, depth_m, length_m, breadth_m in m; v_m_s in m/s; w_rad_s in rad/s; f_N in N; tau_N_m in
+// N m; kinetic_energy_J in J; max_speed_m_s in m/s; q a unit quaternion and n a unit vector
+// (1); indices, counts and flags none.
 #pragma once
 
 #include <array>

@@ -9,9 +9,13 @@ namespace tactus::signal {
 // (t_{k-1}, t_k] that ends at the activation reading it:
 //   y_k = y_{k-1} + (1 - exp(-2π fc Δt)) (u_k - y_{k-1}),  Δt = t_k - t_{k-1},  y_0 = u_0.
 //
-//   in  u  f64  unit param  frame -  the signal to smooth
-//   out y  f64  unit param  frame -  the smoothed signal (feedthrough from u)
-// Parameters: cutoff_Hz, unit. State: y_{k-1}, time of the last activation.
+// State: y_{k-1}, time of the last activation.
+// Ports:
+//   in  u  f64  unit (unit)  frame -  the signal to smooth
+//   out y  f64  unit (unit)  frame -  the smoothed signal (feedthrough from u)
+// Parameters:
+//   cutoff_Hz  default 5    unit "Hz"  range (0, inf)  cut-off frequency (-3 dB)
+//   unit       default "V"  unit ""    range -         unit of input and output
 class Lowpass final : public Component {
  public:
   explicit Lowpass(Config& cfg);
@@ -33,9 +37,14 @@ class Lowpass final : public Component {
 //   y_k = y_{k-1} + u_{k-1} Δt. The output depends on state only (no feedthrough), so it may
 //   close a loop on a direct connection.
 //
-//   in  u  f64  unit param "unit_in"   frame -
-//   out y  f64  unit param "unit_out"  frame -  the integral up to the previous activation
-// Parameters: initial, unit_in, unit_out. State: y, u and time of the last activation.
+// State: y, u and time of the last activation.
+// Ports:
+//   in  u  f64  unit (unit_in)   frame -  the integrand
+//   out y  f64  unit (unit_out)  frame -  the integral up to the previous activation
+// Parameters:
+//   initial   default 0      unit "(unit_out)"  range -  value of the integral at t = 0
+//   unit_in   default "V"    unit ""            range -  unit of the input
+//   unit_out  default "V s"  unit ""            range -  unit of the output
 class Integrator final : public Component {
  public:
   explicit Integrator(Config& cfg);

@@ -7,9 +7,14 @@ namespace tactus::signal {
 
 // math.sum — y = ga * a + gb * b + gc * c.
 //
-//   in  a, b, c  f64  unit param  frame -  default 0 when unconnected
-//   out y        f64  unit param  frame -  the weighted sum (feedthrough from all inputs)
-// Parameters: gains [ga, gb, gc], unit.
+// Ports:
+//   in  a  f64  unit (unit)  frame -  first term; default 0 when unconnected
+//   in  b  f64  unit (unit)  frame -  second term; default 0
+//   in  c  f64  unit (unit)  frame -  third term; default 0
+//   out y  f64  unit (unit)  frame -  the weighted sum (feedthrough from all inputs)
+// Parameters:
+//   gains  default [1, 1, 1]  unit "1"  range 3 numbers  weights [ga, gb, gc] of a, b and c
+//   unit   default "V"        unit ""   range -          unit of every input and of the output
 class Sum final : public Component {
  public:
   explicit Sum(Config& cfg);
@@ -24,9 +29,13 @@ class Sum final : public Component {
 
 // math.gain — y = k * u, from one unit to another.
 //
-//   in  u  f64  unit param "unit_in"   frame -
-//   out y  f64  unit param "unit_out"  frame -  k * u (feedthrough)
-// Parameters: k, unit_in, unit_out.
+// Ports:
+//   in  u  f64  unit (unit_in)   frame -  the input
+//   out y  f64  unit (unit_out)  frame -  k * u (feedthrough)
+// Parameters:
+//   k         default 1    unit "(unit_out)/(unit_in)"  range -  the gain
+//   unit_in   default "V"  unit ""                      range -  unit of the input
+//   unit_out  default "V"  unit ""                      range -  unit of the output
 class Gain final : public Component {
  public:
   explicit Gain(Config& cfg);

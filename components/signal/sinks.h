@@ -10,13 +10,16 @@ namespace tactus::signal {
 
 // sink.stats — running statistics of its input, and an event at each upward crossing.
 //
-//   in  u      f64  unit param  frame -  the signal
-//   out mean   f64  unit param  frame -  mean of all samples so far (feedthrough)
-//   out min    f64  unit param  frame -  smallest sample so far
-//   out max    f64  unit param  frame -  largest sample so far
-//   out count  i64  unit ""     frame -  number of samples
 // Events: "crossing" {value} when u passes `level` upward (previous < level <= current).
-// Parameters: level, unit.
+// Ports:
+//   in  u      f64  unit (unit)  frame -  the signal
+//   out mean   f64  unit (unit)  frame -  mean of all samples so far (feedthrough)
+//   out min    f64  unit (unit)  frame -  smallest sample so far
+//   out max    f64  unit (unit)  frame -  largest sample so far
+//   out count  i64  unit ""      frame -  number of samples
+// Parameters:
+//   level  default 0    unit "(unit)"  range -  level whose upward crossings are events
+//   unit   default "V"  unit ""        range -  unit of the input
 class Stats final : public Component {
  public:
   explicit Stats(Config& cfg);
@@ -37,8 +40,11 @@ class Stats final : public Component {
 // observe.print — an observer that prints its input's committed value at its rate:
 // "  1.5 s  label = 0.25 V". It never changes the simulation.
 //
-//   in  u  f64  unit param  frame -  the value to print
-// Parameters: label, unit.
+// Ports:
+//   in  u  f64  unit (unit)  frame -  the value to print
+// Parameters:
+//   label  default ""   unit ""  range -  name to print ("": the instance name)
+//   unit   default "V"  unit ""  range -  unit of the input
 class Print final : public Component {
  public:
   explicit Print(Config& cfg);

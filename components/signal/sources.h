@@ -7,9 +7,16 @@ namespace tactus::signal {
 
 // signal.sine — y = bias + scale * amplitude * sin(2π f t + phase), t from the integer clock.
 //
-//   in  scale  f64  unit "1"    frame -  default 1; a timeline can change it
-//   out y      f64  unit param  frame -  the signal, at the instance's rate
-// Parameters: amplitude, frequency_Hz, phase_rad, bias, unit.
+// Ports:
+//   in  scale  f64  unit "1"     frame -  multiplies the amplitude; default 1, a timeline can
+//                                         change it
+//   out y      f64  unit (unit)  frame -  the signal, at the instance's rate
+// Parameters:
+//   amplitude     default 1    unit "(unit)"  range -  peak amplitude
+//   frequency_Hz  default 1    unit "Hz"      range -  frequency of the sine
+//   phase_rad     default 0    unit "rad"     range -  phase at t = 0
+//   bias          default 0    unit "(unit)"  range -  constant added to the sine
+//   unit          default "V"  unit ""        range -  unit of the output
 class Sine final : public Component {
  public:
   explicit Sine(Config& cfg);
@@ -23,8 +30,12 @@ class Sine final : public Component {
 
 // signal.noise — Gaussian white noise from the instance's own random stream "noise".
 //
-//   out y  f64  unit param  frame -  mean + sigma * N(0, 1), a fresh draw per activation
-// Parameters: mean, sigma, unit.
+// Ports:
+//   out y  f64  unit (unit)  frame -  mean + sigma * N(0, 1), a fresh draw per activation
+// Parameters:
+//   mean   default 0    unit "(unit)"  range -         mean of the noise
+//   sigma  default 1    unit "(unit)"  range [0, inf)  standard deviation of the noise
+//   unit   default "V"  unit ""        range -         unit of the output
 class Noise final : public Component {
  public:
   explicit Noise(Config& cfg);

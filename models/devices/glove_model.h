@@ -7,15 +7,34 @@
 //   quantise   raw_counts[i] = round(r) clamped to 1..255
 //   calibrate  angles_rad[i] = calibration.angle(i, raw_counts[i])
 //
-//   in  hand_rad        JointAngles    rad  -  the hand wearing the glove (default: `open`)
-//   out raw_counts      u8[18 or 22]   -    -  sensor bytes, record order
-//   out angles_rad      f64[18 or 22]  rad  -  calibrated angles, record order
-//   out status          GloveStatus    -    -  connected, wrist_switch (param), light = switch
-//   out sample_time_ns  i64            ns   -  the activation time (the sample is taken now)
-//   out health          Health         -    -  ok, age 0, samples = activations so far
 // Rate: from the schedule (the real glove streams at ~100–150 Hz). Feedthrough: all outputs
-// from hand_rad. Parameters: sensors, calibration, hand, lag_s, noise_counts, wrist_switch.
-// State: y_{k−1} per sensor and the last activation time.
+// from hand_rad. State: y_{k−1} per sensor and the last activation time.
+// Ports:
+//   in  hand_rad        f64[22]              unit "rad"  frame -
+//       the hand wearing the glove (JointAngles; default: `open`)
+//   out raw_counts      [u8]                 unit ""     frame -
+//       sensor bytes, record order (18 or 22)
+//   out angles_rad      [f64]                unit "rad"  frame -
+//       calibrated angles, record order (18 or 22)
+//   out status          devices.GloveStatus  unit ""     frame -
+//       connected, wrist_switch (param), light = switch
+//   out sample_time_ns  i64                  unit "ns"   frame -
+//       the activation time (the sample is taken now)
+//   out health          devices.Health       unit ""     frame -
+//       ok, age 0, samples = activations so far
+// Parameters:
+//   sensors       default 18       unit ""        range {18, 22}
+//       sensor count: 18 (CyberTouch, no DIP sensors) or 22
+//   calibration   default ""       unit ""        range -
+//       calibration file (format: docs/devices.md); "": the default
+//   hand          default "right"  unit ""        range {right, left}
+//       used without a calibration
+//   lag_s         default 0.005    unit "s"       range [0, inf)
+//       time constant of each sensor's first-order lag
+//   noise_counts  default 0.5      unit "counts"  range [0, inf)
+//       sensor noise (σ) before rounding
+//   wrist_switch  default false    unit ""        range -
+//       the wrist switch is on (and so the light)
 #pragma once
 
 #include <vector>

@@ -18,13 +18,22 @@
 //   error     'x' (out of the motion box) if |p| > range_m, else ' '; the sample is still
 //             delivered, as the device does
 //
-//   in  pose1..poseN        devices.Pose           m  T  station s's receiver (default: identity
-//                                                        at kDefaultWrist_m, virtual_user.h)
-//   out station1..stationN  devices.TrackerSample  m  T  station s's latest sample
-//   out health              devices.Health         -  -  ok; samples = slots so far; age_ns =
-//                                                        now − the latest slot
-// Feedthrough: station s from pose s only; health from none. Parameters: stations (1..4),
-// update_Hz, noise_m, noise_rad, range_m. State: each station's latest slot index.
+// Feedthrough: station s from pose s only; health from none. State: each station's latest
+// slot index.
+// Ports:
+//   in  pose<s>     devices.Pose           unit ""  frame T  station s's receiver, s = 1..stations
+//                                                            (default: identity at kDefaultWrist_m,
+//                                                            virtual_user.h)
+//   out station<s>  devices.TrackerSample  unit ""  frame T  station s's latest sample
+//   out health      devices.Health         unit ""  frame -  ok; samples = slots so far; age_ns =
+//                                                            now − the latest slot
+// Parameters:
+//   stations   default 1       unit ""     range [1, 4]    receivers in use
+//   update_Hz  default 120     unit "Hz"   range (0, inf)  system update rate, shared round-robin
+//                                                          by the stations
+//   noise_m    default 8e-04   unit "m"    range [0, inf)  position noise (σ) per axis
+//   noise_rad  default 0.0026  unit "rad"  range [0, inf)  orientation noise (σ) per axis
+//   range_m    default 0.76    unit "m"    range (0, inf)  motion box radius; beyond it error 'x'
 #pragma once
 
 #include <array>

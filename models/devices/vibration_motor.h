@@ -24,13 +24,38 @@
 //                    activation from the saved state and stopped exactly at t_k
 //                    (CVodeSetStopTime) — the general integrator, for models that are not
 //                    linear; about ten times slower here (docs/performance.md).
-//   in  amplitude     Amplitudes (f64[6])  1      -  commanded, 0..1 (kActuatorNames order)
-//   out acknowledged  Amplitudes (f64[6])  1      -  the quantised command, applied from now on
-//   out vibration     Amplitudes (f64[6])  1      -  (ω/ω_rated)², normalised centripetal force
-//   out speed_rad_s   f64[6]               rad/s  -  motor speeds
-//   out health        Health               -      -  ok; samples = activations so far
 // Rate: from the schedule (haptics usually 1 kHz). Feedthrough: acknowledged from amplitude;
 // vibration, speed and health from state only.
+// Ports:
+//   in  amplitude     f64[6]          unit "1"      frame -  commanded, 0..1 (Amplitudes,
+//                                                            kActuatorNames order)
+//   out acknowledged  f64[6]          unit "1"      frame -  the quantised command, applied from
+//                                                            now on
+//   out vibration     f64[6]          unit "1"      frame -  (ω/ω_rated)², normalised centripetal
+//                                                            force
+//   out speed_rad_s   f64[6]          unit "rad/s"  frame -  motor speeds
+//   out health        devices.Health  unit ""       frame -  ok; samples = activations so far
+// Parameters:
+//   V_rated_V        default 3        unit "V"          range (0, inf)
+//       rated voltage (amplitude 1)
+//   R_ohm            default 10       unit "ohm"        range (0, inf)
+//       terminal resistance
+//   L_H              default 1e-04    unit "H"          range (0, inf)
+//       winding inductance
+//   k_V_s_per_rad    default 0.0025   unit "V s/rad"    range (0, inf)
+//       back-EMF = torque constant
+//   b_N_m_s_per_rad  default 7e-08    unit "N m s/rad"  range [0, inf)
+//       viscous friction
+//   J_kg_m2          default 2.7e-08  unit "kg m^2"     range (0, inf)
+//       rotor and eccentric mass inertia
+//   method           default "exact"  unit ""           range {exact, bdf, adams}
+//       the exact step of the linear model, or CVODE's bdf or adams
+//   rtol             default 1e-08    unit "1"          range (0, inf)
+//       CVODE relative tolerance (bdf, adams)
+//   atol_A           default 1e-09    unit "A"          range (0, inf)
+//       CVODE absolute tolerance of the currents
+//   atol_rad_s       default 1e-06    unit "rad/s"      range (0, inf)
+//       CVODE absolute tolerance of ω
 #pragma once
 
 #include <array>

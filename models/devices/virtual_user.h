@@ -15,11 +15,17 @@
 // orientation slerps along the shorter arc by s(τ). Before the first keyframe the user holds
 // it; after the last, likewise. rpy_rad means R = Rz(yaw)·Ry(pitch)·Rx(roll), as the tracker.
 //
-// user.scripted — plays a Script; no inputs, rate from the schedule.
-//   out wrist     devices.Pose  m    T  the wrist (the tracker receiver) in the transmitter frame
-//   out hand_rad  JointAngles   rad  -  the 22 joint angles (kGloveJointNames order)
-// Parameters: keyframes (list) or script (file with a top-level `keyframes:`); neither holds
-// `open` at kDefaultWrist_m. State: none (the outputs are a function of time).
+// user.scripted — plays a Script; no inputs, rate from the schedule. Neither keyframes nor
+// script holds `open` at kDefaultWrist_m. State: none (the outputs are a function of time).
+// Ports:
+//   out wrist     devices.Pose  unit ""     frame T  the wrist (the tracker receiver) in the
+//                                                    transmitter frame
+//   out hand_rad  f64[22]       unit "rad"  frame -  the 22 joint angles (JointAngles,
+//                                                    kGloveJointNames order)
+// Parameters:
+//   keyframes  default none  unit ""  range -  the keyframes, as above
+//   script     default ""    unit ""  range -  a YAML file whose top-level `keyframes:` holds them
+//                                              (not with keyframes)
 #pragma once
 
 #include <array>

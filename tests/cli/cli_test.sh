@@ -133,6 +133,9 @@ done
 check "list shows parameters with defaults and help" \
   has "$tmp/l.out" "param cutoff_Hz: number = 5 Hz — cut-off frequency (-3 dB)"
 check "list shows ports with units" has "$tmp/l.out" "out  y  f64  unit 'V' — smoothed signal"
+run_tactus "$tmp/l1" list filter.lowpass
+check "list IMPL names the header with its spec" test "$(sed -n 2p "$tmp/l1.out")" = \
+  "  spec: components/signal/filters.h"
 
 for sub in run validate graph list "trace diff" "trace export"; do
   # shellcheck disable=SC2086
