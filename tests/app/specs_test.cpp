@@ -202,6 +202,7 @@ std::vector<std::string> compare(const SpecBlock& b, const Component& c,
       out.push_back(what + "default " + row.default_text + ", it is " + p.default_text);
     if (unquote(row.unit) != p.unit)
       out.push_back(what + "unit " + row.unit + ", it is \"" + p.unit + "\"");
+    // Ranges are not compared until ParamSpec records them: then one more line like the two above.
   }
   for (size_t r = 0; r < b.params.size(); ++r)
     if (!listed[r])
@@ -277,6 +278,19 @@ TEST(Specs, EachDifferenceNamesTheHeaderLineToFix) {
   EXPECT_EQ(parse_block(h, "test.other").errors,
             std::vector<std::string>{h + ": no spec block for 'test.other': start one with the "
                                          "line `// test.other — <what it does>`"});
+}
+
+TEST(Specs, AnImplementationNamesItsHeader) {
+  Registry reg;
+  try {
+    reg.add<SpecProbe>("test.spec", "a summary in the header's place", "the summary");
+    FAIL() << "registered without a header";
+  } catch (const SpecError& e) {
+    EXPECT_STREQ(e.what(),
+                 "implementation 'test.spec' names 'a summary in the header's place' as its "
+                 "header; give the header with its spec block, from the project root "
+                 "(\"components/signal/math.h\")");
+  }
 }
 
 TEST(Specs, EveryHeaderTableMatchesItsImplementation) {
