@@ -7,10 +7,10 @@
 namespace tactus {
 Registration Registry::add_impl(Implementation impl) {
   const std::string name = impl.name;
-  if (!impl.header.ends_with(".h"))
+  if (!impl.header.ends_with(".h") && !impl.header.ends_with(".cpp"))
     throw SpecError("implementation '" + name + "' names '" + impl.header +
-                    "' as its header; give the header with its spec block, from the project root "
-                    "(\"components/signal/math.h\")");
+                    "' as its header; give the file with its spec block, from the project root "
+                    "(\"components/signal/math.h\"; a test's own component: its .cpp)");
   const auto [it, inserted] = impls_.emplace(name, std::move(impl));
   if (!inserted) throw SpecError("implementation '" + name + "' registered twice");
   return Registration(it->second);

@@ -288,8 +288,8 @@ TEST(Specs, AnImplementationNamesItsHeader) {
   } catch (const SpecError& e) {
     EXPECT_STREQ(e.what(),
                  "implementation 'test.spec' names 'a summary in the header's place' as its "
-                 "header; give the header with its spec block, from the project root "
-                 "(\"components/signal/math.h\")");
+                 "header; give the file with its spec block, from the project root "
+                 "(\"components/signal/math.h\"; a test's own component: its .cpp)");
   }
 }
 
