@@ -5,7 +5,7 @@ include(GoogleTest)
 find_package(PNG REQUIRED)
 add_library(tactus_test_support STATIC support/probes.cpp support/run_helpers.cpp
             support/device_support.cpp support/viz_support.cpp)
-target_link_libraries(tactus_test_support PUBLIC tactus_components tactus_viz GTest::gtest
+target_link_libraries(tactus_test_support PUBLIC tactus_app GTest::gtest
                       GTest::gmock PRIVATE PNG::PNG)
 target_compile_definitions(tactus_test_support PUBLIC
   TACTUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TACTUS_BINARY="$<TARGET_FILE:tactus>")
@@ -66,6 +66,11 @@ target_link_libraries(tactus_grasp_tests PRIVATE tactus_test_support tactus_gras
                       GTest::gtest_main)
 gtest_discover_tests(tactus_grasp_tests DISCOVERY_TIMEOUT 60)
 
+# Every implementation's header tables against its declared ports and parameters.
+add_executable(tactus_spec_tests app/specs_test.cpp)
+target_link_libraries(tactus_spec_tests PRIVATE tactus_test_support GTest::gtest_main)
+gtest_discover_tests(tactus_spec_tests DISCOVERY_TIMEOUT 60)
+
 # The command line end to end: exit codes, files, and documented messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
@@ -103,6 +108,15 @@ add_test(NAME determinism_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/det
 # The examples run as documented.
 add_test(NAME example_embed COMMAND tactus_embed ${PROJECT_SOURCE_DIR}/examples/minimal.yaml)
 add_test(NAME example_minimal COMMAND tactus run ${PROJECT_SOURCE_DIR}/examples/minimal.yaml --quiet)
+# The embedding example runs every schedule of schedules/ and schedules/paper/ with the one
+# registry (tools/app/registry.h), expectations passing: embed_demo, embed_paper_lift, ...
+file(GLOB embed_schedules RELATIVE ${PROJECT_SOURCE_DIR}/schedules CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/schedules/*.yaml ${PROJECT_SOURCE_DIR}/schedules/paper/*.yaml)
+foreach(schedule ${embed_schedules})
+  string(REGEX REPLACE "\\.yaml$" "" name "${schedule}")
+  string(REPLACE "/" "_" name "${name}")
+  add_test(NAME embed_${name} COMMAND tactus_embed ${PROJECT_SOURCE_DIR}/schedules/${schedule})
+endforeach()
 
 # Every runnable schedule is a regression test: its expectations must pass.
 foreach(schedule demo physics devices)

@@ -137,6 +137,9 @@ check "list shows the words of a choice" \
 check "list shows an integer's range" \
   has "$tmp/l.out" "param iterations: integer >= 1 = 20 — QuickStep iterations per step"
 check "list shows ports with units" has "$tmp/l.out" "out  y  f64  unit 'V' — smoothed signal"
+run_tactus "$tmp/l1" list filter.lowpass
+check "list IMPL names the header with its spec" test "$(sed -n 2p "$tmp/l1.out")" = \
+  "  spec: components/signal/filters.h"
 
 for sub in run validate graph list "trace diff" "trace export"; do
   # shellcheck disable=SC2086
