@@ -8,12 +8,13 @@
 // the newest record without locks (Latest) and counts actuator acknowledgements; the kernel
 // thread only writes commands (a 'G' poll, an 'A' amplitude set).
 //
-// Init sequence (Immersion's and ViSTA's, see docs/devices.md): optional reboot (^R, wait for
-// its reply), ^C to stop a stream left running, `?G` (the glove must be plugged in), `?S`
-// sensor count, `?P` parameter flags (the CyberTouch bit, the hand), `?K` hardware mask, then
-// `M` with that mask and `N` with the sensor count, `U 1` (a status byte in every record: the
-// wrist switch), `D` (time stamps, optional). Streaming adds the period (ASCII `t w1 w2`, the
-// byte order of binary `T` is uncertain) and `S`; it is stopped with ^C on close.
+// Init sequence (Immersion's and ViSTA's; docs/devices.md, "What the adapters send"): optional
+// reboot (^R, wait for its reply), ^C to stop a stream left running, `?G` (the glove must be
+// plugged in), `?S` sensor count, `?P` parameter flags (the CyberTouch bit, the hand), `?K`
+// hardware mask, then `M` with that mask and `N` with the sensor count, `U 1` (a status byte in
+// every record: the wrist switch), `D` (time stamps, optional). Streaming adds the period
+// (ASCII `t w1 w2`, the byte order of binary `T` is uncertain) and `S`; it is stopped with ^C on
+// close.
 #pragma once
 
 #include <atomic>

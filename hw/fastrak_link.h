@@ -1,10 +1,10 @@
 // One Polhemus FASTRAK on a serial line: the init sequence, polling or continuous output, and
 // the reader thread that publishes each station's newest record without locks.
 //
-// Init sequence (after VRPN's and Vrui's, docs/devices.md): `c` (stop continuous output),
-// drop what was pending, `S` (the status record must come back: it proves a FASTRAK answers),
-// per station `l<st>,1` and `O<st>,items`, `F`/`f` (ASCII/binary), `U`/`u` (inches/cm), then
-// `C` for continuous output. Polling sends `P` (one record per active station).
+// Init sequence (after VRPN's and Vrui's; docs/devices.md, "What the adapters send"): `c` (stop
+// continuous output), drop what was pending, `S` (the status record must come back: it proves a
+// FASTRAK answers), per station `l<st>,1` and `O<st>,items`, `F`/`f` (ASCII/binary), `U`/`u`
+// (inches/cm), then `C` for continuous output. Polling sends `P` (one record per active station).
 #pragma once
 
 #include <array>

@@ -6,9 +6,9 @@
 //   angle_rad = sign · gain_rad_per_count · (raw − offset_counts)
 //
 // where sign is −1 for the abduction sensors (thumb_abd, middle_abd, ring_abd, little_abd) and
-// wrist_yaw of a left-hand glove and +1 otherwise (device-protocols §1.8); gain and offset are
-// the sensor's own, the same for either hand. The inverse, counts(), rounds to the nearest
-// count and clamps to 1..255 (0 is the record terminator on the wire).
+// wrist_yaw of a left-hand glove and +1 otherwise (docs/devices.md, "Sensor order and signs");
+// gain and offset are the sensor's own, the same for either hand. The inverse, counts(), rounds
+// to the nearest count and clamps to 1..255 (0 is the record terminator on the wire).
 //
 // Calibration file (YAML; every key but `sensors` optional):
 //
@@ -30,7 +30,8 @@
 //   palm arch                              0.004 rad/count, 40   → −0.16 .. 0.86 rad
 //   wrist (pitch, yaw)                     0.0125 rad/count, 128 → −1.59 .. 1.59 rad
 // Each covers its kind's joint_range() with margin; offset 50 and ~0.4–0.6 °/count follow the
-// VTi placeholders and GraspIt's typical slopes (0.006–0.027 rad/count) of §1.8.
+// VTi placeholders and GraspIt's typical slopes (0.006–0.027 rad/count) (docs/devices.md,
+// "Sensor order and signs").
 #pragma once
 
 #include <cstdint>

@@ -3,7 +3,7 @@
 // the byte-level emulator (models/devices/cyberglove_emulator.h). Depends on the C++ standard
 // library only (and the header-only devices/types.h).
 //
-// Wire facts (docs: /work/shared/brief/device-protocols.md section 1):
+// Wire facts (docs/devices.md, "CyberGlove commands and replies" and "CyberGlove records"):
 //   * Binary commands are an upper-case letter and raw parameter bytes; the ASCII form is the
 //     lower-case letter, decimal parameters separated by spaces, then CR. Every reply ends
 //     with NUL (0x00). Set commands are acknowledged by echoing the letter ('C' echoes both
@@ -15,15 +15,15 @@
 //     +time stamp and status: 26; 22 values: 4 more.
 //   * Time stamp: a flag byte, then a 32-bit counter LSB first. A counter byte that is 0x00
 //     is sent as 0x01 with its flag bit set (bit0 for the LSB .. bit3 for the MSB); the
-//     receiver XORs each byte with its flag bit. Decision (the brief leaves it open): the
-//     flag byte's constant non-zero bit is bit7 (kStampFlagConstant = 0x80), like the status
-//     byte's 0x80. The decoder accepts any non-zero flag byte and ignores bits 4..7, so it
-//     also reads hardware that uses another constant bit.
+//     receiver XORs each byte with its flag bit. ASSUMPTION: the flag byte's constant
+//     non-zero bit is bit7 (kStampFlagConstant = 0x80), like the status byte's 0x80; the
+//     sources do not say which bit it is. The decoder accepts any non-zero flag byte and
+//     ignores bits 4..7, so it also reads hardware that uses another constant bit.
 //   * Status byte: bit0 glove plugged in, bit1 wrist switch on, bit2 light on, bit7 always set.
 //   * ASCII records (replies to 'g' / 's'): lower-case header, then " %u" per value, then the
 //     time stamp counter in decimal (no stuffing) if D=1, then the status byte in decimal if
-//     U=1, then NUL. (The brief shows only the values; the optional fields are this
-//     codebase's choice, mirroring the binary order.)
+//     U=1, then NUL. ASSUMPTION: the optional fields mirror the binary order; the sources
+//     show ASCII records with the values only.
 //
 // Parser (host side). Input is cut into segments, each ending at a NUL, except a query reply
 // that the host announced with expect_query(): that one is read by length ('?', letter, the

@@ -1,6 +1,7 @@
 // FASTRAK data records (type '0'): output-list items, record formats, encoding a record,
 // 16-bit values, and the conversion between a record and a pose in SI units. Part of the
-// FASTRAK protocol (fastrak_protocol.h).
+// FASTRAK protocol (fastrak_protocol.h). Facts: docs/devices.md, "FASTRAK records" and
+// "FASTRAK 16-bit items".
 //
 // Units and frames. Everything in a Record is in the device's units: position in inches (factory
 // default) or centimetres (after `u`), angles in degrees, quaternion and direction cosines
@@ -20,11 +21,15 @@
 //   2, 3, 4 (pos, rel, eul)  3 x 7        3 x float32
 //   5, 6, 7 (cosine rows)    3 x 7        3 x float32
 //   11 quaternion            4 x 7        4 x float32
-//   16 / 66 stylus           2 (' ', '0'/'1')  2 (same two characters; an assumption)
+//   16 / 66 stylus           2 (' ', '0'/'1')  2 (same two characters; see below)
 //   18 pos16, 19 euler16     3 x 2        3 x 2
 //   20 quat16                4 x 2        4 x 2
-//   52-57 extended           3 x 13       as 2-7 (float32 is already full precision; assumption)
+//   52-57 extended           3 x 13       as 2-7 (see below)
 //   61 extended quaternion   4 x 13       as 11
+//
+// ASSUMPTION: in binary mode the stylus item is the same two characters as in ASCII (the
+// sources give its size, 2, not its bytes), and the extended items are sent as their plain
+// counterparts (float32 is already full precision; the sources define them for ASCII only).
 //
 // ASCII fields are fixed width: 7 chars "Sxxx.xx" (2 decimals) for positions and angles,
 // "Sx.xxxx" (4 decimals) for cosines and quaternions, right-justified like printf("%7.2f"); the
@@ -34,8 +39,9 @@
 // whatever the `F`/`f` mode): low byte first, 7 data bits per byte, 14-bit two's complement;
 // the first byte of the record's first 16-bit item has bit 7 set (sync), every other byte of
 // the 16-bit items has bit 7 clear. Full scale +-8192 counts = position +-300 cm, Euler +-180 deg,
-// quaternion +-1. ASSUMPTION (brief: UNCERTAIN): inch mode keeps the same physical range,
-// +-300/2.54 = +-118.11 in. Counts saturate at -8192..8191, so +1.0 is sent as 8191/8192.
+// quaternion +-1. ASSUMPTION: inch mode keeps the same physical range, +-300/2.54 = +-118.11
+// in; the sources do not say whether it rescales. Counts saturate at -8192..8191, so +1.0 is
+// sent as 8191/8192.
 //
 #pragma once
 

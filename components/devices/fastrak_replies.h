@@ -1,5 +1,6 @@
 // FASTRAK non-data records (type '2'): replies to queries and command errors, encoded and
-// decoded. Part of the FASTRAK protocol (fastrak_protocol.h).
+// decoded. Part of the FASTRAK protocol (fastrak_protocol.h). Facts: docs/devices.md, "FASTRAK
+// commands and replies".
 #pragma once
 
 #include <array>
@@ -24,8 +25,9 @@ inline constexpr size_t kMaxReplyBytes = 160;
 
 // System status record (`S`), 55 bytes: "2", station, "S", 3 hex flags (0x3F0 | bit0 binary,
 // bit1 cm, bit2 compensation, bit3 continuous), 3 chars BIT error (spaces = none), blank, 2-char
-// ID tag, 1 hex char station map (bit i = station i+1 active; ASSUMPTION), 2 blanks, 6-char
-// firmware, 32-char system ID, CR LF. Text fields are space-padded / truncated to width.
+// ID tag, 1 hex char station map, 2 blanks, 6-char firmware, 32-char system ID, CR LF. Text
+// fields are space-padded / truncated to width. ASSUMPTION: the station map's bit i is set when
+// station i+1 is active; the sources name the field but not its coding.
 struct Status {
   int station = 1;
   bool binary = false, centimetres = false, compensation = false, continuous = false;
@@ -42,9 +44,9 @@ std::string encode_status(const Status& s);
 std::optional<Status> decode_status(std::string_view text);
 
 // Command error record: "2 E*ERROR*<command>*ERROR* EC<code> *PS<pos> *FL<field> *ST<st-1>"
-// CR LF (spacing between the fields is an assumption). Codes: -1 field missing, -2 non-numeric,
-// -3 out of range, -5 buffer overflow, -99 unknown command. Non-printable command bytes are
-// sent as '?'.
+// CR LF. ASSUMPTION: the blanks between the fields are as shown; the sources list the fields,
+// not their spacing. Codes: -1 field missing, -2 non-numeric, -3 out of range, -5 buffer
+// overflow, -99 unknown command. Non-printable command bytes are sent as '?'.
 struct CommandError {
   std::string command;
   int code = -99;
@@ -59,8 +61,9 @@ std::optional<CommandError> decode_command_error(std::string_view text);
 // `l<st><CR>` reply: "2", st, "l", four '0'/'1' (stations 1..4), CR LF = 9 bytes.
 std::string encode_station_states(int station, const std::array<bool, 4>& on);
 std::optional<std::array<bool, 4>> decode_station_states(std::string_view text);
-// `O<st><CR>` reply: "2", st, "O", each item right-justified in 3 chars, CR LF (UNCERTAIN: the
-// decoder accepts items separated by spaces and/or commas).
+// `O<st><CR>` reply: "2", st, "O", each item right-justified in 3 chars, CR LF. ASSUMPTION: the
+// sources do not give the readback's layout, so the decoder also accepts items separated by
+// spaces and/or commas.
 std::string encode_output_list(int station, std::span<const int> items);
 std::optional<std::vector<int>> decode_output_list(std::string_view text);
 

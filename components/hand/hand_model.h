@@ -61,7 +61,8 @@
 //  across the MCP heads from the index to the little finger)
 //  Bone lengths are fractions of L (kRatios below):
 //  - Thumb metacarpal/proximal/distal 0.251/0.196/0.158 and middle metacarpal/intermediate/
-//    distal 0.373/0.170/0.108: Buchholz, Armstrong & Goldstein (1992), as given in the brief.
+//    distal 0.373/0.170/0.108: Buchholz, Armstrong & Goldstein (1992), "Anthropometric data
+//    for describing the kinematics of the human hand", Ergonomics 35(3):261-273.
 //  - Middle proximal 0.264 = 46.9 / 177.8, the MIT generic hand (shared/assets/hand) measured
 //    joint to joint, divided by its hand length.
 //  - Index, ring and little metacarpal, intermediate and distal: the middle finger's Buchholz

@@ -3,8 +3,8 @@
 // Input: one calibrated angle per glove sensor (rad, record order; devices/calibration.h).
 // Calibration already makes these anatomical for either hand (positive = flexion, spread
 // apart, thumb rotated across the palm, palm arched, wrist flexed, ulnar deviation; a left
-// glove's abduction and wrist-yaw signs are flipped there, device-protocols §1.8), so the
-// mapping below is the same for both hands.
+// glove's abduction and wrist-yaw signs are flipped there: docs/devices.md, "Sensor order and
+// signs"), so the mapping below is the same for both hands.
 //
 // Output: JointAngles, the same 22 slots in kGloveJointNames order, with one change of
 // meaning. The glove's three finger abduction sensors are relative between neighbouring
@@ -23,8 +23,8 @@
 //
 // Pipeline, for readings s (rad) of the glove's joints:
 //   1. Scatter. Sensor i fills slot i (22 sensors) or slot kGlove18Sensors[i] (18).
-//   2. DIP (18-sensor gloves, which have no DIP sensors; device-protocols §1.8 and the
-//      hand notes): each finger's missing DIP reading is estimated from its MCP and PIP
+//   2. DIP (18-sensor gloves, which have no DIP sensors; docs/devices.md, "Sensor order and
+//      signs"): each finger's missing DIP reading is estimated from its MCP and PIP
 //        kLinear:      s_dip = dip_ratio · s_pip            (default ratio 2/3)
 //        kMeanMcpPip:  s_dip = (s_mcp + s_pip) / 2         (VESS)
 //      From here on all 22 readings are treated alike.

@@ -33,7 +33,7 @@
 // Parameters:
 //   gain_per_m          default 200  unit "1/m"  range [0, inf)
 //       amplitude per metre of penetration beyond the dead zone; 200 gives full amplitude 5 mm past
-//       it, the scale of a fingertip pad's compression in a firm grasp (the brief gives no gain;
+//       it, the scale of a fingertip pad's compression in a firm grasp (no source gives a gain;
 //       tune it to the hand model's penetrations, or set saturation_depth_m)
 //   dead_zone_m         default 0    unit "m"    range [0, inf)
 //       depth below which an actuator stays off (0: every contact that penetrates at all is felt)

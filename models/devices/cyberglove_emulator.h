@@ -1,14 +1,15 @@
 // A byte-level CyberGlove / CyberTouch interface unit (CGIU): host bytes in, device bytes out,
-// exactly as on the serial line (protocol: devices/cyberglove_protocol.h; facts: brief section
-// 1). Pure: no threads, no clock, no randomness; time is injected and every output is a
-// function of the inputs and their times. Whoever owns the pty calls receive() when host
-// bytes arrive and advance() at next_due().
+// exactly as on the serial line (protocol: devices/cyberglove_protocol.h; facts: docs/devices.md,
+// "Protocol facts the code relies on"). Pure: no threads, no clock, no randomness; time is
+// injected and every output is a function of the inputs and their times. Whoever owns the pty
+// calls receive() when host bytes arrive and advance() at next_due().
 //
 // Commands (binary upper case with raw parameters; ASCII lower case with decimal parameters
 // and CR; input may be split anywhere across receive() calls):
 //   G / g          one record ('G' binary, 'g ...' ASCII); unplugged: 'e' 'g' NUL
 //   S / s          start streaming ('S' / 's' records) at the T period; unplugged: 'e' 'g'
-//   T w1 w2        binary: each 16-bit MSB first (decision; the brief is unsure of the order);
+//   T w1 w2        binary: each 16-bit MSB first (ASSUMPTION: the sources disagree on the
+//                  order; two of the three drivers that send it intend MSB first);
 //   t w1 w2 CR     ASCII. Period = w1 * w2 / 115200 s, w1 >= 1. The period is never shorter
 //                  than one binary record's transmission time at 115200 baud (10 bits per
 //                  byte); so w2 = 0 ("as fast as possible") streams at that time.
@@ -22,9 +23,9 @@
 //                  are read only.
 //   C A o.. g..    hardware offset and gain per glove sensor: C A + one offset per sensor
 //   C O i o        (18 or 22) + one gain per sensor; C O sensor offset; C G sensor gain. Reply
-//   C G i g        'C' letter NUL; bad index 'e' 'n'. An output count is
+//   C G i g        'C' letter NUL; bad index 'e' 'n'. ASSUMPTION: an output count is
 //                  clamp((raw - offset) * gain / 128, 1, 255) in integers; power-up offset 0,
-//                  gain 128 (identity).
+//                  gain 128 (identity). The sources name the command, not its arithmetic.
 //   A n (i a)*n    CyberTouch set some / A 0xFF a0..a5 set all; reply 'A' NUL; an index > 5
 //                  or n > 6 (but not 0xFF) is 'e' 'n' (parameters still consumed). Without the
 //                  CyberTouch option: 'e' '?' after consuming the parameters.
@@ -40,10 +41,11 @@
 //                  then replies 0x12 CR LF NUL ('^' 'R' CR LF NUL after the two-character
 //                  form) and returns to power-up state (boot time = that moment).
 //   CR LF space    between commands: ignored. Any other byte: 'e' '?' NUL.
-// While streaming (assumption): 0x03 / ^c, 0x09 / ^i, 0x12 / ^R and complete 'A' commands
-// are handled, the 'A' reply appended after the record in progress (never inside one); every
-// other byte is discarded without reply, one at a time (so the parameter bytes of a discarded
-// command are themselves read as commands: a 0x03 among them stops the stream).
+// ASSUMPTION: while streaming, 0x03 / ^c, 0x09 / ^i, 0x12 / ^R and complete 'A' commands are
+// handled, the 'A' reply appended after the record in progress (never inside one); every other
+// byte is discarded without reply, one at a time (so the parameter bytes of a discarded command
+// are themselves read as commands: a 0x03 among them stops the stream). The sources do not say
+// what a streaming CGIU does with input.
 // Power-up: mask = hardware mask (kMask18 / kMask22), N = sensors, U = D = 0, filter on,
 // switch controls light, light and switch off, T = 1152,1 (100 Hz), actuators 0.
 // Records: values in ascending enabled-bit order of (M & hardware mask), the first N; glove
@@ -51,7 +53,8 @@
 // 0 counts read as 1). The sample function is called once per record at its time. Status byte:
 // plugged, switch, light (= switch when J=1, else the L state), 0x80. The wrist switch is the
 // W state, overridden whenever the sampled wrist_switch changes. Time stamp counter: ticks of
-// 1/115200 s since the last boot (power-up at t = 0), modulo 2^32. Streamed records fall at
+// 1/115200 s since the last boot (power-up at t = 0), modulo 2^32. ASSUMPTION: that unit (the
+// T period's clock); the sources do not give the counter's unit. Streamed records fall at
 // t_S + k * period (k >= 1, from k, no drift) where t_S is when S arrived; while unplugged a
 // due record is replaced by 'e' 'g' NUL.
 #pragma once

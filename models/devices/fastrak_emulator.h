@@ -6,7 +6,8 @@
 // from the `sample` callback (metres, transmitter frame T), called with the time the record is
 // sampled; the engine converts it to the configured units and encoding (fastrak_protocol.h).
 //
-// Behaviour (brief 2.2; "stored" means accepted, validated and kept, not applied to the output):
+// Behaviour (commands: docs/devices.md, "FASTRAK commands and replies"; "stored" means
+// accepted, validated and kept, not applied to the output):
 //  * Factory defaults: ASCII, inches, list 2,4,1 on every station, polled, stations 1..stations
 //    active, compensation off, filters 0.2,0.2,0.8,0.8, hemisphere +X.
 //  * Single-byte commands, acted on when the byte arrives: P (one record per active station,
@@ -26,10 +27,12 @@
 //    outside a command - digits, punctuation, CR, LF, blanks - are ignored); a missing field -1,
 //    a non-numeric field -2, a value out of range -3, a line longer than 255 bytes -5.
 //  * Continuous mode: the device has a frame every update_period (frame k at k * update_period
-//    from power-on). divide_rate (UNCERTAIN in the brief): one record per frame, round robin over
-//    the active stations (per-station rate 120/N Hz); otherwise every frame carries one record
-//    per active station. The first frame after C is the first one strictly after the C. Records
-//    are emitted at frame time whatever the baud rate (pacing is the pty host's business).
+//    from power-on). divide_rate: one record per frame, round robin over the active stations
+//    (per-station rate 120/N Hz); otherwise every frame carries one record per active station.
+//    ASSUMPTION: round robin (the default); the sources give 120 Hz for the system, not how the
+//    stations share it (docs/devices.md, "Rates"). The first frame after C is the first one
+//    strictly after the C. Records are emitted at frame time whatever the baud rate (pacing is
+//    the pty host's business).
 //  * Item 3 (relative position) is the change since the station's previous record; item 16 is
 //    TrackerReading::stylus. Hemisphere, alignment, boresight, increment, envelopes, filters and
 //    tip offsets are stored but not applied.

@@ -2,13 +2,13 @@
 //
 // The device measures one station per update slot: slot j is at floor(j · 1e9 / update_Hz) ns
 // (the integer lattice of Rate(update_Hz)) and measures station (j mod stations) + 1, so each
-// station updates at update_Hz / stations. (The brief marks this round-robin division as
-// UNCERTAIN: the FASTRAK manual gives 120 Hz for the system; 120/N per station is the common
-// reading.) At an activation at t, a station whose latest slot j_s ≤ t is newer than its last
-// sample takes a new one from its input as seen now, stamped with the slot's time; otherwise
-// its output holds. Run the tracker at update_Hz (or a rate whose lattice contains the slots)
-// for samples taken exactly at their slots. Until its first slot a station outputs the initial
-// sample: origin, identity, sample_time_ns −1.
+// station updates at update_Hz / stations. ASSUMPTION: this round-robin division; the FASTRAK
+// manual gives 120 Hz for the system, and 120/N per station is the common reading
+// (docs/devices.md, "Rates"). At an activation at t, a station whose latest slot j_s ≤ t is newer
+// than its last sample takes a new one from its input as seen now, stamped with the slot's time;
+// otherwise its output holds. Run the tracker at update_Hz (or a rate whose lattice contains the
+// slots) for samples taken exactly at their slots. Until its first slot a station outputs the
+// initial sample: origin, identity, sample_time_ns −1.
 //
 // A new sample of the true pose (p, q):
 //   p_m       p + noise_m · N(0, 1) per axis

@@ -6,11 +6,11 @@
 // CyberTouch's amplitude byte. The eccentric mass's centripetal force grows as ω², so the
 // vibration output is (ω/ω_rated)², ω_rated = k V_rated / (R b + k²) the steady speed at V_rated.
 //
-// Default parameters: a generic 10 mm ERM (no datasheet is given in the brief; the numbers are
-// chosen to be typical): V_rated 3 V, R 10 Ω, L 0.1 mH (τ_e = L/R = 10 µs), k 2.5 mV·s/rad,
-// b 7e-8 N·m·s/rad, J 2.7e-8 kg·m². Then ω_rated = 1079 rad/s (172 Hz, 10 300 rpm), the
-// mechanical time constant J R / (R b + k²) = 39 ms, the no-load current 30 mA and the stall
-// current 300 mA.
+// Default parameters. ASSUMPTION: a generic 10 mm ERM, with numbers chosen to be typical; no
+// source gives the CyberTouch actuators' data (docs/devices.md, "CyberTouch actuators"):
+// V_rated 3 V, R 10 Ω, L 0.1 mH (τ_e = L/R = 10 µs), k 2.5 mV·s/rad, b 7e-8 N·m·s/rad,
+// J 2.7e-8 kg·m². Then ω_rated = 1079 rad/s (172 Hz, 10 300 rpm), the mechanical time constant
+// J R / (R b + k²) = 39 ms, the no-load current 30 mA and the stall current 300 mA.
 //
 // haptic.sim — at each activation t_k the six motors are advanced over (t_{k−1}, t_k] with the
 // voltages acknowledged at t_{k−1} (zero-order hold), so each interval is a pure function of

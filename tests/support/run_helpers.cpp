@@ -20,13 +20,13 @@ const Registry& test_registry() {
   return reg;
 }
 
-System make_system(const std::string& yaml, const std::string& name) {
-  return elaborate(parse_schedule(yaml, name), test_registry());
+System make_system(const std::string& yaml, const std::string& name, const Registry& reg) {
+  return elaborate(parse_schedule(yaml, name), reg);
 }
 
-std::string spec_error(const std::string& yaml, const std::string& name) {
+std::string spec_error(const std::string& yaml, const std::string& name, const Registry& reg) {
   try {
-    make_system(yaml, name);
+    make_system(yaml, name, reg);
   } catch (const SpecError& e) {
     return e.what();
   }

@@ -13,11 +13,14 @@ namespace tactus::test {
 // app::make_registry() (as the command line has it) and the probes.
 const Registry& test_registry();
 
-// Parses `yaml` as if it were the file `name` and elaborates it. Throws SpecError.
-System make_system(const std::string& yaml, const std::string& name = "test.yaml");
+// Parses `yaml` as if it were the file `name` and elaborates it with `reg` (a test that adds
+// its own components passes its registry). Throws SpecError.
+System make_system(const std::string& yaml, const std::string& name = "test.yaml",
+                   const Registry& reg = test_registry());
 
 // The SpecError message elaborating `yaml` produces; "" if there is none.
-std::string spec_error(const std::string& yaml, const std::string& name = "test.yaml");
+std::string spec_error(const std::string& yaml, const std::string& name = "test.yaml",
+                       const Registry& reg = test_registry());
 
 struct RunResult {
   uint64_t digest = 0, state_digest = 0, instants = 0;

@@ -1,6 +1,6 @@
-// The FASTRAK codec against facts from the protocol brief (device-protocols.md section 2): record
-// sizes, the 16-bit worked example, ASCII and float layouts, the status record, the rotation
-// convention, units, and the parser's resynchronisation.
+// The FASTRAK codec against the protocol's facts (docs/devices.md, "FASTRAK records" and
+// "FASTRAK 16-bit items"): record sizes, the 16-bit worked example, ASCII and float layouts,
+// the status record, the rotation convention, units, and the parser's resynchronisation.
 #include "components/devices/fastrak_protocol.h"
 
 #include <gtest/gtest.h>
@@ -66,7 +66,8 @@ TEST(FastrakProtocol, SixteenBitSignExtensionAndScales) {
   EXPECT_EQ(encode14(20000, false), encode14(8191, false));
   EXPECT_EQ(encode14(-20000, false), (std::array<uint8_t, 2>{0x00, 0x40}));
 
-  // Full scale 8192 counts: 180 deg, 1.0, 300 cm, and 118.11 in in inch mode (assumption).
+  // Full scale 8192 counts: 180 deg, 1.0, 300 cm, and 118.11 in in inch mode (ASSUMPTION: inch
+  // mode keeps the physical range; docs/devices.md, "Assumptions and decisions").
   Record r;
   r.euler_deg = {90.0, -180.0, 0.0};
   r.quaternion = {0.5, -0.5, 0.25, 0};

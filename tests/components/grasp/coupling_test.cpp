@@ -184,17 +184,10 @@ const Registry& registry() {
   return reg;
 }
 
-System build(const std::string& yaml) {
-  return elaborate(parse_schedule(yaml, "coupling.yaml"), registry());
-}
+System build(const std::string& yaml) { return make_system(yaml, "coupling.yaml", registry()); }
 
 std::string spec_error(const std::string& yaml) {
-  try {
-    build(yaml);
-  } catch (const SpecError& e) {
-    return e.what();
-  }
-  return "";
+  return test::spec_error(yaml, "coupling.yaml", registry());
 }
 
 // A 6 cm cube of 0.2 kg (isotropic inertia 1.2e-4 kg m², so ODE's gyroscopic term vanishes)

@@ -66,17 +66,10 @@ const Registry& registry() {
   return reg;
 }
 
-System make(const std::string& yaml) {
-  return elaborate(parse_schedule(yaml, "t.yaml"), registry());
-}
+System make(const std::string& yaml) { return test::make_system(yaml, "t.yaml", registry()); }
 
 std::string spec_error(const std::string& yaml) {
-  try {
-    make(yaml);
-  } catch (const SpecError& e) {
-    return e.what();
-  }
-  return "";
+  return test::spec_error(yaml, "t.yaml", registry());
 }
 
 // The component on its own, its input bound to a test-owned list as elaboration binds a
