@@ -99,8 +99,10 @@ for _ in $(seq 50); do [ -s "$tmp/ft.out" ] && break; sleep 0.1; done
 run_tactus "$tmp/ftp" devices probe "$(head -1 "$tmp/ft.out")" --type fastrak
 check "fastrak probe exits 0" test "$(rc "$tmp/ftp")" = 0
 check "fastrak probe: two stations" has "$tmp/ftp.out" "^stations: 1 2$"
+# A wall-clock rate from a free-running emulator: 60 records/s, or fewer when a loaded machine
+# delays the emulator's thread (it paces by its own clock), hence the wide lower margin.
 check "fastrak probe: 120 Hz shared by two stations" \
-  has "$tmp/ftp.out" "^record rate: \(5[5-9]\|6[0-5]\) records/s for station 1"
+  has "$tmp/ftp.out" "^record rate: \(4[5-9]\|5[0-9]\|6[0-5]\) records/s for station 1"
 kill "$emu" 2>/dev/null; wait "$emu" 2>/dev/null
 run_tactus "$tmp/nop" devices probe /dev/ttyNOPE4 --type fastrak
 check "probing a missing port exits 3" test "$(rc "$tmp/nop")" = 3

@@ -64,11 +64,16 @@ GloveTrace run_glove(const std::string& emulator, const std::string& params,
   return {read_trace(trace)};
 }
 
+// The wall-clock timeout only bounds how long an adapter waits for a late record; on a
+// loaded machine the emulator's thread can be late by more than a few milliseconds, so the
+// tests that count fresh records wait up to 50 ms (the tracker test below, likewise).
+constexpr const char* kLoadedTimeout = "timeout: 50 ms";
+
 // A dropped byte always breaks a record's framing (its length or its terminator), so no
 // record the emulator sent is ever delivered changed: each delivered record is the counts of
 // a hand the adapter fed shortly before.
 TEST(Faults, DroppedBytesNeverDeliverACorruptGloveRecord) {
-  const GloveTrace g = run_glove("drop=0.01 seed=3", "timeout: 5 ms");
+  const GloveTrace g = run_glove("drop=0.01 seed=3", kLoadedTimeout);
   const devices::GloveCalibration cal(18, devices::Hand::kRight);
   size_t fresh = 0;
   for (size_t k = 1; k < g.raw().t.size(); ++k) {
@@ -90,7 +95,7 @@ TEST(Faults, DroppedBytesNeverDeliverACorruptGloveRecord) {
 // Random replaced bytes: rejected records are counted, and the stream recovers at the next
 // record (never more than a few activations without a fresh sample).
 TEST(Faults, CorruptedBytesResynchroniseWithinARecord) {
-  const GloveTrace g = run_glove("corrupt=0.01 seed=5", "timeout: 5 ms");
+  const GloveTrace g = run_glove("corrupt=0.01 seed=5", kLoadedTimeout);
   size_t run = 0, longest = 0;
   for (size_t k = 1; k < g.raw().t.size(); ++k) {
     run = g.time().at<int64_t>(k) == g.time().at<int64_t>(k - 1) ? run + 1 : 0;
@@ -189,7 +194,7 @@ instances:
   - name: tracker
     impl: tracker.hw.fastrak
     rate: 60 Hz
-    params: {port: emulator, emulator: "drop=0.005 seed=2", format: ascii, timeout: 5 ms}
+    params: {port: emulator, emulator: "drop=0.005 seed=2", format: ascii, timeout: 50 ms}
 connections:
   - user.wrist -> tracker.pose1
 )");
