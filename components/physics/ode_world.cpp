@@ -2,78 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 
+#include "components/physics/ode_world_build.h"
+
 namespace tactus::physics {
 namespace {
-
-void init_ode_once() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    dInitODE2(0);
-    dAllocateODEDataForThread(dAllocateMaskAll);
-  });
-}
 
 // Below this tangential speed a contact counts as resting for the friction direction.
 constexpr double kSlipSpeed_m_s = 1e-3;
 
 double dot(const dReal* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-// Stops and motor of a one-axis joint, through its parameter setter.
-void set_limits_and_motor(dJointID id, const Joint& j, void (*set)(dJointID, int, dReal)) {
-  if (j.limited) {
-    set(id, dParamLoStop, j.lo);
-    set(id, dParamHiStop, j.hi);
-  }
-  if (j.motor_max_force > 0) {
-    set(id, dParamVel, j.motor_velocity);
-    set(id, dParamFMax, j.motor_max_force);
-  }
-}
-
-// Mass of a shape: `mass_kg` if given, else from density; the body frame is the COM. `mesh`
-// holds a mesh body's mass properties at its density.
-dMass shape_mass(const Body& b, const geometry::MassProperties& mesh, double& min_radius) {
-  dMass m;
-  const Shape& s = b.shape;
-  const double rho = b.density_kg_m3;
-  switch (s.kind) {
-    case Shape::kSphere:
-      dMassSetSphere(&m, rho, s.radius_m);
-      min_radius = s.radius_m;
-      break;
-    case Shape::kBox:
-      dMassSetBox(&m, rho, s.size_m[0], s.size_m[1], s.size_m[2]);
-      min_radius = 0.5 * std::min({s.size_m[0], s.size_m[1], s.size_m[2]});
-      break;
-    case Shape::kCapsule:
-      dMassSetCapsule(&m, rho, 3, s.radius_m, s.length_m);
-      min_radius = s.radius_m;
-      break;
-    case Shape::kCylinder:
-      dMassSetCylinder(&m, rho, 3, s.radius_m, s.length_m);
-      min_radius = std::min(s.radius_m, 0.5 * s.length_m);
-      break;
-    case Shape::kMesh: {
-      const auto& I = mesh.inertia;
-      dMassSetParameters(&m, mesh.mass_kg, 0, 0, 0, I[0], I[4], I[8], I[1], I[2], I[5]);
-      // The smallest half-extent of the mesh's bounding box about its centre of mass.
-      double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-      for (const auto& v : s.mesh.vertices)
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
-      min_radius = 0.5 * std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-      break;
-    }
-    case Shape::kPlane:
-      break;
-  }
-  if (b.mass_kg > 0) dMassAdjust(&m, b.mass_kg);
-  return m;
 }
 
 }  // namespace
@@ -83,7 +24,7 @@ MassInertia mass_inertia(const Body& b) {
   if (b.shape.kind == Shape::kMesh)
     mp = geometry::mass_properties(b.shape.mesh, b.density_kg_m3, "body '" + b.name + "'");
   double min_radius = 0;
-  const dMass m = shape_mass(b, mp, min_radius);
+  const dMass m = ode_build::shape_mass(b, mp, min_radius);
   MassInertia out{m.mass, {}};
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out.I_kg_m2[3 * r + c] = m.I[4 * r + c];
@@ -91,142 +32,39 @@ MassInertia mass_inertia(const Body& b) {
 }
 
 OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene), params_(params) {
-  init_ode_once();
-  world_ = dWorldCreate();
-  dWorldSetGravity(world_, scene.gravity_m_s2[0], scene.gravity_m_s2[1], scene.gravity_m_s2[2]);
-  dWorldSetERP(world_, params.erp);
-  dWorldSetCFM(world_, params.cfm);
-  dWorldSetQuickStepNumIterations(world_, params.iterations);
-  dWorldSetQuickStepW(world_, params.sor);
-  dWorldSetAutoDisableFlag(world_, 0);
-  dWorldSetContactSurfaceLayer(world_, params.surface_layer_m);
+  world_ = ode_build::create_world(scene.gravity_m_s2, params);
   space_ = dSimpleSpaceCreate(nullptr);  // iterates in insertion order: deterministic
   contact_group_ = dJointGroupCreate(0);
-  const size_t nm = scene.materials.size();
-  for (size_t a = 0; a < nm; ++a)
-    for (size_t b = 0; b < nm; ++b)
-      pair_.push_back(scene.combine(static_cast<int>(a), static_cast<int>(b)));
+  pair_ = ode_build::combined_materials(scene);
   const size_t n = scene.bodies.size();
   geoms_.resize(n);
   region_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
-    const Shape& s = b.shape;
-    // A dynamic mesh's centre of mass becomes its body frame; static meshes need no mass (and
-    // may be open surfaces).
-    geometry::MassProperties mp;
-    if (s.kind == Shape::kMesh && !b.is_static)
-      mp = geometry::mass_properties(s.mesh, b.density_kg_m3, "body '" + b.name + "'");
-    dGeomID g = nullptr;
-    switch (s.kind) {
-      case Shape::kSphere:
-        g = dCreateSphere(space_, s.radius_m);
-        break;
-      case Shape::kBox:
-        g = dCreateBox(space_, s.size_m[0], s.size_m[1], s.size_m[2]);
-        break;
-      case Shape::kCapsule:
-        g = dCreateCapsule(space_, s.radius_m, s.length_m);
-        break;
-      case Shape::kCylinder:
-        g = dCreateCylinder(space_, s.radius_m, s.length_m);
-        break;
-      case Shape::kPlane:
-        g = dCreatePlane(space_, s.normal[0], s.normal[1], s.normal[2], s.offset_m);
-        break;
-      case Shape::kMesh: {
-        // ODE needs the body frame at the centre of mass: shift the vertices by -COM.
-        auto& verts = mesh_vertices_.emplace_back();
-        for (const auto& v : s.mesh.vertices)
-          for (int k = 0; k < 3; ++k) verts.push_back(b.is_static ? v[k] : v[k] - mp.com_m[k]);
-        auto& idx = mesh_indices_.emplace_back();
-        for (const auto& t : s.mesh.triangles) idx.insert(idx.end(), t.begin(), t.end());
-        dTriMeshDataID data = dGeomTriMeshDataCreate();
-        dGeomTriMeshDataBuildDouble(data, verts.data(), 3 * sizeof(double),
-                                    static_cast<int>(verts.size() / 3), idx.data(),
-                                    static_cast<int>(idx.size()), 3 * sizeof(dTriIndex));
-        dGeomTriMeshDataPreprocess2(data, 1U << dTRIDATAPREPROCESS_BUILD_CONCAVE_EDGES, nullptr);
-        mesh_data_.push_back(data);
-        g = dCreateTriMesh(space_, data, nullptr, nullptr, nullptr);
-        break;
-      }
+    const geometry::MassProperties mp = ode_build::mesh_mass_properties(b);
+    dTriMeshDataID mesh = nullptr;
+    if (b.shape.kind == Shape::kMesh) {
+      auto& vertices_m = mesh_vertices_.emplace_back();
+      auto& indices = mesh_indices_.emplace_back();
+      mesh = mesh_data_.emplace_back(ode_build::create_trimesh_data(b, mp, vertices_m, indices));
     }
-    dGeomSetData(g, reinterpret_cast<void*>(static_cast<intptr_t>(i)));
-    geoms_[i] = g;
+    geoms_[i] = ode_build::create_geom(space_, b.shape, mesh, i);
     region_[i] = b.region;
     if (b.is_static) {
-      if (s.kind != Shape::kPlane) {
-        dGeomSetPosition(g, b.pose.p_m[0], b.pose.p_m[1], b.pose.p_m[2]);
-        const dQuaternion q = {b.pose.q[0], b.pose.q[1], b.pose.q[2], b.pose.q[3]};
-        dGeomSetQuaternion(g, q);
-      }
+      ode_build::place_static_geom(geoms_[i], b);
       continue;
     }
-    double min_radius = 0;
-    dMass m = shape_mass(b, mp, min_radius);
-    dBodyID body = dBodyCreate(world_);
-    dBodySetMass(body, &m);
-    // A mesh's pose is that of its file frame; the body sits at the centre of mass.
-    double com_w[3] = {0, 0, 0};
-    dMatrix3 R;
-    const dQuaternion q = {b.pose.q[0], b.pose.q[1], b.pose.q[2], b.pose.q[3]};
-    dQtoR(q, R);
-    if (s.kind == Shape::kMesh) {
-      for (int r = 0; r < 3; ++r)
-        com_w[r] = R[4 * r] * mp.com_m[0] + R[4 * r + 1] * mp.com_m[1] + R[4 * r + 2] * mp.com_m[2];
-    }
-    dBodySetPosition(body, b.pose.p_m[0] + com_w[0], b.pose.p_m[1] + com_w[1],
-                     b.pose.p_m[2] + com_w[2]);
-    dBodySetQuaternion(body, q);
-    dBodySetLinearVel(body, b.v_m_s[0], b.v_m_s[1], b.v_m_s[2]);
-    dBodySetAngularVel(body, b.w_rad_s[0], b.w_rad_s[1], b.w_rad_s[2]);
-    if (b.kinematic) dBodySetKinematic(body);
-    dGeomSetBody(g, body);
-    bodies_.push_back(body);
-    min_radius_.push_back(min_radius);
-    mass_.push_back(b.kinematic ? 0.0 : m.mass);
+    const ode_build::CreatedBody body = ode_build::create_body(world_, b, mp, geoms_[i]);
+    bodies_.push_back(body.body);
+    min_radius_.push_back(body.min_radius_m);
+    mass_.push_back(body.mass_kg);
   }
-  for (const Joint& j : scene.joints) {
-    dBodyID b1 = bodies_[static_cast<size_t>(j.body1)];
-    dBodyID b2 = j.body2 >= 0 ? bodies_[static_cast<size_t>(j.body2)] : nullptr;
-    dJointID id = nullptr;
-    switch (j.kind) {
-      case Joint::kSlider:
-        id = dJointCreateSlider(world_, nullptr);
-        dJointAttach(id, b1, b2);
-        dJointSetSliderAxis(id, j.axis[0], j.axis[1], j.axis[2]);
-        set_limits_and_motor(id, j, dJointSetSliderParam);
-        break;
-      case Joint::kHinge:
-        id = dJointCreateHinge(world_, nullptr);
-        dJointAttach(id, b1, b2);
-        dJointSetHingeAnchor(id, j.anchor_m[0], j.anchor_m[1], j.anchor_m[2]);
-        dJointSetHingeAxis(id, j.axis[0], j.axis[1], j.axis[2]);
-        set_limits_and_motor(id, j, dJointSetHingeParam);
-        break;
-      case Joint::kBall:
-        id = dJointCreateBall(world_, nullptr);
-        dJointAttach(id, b1, b2);
-        dJointSetBallAnchor(id, j.anchor_m[0], j.anchor_m[1], j.anchor_m[2]);
-        break;
-      case Joint::kFixed:
-        id = dJointCreateFixed(world_, nullptr);
-        dJointAttach(id, b1, b2);
-        dJointSetFixed(id);
-        break;
-    }
-    joints_.push_back(id);
-  }
+  for (const Joint& j : scene.joints)
+    joints_.push_back(ode_build::create_joint(world_, j, bodies_));
   set_disabled_pairs({});
-  may_sleep_.assign(bodies_.size(), params.sleep_steps > 0);
+  may_sleep_ = ode_build::may_sleep(scene, bodies_.size(), params.sleep_steps);
   still_.resize(bodies_.size());
   for (size_t i = 0; i < bodies_.size(); ++i) restart_window(i);
-  for (size_t i = 0; i < bodies_.size(); ++i)
-    if (scene.bodies[i].kinematic) may_sleep_[i] = 0;
-  for (const Joint& j : scene.joints)
-    for (int b : {j.body1, j.body2})
-      if (b >= 0) may_sleep_[static_cast<size_t>(b)] = 0;
-  for (const AxialSpring& sp : scene.springs) may_sleep_[static_cast<size_t>(sp.body)] = 0;
 }
 
 void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pairs) {
