@@ -184,8 +184,7 @@ void Classifier::evaluate(Context&) {
     o.out->set(g);
     // After a release the pairs stay off until the hand has let go of the object entirely:
     // fingers still inside it must not kick it away from the velocity it was released with.
-    next[i].separating =
-        !g.held && (was[i].machine.held() || was[i].separating) && g.contacts > 0;
+    next[i].separating = !g.held && (was[i].machine.held() || was[i].separating) && g.contacts > 0;
     if (g.held || next[i].separating)
       for (size_t b = 0; b < hand_body_.size(); ++b)
         if (hand_body_[b]) off.pairs.push_back({o.body, static_cast<int32_t>(b)});

@@ -124,7 +124,7 @@ class Coupling final : public Component {
   struct Memory {
     static constexpr std::string_view type_name = "tactus.grasp.CouplingMemory";
     bool held = false;
-    devices::Pose X_PO;            // the object's frozen pose in the palm frame, while held
+    devices::Pose X_PO;             // the object's frozen pose in the palm frame, while held
     std::vector<Release> releases;  // for report()
     template <class V>
     void visit(V& v) {

@@ -51,7 +51,8 @@ Kinematics::Kinematics(Config& cfg)
       w_rad_s_(this, {"w_rad_s", "rad/s", "W", "angular velocity of the hand (equation 6)"}),
       links_(this, {"links", "", "W", "every link frame (HandModel::LinkId order)"}),
       proxies_(this, {"proxies", "", "W", "every collision proxy's pose and velocity"}),
-      memory_(this, "memory", "the last glove sample, the last tracker time, the velocity estimator",
+      memory_(this, "memory",
+              "the last glove sample, the last tracker time, the velocity estimator",
               Memory{.velocity = HandVelocity(min_cos_pitch_)}) {
   for (const JointInfo& j : model_->joints()) limits_[j.glove] = {j.min_rad, j.max_rad};
   links_.value().resize(static_cast<size_t>(model_->links()));
@@ -76,8 +77,7 @@ void Kinematics::evaluate(Context& ctx) {
     const devices::JointAngles joints = map_glove(a, sensors_, mapping_, &limits_);
     for (int i = 0; i < HandModel::kJoints; ++i) g.q[i] = joints[info[i].glove];
     const double dt = was.seen ? (ctx.now() - Time{was.seen_at_ns}).to_seconds() : 0;
-    for (int i = 0; i < HandModel::kJoints; ++i)
-      g.qdot[i] = dt > 0 ? (g.q[i] - was.q[i]) / dt : 0;
+    for (int i = 0; i < HandModel::kJoints; ++i) g.qdot[i] = dt > 0 ? (g.q[i] - was.q[i]) / dt : 0;
     g.seen = true;
     g.stamp_ns = stamp;
     g.seen_at_ns = ctx.now().ns;

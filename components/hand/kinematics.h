@@ -114,11 +114,11 @@ class Kinematics final : public Component {
   // last tracker sample's time and the velocity estimator.
   struct Memory {
     static constexpr std::string_view type_name = "tactus.hand.KinematicsMemory";
-    bool seen = false;       // a glove sample has arrived
-    int64_t stamp_ns = 0;    // the glove's sample_time_ns
-    int64_t seen_at_ns = 0;  // the activation that first saw it
+    bool seen = false;                                   // a glove sample has arrived
+    int64_t stamp_ns = 0;                                // the glove's sample_time_ns
+    int64_t seen_at_ns = 0;                              // the activation that first saw it
     std::array<double, HandModel::kJoints> q{}, qdot{};  // rad, rad/s
-    int64_t tracker_stamp_ns = -1;  // the last tracker sample's sample_time_ns
+    int64_t tracker_stamp_ns = -1;                       // the last tracker sample's sample_time_ns
     HandVelocity velocity;
     template <class V>
     void visit(V& v) {

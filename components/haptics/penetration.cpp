@@ -103,8 +103,7 @@ std::vector<std::string> Penetration::report() const {
     const std::string_view name = devices::kActuatorNames[r];
     std::snprintf(part, sizeof part, "%s%.*s %.0f %% %.2f", line.empty() ? "" : ", ",
                   static_cast<int>(name.size()), name.data(),
-                  100.0 * static_cast<double>(t.vibrating[r]) /
-                      static_cast<double>(t.activations),
+                  100.0 * static_cast<double>(t.vibrating[r]) / static_cast<double>(t.activations),
                   t.peak[r]);
     line += part;
   }

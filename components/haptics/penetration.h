@@ -99,8 +99,9 @@ class Penetration final : public Component {
   Output<devices::Amplitudes> amplitude_;
   Output<devices::Amplitudes> depth_m_;
   Output<int32_t> active_;
-  State<VibrationTally> tally_{this, "tally", "activations, and per actuator those it vibrated in "
-                                              "and its peak amplitude (for report())"};
+  State<VibrationTally> tally_{this, "tally",
+                               "activations, and per actuator those it vibrated in "
+                               "and its peak amplitude (for report())"};
 };
 
 }  // namespace tactus::haptics

@@ -27,7 +27,7 @@ struct InstanceCheckpoint {
   uint64_t digest = 0;
   std::vector<uint64_t> rng_counters;
   std::vector<std::string> outputs, inputs, states;  // encoded values
-  std::string foreign;                                // Component::save's bytes
+  std::string foreign;                               // Component::save's bytes
 };
 
 struct Checkpoint {

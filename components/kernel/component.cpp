@@ -102,7 +102,10 @@ void Component::add_state(StateBase* s) {
 
 StateBase::StateBase(Component* owner, std::string name, std::string doc, const TypeInfo& type,
                      void* next, void* committed)
-    : name_(std::move(name)), doc_(std::move(doc)), type_(&type), next_(next),
+    : name_(std::move(name)),
+      doc_(std::move(doc)),
+      type_(&type),
+      next_(next),
       committed_(committed) {
   owner->add_state(this);
 }

@@ -15,8 +15,8 @@
 // instant (flush buffered output; a failure there is a RunError). A component's state is
 // declared as State<T> members (kernel/state.h): the kernel commits it after update, saves it
 // in checkpoints and digests it; save/load remain for state foreign to the kernel (an ODE
-// world, a CVODE integrator). Observers (set_observer) have only inputs, see committed values, and run
-// after the commit; they never drive the simulation.
+// world, a CVODE integrator). Observers (set_observer) have only inputs, see committed values,
+// and run after the commit; they never drive the simulation.
 #pragma once
 
 #include <initializer_list>
@@ -57,6 +57,12 @@ class Context {
   Time now() const { return now_; }
   // This component's activation index k (its k-th activation is at rate.activation(k)).
   int64_t activation() const { return k_; }
+  // The time of the previous activation, none at the first: activations lie on the rate's
+  // lattice, so "when did I last run" is the kernel's to tell, not state to keep.
+  std::optional<Time> previous() const {
+    if (k_ == 0) return std::nullopt;
+    return rate_->activation(k_ - 1);
+  }
   void event(std::string type, std::vector<Field> values = {}) {
     events_->push_back({now_, *source_, std::move(type), std::move(values)});
   }
@@ -65,6 +71,7 @@ class Context {
   friend class Executor;
   Time now_{};
   int64_t k_ = 0;
+  const Rate* rate_ = nullptr;
   const std::string* source_ = nullptr;
   std::vector<Event>* events_ = nullptr;
 };

@@ -81,6 +81,7 @@ Executor::Executor(System& sys, ExecOptions opts)
     s->next = s->rate.activation(0);
     s->digest = XXH3_64bits_withSeed(in.name.data(), in.name.size(), 0);
     s->ctx.source_ = &in.name;
+    s->ctx.rate_ = &s->rate;
     s->ctx.events_ = &events_;
     by_instance_[static_cast<size_t>(i)] = s.get();
     slots_.push_back(std::move(s));
@@ -333,7 +334,8 @@ void Executor::save_checkpoint(const std::string& path) const {
       ic.outputs.push_back(encoded(o->type(), o->committed()));
     for (InputBase* in : s->c->inputs())
       ic.inputs.push_back(encoded(in->type(), in->default_value()));
-    for (const StateBase* x : s->c->states()) ic.states.push_back(encoded(x->type(), x->committed()));
+    for (const StateBase* x : s->c->states())
+      ic.states.push_back(encoded(x->type(), x->committed()));
     Bytes foreign;
     ByteWriter fw(foreign);
     s->c->save(fw);
@@ -351,8 +353,8 @@ void Executor::load_checkpoint(const std::string& path) {
   const Checkpoint cp = read_checkpoint(path);
   const SourceLoc at{path};
   if (cp.schedule_digest != sys_.schedule.digest)
-    throw SpecError(at, "checkpoint was made from a different schedule file than " +
-                            sys_.schedule.file);
+    throw SpecError(
+        at, "checkpoint was made from a different schedule file than " + sys_.schedule.file);
   if (cp.seed != sys_.schedule.seed)
     throw SpecError(at, "checkpoint was made with another seed; pass the same --seed");
   if (cp.profile != opts_.profile)
@@ -386,7 +388,9 @@ void Executor::load_checkpoint(const std::string& path) {
       for (size_t j = 0; j < ic.states.size(); ++j) {
         ByteReader r(reinterpret_cast<const uint8_t*>(ic.states[j].data()), ic.states[j].size());
         c.states()[j]->decode(r);
-        if (!r.at_end()) throw DecodeError("state '" + c.states()[j]->name() + "' of instance '" + c.name() + "' left bytes unread");
+        if (!r.at_end())
+          throw DecodeError("state '" + c.states()[j]->name() + "' of instance '" + c.name() +
+                            "' left bytes unread");
       }
       ByteReader fr(reinterpret_cast<const uint8_t*>(ic.foreign.data()), ic.foreign.size());
       c.load(fr);

@@ -72,8 +72,8 @@ std::vector<ExpectResult> ExpectChecker::finish(Time end, const std::vector<Even
           r.detail = what + " had no activation in [" + format_time(e.from) + ", " +
                      format_time(e.to) + "]";
         else if (c.violated)
-          r.detail = what + " = " + format_number(c.value) + " at " + format_time(Time{c.violated_at_ns}) +
-                     ", outside " + bounds;
+          r.detail = what + " = " + format_number(c.value) + " at " +
+                     format_time(Time{c.violated_at_ns}) + ", outside " + bounds;
         else
           r.detail = what + " stayed in [" + format_number(c.lo) + ", " + format_number(c.hi) +
                      "] during [" + format_time(e.from) + ", " + format_time(e.to) + "], within " +
@@ -107,7 +107,9 @@ std::vector<ExpectResult> ExpectChecker::finish(Time end, const std::vector<Even
   return out;
 }
 
-void ExpectChecker::save(ByteWriter& w) const { encode(w, checks_); }
+void ExpectChecker::save(ByteWriter& w) const {
+  encode(w, checks_);
+}
 
 void ExpectChecker::load(ByteReader& r) {
   if (r.u32() != checks_.size()) throw DecodeError("checkpoint holds other expectations");

@@ -46,8 +46,8 @@ class StateBase {
   }
 
  protected:
-  StateBase(Component* owner, std::string name, std::string doc, const TypeInfo& type,
-            void* next, void* committed);
+  StateBase(Component* owner, std::string name, std::string doc, const TypeInfo& type, void* next,
+            void* committed);
   ~StateBase() = default;
 
  private:

@@ -9,7 +9,7 @@ namespace tactus::signal {
 // (t_{k-1}, t_k] that ends at the activation reading it:
 //   y_k = y_{k-1} + (1 - exp(-2π fc Δt)) (u_k - y_{k-1}),  Δt = t_k - t_{k-1},  y_0 = u_0.
 //
-// State `memory`: y_{k-1}, the time of the last activation.
+// State `y_prev`: y_{k-1} (the time of the last activation is the kernel's, Context::previous).
 // Ports:
 //   in  u  f64  unit (unit)  frame -  the signal to smooth
 //   out y  f64  unit (unit)  frame -  the smoothed signal (feedthrough from u)
@@ -22,31 +22,18 @@ class Lowpass final : public Component {
   void evaluate(Context& ctx) override;
   void update(Context& ctx) override;
 
-  struct Memory {
-    static constexpr std::string_view type_name = "tactus.signal.LowpassMemory";
-    bool started = false;  // false until the first activation
-    double y = 0;          // the last output
-    int64_t t_ns = 0;      // the time of the last activation
-    template <class V>
-    void visit(V& v) {
-      v("started", started);
-      v("y", y);
-      v("t_ns", t_ns);
-    }
-  };
-
  private:
   double cutoff_Hz_;
   Input<double> u_;
   Output<double> y_;
-  State<Memory> memory_{this, "memory", "the last output and the time of its activation"};
+  State<double> y_prev_{this, "y_prev", "the output of the last activation"};
 };
 
 // filter.integrator — y = ∫ u dt by the rectangle rule on the activation lattice:
 //   y_k = y_{k-1} + u_{k-1} Δt. The output depends on state only (no feedthrough), so it may
 //   close a loop on a direct connection.
 //
-// State `memory`: y, u and the time of the last activation.
+// State `memory`: y and u at the last activation.
 // Ports:
 //   in  u  f64  unit (unit_in)   frame -  the integrand
 //   out y  f64  unit (unit_out)  frame -  the integral up to the previous activation
@@ -62,14 +49,12 @@ class Integrator final : public Component {
 
   struct Memory {
     static constexpr std::string_view type_name = "tactus.signal.IntegratorMemory";
-    double y = 0;       // the integral up to the last activation
-    double u = 0;       // the input at the last activation
-    int64_t t_ns = 0;   // the time of the last activation
+    double y = 0;  // the integral up to the last activation
+    double u = 0;  // the input at the last activation
     template <class V>
     void visit(V& v) {
       v("y", y);
       v("u", u);
-      v("t_ns", t_ns);
     }
   };
 

@@ -29,8 +29,8 @@ class Stats final : public Component {
   struct Tally {
     static constexpr std::string_view type_name = "tactus.signal.StatsTally";
     double sum = 0, lo = INFINITY, hi = -INFINITY;  // of the samples so far
-    double prev = 0;                                 // the last sample
-    int64_t n = 0;                                   // samples so far
+    double prev = 0;                                // the last sample
+    int64_t n = 0;                                  // samples so far
     template <class V>
     void visit(V& v) {
       v("sum", sum);

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "models/devices/postures.h"
 #include "components/kernel/value.h"
+#include "models/devices/postures.h"
 
 namespace tactus::devices {
 namespace {
@@ -34,20 +34,21 @@ GloveSim::GloveSim(Config& cfg)
       status_(this, {"status", "", "", "connected, wrist switch, light"}),
       sample_time_ns_(this, {"sample_time_ns", "ns", "", "when the delivered sample was taken"}),
       health_(this, {"health", "", "", "ok; samples counts the activations"}),
-      memory_(this, "memory", "the lagged angle per sensor and the time of the last activation",
-              {.lagged = std::vector<double>(static_cast<size_t>(cal_.sensors()))}) {}
+      lagged_rad_(this, "lagged_rad", "per sensor, the lagged joint angle it measured",
+                  std::vector<double>(static_cast<size_t>(cal_.sensors()))) {}
 
 void GloveSim::evaluate(Context& ctx) {
   const JointAngles& u = hand_rad_.get();
-  const Memory& was = memory_.get();
-  std::vector<double>& lagged = memory_.next().lagged;
-  const double dt_s = (ctx.now() - Time{was.t_ns}).to_seconds();
-  const double alpha = !was.started || lag_s_ == 0 ? 1.0 : 1.0 - std::exp(-dt_s / lag_s_);
+  const std::vector<double>& was = lagged_rad_.get();
+  std::vector<double>& lagged = lagged_rad_.next();
+  const std::optional<Time> t_prev = ctx.previous();
+  const double dt_s = t_prev ? (ctx.now() - *t_prev).to_seconds() : 0;
+  const double alpha = !t_prev || lag_s_ == 0 ? 1.0 : 1.0 - std::exp(-dt_s / lag_s_);
   auto& raw = raw_counts_.value();
   auto& angles = angles_rad_.value();
   for (int i = 0; i < cal_.sensors(); ++i) {
     const double target = u[cal_.sensor_joints()[i]];
-    const double y = was.lagged[i];
+    const double y = was[i];
     lagged[i] = alpha == 1.0 ? target : y + alpha * (target - y);
     const double noise = noise_counts_ > 0 ? noise_counts_ * rng_.normal() : 0.0;
     raw[i] = quantise_counts(cal_.raw(i, lagged[i]) + noise);
@@ -58,11 +59,6 @@ void GloveSim::evaluate(Context& ctx) {
   Health h;
   h.samples = static_cast<uint64_t>(ctx.activation()) + 1;
   health_.set(h);
-}
-
-void GloveSim::update(Context& ctx) {
-  memory_.next().started = true;
-  memory_.next().t_ns = ctx.now().ns;
 }
 
 }  // namespace tactus::devices

@@ -8,7 +8,8 @@
 //   calibrate  angles_rad[i] = calibration.angle(i, raw_counts[i])
 //
 // Rate: from the schedule (the real glove streams at ~100–150 Hz). Feedthrough: all outputs
-// from hand_rad. State: y_{k−1} per sensor and the last activation time.
+// from hand_rad. State `lagged_rad`: y_{k−1} per sensor (the last activation's time is the
+// kernel's, Context::previous()).
 // Ports:
 //   in  hand_rad        f64[22]              unit "rad"  frame -
 //       the hand wearing the glove (JointAngles; default: `open`)
@@ -49,20 +50,6 @@ class GloveSim final : public Component {
  public:
   explicit GloveSim(Config& cfg);
   void evaluate(Context& ctx) override;
-  void update(Context& ctx) override;
-
-  struct Memory {
-    static constexpr std::string_view type_name = "tactus.devices.GloveSimMemory";
-    bool started = false;        // false until the first activation
-    int64_t t_ns = 0;            // the time of the last activation
-    std::vector<double> lagged;  // rad, per sensor: the lagged joint angle it measured
-    template <class V>
-    void visit(V& v) {
-      v("started", started);
-      v("t_ns", t_ns);
-      v("lagged", lagged);
-    }
-  };
 
  private:
   GloveCalibration cal_;
@@ -75,7 +62,7 @@ class GloveSim final : public Component {
   Output<GloveStatus> status_;
   Output<int64_t> sample_time_ns_;
   Output<Health> health_;
-  State<Memory> memory_;
+  State<std::vector<double>> lagged_rad_;  // per sensor: the lagged joint angle it measured
 };
 
 }  // namespace tactus::devices

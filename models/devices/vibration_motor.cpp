@@ -197,12 +197,14 @@ HapticSim::HapticSim(Config& cfg)
 void HapticSim::evaluate(Context& ctx) {
   const Memory& was = memory_.get();
   MotorState& x = memory_.next().x;
-  const bool at_rest = std::all_of(was.x.begin(), was.x.end(), [](double v) { return v == 0; }) &&
-                       std::all_of(was.held.begin(), was.held.end(), [](double a) { return a == 0; });
-  if (was.started && !at_rest) {
+  const bool at_rest =
+      std::all_of(was.x.begin(), was.x.end(), [](double v) { return v == 0; }) &&
+      std::all_of(was.held.begin(), was.held.end(), [](double a) { return a == 0; });
+  const std::optional<Time> t_prev = ctx.previous();
+  if (t_prev && !at_rest) {
     std::array<double, kActuators> volts{};
     for (int m = 0; m < kActuators; ++m) volts[m] = was.held[m] * p_.V_rated_V;
-    bank_->advance(x, volts, (ctx.now() - Time{was.t_ns}).to_seconds());
+    bank_->advance(x, volts, (ctx.now() - *t_prev).to_seconds());
   }
   const double w_rated = p_.omega_rated_rad_s();
   for (int m = 0; m < kActuators; ++m) {
@@ -216,11 +218,8 @@ void HapticSim::evaluate(Context& ctx) {
   health_.set(h);
 }
 
-void HapticSim::update(Context& ctx) {
-  Memory& next = memory_.next();
-  next.held = acknowledged_.get();
-  next.t_ns = ctx.now().ns;
-  next.started = true;
+void HapticSim::update(Context&) {
+  memory_.next().held = acknowledged_.get();
 }
 
 }  // namespace tactus::devices

@@ -14,8 +14,8 @@
 //
 // haptic.sim — at each activation t_k the six motors are advanced over (t_{k−1}, t_k] with the
 // voltages acknowledged at t_{k−1} (zero-order hold), so each interval is a pure function of
-// (state, voltages, Δt) and a checkpoint (state: i and ω per motor, the held command, t_{k−1})
-// resumes bit-identically. `method` chooses how:
+// (state, voltages, Δt) and a checkpoint (state: i and ω per motor and the held command;
+// t_{k−1} is Context::previous()) resumes bit-identically. `method` chooses how:
 //   exact (default)  the model is linear with constant input over the interval, so each motor's
 //                    step is exact: x(t_k) = x* + e^{A Δt} (x(t_{k−1}) − x*), x* the steady
 //                    state for the voltage, e^{A Δt} (2 × 2, the same for all six motors)
@@ -121,14 +121,10 @@ class HapticSim final : public Component {
 
   struct Memory {
     static constexpr std::string_view type_name = "tactus.devices.HapticSimMemory";
-    bool started = false;  // false until the first activation
-    int64_t t_ns = 0;      // the time of the last activation
-    MotorState x{};        // per motor: current (A) and speed (rad/s)
-    Amplitudes held{};     // the command acknowledged at the last activation
+    MotorState x{};     // per motor: current (A) and speed (rad/s)
+    Amplitudes held{};  // the command acknowledged at the last activation
     template <class V>
     void visit(V& v) {
-      v("started", started);
-      v("t_ns", t_ns);
       v("x", x);
       v("held", held);
     }

@@ -184,7 +184,9 @@ const Registry& registry() {
   return reg;
 }
 
-System build(const std::string& yaml) { return make_system(yaml, "coupling.yaml", registry()); }
+System build(const std::string& yaml) {
+  return make_system(yaml, "coupling.yaml", registry());
+}
 
 std::string spec_error(const std::string& yaml) {
   return test::spec_error(yaml, "coupling.yaml", registry());

@@ -8,9 +8,9 @@
 #include <map>
 #include <sstream>
 
-#include "tests/support/device_support.h"
 #include "components/devices/types.h"
 #include "components/physics/types.h"
+#include "tests/support/device_support.h"
 
 namespace tactus::test {
 namespace {
@@ -73,8 +73,8 @@ ReleaseCheck check_release(const TracedRun& r, const Event& e) {
   const std::string object = event_field(e, "object") == 0 ? "world.cube" : "world.ball";
   const Release x = release_at(r.trace, object, e.t);
   const std::array<double, 3>& expected = x.v_hand_m_s;
-  const double speed = std::sqrt(expected[0] * expected[0] + expected[1] * expected[1] +
-                                 expected[2] * expected[2]);
+  const double speed =
+      std::sqrt(expected[0] * expected[0] + expected[1] * expected[1] + expected[2] * expected[2]);
   const auto& wh = x.w_hand_rad_s;
   const double spin = std::sqrt(wh[0] * wh[0] + wh[1] * wh[1] + wh[2] * wh[2]);
   ReleaseCheck c;
@@ -88,7 +88,8 @@ ReleaseCheck check_release(const TracedRun& r, const Event& e) {
   c.why = why.str();
   c.ok = c.why.empty();
   if (!c.ok)
-    c.why = object + " at " + format_time(e.t) + " (|v_h| " + format_number(speed) + " m/s):" + c.why;
+    c.why =
+        object + " at " + format_time(e.t) + " (|v_h| " + format_number(speed) + " m/s):" + c.why;
   return c;
 }
 
@@ -107,7 +108,8 @@ TEST(GraspSchedule, AReleasedObjectLeavesWithTheHandsVelocityAtItsCentreOfMass) 
       ++releases;
       const ReleaseCheck c = check_release(r, e);
       kept += c.ok;
-      if (!c.ok) std::printf("seed %llu: %s\n", static_cast<unsigned long long>(seed), c.why.c_str());
+      if (!c.ok)
+        std::printf("seed %llu: %s\n", static_cast<unsigned long long>(seed), c.why.c_str());
     }
   }
   std::printf("the hand's velocity carried in %d of %d releases\n", kept, releases);

@@ -66,7 +66,9 @@ const Registry& registry() {
   return reg;
 }
 
-System make(const std::string& yaml) { return test::make_system(yaml, "t.yaml", registry()); }
+System make(const std::string& yaml) {
+  return test::make_system(yaml, "t.yaml", registry());
+}
 
 std::string spec_error(const std::string& yaml) {
   return test::spec_error(yaml, "t.yaml", registry());

@@ -27,10 +27,9 @@ instances:
   - {name: w, impl: test.watch, rate: 100 Hz}
 connections: [a.y -> b.u, b.y -> w.u]
 )");
-  EXPECT_EQ(log,
-            (std::vector<std::string>{"eval a 0 2", "eval b 0 2", "update a 0 2", "update b 0 2",
-                                      "observe w 0 2", "emit a 0 2", "held a 0 2", "emit b 0 2",
-                                      "held b 0 2"}));
+  EXPECT_EQ(log, (std::vector<std::string>{"eval a 0 2", "eval b 0 2", "update a 0 2",
+                                           "update b 0 2", "observe w 0 2", "emit a 0 2",
+                                           "held a 0 2", "emit b 0 2", "held b 0 2"}));
 }
 
 // Declared state (kernel/state.h): evaluate reads the committed state; what update writes
