@@ -193,18 +193,18 @@ void Classifier::evaluate(Context&) {
 
 void Classifier::update(Context& ctx) {
   for (size_t i = 0; i < objects_.size(); ++i) {
-    ObjectMemory& tally = memory_.next()[i];
-    const GraspStateMachine& n = tally.machine;
+    ObjectMemory& m = memory_.next()[i];
+    const GraspStateMachine& n = m.machine;
     const double object = objects_[i].body;
     if (transitions_[i] == GraspStateMachine::kGrasp) {
       ctx.event("grasp", {{"object", object}, {"epsilon", n.epsilon()}});
-      ++tally.grasps;
-      tally.best_epsilon = std::max(tally.best_epsilon, n.epsilon());
+      ++m.grasps;
+      m.best_epsilon = std::max(m.best_epsilon, n.epsilon());
     }
     if (transitions_[i] == GraspStateMachine::kRelease) {
       ctx.event("release",
                 {{"object", object}, {"epsilon", n.epsilon()}, {"opened", n.opened() ? 1.0 : 0.0}});
-      ++tally.releases;
+      ++m.releases;
     }
   }
 }

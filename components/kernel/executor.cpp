@@ -13,17 +13,24 @@ uint64_t hash(const Bytes& b, uint64_t seed, size_t from = 0) {
   return XXH3_64bits_withSeed(b.data() + from, b.size() - from, seed);
 }
 
-std::string encoded(const TypeInfo& t, const void* v) {
+// One blob of a checkpoint: what `write` writes, and reading it back whole with `read`.
+template <class F>
+std::string blob(F write) {
   Bytes b;
   ByteWriter w(b);
-  t.encode(v, w);
+  write(w);
   return {reinterpret_cast<const char*>(b.data()), b.size()};
 }
 
-void decode_into(const TypeInfo& t, const std::string& bytes, void* v) {
+template <class F>
+void read_blob(const std::string& bytes, F read, const std::string& what) {
   ByteReader r(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
-  t.decode(r, v);
-  if (!r.at_end()) throw DecodeError("a value of type " + t.name + " left bytes unread");
+  read(r);
+  if (!r.at_end()) throw DecodeError(what + " left bytes unread");
+}
+
+std::string encoded(const TypeInfo& t, const void* v) {
+  return blob([&](ByteWriter& w) { t.encode(v, w); });
 }
 
 }  // namespace
@@ -336,16 +343,10 @@ void Executor::save_checkpoint(const std::string& path) const {
       ic.inputs.push_back(encoded(in->type(), in->default_value()));
     for (const StateBase* x : s->c->states())
       ic.states.push_back(encoded(x->type(), x->committed()));
-    Bytes foreign;
-    ByteWriter fw(foreign);
-    s->c->save(fw);
-    ic.foreign.assign(reinterpret_cast<const char*>(foreign.data()), foreign.size());
+    ic.foreign = blob([&](ByteWriter& w) { s->c->save(w); });
   }
   cp.events = events_;
-  Bytes expect;
-  ByteWriter ew(expect);
-  checker_.save(ew);
-  cp.expectations.assign(reinterpret_cast<const char*>(expect.data()), expect.size());
+  cp.expectations = blob([&](ByteWriter& w) { checker_.save(w); });
   write_checkpoint(path, cp);
 }
 
@@ -376,28 +377,30 @@ void Executor::load_checkpoint(const std::string& path) {
       s->digest = ic.digest;
       for (size_t j = 0; j < ic.rng_counters.size(); ++j)
         c.rngs()[j]->set_counter(ic.rng_counters[j]);
+      const std::string of = " of instance '" + c.name() + "'";
       for (size_t j = 0; j < ic.outputs.size(); ++j) {
         OutputBase* o = c.outputs()[j];
-        decode_into(o->type(), ic.outputs[j], o->next_mut());
+        read_blob(
+            ic.outputs[j], [&](ByteReader& r) { o->type().decode(r, o->next_mut()); },
+            "output '" + o->name() + "'" + of);
         o->commit();
       }
       for (size_t j = 0; j < ic.inputs.size(); ++j) {
         InputBase* in = c.inputs()[j];
-        decode_into(in->type(), ic.inputs[j], in->default_value());
+        read_blob(
+            ic.inputs[j], [&](ByteReader& r) { in->type().decode(r, in->default_value()); },
+            "input '" + in->name() + "'" + of);
       }
       for (size_t j = 0; j < ic.states.size(); ++j) {
-        ByteReader r(reinterpret_cast<const uint8_t*>(ic.states[j].data()), ic.states[j].size());
-        c.states()[j]->decode(r);
-        if (!r.at_end())
-          throw DecodeError("state '" + c.states()[j]->name() + "' of instance '" + c.name() +
-                            "' left bytes unread");
+        StateBase* x = c.states()[j];
+        read_blob(
+            ic.states[j], [&](ByteReader& r) { x->decode(r); }, "state '" + x->name() + "'" + of);
       }
-      ByteReader fr(reinterpret_cast<const uint8_t*>(ic.foreign.data()), ic.foreign.size());
-      c.load(fr);
-      if (!fr.at_end()) throw DecodeError("instance '" + c.name() + "' left state bytes unread");
+      read_blob(
+          ic.foreign, [&](ByteReader& r) { c.load(r); }, "the foreign state" + of);
     }
-    ByteReader er(reinterpret_cast<const uint8_t*>(cp.expectations.data()), cp.expectations.size());
-    checker_.load(er);
+    read_blob(
+        cp.expectations, [&](ByteReader& r) { checker_.load(r); }, "the expectations");
   } catch (const DecodeError& e) {
     throw SpecError(at, std::string("corrupt or mismatched checkpoint: ") + e.what());
   }
