@@ -53,6 +53,7 @@ CyberGloveLink::CyberGloveLink(const LineParams& line, bool reboot) {
     o.sensors = line.emulator.sensors;
     o.right_handed = line.emulator.right_handed;
     o.reboot_time = Duration::millis(20);
+    o.variant = line.emulator.variants.glove;
     auto e = std::make_shared<Emulated>();
     e->now.counts.assign(static_cast<size_t>(o.sensors), 128);
     e->engine.emplace(o, [p = e.get()](Time) {
@@ -81,18 +82,29 @@ cg::Frame CyberGloveLink::transact(const std::vector<uint8_t>& cmd, char query,
   if (closed()) throw DeviceError("CyberGlove on " + port() + ": " + closed_reason());
   const int64_t deadline = monotonic_ns() + timeout_ns;
   std::vector<cg::Frame> frames;
+  std::string received;  // for the message when nothing in it is understood
   for (;;) {
     if (!pending_.empty()) {
+      received += pending_.substr(0, 64 - std::min<size_t>(received.size(), 64));
       parser_.feed(std::span(reinterpret_cast<const uint8_t*>(pending_.data()), pending_.size()),
                    frames);
       pending_.clear();
     }
-    if (!frames.empty()) return frames.front();
+    // A query's reply may follow the acknowledgements of commands written before it.
+    for (cg::Frame& f : frames)
+      if (!query || f.kind != cg::Frame::kAck) return f;
+    frames.clear();
     const int64_t left = deadline - monotonic_ns();
-    if (left <= 0 || !read_some(pending_, left))
-      throw DeviceError("CyberGlove on " + port() + ": no reply to " + show(cmd) + " within " +
-                        format_duration(Duration{timeout_ns}) +
-                        "; check that the interface unit is on, the cable and the baud rate");
+    if (left <= 0 || !read_some(pending_, left)) {
+      const std::string what = "CyberGlove on " + port() + ": ";
+      if (received.empty())
+        throw DeviceError(what + "no reply to " + show(cmd) + " within " +
+                          format_duration(Duration{timeout_ns}) +
+                          "; check that the interface unit is on, the cable and the baud rate");
+      throw DeviceError(what + "the reply to " + show(cmd) + " is not one tactus understands (" +
+                        show({received.begin(), received.end()}) +
+                        "); the unit answers in a form docs/devices.md does not list");
+    }
   }
 }
 
@@ -148,9 +160,20 @@ void CyberGloveLink::configure(bool timestamp, bool stream, int64_t period_ns) {
     const int64_t ticks = std::max<int64_t>(1, period_ns * 115200 / 1'000'000'000);
     uint16_t w2 = 1;
     while (ticks / w2 > 65535) ++w2;
-    const cg::Frame f = transact(cg::set_period(static_cast<uint16_t>(ticks / w2), w2));
-    if (f.kind != cg::Frame::kAck)
-      throw DeviceError("CyberGlove on " + port() + ": the sample period was not accepted");
+    const auto w1 = static_cast<uint16_t>(ticks / w2);
+    // Units acknowledge ASCII `t` with its letter, with the command echoed, or not at all, so
+    // the period is read back with ?T instead (either byte order: the sources disagree).
+    const std::vector<uint8_t> t = cg::set_period(w1, w2);
+    write(t);
+    const cg::Frame f = transact(cg::query('T'), 'T');
+    const std::vector<uint8_t> msb = {uint8_t(w1 >> 8), uint8_t(w1), uint8_t(w2 >> 8), uint8_t(w2)},
+                               lsb = {msb[1], msb[0], msb[3], msb[2]};
+    if (f.kind != cg::Frame::kQuery || f.letters != "T" || (f.data != msb && f.data != lsb))
+      throw DeviceError("CyberGlove on " + port() + ": the sample period " + show(t) +
+                        " was not taken (" +
+                        (f.kind == cg::Frame::kError ? "error 'e" + f.letters + "'"
+                                                     : "?T reads " + show(f.data)) +
+                        ")");
     write(std::vector<uint8_t>{'S'});
     streaming_ = true;
   }
@@ -172,12 +195,15 @@ void CyberGloveLink::on_bytes(std::span<const uint8_t> bytes, int64_t rx_ns) {
   frames_.clear();
   parser_.feed(bytes, frames_);
   for (cg::Frame& f : frames_) {
-    if (f.kind == cg::Frame::kRecord) {
+    const bool unplugged_record =
+        f.kind == cg::Frame::kRecord && f.record.errors.find('g') != std::string::npos;
+    if (f.kind == cg::Frame::kRecord && !unplugged_record) {
       unplugged_ = false;
       latest_.publish({std::move(f.record), rx_ns});
     } else if (f.kind == cg::Frame::kAck && f.letters == "A") {
       ++acks_;
-    } else if (f.kind == cg::Frame::kError && f.letters.find('g') != std::string::npos) {
+    } else if (unplugged_record ||
+               (f.kind == cg::Frame::kError && f.letters.find('g') != std::string::npos)) {
       unplugged_ = true;
     }
   }

@@ -13,8 +13,10 @@
 // plugged in), `?S` sensor count, `?P` parameter flags (the CyberTouch bit, the hand), `?K`
 // hardware mask, then `M` with that mask and `N` with the sensor count, `U 1` (a status byte in
 // every record: the wrist switch), `D` (time stamps, optional). Streaming adds the period
-// (ASCII `t w1 w2`, the byte order of binary `T` is uncertain) and `S`; it is stopped with ^C on
-// close.
+// (ASCII `t w1 w2`, the byte order of binary `T` is uncertain), checked with `?T` in either byte
+// order because units acknowledge `t` in different forms or not at all, and `S`; it is stopped
+// with ^C on close. A record that carries 'e' 'g' (VTi's and asr's "glove unplugged") is not a
+// sample: it sets unplugged(), like an 'e' 'g' reply alone.
 #pragma once
 
 #include <atomic>
@@ -67,8 +69,10 @@ class CyberGloveLink final : public LineLink {
   // An emulator started by the run reads this hand (as counts) from now on.
   void feed(const std::vector<uint8_t>& counts);
 
-  // Synchronous request/response, before start(): sends `cmd`, returns the first frame (a
-  // query reply is announced to the parser as `query`). Throws DeviceError after timeout_ns.
+  // Synchronous request/response, before start(): sends `cmd`, returns the first frame (with
+  // `query`, the reply is announced to the parser and acknowledgements before it are skipped).
+  // Throws DeviceError after timeout_ns: "no reply" when nothing came, otherwise naming the
+  // bytes that were not understood.
   devices::cyberglove::Frame transact(const std::vector<uint8_t>& cmd, char query = 0,
                                       int64_t timeout_ns = 1'000'000'000);
 

@@ -25,7 +25,8 @@ EmulatorSpec parse_emulator_spec(std::string_view spec) {
       return std::invalid_argument(
           "fault '" + word + "': " + what +
           "; the settings are sensors=N hand=H stations=N corrupt=P drop=P latency=D silent_at=T "
-          "unplug_at=T disconnect_at=T seed=N");
+          "unplug_at=T disconnect_at=T seed=N " +
+          std::string(devices::kVariantWords));
     };
     if (value.empty()) throw bad("expected key=value");
     try {
@@ -43,7 +44,10 @@ EmulatorSpec parse_emulator_spec(std::string_view spec) {
         size_t used = 0;
         const int n = std::stoi(value, &used);
         if (used != value.size()) throw bad("expected an integer");
-        (key == "sensors" ? f.sensors : f.stations) = n;
+        if (key == "sensors")
+          f.sensors = n;
+        else
+          f.stations = n;
       } else if (key == "hand") {
         if (value != "right" && value != "left") throw bad("expected right or left");
         f.right_handed = value == "right";
@@ -51,7 +55,7 @@ EmulatorSpec parse_emulator_spec(std::string_view spec) {
         size_t used = 0;
         f.seed = std::stoull(value, &used);
         if (used != value.size()) throw bad("expected a non-negative integer");
-      } else {
+      } else if (!devices::apply_variant(key, value, f.variants)) {
         throw bad("unknown fault '" + key + "'");
       }
     } catch (const std::invalid_argument& e) {

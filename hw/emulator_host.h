@@ -15,7 +15,11 @@
 // and what is emulated:
 //   sensors=N      the CyberGlove's sensors, 18 (default) or 22
 //   hand=right     the CyberGlove's hand, right (default) or left, as `?P` reports it
-//   stations=N     the FASTRAK's receivers, 1 (default) to 4
+//   stations=N     the FASTRAK's receivers, 1 to 4 (default: the adapter's `stations`; 1 for
+//                  `tactus emulate`)
+// and the reply forms the sources disagree on (models/devices/emulator_variants.h):
+//   reply=letter|echo|none unplugged=error|record extra=0|1|2 t_order=msb|lsb
+//   olist=3char|2char|blanks
 //
 // written as `key=value` words separated by spaces or commas, e.g. "corrupt=0.01 silent_at=2s".
 // Time is the emulator's clock: the wall clock since start for a standalone emulator
@@ -34,11 +38,14 @@
 
 #include "hw/serial.h"
 #include "components/kernel/time.h"
+#include "models/devices/emulator_variants.h"
 
 namespace tactus::hw {
 
 struct EmulatorSpec {
-  int sensors = 18, stations = 1;
+  int sensors = 18;
+  std::optional<int> stations;
+  devices::EmulatorVariants variants;
   bool right_handed = true;
   double corrupt = 0, drop = 0;
   Duration latency{};

@@ -1,10 +1,35 @@
 #include "hw/fastrak_link.h"
 
+#include <algorithm>
 #include <optional>
 
 namespace tactus::hw {
 
 namespace ft = devices::fastrak;
+
+namespace {
+
+// A reply for messages: CR and LF left out, other control bytes as '?'.
+std::string printable(std::string_view text) {
+  std::string s;
+  for (char c : text)
+    if (c != '\r' && c != '\n') s += c >= 0x20 && c < 0x7F ? c : '?';
+  return s;
+}
+
+std::string item_list(const std::vector<int>& items) {
+  std::string s;
+  for (int i : items) s += (s.empty() ? "" : ",") + std::to_string(i);
+  return s;
+}
+
+std::string states_text(const std::array<bool, 4>& on) {
+  std::string s;
+  for (bool b : on) s += b ? '1' : '0';
+  return s;
+}
+
+}  // namespace
 
 // The emulator a run starts, and the receiver poses the adapter feeds it.
 struct FastrakLink::Emulated {
@@ -17,7 +42,8 @@ FastrakLink::FastrakLink(const LineParams& line, const Setup& setup) : setup_(se
   std::string path = line.port;
   if (line.emulated()) {
     devices::FastrakEmulator::Options o;
-    o.stations = std::max(line.emulator.stations, setup.stations);
+    o.stations = line.emulator.stations.value_or(setup.stations);
+    o.olist = line.emulator.variants.olist;
     auto e = std::make_shared<Emulated>();
     e->engine.emplace(o, [p = e.get()](int station, Time) {
       p->fed.take(p->now);
@@ -36,20 +62,31 @@ FastrakLink::FastrakLink(const LineParams& line, const Setup& setup) : setup_(se
   const auto status = ft::decode_status(s.text);
   if (!status) fail("the status record is malformed; is this a FASTRAK?");
   status_ = *status;
-  for (int st = 1; st <= setup.stations; ++st) {
+  // Stations 1..stations on, the others off: a receiver nobody reads would send records the
+  // parser has no format for.
+  for (int st = 1; st <= ft::kMaxStations; ++st) {
+    write(ft::station_state(st, st <= setup.stations));
+    if (st > setup.stations) continue;
     parser_.set_format(st, setup.format);
-    write(ft::station_state(st, true));
     write(ft::output_list(st, setup.format.items));
   }
   write(std::string(1, setup.format.binary ? ft::kBinaryOutput : ft::kAsciiOutput));
   write(std::string(1, setup.format.centimetres ? ft::kCentimetres : ft::kInches));
-  // Read the list back: the device accepted it only if it answers with the same items.
+  // A station stays off without a receiver (the manual: stations are on where one is plugged in).
+  const std::array<bool, 4> on = station_states();
+  for (int st = 1; st <= setup.stations; ++st)
+    if (!on[st - 1])
+      fail("station " + std::to_string(st) + " is off (l1 reads " + states_text(on) +
+           "): no receiver is plugged into it; plug one in or read fewer `stations`");
+  // Read the list back: the device took it only if it answers with the same items. Trackers
+  // write the items in 2- or 3-character fields or as tokens (decode_output_list).
   for (int st = 1; st <= setup.stations; ++st) {
     const ft::Reply r = transact(ft::output_list_query(st), 'O', 1'000'000'000);
-    const auto items = ft::decode_output_list(r.text);
-    if (!items || *items != setup.format.items)
-      fail("station " + std::to_string(st) +
-           " did not take the output list (is a receiver plugged into it?)");
+    const auto readings = ft::decode_output_list(r.text);
+    if (std::find(readings.begin(), readings.end(), setup.format.items) == readings.end())
+      fail("station " + std::to_string(st) + " reads its output list back as '" +
+           printable(r.text) + "', not the list sent (" + item_list(setup.format.items) +
+           "); the tracker did not take it: check `items` against the items it supports");
   }
   if (setup.continuous) write(std::string(1, ft::kContinuousOn));
 }
@@ -82,6 +119,20 @@ ft::Reply FastrakLink::transact(std::string_view cmd, char reply, int64_t timeou
                         "; check power, the cable and the baud rate (rear DIP switches)");
     }
   }
+}
+
+std::array<bool, 4> FastrakLink::station_states() {
+  const ft::Reply r = transact(ft::station_query(1), 'l', 1'000'000'000);
+  const auto on = ft::decode_station_states(r.text);
+  if (!on)
+    throw DeviceError("FASTRAK on " + port() + ": the station states '" + printable(r.text) +
+                      "' are malformed (expected 2, the station, l, four 0/1, CR LF)");
+  return *on;
+}
+
+std::array<bool, 4> FastrakLink::switch_on_all() {
+  for (int st = 1; st <= ft::kMaxStations; ++st) write(ft::station_state(st, true));
+  return station_states();
 }
 
 void FastrakLink::poll() {

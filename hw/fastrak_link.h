@@ -3,8 +3,11 @@
 //
 // Init sequence (after VRPN's and Vrui's; docs/devices.md, "What the adapters send"): `c` (stop
 // continuous output), drop what was pending, `S` (the status record must come back: it proves a
-// FASTRAK answers), per station `l<st>,1` and `O<st>,items`, `F`/`f` (ASCII/binary), `U`/`u`
-// (inches/cm), then `C` for continuous output. Polling sends `P` (one record per active station).
+// FASTRAK answers), `l<st>,1` and `O<st>,items` for stations 1..stations and `l<st>,0` for the
+// others, `F`/`f` (ASCII/binary), `U`/`u` (inches/cm), `l1` (every configured station must be
+// on: a station without a receiver stays off), `O<st>` (the readback must be the list sent, in
+// any of the forms decode_output_list reads), then `C` for continuous output. Polling sends `P`
+// (one record per active station).
 #pragma once
 
 #include <array>
@@ -37,6 +40,11 @@ class FastrakLink final : public LineLink {
   ~FastrakLink() override;
 
   const devices::fastrak::Status& status() const { return status_; }
+  // Synchronous phase: the `l1` readback, stations 1..4 on or off. Throws DeviceError.
+  std::array<bool, 4> station_states();
+  // Synchronous phase: switches every station on and reads back which are (those with a
+  // receiver); for `tactus devices probe`.
+  std::array<bool, 4> switch_on_all();
   void poll();  // 'P'
   bool take(int station, TrackerRecord& r) { return latest_[station - 1].take(r); }
   uint64_t corrupt() const { return corrupt_.load(); }

@@ -9,6 +9,7 @@ find_package(SUNDIALS CONFIG REQUIRED)
 add_library(tactus_device_models STATIC
   devices/virtual_user.cpp devices/postures.cpp devices/glove_model.cpp devices/tracker_model.cpp
   devices/vibration_motor.cpp devices/cyberglove_emulator.cpp devices/fastrak_emulator.cpp
+  devices/emulator_variants.cpp
   devices/register.cpp)
 # SUNDIALS goes into the executables whole and static. Simbody's libSimTKmath carries an old
 # SUNDIALS of its own and exports the same names (N_VNew_Serial, N_VClone, ...) with other

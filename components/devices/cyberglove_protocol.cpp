@@ -5,6 +5,22 @@
 namespace tactus::devices::cyberglove {
 namespace {
 
+bool is_record_header(uint8_t c) {
+  return c == 'G' || c == 'S' || c == 'Y' || c == 'g' || c == 's' || c == 'y';
+}
+
+// An ASCII set command echoed: its lower-case letter, blanks and decimal digits, then CR or CR LF
+// (or neither).
+bool ascii_echo(std::span<const uint8_t> p) {
+  if (p.empty() || p[0] < 'a' || p[0] > 'z' || kAckLetters.find(char(p[0])) == kAckLetters.npos)
+    return false;
+  size_t end = p.size();
+  if (end > 1 && p[end - 1] == kLF && p[end - 2] == kCR) end -= 2;
+  if (end > 1 && p[end - 1] == kCR) --end;
+  return std::all_of(p.begin() + 1, p.begin() + std::ptrdiff_t(end),
+                     [](uint8_t c) { return c == ' ' || (c >= '0' && c <= '9'); });
+}
+
 bool is_error_code(uint8_t c) {
   return c != 0 && kErrorCodes.find(char(c)) != kErrorCodes.npos;
 }
@@ -301,23 +317,38 @@ void Parser::reject() {
 }
 
 void Parser::finish(std::vector<Frame>& out) {
+  const auto segment = std::span<const uint8_t>(buf_).first(buf_.size() - 1);
   Frame f;
-  if (classify(std::span<const uint8_t>(buf_).first(buf_.size() - 1), f)) {
-    out.push_back(std::move(f));
-    buf_.clear();
-    reply_length_ = -1;
-    announced_ = false;
-  } else {
-    reject();
+  size_t skipped = 0;
+  bool ok = classify(segment, f);
+  // A damaged terminator merges a record into what came before it: deliver the record the
+  // segment ends with (the shortest valid one, so that a header-like byte before it is skipped).
+  const size_t first = segment.size() > kMaxResync ? segment.size() - kMaxResync : 1;
+  for (size_t k = segment.size(); !ok && k-- > first;) {
+    ok = is_record_header(segment[k]) && classify(segment.subspan(k), f) &&
+         f.kind == Frame::kRecord;
+    if (ok) {
+      skipped = k;
+    } else {
+      f = Frame{};
+    }
   }
+  if (!ok) return reject();
+  if (skipped > 0) {
+    ++corrupt_;
+    resyncs_ += skipped;
+  }
+  out.push_back(std::move(f));
+  buf_.clear();
+  reply_length_ = -1;
+  announced_ = false;
 }
 
 bool Parser::classify(std::span<const uint8_t> p, Frame& f) const {
   const uint8_t h = p[0];
   if (h == 'G' || h == 'S' || h == 'Y') return binary_record(p, f);
-  if ((h == 'g' || h == 's' || h == 'y') && p.size() > 1 && p[1] == ' ') {
-    return ascii_record(p, f);
-  }
+  if ((h == 'g' || h == 's' || h == 'y') && p.size() > 1 && p[1] == ' ' && ascii_record(p, f))
+    return true;
   if (h == '?') {
     if (p.size() < 2) return false;
     const auto data = p.subspan(2);
@@ -343,7 +374,7 @@ bool Parser::classify(std::span<const uint8_t> p, Frame& f) const {
     f.letters = {'C', char(p[1])};
     return true;
   }
-  if (p.size() == 1 && kAckLetters.find(char(h)) != kAckLetters.npos) {
+  if ((p.size() == 1 && kAckLetters.find(char(h)) != kAckLetters.npos) || ascii_echo(p)) {
     f.kind = Frame::kAck;
     f.letters = char(h);
     return true;

@@ -35,7 +35,9 @@
 //                 code is an error pair (its code appended to Record::errors); any other byte
 //                 is an unexplained byte (CyberGlove II sends two after the status byte),
 //                 tolerated up to max_extra (default 2) per record. A header followed only by
-//                 error pairs (e.g. 'G' 'e' 'g') is a kError frame. A record is rejected when
+//                 error pairs (e.g. 'G' 'e' 'g') is a kError frame; a full record followed by
+//                 'e' 'g' (VTi's and asr's "glove unplugged") is a kRecord whose errors hold 'g':
+//                 the host must not take it for a sample. A record is rejected when
 //                 it is shorter than the fixed part, has too many unexplained bytes or a time
 //                 stamp that does not decode.
 //   'g' 's' 'y'   followed by ' ': ASCII record; exactly the expected number of decimal
@@ -47,15 +49,22 @@
 //                 never swallow a record's terminator.
 //   'e'           error reply: one or more 'e' x pairs -> kError, letters = the codes.
 //   letter        ack: one of kAckLetters (upper-case binary or lower-case ASCII echo), or
-//                 'C' plus 'A'/'O'/'G' -> kAck with the echoed letter(s).
+//                 'C' plus 'A'/'O'/'G' -> kAck with the echoed letter(s). An ASCII set command
+//                 may also be echoed whole: its lower-case letter, the blanks and digits of its
+//                 parameters, then CR, CR LF or nothing (e.g. "t 1152 1" CR NUL) -> kAck with
+//                 the letter. ('g' 's' 'y' followed by ' ' are tried as an ASCII record first.)
 //   0x12 CR LF    reboot reply -> kRebooted; the two-character form '^' 'R' CR LF too.
-// Everything else is rejected. A rejected segment is never delivered: corrupt() counts it
-// and resyncs() counts its bytes; parsing restarts after its NUL (a by-length reply whose
+// Everything else is rejected. A rejected segment is first searched, over its last kMaxResync
+// bytes, for the record it ends with (a header byte from which the rest is a valid record; the
+// one nearest the NUL): a damaged terminator merges a record into the next one, and the second
+// is then still delivered (corrupt +1, resyncs + the bytes before it). Otherwise a rejected
+// segment is never delivered: corrupt() counts it and resyncs() counts its bytes; parsing
+// restarts after its NUL (a by-length reply whose
 // terminator is not NUL is rejected and the parser skips to the next NUL, those bytes also
 // counted in resyncs()). A NUL at the start of a segment (an empty segment) is skipped and
 // counted in resyncs() only. Segments longer than kMaxSegment are rejected and skipped.
 // Consequences: a 0 inserted into a record splits it into two rejected segments (corrupt +2);
-// a lost terminator merges two records into one rejected segment (both lost, corrupt +1);
+// a lost terminator merges two records into one segment (the first lost, corrupt +1);
 // a clobbered header rejects that record (+1). What cannot be detected: the protocol has no
 // checksum, so a value, status or stamp byte changed into another non-zero value (and
 // error-code-like bytes inside the tolerated extra bytes) passes as a valid record.
@@ -86,6 +95,7 @@ inline constexpr std::string_view kErrorCodes = "?nygs";  // unknown, number, sy
 // Letters a set command is acknowledged with ('C' is acknowledged with two letters).
 inline constexpr std::string_view kAckLetters = "ABDFJLMNPQTUWYabdfjlmnqtuwy";
 inline constexpr size_t kMaxSegment = 1024;
+inline constexpr size_t kMaxResync = 128;  // longer than any record, ASCII included
 
 // What the host has configured: what one sample record contains.
 struct RecordFormat {

@@ -1,9 +1,11 @@
 #include "components/devices/fastrak_replies.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 
 #include "components/devices/fastrak_fields.h"
+#include "components/devices/fastrak_record.h"
 
 namespace tactus::devices::fastrak {
 
@@ -133,31 +135,67 @@ std::optional<std::array<bool, 4>> decode_station_states(std::string_view t) {
   return on;
 }
 
-std::string encode_output_list(int station, std::span<const int> items) {
+std::string encode_output_list(int station, std::span<const int> items, OutputListForm form) {
+  const char* field = form == OutputListForm::kThreeChar ? "%3d"
+                      : form == OutputListForm::kTwoChar ? "%2d"
+                                                         : " %d";
   std::string s = "2";
   s += static_cast<char>('0' + station);
   s += 'O';
   for (int item : items) {
     char buf[16];
-    std::snprintf(buf, sizeof buf, "%3d", item);
+    std::snprintf(buf, sizeof buf, field, item);
     s += buf;
   }
   return s + "\r\n";
 }
 
-std::optional<std::vector<int>> decode_output_list(std::string_view t) {
+std::vector<std::vector<int>> decode_output_list(std::string_view t) {
+  std::vector<std::vector<int>> readings;
   if (t.size() < 5 || t[0] != '2' || t[1] < '1' || t[1] > '4' || t[2] != 'O' ||
       !t.ends_with("\r\n"))
-    return std::nullopt;
-  t = t.substr(3, t.size() - 5);
-  std::vector<int> items;
-  while (true) {
-    while (!t.empty() && (t.front() == ' ' || t.front() == ',')) t.remove_prefix(1);
-    if (t.empty()) return items;
-    const auto v = take_int(t);
-    if (!v) return std::nullopt;
-    items.push_back(*v);
+    return readings;
+  const std::string_view body = t.substr(3, t.size() - 5);
+  // One field: blanks, then digits only, then nothing; a known item.
+  const auto item = [](std::string_view f) -> std::optional<int> {
+    while (!f.empty() && f.front() == ' ') f.remove_prefix(1);
+    int v = 0;
+    const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+    if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size() || !is_item(v))
+      return std::nullopt;
+    return v;
+  };
+  const auto keep = [&](std::optional<std::vector<int>> items) {
+    if (items && std::find(readings.begin(), readings.end(), *items) == readings.end())
+      readings.push_back(std::move(*items));
+  };
+  keep([&]() -> std::optional<std::vector<int>> {  // tokens
+    std::string s(body);
+    std::replace(s.begin(), s.end(), ',', ' ');
+    std::vector<int> items;
+    for (size_t i = s.find_first_not_of(' '); i != std::string::npos;
+         i = s.find_first_not_of(' ', i)) {
+      const size_t end = std::min(s.find(' ', i), s.size());
+      const auto v = item(std::string_view(s).substr(i, end - i));
+      if (!v) return std::nullopt;
+      items.push_back(*v);
+      i = end;
+    }
+    return items;
+  }());
+  for (size_t width : {size_t{2}, size_t{3}}) {
+    keep([&]() -> std::optional<std::vector<int>> {  // fixed fields
+      if (body.size() % width != 0) return std::nullopt;
+      std::vector<int> items;
+      for (size_t i = 0; i < body.size(); i += width) {
+        const auto v = item(body.substr(i, width));
+        if (!v) return std::nullopt;
+        items.push_back(*v);
+      }
+      return items;
+    }());
   }
+  return readings;
 }
 
 }  // namespace tactus::devices::fastrak

@@ -61,10 +61,16 @@ std::optional<CommandError> decode_command_error(std::string_view text);
 // `l<st><CR>` reply: "2", st, "l", four '0'/'1' (stations 1..4), CR LF = 9 bytes.
 std::string encode_station_states(int station, const std::array<bool, 4>& on);
 std::optional<std::array<bool, 4>> decode_station_states(std::string_view text);
-// `O<st><CR>` reply: "2", st, "O", each item right-justified in 3 chars, CR LF. ASSUMPTION: the
-// sources do not give the readback's layout, so the decoder also accepts items separated by
-// spaces and/or commas.
-std::string encode_output_list(int station, std::span<const int> items);
-std::optional<std::vector<int>> decode_output_list(std::string_view text);
+// `O<st><CR>` reply: "2", st, "O", the items, CR LF. The sources differ on the item fields: the
+// IS-900 guide's FASTRAK-compatible readback writes each item in 2 characters ("21O 2 4 1" for
+// 2,4,1), VESS reads blank-separated tokens, and tactus's emulator writes 3 characters unless
+// told otherwise (OutputListForm; docs/devices.md, "FASTRAK commands and replies").
+enum class OutputListForm { kThreeChar, kTwoChar, kBlanks };  // kBlanks: a blank before each item
+std::string encode_output_list(int station, std::span<const int> items,
+                               OutputListForm form = OutputListForm::kThreeChar);
+// Every reading of the readback whose items are all known items: blank- or comma-separated
+// tokens, fixed 2-character fields, fixed 3-character fields (each distinct reading once, in that
+// order). Empty when `text` is not an `O` reply or no reading works.
+std::vector<std::vector<int>> decode_output_list(std::string_view text);
 
 }  // namespace tactus::devices::fastrak

@@ -187,7 +187,7 @@ size_t CyberGloveEmulator::command(std::span<const uint8_t> in, Time t, std::vec
       return calibration_command(in, out);
     case 'T': {
       if (in.size() < 5) return 0;
-      const uint32_t args[] = {uint32_t(in[1]) << 8 | in[2], uint32_t(in[3]) << 8 | in[4]};
+      const uint32_t args[] = {word(in[1], in[2]), word(in[3], in[4])};
       set_command('T', args, out);
       return 5;
     }
@@ -250,12 +250,16 @@ size_t CyberGloveEmulator::ascii_command(std::span<const uint8_t> in, Time t,
     }
     args.push_back(v);
   }
-  set_command(c, args, out);
+  set_command(c, args, out, in.first(len));
   return len;
 }
 
+uint32_t CyberGloveEmulator::word(uint8_t first, uint8_t second) const {
+  return o_.variant.period_lsb_first ? uint32_t(second) << 8 | first : uint32_t(first) << 8 | second;
+}
+
 void CyberGloveEmulator::set_command(char letter, std::span<const uint32_t> args,
-                                     std::vector<uint8_t>& out) {
+                                     std::vector<uint8_t>& out, std::span<const uint8_t> ascii) {
   const char u = upper(letter);
   const uint32_t a = args.empty() ? 0 : args[0];
   bool ok = args.size() == 1 && a <= 255;
@@ -301,7 +305,12 @@ void CyberGloveEmulator::set_command(char letter, std::span<const uint32_t> args
     }
   }
   if (!ok) return error('n', out);
-  ack(std::string_view(&letter, 1), out);
+  using AsciiAck = Variant::AsciiAck;
+  if (ascii.empty() || o_.variant.ascii_ack == AsciiAck::kLetter) {
+    ack(std::string_view(&letter, 1), out);
+  } else if (o_.variant.ascii_ack == AsciiAck::kEcho) {
+    ack(std::string_view(reinterpret_cast<const char*>(ascii.data()), ascii.size()), out);
+  }
 }
 
 size_t CyberGloveEmulator::actuator_command(std::span<const uint8_t> in,
@@ -399,6 +408,7 @@ void CyberGloveEmulator::query_command(char letter, std::vector<uint8_t>& out) c
         break;
       case 'T':
         d = {uint8_t(s_.w1 >> 8), uint8_t(s_.w1), uint8_t(s_.w2 >> 8), uint8_t(s_.w2)};
+        if (o_.variant.period_lsb_first) d = {d[1], d[0], d[3], d[2]};
         break;
       case 'V':
         d.assign(o_.version.begin(), o_.version.end());
@@ -416,7 +426,7 @@ void CyberGloveEmulator::query_command(char letter, std::vector<uint8_t>& out) c
 }
 
 void CyberGloveEmulator::start_stream(bool ascii, Time t, std::vector<uint8_t>& out) {
-  if (!plugged_) return error('g', out);
+  if (!plugged_ && !o_.variant.unplugged_record) return error('g', out);
   const int64_t transmission = int64_t(cg::record_size(format())) * 10;
   streaming_ = true;
   stream_ascii_ = ascii;
@@ -426,7 +436,8 @@ void CyberGloveEmulator::start_stream(bool ascii, Time t, std::vector<uint8_t>& 
 }
 
 void CyberGloveEmulator::record(uint8_t header, Time t, std::vector<uint8_t>& out) {
-  if (!plugged_) return error('g', out);
+  const bool ascii = header == 'g' || header == 's';
+  if (!plugged_ && (ascii || !o_.variant.unplugged_record)) return error('g', out);
   const GloveReading g = sample_(t);
   if (last_sampled_switch_ != g.wrist_switch) {
     s_.wrist_switch = g.wrist_switch;
@@ -454,11 +465,12 @@ void CyberGloveEmulator::record(uint8_t header, Time t, std::vector<uint8_t>& ou
     r.status = cg::encode_status(
         {.connected = plugged_, .wrist_switch = s_.wrist_switch, .light = light()});
   }
-  if (header == 'g' || header == 's') {
-    cg::encode_ascii_record(r, out);
-  } else {
-    cg::encode_record(r, out);
-  }
+  if (ascii) return cg::encode_ascii_record(r, out);
+  if (!plugged_) r.errors.push_back('g');
+  cg::encode_record(r, out);
+  if (s_.status && o_.variant.extra_bytes > 0)  // before the error pairs and the NUL
+    out.insert(out.end() - std::ptrdiff_t(1 + 2 * r.errors.size()),
+               size_t(o_.variant.extra_bytes), uint8_t{0x01});
 }
 
 }  // namespace tactus::devices

@@ -9,7 +9,8 @@
 //   G / g          one record ('G' binary, 'g ...' ASCII); unplugged: 'e' 'g' NUL
 //   S / s          start streaming ('S' / 's' records) at the T period; unplugged: 'e' 'g'
 //   T w1 w2        binary: each 16-bit MSB first (ASSUMPTION: the sources disagree on the
-//                  order; two of the three drivers that send it intend MSB first);
+//                  order; two of the three drivers that send it intend MSB first; LSB first
+//                  with Variant::period_lsb_first);
 //   t w1 w2 CR     ASCII. Period = w1 * w2 / 115200 s, w1 >= 1. The period is never shorter
 //                  than one binary record's transmission time at 115200 baud (10 bits per
 //                  byte); so w2 = 0 ("as fast as possible") streams at that time.
@@ -34,7 +35,8 @@
 //                  G (3 = initialised + glove connected, 1 unplugged), K (hardware mask), M, N,
 //                  P, R (1 right), S (sensors), T (w1 w2 MSB first), V (Options::version),
 //                  i (Options::info, answered at once); others 'e' '?'.
-//   set commands   acknowledged with the letter as received (upper or lower case) then NUL.
+//   set commands   acknowledged with the letter as received (upper or lower case) then NUL;
+//                  an ASCII one as Variant::ascii_ack says.
 //   0x03, "^c"     stop streaming; no reply.
 //   0x09, "^i"     re-initialise glove information: stops streaming; no reply, no change.
 //   0x12, "^R"     reboot: stops streaming, discards input until Options::reboot_time later,
@@ -56,7 +58,7 @@
 // 1/115200 s since the last boot (power-up at t = 0), modulo 2^32. ASSUMPTION: that unit (the
 // T period's clock); the sources do not give the counter's unit. Streamed records fall at
 // t_S + k * period (k >= 1, from k, no drift) where t_S is when S arrived; while unplugged a
-// due record is replaced by 'e' 'g' NUL.
+// due record is replaced by 'e' 'g' NUL (or, with Variant::unplugged_record, carries 'e' 'g').
 #pragma once
 
 #include <array>
@@ -79,6 +81,22 @@ struct GloveReading {
 
 class CyberGloveEmulator {
  public:
+  // Reply forms on which the sources differ (docs/devices.md, "Emulators"); the defaults are the
+  // forms the emulator always had.
+  struct Variant {
+    enum class AsciiAck { kLetter, kEcho, kNone };
+    // reply=: an ASCII set command is acknowledged with its letter and NUL, with the command as
+    // received (its CR included) and NUL, or not at all.
+    AsciiAck ascii_ack = AsciiAck::kLetter;
+    // unplugged=record: while unplugged a binary record is sent whole (status bit 0 clear) with
+    // 'e' 'g' before its NUL (VTi's and asr's form), instead of 'e' 'g' NUL alone.
+    bool unplugged_record = false;
+    // extra=N: N (0..2) unexplained bytes 0x01 after the status byte of every binary record
+    // with the status byte on (the CyberGlove II observation).
+    int extra_bytes = 0;
+    // t_order=lsb: binary T parameters and the ?T reply least significant byte first.
+    bool period_lsb_first = false;
+  };
   struct Options {
     int sensors = 18;  // 18 or 22
     bool cybertouch = true;
@@ -86,6 +104,7 @@ class CyberGloveEmulator {
     Duration reboot_time{1'750'000'000};
     std::string info = "CyberGlove Interface Unit CGIU (tactus emulator)";  // no NUL
     std::array<uint8_t, 4> version = {2, 1, 1, 3};  // ?V: CGIU MSB LSB, glove MSB LSB; non-zero
+    Variant variant{};
   };
   // Throws std::invalid_argument unless sensors is 18 or 22.
   CyberGloveEmulator(Options o, std::function<GloveReading(Time)> sample);
@@ -121,13 +140,17 @@ class CyberGloveEmulator {
   size_t ascii_command(std::span<const uint8_t> in, Time t, std::vector<uint8_t>& out);
   size_t actuator_command(std::span<const uint8_t> in, std::vector<uint8_t>& out);
   size_t calibration_command(std::span<const uint8_t> in, std::vector<uint8_t>& out);
-  void set_command(char letter, std::span<const uint32_t> args, std::vector<uint8_t>& out);
+  // `ascii`: the whole ASCII command (CR included), acknowledged as Variant::ascii_ack says;
+  // empty for a binary command, acknowledged with its letter.
+  void set_command(char letter, std::span<const uint32_t> args, std::vector<uint8_t>& out,
+                   std::span<const uint8_t> ascii = {});
   void query_command(char letter, std::vector<uint8_t>& out) const;
   void start_stream(bool ascii, Time t, std::vector<uint8_t>& out);
   void record(uint8_t header, Time t, std::vector<uint8_t>& out);
   void reboot(Time t, bool two_char);
   void power_up(Time t);
   bool light() const { return s_.switch_controls_light ? s_.wrist_switch : s_.light; }
+  uint32_t word(uint8_t first, uint8_t second) const;  // a binary T parameter
   uint32_t hardware_mask() const;
 
   Options o_;

@@ -357,7 +357,7 @@ void FastrakEmulator::line(std::string_view text, std::vector<uint8_t>& out) {
         station = a.station();
         auto& st = cfg_.stations[station - 1];
         if (a.size() == 1) {
-          emit(fk::encode_output_list(station, st.items), out);
+          emit(fk::encode_output_list(station, st.items, opt_.olist), out);
           return;
         }
         std::vector<int> items;

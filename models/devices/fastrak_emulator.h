@@ -18,7 +18,7 @@
 //    sent on ^Q, continuous records are dropped). ^Q/^S/^Y/^K act even inside a command line.
 //  * y<digit>: sync mode 0..2 (two bytes, no CR needed).
 //  * CR-terminated commands, complete at CR (bytes may arrive in any split): O<st>,items (set;
-//    O<st> reads back "2<st>O" + 3-char items), l<st>,0/1 (set; l<st> reads back 9 bytes; turning
+//    O<st> reads back "2<st>O" + the items in Options::olist's form), l<st>,0/1 (set; l<st> reads back 9 bytes; turning
 //    on a station without a receiver is ignored), and, stored: H<st>,x,y,z; A<st>,9 numbers;
 //    R<st>; B<st>; b<st>; G az,el,rl; r az,el,rl; N<st>,x,y,z; e<st>,mode; x/v 4 numbers in 0..1;
 //    I<st>,dist; Q<st>,... and V<st>,... (numbers); o<rate code>,... (24..1152, no speed change);
@@ -67,6 +67,8 @@ class FastrakEmulator {
     Duration reinit_delay = Duration::seconds(5);       // ^Y; every known host waits 10 s or more
     std::string firmware = "3.00";                      // 6 chars in the status record
     std::string system_id = "FASTRAK tactus emulator";  // 32 chars in the status record
+    // olist=: how O<st> reads the list back (3-character fields unless told otherwise).
+    fastrak::OutputListForm olist = fastrak::OutputListForm::kThreeChar;
   };
   using Sample = std::function<TrackerReading(int station, Time t)>;
 

@@ -71,6 +71,7 @@ int emulate(const EmulateArgs& a) {
     devices::CyberGloveEmulator::Options o;
     o.sensors = spec.sensors;
     o.right_handed = spec.right_handed;
+    o.variant = spec.variants.glove;
     devices::CyberGloveEmulator emu(o, [&](Time t) {
       return devices::GloveReading{cal.counts(script.at(t).hand_rad), false};
     });
@@ -79,14 +80,15 @@ int emulate(const EmulateArgs& a) {
     serve(host, a.for_s);
   } else {
     devices::FastrakEmulator::Options o;
-    o.stations = spec.stations;
+    o.stations = spec.stations.value_or(1);
+    o.olist = spec.variants.olist;
     devices::FastrakEmulator emu(o, [&](int station, Time t) {
       devices::Pose p = script.at(t).wrist;
       p.p_m[1] += 0.1 * (station - 1);  // further receivers 10 cm apart along +Y
       return devices::TrackerReading{p, ' ', false};
     });
     hw::EmulatorHost host(hw::byte_device(emu), spec, false);
-    announce(host, "FASTRAK emulator (" + std::to_string(spec.stations) + " stations)");
+    announce(host, "FASTRAK emulator (" + std::to_string(o.stations) + " stations)");
     serve(host, a.for_s);
   }
   return kOk;
@@ -125,15 +127,14 @@ void probe_tracker(const std::string& port, int baud) {
   setup.format.items = {ft::kPosition, ft::kEuler, ft::kCrLf};
   setup.continuous = true;
   hw::FastrakLink link(line_of(port, baud), setup);
-  const ft::Reply states = link.transact(ft::station_query(1), 'l', 1'000'000'000);
-  const auto on = ft::decode_station_states(states.text);
+  const std::array<bool, 4> on = link.switch_on_all();
   const ft::Status& s = link.status();
   std::printf("device: FASTRAK on %s at %d Bd\n", port.c_str(), baud);
   std::printf("firmware: %s\nsystem: %s\n", s.firmware.c_str(), s.system_id.c_str());
   std::printf("stations:");
   int active = 0;
   for (int st = 0; st < 4; ++st)
-    if (on && (*on)[st]) {
+    if (on[st]) {
       std::printf(" %d", st + 1);
       ++active;
     }

@@ -346,13 +346,109 @@ TEST(CyberGloveProtocol, ParserResyncClobberedHeader) {
   EXPECT_EQ(p.resyncs(), 20u);
 }
 
+// A damaged terminator costs its own record only: the next clean record is still delivered.
 TEST(CyberGloveProtocol, ParserResyncLostTerminator) {
   B s = five_records();
   s[20 * 1 + 19] = 0x2A;  // record 1 and 2 merge
   Parser p;
-  EXPECT_EQ(firsts(parse(p, s)), (std::vector<int>{1, 31, 41}));
+  EXPECT_EQ(firsts(parse(p, s)), (std::vector<int>{1, 21, 31, 41}));
   EXPECT_EQ(p.corrupt(), 1u);
-  EXPECT_EQ(p.resyncs(), 40u);
+  EXPECT_EQ(p.resyncs(), 20u);  // record 1 and its stand-in terminator
+}
+
+TEST(CyberGloveProtocol, ParserResyncDroppedTerminator) {
+  B s = five_records();
+  s.erase(s.begin() + 20 * 2 + 19);  // record 2 loses its NUL
+  Parser p;
+  EXPECT_EQ(firsts(parse(p, s)), (std::vector<int>{1, 11, 31, 41}));
+  EXPECT_EQ(p.corrupt(), 1u);
+  EXPECT_EQ(p.resyncs(), 19u);
+}
+
+// The terminator damaged into a header letter: of the two records the segment could end with,
+// the shortest is the real one (the longer would pass with one "unexplained" byte).
+TEST(CyberGloveProtocol, ParserResyncTerminatorDamagedIntoAHeader) {
+  B s = five_records();
+  s[20 * 0 + 19] = 'S';
+  Parser p;
+  const auto f = parse(p, s);
+  EXPECT_EQ(firsts(f), (std::vector<int>{11, 21, 31, 41}));
+  EXPECT_EQ(f[0].record.values.back(), 28);
+  EXPECT_EQ(p.corrupt(), 1u);
+}
+
+// With the status byte on, and a header-like value byte ('G' = 71) inside the record that
+// follows the damage: that byte starts no record (too short), the real header does.
+TEST(CyberGloveProtocol, ParserResyncWithStatusByteAndHeaderLikeValues) {
+  B s;
+  Record r;
+  r.header = 'G';
+  r.status = 0x81;
+  for (uint8_t first : {uint8_t(60), uint8_t(70), uint8_t(80)}) {
+    r.values.resize(18);
+    std::iota(r.values.begin(), r.values.end(), first);  // 70..87 holds 'G'
+    encode_record(r, s);
+  }
+  s[20] = 0x47;  // record 0's terminator damaged into 'G'
+  Parser p({.values = 18, .status = true});
+  const auto f = parse(p, s);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].record.values.front(), 70);
+  EXPECT_EQ(f[0].record.status, 0x81);
+  EXPECT_EQ(f[1].record.values.front(), 80);
+  EXPECT_EQ(p.corrupt(), 1u);
+}
+
+// Only a record is recovered from a damaged segment: a reply merged into a record stays lost
+// (a value byte could look like an acknowledgement).
+TEST(CyberGloveProtocol, ParserResyncRecoversRecordsOnly) {
+  B s = raw_record('S', 18);
+  s.back() = 0x2A;
+  s.insert(s.end(), {'C', 'A', 0});  // more than the two unexplained bytes a record may carry
+  Parser p;
+  EXPECT_TRUE(parse(p, s).empty());
+  EXPECT_EQ(p.corrupt(), 1u);
+}
+
+// VTi and asr read "glove unplugged" as 'e' 'g' after a whole record, before its NUL: the
+// parser delivers the record with the error, and the host decides it is not a sample.
+TEST(CyberGloveProtocol, ParserRecordWithGloveUnplugged) {
+  Record r;
+  r.header = 'G';
+  r.values = B(18, 9);
+  r.status = 0x80;  // plugged-in bit clear
+  r.errors = "g";
+  B in;
+  encode_record(r, in);
+  Parser p({.values = 18, .status = true});
+  const auto f = parse(p, in);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].kind, Frame::kRecord);
+  EXPECT_EQ(f[0].record.errors, "g");
+  EXPECT_FALSE(decode_status(*f[0].record.status).connected);
+}
+
+// An ASCII set command is acknowledged with its letter, or echoed whole (with CR, CR LF or
+// neither); 'g' / 's' / 'y' followed by a blank are ASCII records first.
+TEST(CyberGloveProtocol, ParserAsciiCommandEchoes) {
+  Parser p({.values = 2});
+  B in = bytes("t 1152 1\r");
+  in.push_back(0);
+  for (std::string_view echo : {"u 1\r\n", "t 1152 1", "y 1\r", "t"}) {
+    in.insert(in.end(), echo.begin(), echo.end());
+    in.push_back(0);
+  }
+  in.insert(in.end(), {'y', ' ', '1', ' ', '2', 0});  // an ASCII external-sync record
+  const auto f = parse(p, in);
+  ASSERT_EQ(f.size(), 6u);
+  for (size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(f[i].kind, Frame::kAck) << i;
+    EXPECT_EQ(f[i].letters, std::string(1, "tutyt"[i]));
+  }
+  EXPECT_EQ(f[5].kind, Frame::kRecord);
+  // Not an echo: a letter that is no set command, or other characters in it.
+  EXPECT_TRUE(parse(p, bytes(std::string("v 1\r\0t 1x\0", 10))).empty());
+  EXPECT_EQ(p.corrupt(), 2u);
 }
 
 TEST(CyberGloveProtocol, ParserStrayNulsAndGarbage) {

@@ -423,12 +423,32 @@ TEST(FastrakProtocol, CommandStrings) {
   EXPECT_EQ(hemisphere(1, 0, 0, -1), "H1,0,0,-1\r");
   EXPECT_EQ(decode_station_states("21l1010\r\n"), (std::array<bool, 4>{true, false, true, false}));
   EXPECT_FALSE(decode_station_states("21l1020\r\n"));
-  EXPECT_EQ(encode_output_list(1, items), "21O  2 11  0\r\n");
-  EXPECT_EQ(decode_output_list("21O  2 11  0\r\n"), items);
-  EXPECT_EQ(decode_output_list("21O2,11,0\r\n"), items);
   const CommandError e{"O1,2,abc", -2, 5, 2, 0};
   EXPECT_EQ(encode_command_error(e), "2 E*ERROR*O1,2,abc*ERROR* EC-2 *PS5 *FL2 *ST0\r\n");
   EXPECT_EQ(decode_command_error(encode_command_error(e)), e);
+}
+
+// The O<st> readback as trackers write it: 3-character fields (tactus's emulator by default),
+// 2-character fields (the IS-900 guide: "21O 2 4 1" for 2,4,1), or tokens (what VESS reads).
+TEST(FastrakProtocol, OutputListReadbackInEveryForm) {
+  using Readings = std::vector<std::vector<int>>;
+  const std::vector<int> items{2, 4, 11, 1};
+  EXPECT_EQ(encode_output_list(1, items), "21O  2  4 11  1\r\n");
+  EXPECT_EQ(encode_output_list(1, items, OutputListForm::kTwoChar), "21O 2 411 1\r\n");
+  EXPECT_EQ(encode_output_list(1, items, OutputListForm::kBlanks), "21O 2 4 11 1\r\n");
+  for (auto form : {OutputListForm::kThreeChar, OutputListForm::kTwoChar, OutputListForm::kBlanks})
+    EXPECT_EQ(decode_output_list(encode_output_list(3, items, form)), Readings{items});
+  EXPECT_EQ(decode_output_list("21O 2 4 1\r\n"), (Readings{{2, 4, 1}}));  // the guide's example
+  EXPECT_EQ(decode_output_list("21O2,11,0\r\n"), (Readings{{2, 11, 0}}));
+  EXPECT_EQ(decode_output_list("21O5254 1\r\n"), (Readings{{52, 54, 1}}));
+  // Two readings of one text: 2-character fields 0 and 11, or the token 011.
+  EXPECT_EQ(decode_output_list("21O 011\r\n"), (Readings{{11}, {0, 11}}));
+  EXPECT_EQ(decode_output_list("21O\r\n"), Readings{{}});
+  // No reading with known items only (8 is not an item), or not an O reply at all.
+  EXPECT_EQ(decode_output_list("21O  8\r\n"), Readings{});
+  EXPECT_EQ(decode_output_list("21O 2 x\r\n"), Readings{});
+  EXPECT_EQ(decode_output_list("21l1000\r\n"), Readings{});
+  EXPECT_EQ(decode_output_list("21O 2 4"), Readings{});
 }
 
 }  // namespace
