@@ -40,7 +40,7 @@ add_executable(tactus_device_tests
   models/devices/cyberglove_emulator_test.cpp models/devices/fastrak_emulator_test.cpp
   models/devices/virtual_user_test.cpp models/devices/sensor_models_test.cpp
   models/devices/vibration_motor_test.cpp
-  hw/adapters_test.cpp hw/faults_test.cpp)
+  hw/adapters_test.cpp hw/faults_test.cpp hw/variants_test.cpp)
 target_link_libraries(tactus_device_tests PRIVATE tactus_test_support tactus_hw
                       tactus_device_models GTest::gtest_main)
 gtest_discover_tests(tactus_device_tests DISCOVERY_TIMEOUT 60)

@@ -325,8 +325,8 @@ void Parser::finish(std::vector<Frame>& out) {
   // segment ends with (the shortest valid one, so that a header-like byte before it is skipped).
   const size_t first = segment.size() > kMaxResync ? segment.size() - kMaxResync : 1;
   for (size_t k = segment.size(); !ok && k-- > first;) {
-    ok = is_record_header(segment[k]) && classify(segment.subspan(k), f) &&
-         f.kind == Frame::kRecord;
+    ok =
+        is_record_header(segment[k]) && classify(segment.subspan(k), f) && f.kind == Frame::kRecord;
     if (ok) {
       skipped = k;
     } else {

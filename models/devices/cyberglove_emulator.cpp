@@ -255,7 +255,8 @@ size_t CyberGloveEmulator::ascii_command(std::span<const uint8_t> in, Time t,
 }
 
 uint32_t CyberGloveEmulator::word(uint8_t first, uint8_t second) const {
-  return o_.variant.period_lsb_first ? uint32_t(second) << 8 | first : uint32_t(first) << 8 | second;
+  return o_.variant.period_lsb_first ? uint32_t(second) << 8 | first
+                                     : uint32_t(first) << 8 | second;
 }
 
 void CyberGloveEmulator::set_command(char letter, std::span<const uint32_t> args,
@@ -469,8 +470,8 @@ void CyberGloveEmulator::record(uint8_t header, Time t, std::vector<uint8_t>& ou
   if (!plugged_) r.errors.push_back('g');
   cg::encode_record(r, out);
   if (s_.status && o_.variant.extra_bytes > 0)  // before the error pairs and the NUL
-    out.insert(out.end() - std::ptrdiff_t(1 + 2 * r.errors.size()),
-               size_t(o_.variant.extra_bytes), uint8_t{0x01});
+    out.insert(out.end() - std::ptrdiff_t(1 + 2 * r.errors.size()), size_t(o_.variant.extra_bytes),
+               uint8_t{0x01});
 }
 
 }  // namespace tactus::devices

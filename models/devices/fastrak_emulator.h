@@ -18,11 +18,12 @@
 //    sent on ^Q, continuous records are dropped). ^Q/^S/^Y/^K act even inside a command line.
 //  * y<digit>: sync mode 0..2 (two bytes, no CR needed).
 //  * CR-terminated commands, complete at CR (bytes may arrive in any split): O<st>,items (set;
-//    O<st> reads back "2<st>O" + the items in Options::olist's form), l<st>,0/1 (set; l<st> reads back 9 bytes; turning
-//    on a station without a receiver is ignored), and, stored: H<st>,x,y,z; A<st>,9 numbers;
-//    R<st>; B<st>; b<st>; G az,el,rl; r az,el,rl; N<st>,x,y,z; e<st>,mode; x/v 4 numbers in 0..1;
-//    I<st>,dist; Q<st>,... and V<st>,... (numbers); o<rate code>,... (24..1152, no speed change);
-//    X<text> sets the configuration ID (16 chars), X alone reads it back ("21X<id>" CR LF).
+//    O<st> reads back "2<st>O" + the items in Options::olist's form), l<st>,0/1 (set; l<st> reads
+//    back 9 bytes; turning on a station without a receiver is ignored), and, stored: H<st>,x,y,z;
+//    A<st>,9 numbers; R<st>; B<st>; b<st>; G az,el,rl; r az,el,rl; N<st>,x,y,z; e<st>,mode; x/v 4
+//    numbers in 0..1; I<st>,dist; Q<st>,... and V<st>,... (numbers); o<rate code>,... (24..1152, no
+//    speed change); X<text> sets the configuration ID (16 chars), X alone reads it back ("21X<id>"
+//    CR LF).
 //  * Errors: an unknown command letter -> error record code -99 (the letter alone; other bytes
 //    outside a command - digits, punctuation, CR, LF, blanks - are ignored); a missing field -1,
 //    a non-numeric field -2, a value out of range -3, a line longer than 255 bytes -5.

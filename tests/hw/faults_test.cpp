@@ -286,7 +286,9 @@ TEST(Faults, EmulatorSettingsAreCheckedBeforeTheRun) {
   EXPECT_EQ(spec_error(glove_on("emulator, emulator: \"corrupt=2\"")),
             "test.yaml:6:40: instance 'glove', parameter 'emulator': fault 'corrupt=2': "
             "expected a probability 0..1; the settings are sensors=N hand=H stations=N corrupt=P "
-            "drop=P latency=D silent_at=T unplug_at=T disconnect_at=T seed=N");
+            "drop=P latency=D silent_at=T unplug_at=T disconnect_at=T seed=N "
+            "reply=letter|echo|none unplugged=error|record extra=0|1|2 t_order=msb|lsb "
+            "olist=3char|2char|blanks");
   EXPECT_EQ(spec_error(glove_on("/dev/null, emulator: \"drop=0.1\"")),
             "test.yaml:6:41: instance 'glove', parameter 'emulator': applies only to an "
             "emulator; set `port: emulator`");

@@ -327,6 +327,56 @@ TEST(CyberGloveEmulator, Unplugged) {
   EXPECT_EQ(g.advance(ms(20)), record('S', 18, {0x81}));
 }
 
+// unplugged=record: a whole record, plugged-in bit clear, with 'e' 'g' before its NUL (VTi's and
+// asr's form); the stream keeps running. ASCII records still get the bare error.
+TEST(CyberGloveEmulator, UnpluggedAsAWholeRecord) {
+  CyberGloveEmulator::Options o;
+  o.variant.unplugged_record = true;
+  Glove g(o);
+  g.send({'U', 1});
+  g.emu.set_plugged(false);
+  EXPECT_EQ(g.send({'G'}), record('G', 18, {0x80, 'e', 'g'}));
+  EXPECT_EQ(g.send(bytes("g")), (B{'e', 'g', 0}));
+  g.send({'S'});
+  EXPECT_TRUE(g.emu.streaming());
+  EXPECT_EQ(g.advance(ms(10)), record('S', 18, {0x80, 'e', 'g'}));
+}
+
+// reply=: an ASCII set command acknowledged with its letter (default), echoed, or not at all;
+// binary commands keep their letter.
+TEST(CyberGloveEmulator, AsciiAcknowledgementForms) {
+  using AsciiAck = CyberGloveEmulator::Variant::AsciiAck;
+  const auto glove = [](AsciiAck a) {
+    CyberGloveEmulator::Options o;
+    o.variant.ascii_ack = a;
+    return o;
+  };
+  Glove letter(glove(AsciiAck::kLetter)), echo(glove(AsciiAck::kEcho)),
+      none(glove(AsciiAck::kNone));
+  EXPECT_EQ(letter.send(bytes("t 1152 1\r")), nul("t"));
+  EXPECT_EQ(echo.send(bytes("t 1152 1\r")), nul("t 1152 1\r"));
+  EXPECT_EQ(none.send(bytes("t 1152 1\r")), B{});
+  EXPECT_EQ(none.emu.period_ticks(), 1152u);
+  EXPECT_EQ(none.send(bytes("t 0 1\r")), (B{'e', 'n', 0})) << "errors are still reported";
+  EXPECT_EQ(echo.send({'U', 1}), nul("U"));
+}
+
+// extra=2: the CyberGlove II's two unexplained bytes after the status byte; t_order=lsb: binary
+// T and ?T least significant byte first.
+TEST(CyberGloveEmulator, ExtraBytesAndPeriodByteOrder) {
+  CyberGloveEmulator::Options o;
+  o.variant.extra_bytes = 2;
+  o.variant.period_lsb_first = true;
+  Glove g(o);
+  EXPECT_EQ(g.send({'G'}), record('G', 18)) << "only with the status byte";
+  g.send({'U', 1});
+  EXPECT_EQ(g.send({'G'}), record('G', 18, {0x81, 0x01, 0x01}));
+  EXPECT_EQ(g.send(cg::set_period_binary(0x0100, 0x0200)), nul("T"));
+  EXPECT_EQ(g.emu.period_ticks(), 1u * 2u);  // read LSB first: w1 = 1, w2 = 2
+  g.send(bytes("t 1152 1\r"));
+  EXPECT_EQ(g.send(cg::query('T')), (B{'?', 'T', 0x80, 0x04, 0x01, 0x00, 0}));
+}
+
 TEST(CyberGloveEmulator, RebootBothFormsRestorePowerUp) {
   Glove g;
   g.send({'U', 1});

@@ -144,6 +144,22 @@ TEST(FastrakEmulator, CommandsSplitAcrossCallsAndReadBacks) {
   EXPECT_EQ(rig.send("l1\r", Time{4}), "21l1000\r\n");  // 9 bytes: stations 1..4
 }
 
+// olist=: the O<st> readback in 3-character fields (default), 2-character fields (the IS-900
+// guide's form) or blank-separated.
+TEST(FastrakEmulator, OutputListReadbackForms) {
+  const auto readback = [](fastrak::OutputListForm form) {
+    FastrakEmulator::Options o;
+    o.olist = form;
+    FastrakEmulator emu(o, [](int, Time) { return TrackerReading{}; });
+    std::vector<uint8_t> out;
+    emu.receive(bytes("O1,2,4,11,1\rO1\r"), Time{0}, out);
+    return text(out);
+  };
+  EXPECT_EQ(readback(fastrak::OutputListForm::kThreeChar), "21O  2  4 11  1\r\n");
+  EXPECT_EQ(readback(fastrak::OutputListForm::kTwoChar), "21O 2 411 1\r\n");
+  EXPECT_EQ(readback(fastrak::OutputListForm::kBlanks), "21O 2 4 11 1\r\n");
+}
+
 TEST(FastrakEmulator, StationOnOff) {
   Rig rig(2);
   EXPECT_EQ(rig.send("l1\r", Time{0}), "21l1100\r\n");
