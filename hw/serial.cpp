@@ -78,6 +78,10 @@ void make_raw(int fd, speed_t speed, const std::string& what) {
 
 }  // namespace
 
+bool baud_supported(int baud) {
+  return speed_of(baud) != 0;
+}
+
 ReadResult read_fd(int fd, std::string& out, int64_t timeout_ns, size_t max) {
   pollfd p{fd, POLLIN, 0};
   const int ms = static_cast<int>((timeout_ns + 999'999) / 1'000'000);
@@ -117,8 +121,7 @@ SerialPort::SerialPort(std::string path, int baud) : path_(std::move(path)) {
   const speed_t speed = speed_of(baud);
   if (speed == 0)
     throw DeviceError("baud rate " + std::to_string(baud) + " for " + path_ +
-                      " is not supported; use 1200, 2400, 4800, 9600, 19200, 38400, 57600, "
-                      "115200 or 230400");
+                      " is not supported; use " + kBaudRates);
   const int fd = ::open(path_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     const int e = errno;

@@ -43,6 +43,11 @@ class Fd {
 // The outcome of waiting for bytes.
 enum class ReadResult { kData, kTimeout, kClosed };
 
+// The standard rates SerialPort accepts, and their list for messages.
+bool baud_supported(int baud);
+inline constexpr const char* kBaudRates =
+    "1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200 or 230400";
+
 class SerialPort {
  public:
   // Opens `path` raw 8N1 at `baud` (one of the standard rates 1200..230400). Throws DeviceError

@@ -42,10 +42,11 @@ void validate_contact(const GraspContact& c, const std::string& field) {
   if (std::abs(length - 1) > kUnitTolerance)
     throw GraspInputError(field + ".normal", "not a unit vector (length " + format_number(length) +
                                                  "); expected " + normal);
-  if (!std::isfinite(c.mu) || c.mu < 0)
+  if (!std::isfinite(c.mu) || c.mu < 0 || c.mu > kMaxMu)
     throw GraspInputError(field + ".mu", "got " + format_number(c.mu) +
-                                             "; expected a friction coefficient, finite and >= 0 "
-                                             "(0: frictionless)");
+                                             "; expected a friction coefficient from 0 "
+                                             "(frictionless) to " +
+                                             format_number(kMaxMu));
   if (c.t1) {
     const char* tangent = "the first friction edge's direction, not parallel to the normal";
     check_finite(*c.t1, field + ".tangent", tangent);
@@ -54,6 +55,20 @@ void validate_contact(const GraspContact& c, const std::string& field) {
       throw GraspInputError(field + ".tangent", "is zero or parallel to the normal " + str(c.n) +
                                                     "; expected " + tangent);
   }
+}
+
+// The LP on unit wrenches (its tolerances are absolute; the decision is scale-free).
+bool closed(const std::vector<Wrench>& w) {
+  std::vector<Wrench> unit = w;
+  for (Wrench& x : unit) {
+    double sum = 0;
+    for (const double v : x) sum += v * v;
+    const double length = std::sqrt(sum);
+    if (length > 0)
+      for (double& v : x) v /= length;
+  }
+  const std::optional<double> t = closure_margin(unit);
+  return t && *t > kClosureMargin;
 }
 
 // Epsilon of a force-closed grasp: the expanding polytope, or the full hull if rounding broke
@@ -134,9 +149,7 @@ int wrench_rank(const std::vector<Wrench>& w) {
 }
 
 bool force_closure(const std::vector<Wrench>& w) {
-  if (wrench_rank(w) < 6) return false;
-  const std::optional<double> t = closure_margin(w);
-  return t && *t > kClosureMargin;
+  return wrench_rank(w) == 6 && closed(w);
 }
 
 double epsilon(const std::vector<Wrench>& w) {
@@ -146,15 +159,24 @@ double epsilon(const std::vector<Wrench>& w) {
 GraspQuality analyse(const std::vector<GraspContact>& contacts, const GraspObject& object,
                      int edges, bool with_volume) {
   const std::vector<Wrench> w = edge_wrenches(contacts, object, edges);
+  if (with_volume && w.size() > kMaxHullWrenches)
+    throw GraspInputError("contacts",
+                          std::to_string(contacts.size()) + " contacts × " + std::to_string(edges) +
+                              " friction edges make " + std::to_string(w.size()) +
+                              " wrenches; the volume (a full 6-D hull) takes at most " +
+                              std::to_string(kMaxHullWrenches) + ": give fewer contacts or edges");
   GraspQuality q;
   q.wrenches = static_cast<int>(w.size());
   q.rank = wrench_rank(w);
-  if (q.rank == 6) {
-    const std::optional<double> t = closure_margin(w);
-    q.force_closure = t && *t > kClosureMargin;
-  }
+  q.force_closure = q.rank == 6 && closed(w);
   if (q.force_closure) q.epsilon = closed_epsilon(w);
-  if (with_volume && q.rank == 6) q.volume = full_hull(w).volume;
+  if (with_volume && q.rank == 6) {
+    const HullMeasures h = full_hull(w);
+    if (!h.built || !(h.volume > 0))
+      throw std::runtime_error("qhull could not build the hull of " + std::to_string(w.size()) +
+                               " wrenches of rank 6, not even joggled (QJ)");
+    q.volume = h.volume;
+  }
   return q;
 }
 

@@ -41,7 +41,11 @@
 //   2. closure_margin(): the linear program
 //        max t  subject to  Σ λ_i w_i = 0,  Σ λ_i = 1,  λ_i ≥ t ≥ 0,
 //      solved by a dense two-phase simplex with Bland's rule (deterministic, cannot cycle),
-//      7 rows, N + 1 columns (components/grasp/lp.h). Closed ⇔ rank 6 and t* > kClosureMargin.
+//      7 rows, N + 1 columns (components/grasp/lp.h), on the wrenches scaled to unit length
+//      (the LP's tolerances are absolute). Closed ⇔ rank 6 and t* > kClosureMargin.
+//      Monotone in mu (a pyramid with a larger mu holds the smaller one); tests sweep mu up to
+//      kMaxMu with up to kMaxEdges edges. Above about mu = 500 the LP's rounding starts to
+//      lose closure, hence the limit (a real friction coefficient is below 10).
 //      t* ≤ 1/N; t* = 0 when the origin is on the boundary of conv(W) (e.g. six frictionless
 //      contacts: at least 7 are needed in 3-D).
 // Cost (docs/performance.md): about 7 µs for 3 contacts × 8 edges, 12 µs for 5 × 8,
@@ -121,7 +125,8 @@ class GraspInputError : public std::invalid_argument {
 };
 
 inline constexpr int kMinEdges = 3;               // fewer edges span no pyramid
-inline constexpr int kMaxEdges = 1024;            // more only costs time (the pyramid is the cone)
+inline constexpr int kMaxEdges = 16;              // more only costs time (the pyramid is the cone)
+inline constexpr double kMaxMu = 100;             // the LP is tested monotone in mu up to here
 inline constexpr double kUnitTolerance = 1e-6;    // | |n| − 1 | allowed; n is renormalised
 inline constexpr double kRankTolerance = 1e-10;   // σ_i > kRankTolerance · σ_max counts
 inline constexpr double kClosureMargin = 1e-12;   // LP optimum t* above this: closed
@@ -131,7 +136,7 @@ inline constexpr double kMinHullEpsilon = 1e-10;  // full_hull(): closed needs e
 
 // Throws GraspInputError unless: kMinEdges ≤ edges ≤ kMaxEdges; object.com_m finite;
 // object.max_radius_m finite and > 0; per contact p_m finite, n finite with
-// | |n| − 1 | ≤ kUnitTolerance, mu finite and ≥ 0, t1 (if given) finite and not parallel to
+// | |n| − 1 | ≤ kUnitTolerance, 0 ≤ mu ≤ kMaxMu, t1 (if given) finite and not parallel to
 // n (its tangent part longer than 1e-6 times its length). Contacts are checked in order.
 void validate(const std::vector<GraspContact>& contacts, const GraspObject& object, int edges);
 
@@ -151,7 +156,8 @@ int wrench_rank(const std::vector<Wrench>& w);
 // w is empty). Does not check the rank.
 std::optional<double> closure_margin(const std::vector<Wrench>& w);
 
-// Force closure: wrench_rank(w) == 6 and closure_margin(w) > kClosureMargin.
+// Force closure: wrench_rank(w) == 6 and closure_margin(w scaled to unit wrenches) >
+// kClosureMargin.
 bool force_closure(const std::vector<Wrench>& w);
 
 // Ferrari–Canny epsilon of conv(w): 0 unless force_closure(w), else the nearest facet's
@@ -167,7 +173,10 @@ struct GraspQuality {
 };
 
 // Everything at once: edge_wrenches (validating), force_closure, epsilon, and, if
-// `with_volume`, the volume from a full qhull hull (the expensive part).
+// `with_volume`, the volume from a full qhull hull (the expensive part: with_volume also
+// requires contacts · edges ≤ kMaxHullWrenches, components/grasp/hull.h, else
+// GraspInputError for "contacts"). A rank-6 wrench set whose hull qhull cannot build even
+// joggled is a std::runtime_error, never a volume of 0.
 GraspQuality analyse(const std::vector<GraspContact>& contacts, const GraspObject& object,
                      int edges, bool with_volume = true);
 

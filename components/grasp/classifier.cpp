@@ -93,7 +93,7 @@ std::vector<GraspContact> hand_contacts(const physics::ContactList& list, int ob
     if (!(len > 1e-9)) continue;  // opposite normals cancel: no usable direction
     GraspContact gc;
     for (int k = 0; k < 3; ++k) gc.p_m[k] = g.p_sum[k] / g.count, gc.n[k] = g.n_sum[k] / len;
-    gc.mu = g.mu;
+    gc.mu = std::min(g.mu, kMaxMu);  // a scene may give more; the pyramid is then about a plane
     out.push_back(gc);
   }
   return out;

@@ -8,7 +8,8 @@
 //     group, and each group becomes one point contact at the mean position with the mean
 //     normal (renormalised): the few points ODE reports for one finger pad count once;
 //   - the normal points into the object (physics normals point from body2 into body1);
-//   - mu is the scene's friction for the two bodies' materials (physics::Scene::combine);
+//   - mu is the scene's friction for the two bodies' materials (physics::Scene::combine),
+//     at most grasp::kMaxMu (analysis.h);
 //   - the object's centre of mass is its current state's p_m; r, the largest distance from it
 //     to the object's surface: a sphere's radius, half a box's diagonal, r + l/2 for a capsule,
 //     sqrt(r^2 + (l/2)^2) for a cylinder, the farthest vertex of a mesh.

@@ -37,21 +37,20 @@ bool compute_volume(qhT* qh) {
   return true;
 }
 
-}  // namespace
-
-HullMeasures full_hull(const std::vector<Wrench>& w) {
+// One qhull run with `options` ("qhull Qt" or "qhull QJ"); built is false if qhull failed.
+HullMeasures hull_with(const std::vector<Wrench>& w, const char* options) {
   HullMeasures m;
-  if (wrench_rank(w) < 6) return m;
   std::vector<coordT> points;
   points.reserve(w.size() * 6);
   for (const Wrench& x : w) points.insert(points.end(), x.begin(), x.end());
-  char options[] = "qhull Qt";
+  char flags[16];
+  std::snprintf(flags, sizeof flags, "%s", options);
   FILE* silent = discarding_stream();
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, silent);
-  const int failed = qh_new_qhull(qh, 6, static_cast<int>(w.size()), points.data(), False, options,
-                                  silent, silent);
+  const int failed =
+      qh_new_qhull(qh, 6, static_cast<int>(w.size()), points.data(), False, flags, silent, silent);
   if (!failed && compute_volume(qh)) {
     double nearest = 0;
     facetT* facet;
@@ -68,6 +67,18 @@ HullMeasures full_hull(const std::vector<Wrench>& w) {
   int curlong = 0, totlong = 0;
   qh_memfreeshort(qh, &curlong, &totlong);
   if (!m.built) m = HullMeasures{};
+  return m;
+}
+
+}  // namespace
+
+HullMeasures full_hull(const std::vector<Wrench>& w) {
+  if (wrench_rank(w) < 6) return HullMeasures{};
+  HullMeasures m = hull_with(w, "qhull Qt");
+  if (!m.built) {
+    m = hull_with(w, "qhull QJ");
+    m.joggled = m.built;
+  }
   return m;
 }
 

@@ -84,28 +84,38 @@ class Tableau {
   double& at(int r, int j) { return t_[r * cols_ + j]; }
   int rhs() const { return cols_ - 1; }
 
-  // Bland's rule until no reduced cost is negative. False if the pivot budget ran out or the
-  // program is unbounded (neither happens here: t ≤ 1/N).
+  // Bland's rule until no reduced cost is negative. A column whose reduced cost is negative
+  // but has no pivot above kPivotTolerance is rounding noise (neither program is unbounded:
+  // t ≤ 1/N, the artificials ≥ 0), so it counts as optimal and the next column is tried.
+  // False if the pivot budget ran out.
   bool optimise() {
     for (int pivots = 0; pivots < kMaxPivots; ++pivots) {
-      int enter = -1;
-      for (int j = 0; j < n_ && enter < 0; ++j)
-        if (at(kRows, j) < -kCostTolerance && !basic(j)) enter = j;
-      if (enter < 0) return true;
-      int leave = -1;
-      double best = 0;
-      for (int r = 0; r < kRows; ++r) {
-        if (!active_[r] || at(r, enter) <= kPivotTolerance) continue;
-        const double ratio = at(r, rhs()) / at(r, enter);
-        if (leave < 0 || ratio < best || (ratio == best && basis_[r] < basis_[leave])) {
-          leave = r;
-          best = ratio;
-        }
+      int enter = -1, leave = -1;
+      for (int j = 0; j < n_ && leave < 0; ++j) {
+        if (!(at(kRows, j) < -kCostTolerance) || basic(j)) continue;
+        enter = j;
+        leave = leaving_row(j);
       }
-      if (leave < 0) return false;
+      if (leave < 0) return true;
       pivot(leave, enter);
     }
     return false;
+  }
+
+  // The lowest ratio rhs / entry over the entries above kPivotTolerance, ties to the
+  // lowest-index basic variable; -1 if there is none.
+  int leaving_row(int enter) {
+    int leave = -1;
+    double best = 0;
+    for (int r = 0; r < kRows; ++r) {
+      if (!active_[r] || at(r, enter) <= kPivotTolerance) continue;
+      const double ratio = at(r, rhs()) / at(r, enter);
+      if (leave < 0 || ratio < best || (ratio == best && basis_[r] < basis_[leave])) {
+        leave = r;
+        best = ratio;
+      }
+    }
+    return leave;
   }
 
   bool basic(int j) const {

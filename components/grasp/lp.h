@@ -15,9 +15,12 @@
 // entry (a redundant row, when rank < 6); phase 2 maximises t. Both phases use Bland's rule
 // (entering: the lowest-index column with a negative reduced cost; leaving: the lowest ratio,
 // ties to the lowest-index basic variable), so the result is deterministic and the method
-// cannot cycle. Tolerances (the wrenches are O(1)): a tableau entry counts as a pivot only
-// above kPivotTolerance; reduced costs above −kCostTolerance count as optimal; phase 1 is
-// feasible when the artificials' sum is at most kFeasibilityTolerance.
+// cannot cycle. Tolerances are absolute, so force_closure() gives the program unit wrenches
+// (scaling a wrench by a positive factor changes neither the rank nor whether the origin is
+// inside the hull): a tableau entry counts as a pivot only above kPivotTolerance; reduced
+// costs above −kCostTolerance count as optimal, and so does a negative one whose column has
+// no pivot (rounding noise: neither phase is unbounded); phase 1 is feasible when the
+// artificials' sum is at most kFeasibilityTolerance.
 // Cost: O(pivots · 7 · N), a few µs for N = 40; no allocation besides the tableau.
 #pragma once
 

@@ -1,13 +1,19 @@
 // `tactus emulate` and `tactus devices probe|calibrate`: the devices outside a schedule.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
-#include "tools/tactus/commands.h"
 #include "components/devices/calibration.h"
-#include "models/devices/virtual_user.h"
 #include "hw/cyberglove_link.h"
 #include "hw/fastrak_link.h"
+#include "models/devices/virtual_user.h"
+#include "tools/tactus/commands.h"
 #include "tools/tactus/pacer.h"
 
 namespace tactus::cli {
@@ -94,6 +100,24 @@ int emulate(const EmulateArgs& a) {
 
 namespace {
 
+// Bad arguments, before any byte is sent (exit 2): an unsupported rate, a port that does not
+// exist or is not a terminal. A port that cannot be opened for other reasons (permissions,
+// busy) is the device's problem: SerialPort's DeviceError, exit 3.
+void check_line(const std::string& port, int baud) {
+  if (!hw::baud_supported(baud))
+    throw SpecError("--baud " + std::to_string(baud) + ": not a rate a serial port supports; use " +
+                    hw::kBaudRates);
+  struct stat st {};
+  if (::stat(port.c_str(), &st) != 0)
+    throw SpecError(port + ": " + std::strerror(errno) +
+                    "; expected a serial port such as /dev/ttyUSB0 (ls /dev/tty*)");
+  const int fd = S_ISCHR(st.st_mode) ? ::open(port.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK) : -1;
+  const bool tty = fd >= 0 && ::isatty(fd);
+  if (fd >= 0) ::close(fd);
+  if (!tty && !(fd < 0 && S_ISCHR(st.st_mode)))
+    throw SpecError(port + ": not a terminal device; expected a serial port such as /dev/ttyUSB0");
+}
+
 void probe_glove(const std::string& port, int baud) {
   auto link = hw::CyberGloveLink::open(line_of(port, baud), false);
   const hw::GloveInfo& i = link->info();
@@ -151,11 +175,13 @@ void probe_tracker(const std::string& port, int baud) {
 }  // namespace
 
 int devices_probe(const ProbeArgs& a) {
+  const int baud = a.baud ? a.baud : a.type == "cyberglove" ? 115200 : 9600;
+  check_line(a.port, baud);
   try {
     if (a.type == "cyberglove")
-      probe_glove(a.port, a.baud ? a.baud : 115200);
+      probe_glove(a.port, baud);
     else
-      probe_tracker(a.port, a.baud ? a.baud : 9600);
+      probe_tracker(a.port, baud);
   } catch (const hw::DeviceError& e) {
     std::fprintf(stderr, "tactus devices probe: %s\n", e.what());
     return kFault;
@@ -164,6 +190,7 @@ int devices_probe(const ProbeArgs& a) {
 }
 
 int devices_calibrate(const CalibrateArgs& a) {
+  check_line(a.port, a.baud);
   install_interrupt_handler();
   try {
     auto link = hw::CyberGloveLink::open(line_of(a.port, a.baud), false);

@@ -1,6 +1,5 @@
 // `tactus grasp FILE.json`: force closure, epsilon and volume of one grasp (docs/grasp.md).
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -8,16 +7,18 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 
 #include "components/grasp/analysis.h"
 #include "components/kernel/yaml_util.h"
 #include "models/scene/import.h"
 #include "tools/tactus/commands.h"
 #include "tools/tactus/json.h"
+#include "tools/tactus/json_check.h"
 
 namespace tactus::cli {
 namespace {
+
+constexpr size_t kMaxGraspBytes = 16u << 20;
 
 struct GraspInput {
   std::vector<grasp::GraspContact> contacts;
@@ -26,8 +27,7 @@ struct GraspInput {
   std::map<std::string, YAML::Node> nodes;  // by grasp::GraspInputError::field(), for places
 };
 
-// A JSON number: not a string ("0.5" quoted), finite (JSON has no NaN or infinity, but YAML
-// reads .nan, nan, .inf, 1e999 as numbers).
+// A JSON number: not a string ("0.5" quoted), finite (1e999 is valid JSON but no double).
 double number(const std::string& file, const YAML::Node& n, const std::string& what) {
   if (n.IsScalar() && n.Tag() == "!")
     throw SpecError(loc_of(file, n),
@@ -36,12 +36,7 @@ double number(const std::string& file, const YAML::Node& n, const std::string& w
     const std::string& s = n.Scalar();
     double v = 0;
     const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    std::string lower = s;
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    const bool word =
-        lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos;
-    if (ec == std::errc::result_out_of_range || (ec == std::errc() && !std::isfinite(v)) || word)
+    if (ec == std::errc::result_out_of_range)
       throw SpecError(loc_of(file, n), what + ": not a finite number ('" + s +
                                            "'); JSON has no NaN or infinity, give a finite number");
   }
@@ -104,6 +99,7 @@ grasp::GraspContact read_contact(const std::string& file, const YAML::Node& c,
 }
 
 GraspInput read_input(const std::string& file, const std::string& text) {
+  check_strict_json(file, text);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -131,17 +127,31 @@ GraspInput read_input(const std::string& file, const std::string& text) {
   if (!contacts.IsSequence())
     throw SpecError(loc_of(file, contacts),
                     "contacts: expected a list, got " + yaml_kind(contacts));
+  in.nodes["contacts"] = contacts;
   for (size_t i = 0; i < contacts.size(); ++i)
     in.contacts.push_back(
         read_contact(file, contacts[i], "contacts[" + std::to_string(i) + "]", in));
-  try {
-    grasp::validate(in.contacts, in.object, in.edges);
-  } catch (const grasp::GraspInputError& e) {
-    const auto at = in.nodes.find(e.field());
-    throw SpecError(at == in.nodes.end() ? SourceLoc{file, 0, 0} : loc_of(file, at->second),
-                    e.what());
-  }
   return in;
+}
+
+// The file's text, at most kMaxGraspBytes (a grasp at the size limits is far smaller).
+std::string read_text(const std::string& file, const std::string& name) {
+  std::ifstream f;
+  if (file != "-") {
+    if (std::filesystem::is_directory(file))
+      throw SpecError(SourceLoc{name, 0, 0}, "is a directory; expected a JSON file");
+    f.open(file, std::ios::binary);
+    if (!f) throw SpecError(SourceLoc{name, 0, 0}, "cannot read the file");
+  }
+  std::istream& in = file == "-" ? std::cin : f;
+  std::string text(kMaxGraspBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw SpecError(SourceLoc{name, 0, 0}, "cannot read the file");
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxGraspBytes)
+    throw SpecError(SourceLoc{name, 0, 0}, "larger than " + std::to_string(kMaxGraspBytes >> 20) +
+                                               " MiB; a grasp file is a few kilobytes");
+  return text;
 }
 
 }  // namespace
@@ -149,16 +159,15 @@ GraspInput read_input(const std::string& file, const std::string& text) {
 int grasp(const std::string& file) {
   const std::string name = file == "-" ? "<stdin>" : file;
   try {
-    std::stringstream text;
-    if (file == "-") {
-      text << std::cin.rdbuf();
-    } else {
-      std::ifstream f(file);
-      if (!f || !(text << f.rdbuf()))
-        throw SpecError(SourceLoc{name, 0, 0}, "cannot read the file");
+    const GraspInput in = read_input(name, read_text(file, name));
+    grasp::GraspQuality q;
+    try {
+      q = grasp::analyse(in.contacts, in.object, in.edges);
+    } catch (const grasp::GraspInputError& e) {
+      const auto at = in.nodes.find(e.field());
+      throw SpecError(at == in.nodes.end() ? SourceLoc{name, 0, 0} : loc_of(name, at->second),
+                      e.what());
     }
-    const GraspInput in = read_input(name, text.str());
-    const grasp::GraspQuality q = grasp::analyse(in.contacts, in.object, in.edges);
     Json j;
     j.begin_object()
         .key("force_closure")

@@ -75,6 +75,8 @@ int graph(const std::string& file, const std::string& out) {
 
 int list(const std::vector<std::string>& names) {
   const Registry& reg = registry();
+  for (const std::string& name : names)
+    if (!reg.find(name)) throw SpecError("no implementation '" + name + "'; " + reg.suggest(name));
   for (const Implementation* impl : reg.all()) {
     if (!names.empty() && std::find(names.begin(), names.end(), impl->name) == names.end())
       continue;

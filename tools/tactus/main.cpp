@@ -1,9 +1,11 @@
 // tactus — the command line. See `tactus --help` and docs/schedules.md.
 #include <cstdio>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 
 #include "tools/tactus/commands.h"
+#include "tools/tactus/options.h"
 
 using namespace tactus;
 using namespace tactus::cli;
@@ -12,12 +14,17 @@ int main(int argc, char** argv) {
   CLI::App app{"tactus: physics-based virtual grasping as a deterministic component model"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show help for every subcommand");
+  app.failure_message(parse_failure);
+  // The range of run.seed (docs/schedules.md); seconds of a device session up to 11.6 days.
+  const CLI::Validator seed = integer_from(0, std::numeric_limits<int64_t>::max());
+  const CLI::Validator session = seconds_up_to(1e6);
+  const CLI::Validator baud = integer_from(1, std::numeric_limits<int>::max());
 
   RunArgs ra;
   auto* run_cmd = app.add_subcommand("run", "Run a schedule; check its expectations");
   run_cmd->add_option("schedule", ra.schedule, "Schedule file (YAML)")->required();
   run_cmd->add_option("--until", ra.until, "Stop at this simulated time, e.g. '5 s'");
-  run_cmd->add_option("--seed", ra.seed, "Master seed (overrides run.seed)");
+  run_cmd->add_option("--seed", ra.seed, "Master seed (overrides run.seed)")->check(seed);
   run_cmd->add_option("--trace", ra.trace, "Write the trace to FILE (overrides trace.file)");
   run_cmd->add_option("--summary", ra.summary, "Write a JSON summary to FILE");
   run_cmd->add_option("--journal", ra.journals, "Record INSTANCE's outputs: INSTANCE=FILE");
@@ -29,7 +36,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--frames", ra.frames,
                       "Render PNG frames into DIR (headless; docs/rendering.md)");
   run_cmd->add_option("--video", ra.video, "Render a video FILE (e.g. run.mp4) through ffmpeg");
-  run_cmd->add_option("--fps", ra.fps, "Frames per simulated second (default 30)");
+  run_cmd->add_option("--fps", ra.fps, "Frames per simulated second (default 30)")
+      ->check(integer_from(1, 1000));  // viz.frames' fps
   run_cmd->add_option("--size", ra.size, "Frame size WIDTHxHEIGHT (default 1280x720)");
   run_cmd->add_option("--backend", ra.backend, "Headless OpenGL: osmesa (default) or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}));
@@ -43,7 +51,7 @@ int main(int argc, char** argv) {
   auto* view_cmd = app.add_subcommand(
       "view", "Run a schedule in a window; the mouse moves the viewpoint (docs/rendering.md)");
   view_cmd->add_option("schedule", va.schedule, "Schedule file (YAML)")->required();
-  view_cmd->add_option("--seed", va.seed, "Master seed (overrides run.seed)");
+  view_cmd->add_option("--seed", va.seed, "Master seed (overrides run.seed)")->check(seed);
   view_cmd->add_option("--impl", va.impls, "Use another implementation: INSTANCE=IMPL");
   view_cmd->add_option("--size", va.size, "Window size WIDTHxHEIGHT (default 1280x720)");
   auto* shot_opt = view_cmd->add_option(
@@ -90,7 +98,9 @@ int main(int argc, char** argv) {
   emulate_cmd->add_option("--emulator", ea.settings,
                           "What to emulate and which faults, e.g. 'sensors=22 corrupt=0.01' "
                           "(docs/devices.md)");
-  emulate_cmd->add_option("--for", ea.for_s, "Stop after this many seconds (default: Ctrl-C)");
+  emulate_cmd
+      ->add_option("--for", ea.for_s, "Stop after this many seconds, at most 1e6 (default: Ctrl-C)")
+      ->check(session);
 
   auto* devices_cmd = app.add_subcommand("devices", "Probe and calibrate real devices");
   devices_cmd->require_subcommand(1);
@@ -100,16 +110,19 @@ int main(int argc, char** argv) {
   probe_cmd->add_option("--type", pa.type, "cyberglove or fastrak")
       ->required()
       ->check(CLI::IsMember({"cyberglove", "fastrak"}));
-  probe_cmd->add_option("--baud", pa.baud, "Line speed (default 115200 glove, 9600 tracker)");
+  probe_cmd->add_option("--baud", pa.baud, "Line speed (default 115200 glove, 9600 tracker)")
+      ->check(baud);
   CalibrateArgs ca;
   auto* calibrate_cmd = devices_cmd->add_subcommand(
       "calibrate", "Record a glove's sensor ranges and write a calibration file");
   calibrate_cmd->add_option("port", ca.port, "Serial port of the glove")->required();
   calibrate_cmd->add_option("-o,--output", ca.output, "Calibration file to write")->required();
-  calibrate_cmd->add_option("--seconds", ca.seconds, "How long to record (default 10)");
+  calibrate_cmd
+      ->add_option("--seconds", ca.seconds, "How long to record, at most 1e6 s (default 10)")
+      ->check(session);
   calibrate_cmd->add_option("--hand", ca.hand, "right or left")
       ->check(CLI::IsMember({"right", "left"}));
-  calibrate_cmd->add_option("--baud", ca.baud, "Line speed (default 115200)");
+  calibrate_cmd->add_option("--baud", ca.baud, "Line speed (default 115200)")->check(baud);
 
   std::string grasp_file;
   auto* grasp_cmd = app.add_subcommand(
@@ -117,7 +130,11 @@ int main(int argc, char** argv) {
   grasp_cmd->add_option("file", grasp_file, "Grasp file (JSON, docs/grasp.md), or - for stdin")
       ->required();
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kOk : kBadInput;  // --help is a CLI::CallForHelp, exit code 0
+  }
   ra.progress = !no_progress;
   try {
     if (run_cmd->parsed()) return run(ra);

@@ -195,7 +195,7 @@ TEST(GraspValidation, MessagesNameTheField) {
   std::vector<GraspContact> c = equatorial_three(0.5);
   EXPECT_EQ(message(c, kUnitSphere, 8), "no error");
   EXPECT_EQ(message(c, kUnitSphere, 2),
-            "friction_edges: got 2; expected 3 to 1024 edges of the friction pyramid (8 is usual)");
+            "friction_edges: got 2; expected 3 to 16 edges of the friction pyramid (8 is usual)");
   c[2].n = {-0.5, 0, 0};
   EXPECT_EQ(message(c, kUnitSphere, 8),
             "contacts[2].normal: not a unit vector (length 0.5); expected a unit vector pointing "
@@ -206,8 +206,14 @@ TEST(GraspValidation, MessagesNameTheField) {
   c = equatorial_three(0.5);
   c[1].mu = -0.1;
   EXPECT_EQ(message(c, kUnitSphere, 8),
-            "contacts[1].mu: got -0.1; expected a friction coefficient, finite and >= 0 (0: "
-            "frictionless)");
+            "contacts[1].mu: got -0.1; expected a friction coefficient from 0 (frictionless) to "
+            "100");
+  c[1].mu = 100.5;
+  EXPECT_EQ(message(c, kUnitSphere, 8),
+            "contacts[1].mu: got 100.5; expected a friction coefficient from 0 (frictionless) to "
+            "100");
+  c[1].mu = kMaxMu;
+  EXPECT_EQ(message(c, kUnitSphere, kMaxEdges), "no error");
   c[1].mu = std::nan("");
   EXPECT_EQ(message(c, kUnitSphere, 8).substr(0, 19), "contacts[1].mu: got");
   c = equatorial_three(0.5);
@@ -460,7 +466,8 @@ TEST(GraspEpsilon, PyramidOrientationDecidesNearTheFrictionLimit) {
   // the plane (a pinwheel), mu = 0.5, k = 4, tan α = 0.45: the balancing forces are radial,
   // at tan α = 0.45 from the normal in the plane. With t1 in the plane the pyramid reaches
   // mu = 0.5 there (closed); turned by π/4 about n it reaches only mu cos(π/4) = 0.354
-  // (not closed). The cone itself (k → ∞) holds it.
+  // (not closed). The cone holds it, and so does the 16-edge pyramid, one of whose edges is
+  // then in the plane.
   auto pinwheel = [](bool turned) {
     std::vector<GraspContact> c;
     const double alpha = std::atan(0.45);
@@ -479,7 +486,7 @@ TEST(GraspEpsilon, PyramidOrientationDecidesNearTheFrictionLimit) {
   EXPECT_GT(aligned.epsilon, 0.01);
   EXPECT_FALSE(turned.force_closure);
   EXPECT_EQ(turned.epsilon, 0);
-  EXPECT_TRUE(force_closure(edge_wrenches(pinwheel(true), kUnitSphere, 64)));
+  EXPECT_TRUE(force_closure(edge_wrenches(pinwheel(true), kUnitSphere, kMaxEdges)));
 }
 
 // ---- Determinism and threads
