@@ -77,6 +77,8 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_devices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/devices_cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_args COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/args_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/grasp_cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh
