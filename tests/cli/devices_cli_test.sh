@@ -105,8 +105,8 @@ check "fastrak probe: 120 Hz shared by two stations" \
   has "$tmp/ftp.out" "^record rate: \(4[5-9]\|5[0-9]\|6[0-5]\) records/s for station 1"
 kill "$emu" 2>/dev/null; wait "$emu" 2>/dev/null
 run_tactus "$tmp/nop" devices probe /dev/ttyNOPE4 --type fastrak
-check "probing a missing port exits 3" test "$(rc "$tmp/nop")" = 3
-check "probing a missing port says so" has "$tmp/nop.err" "no serial port /dev/ttyNOPE4"
+check "probing a missing port exits 2" test "$(rc "$tmp/nop")" = 2
+check "probing a missing port says so" has "$tmp/nop.err" "^tactus: error: /dev/ttyNOPE4: No such file or directory; expected a serial port"
 run_tactus "$tmp/badset" emulate cyberglove --emulator "sensors=20"
 check "a bad emulator setting exits 2" test "$(rc "$tmp/badset")" = 2
 
