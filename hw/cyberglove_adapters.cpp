@@ -25,7 +25,9 @@ GloveAdapter::GloveAdapter(Config& cfg)
       raw_counts_(this, {"raw_counts", "", "", "the delivered record's sensor bytes"}),
       angles_rad_(this, {"angles_rad", "rad", "", "calibrated sensor angles"}),
       status_(this, {"status", "", "", "from the record's status byte"}),
-      sample_time_ns_(this, {"sample_time_ns", "ns", "", "arrival, wall clock since start"},
+      sample_time_ns_(this,
+                      {"sample_time_ns", "ns", "",
+                       "arrival since start (wall clock; run time with port: emulator)"},
                       int64_t{-1}),
       health_(this, {"health", "", "", "state, sample age, counters"}),
       fresh_("glove '" + cfg.instance() + "'", read_policy(cfg, Duration::millis(100))) {
@@ -52,15 +54,16 @@ GloveAdapter::GloveAdapter(Config& cfg)
 }
 
 void GloveAdapter::initialize(Context& ctx) {
-  start_ns_ = monotonic_ns();
   link_->feed_time(ctx.now());
+  start_ns_ = link_->now_ns();
   link_->start();
   // An emulator started by the run has not been fed the simulated hand yet: its first record
   // is asked for after the first activation has fed it (emit()).
   if (!link_->emulated()) poll();
 }
 
-void GloveAdapter::evaluate(Context&) {
+void GloveAdapter::evaluate(Context& ctx) {
+  link_->feed_time(ctx.now());
   bool fresh = link_->take(rec_);
   if (!fresh && !stream_ && wait_ && polled_)
     fresh = wait_for([&] { return link_->take(rec_) || link_->unplugged(); }, *link_,
@@ -86,9 +89,8 @@ void GloveAdapter::evaluate(Context&) {
   }
 }
 
-void GloveAdapter::emit(Context& ctx) {
+void GloveAdapter::emit(Context&) {
   if (link_->emulated()) link_->feed(cal_->counts(hand_rad_.get()));
-  link_->feed_time(ctx.now());
   poll();
 }
 
@@ -113,7 +115,8 @@ void TouchAdapter::initialize(Context& ctx) {
   link_->start();
 }
 
-void TouchAdapter::evaluate(Context&) {
+void TouchAdapter::evaluate(Context& ctx) {
+  link_->feed_time(ctx.now());
   const uint64_t acks = link_->acks();
   bool fresh = false;
   for (; acks_seen_ < acks && !unacked_.empty(); ++acks_seen_) {
@@ -123,7 +126,7 @@ void TouchAdapter::evaluate(Context&) {
     fresh = true;
   }
   acks_seen_ = acks;
-  const int64_t now = monotonic_ns();
+  const int64_t now = link_->now_ns();
   // Nothing outstanding counts as fresh: the device owes us nothing.
   const bool owed = !unacked_.empty();
   const bool zero = fresh_.check(fresh || !owed, owed ? unacked_.front().second : now, *link_);
@@ -131,15 +134,14 @@ void TouchAdapter::evaluate(Context&) {
   if (zero) acknowledged_.value().fill(0);
 }
 
-void TouchAdapter::emit(Context& ctx) {
+void TouchAdapter::emit(Context&) {
   std::array<uint8_t, 6> bytes{};
   for (int i = 0; i < devices::kActuators; ++i)
     bytes[i] = static_cast<uint8_t>(std::lround(std::clamp(amplitude_.get()[i], 0.0, 1.0) * 255));
-  link_->feed_time(ctx.now());
   if (sent_ && *sent_ == bytes) return;
   link_->set_actuators(bytes);
   sent_ = bytes;
-  unacked_.push_back({bytes, monotonic_ns()});
+  unacked_.push_back({bytes, link_->now_ns()});
 }
 
 }  // namespace tactus::hw

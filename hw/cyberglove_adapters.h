@@ -18,12 +18,12 @@
 //   out status          devices.GloveStatus  unit ""     frame -
 //       from the record's status byte; connected is false while the unit answers "glove unplugged"
 //   out sample_time_ns  i64                  unit "ns"   frame -
-//       when the record arrived: wall clock since the start
+//       when the record arrived: wall clock since the start (run time with port: emulator)
 //   out health          devices.Health       unit ""     frame -
 //       state, age, counters (corrupt records, resyncs)
 // Parameters:
 //   timeout        default 0.1 s           unit ""    range (0, inf)
-//       wall-clock time without a fresh sample before health is a fault
+//       time without a fresh sample before health is a fault (run time with port: emulator)
 //   on_timeout     default "hold"          unit ""    range {hold, zero, stop}
 //       past the timeout: hold (last sample), zero (zeros) or stop (end the run)
 //   on_disconnect  default "stop"          unit ""    range {stop, hold, zero}
@@ -61,7 +61,7 @@
 //                                                        past `timeout`
 // Parameters:
 //   timeout        default 0.1 s           unit ""    range (0, inf)
-//       wall-clock time without a fresh sample before health is a fault
+//       time without a fresh sample before health is a fault (run time with port: emulator)
 //   on_timeout     default "hold"          unit ""    range {hold, zero, stop}
 //       past the timeout: hold (last sample), zero (zeros) or stop (end the run)
 //   on_disconnect  default "stop"          unit ""    range {stop, hold, zero}
@@ -125,7 +125,7 @@ class TouchAdapter final : public Component {
   std::shared_ptr<CyberGloveLink> link_;
   Freshness fresh_;
   std::optional<std::array<uint8_t, 6>> sent_;                      // the last amplitudes sent
-  std::deque<std::pair<std::array<uint8_t, 6>, int64_t>> unacked_;  // sent, at (monotonic)
+  std::deque<std::pair<std::array<uint8_t, 6>, int64_t>> unacked_;  // sent, at (link's clock)
   uint64_t acks_seen_ = 0;
 };
 

@@ -41,7 +41,7 @@ struct GloveInfo {
 // A record as the reader thread received it.
 struct GloveRecord {
   devices::cyberglove::Record record;
-  int64_t rx_ns = 0;  // monotonic arrival time
+  int64_t rx_ns = 0;  // arrival time on the line's clock
 };
 
 class CyberGloveLink final : public LineLink {

@@ -64,76 +64,82 @@ EmulatorSpec parse_emulator_spec(std::string_view spec) {
   return f;
 }
 
-EmulatorHost::EmulatorHost(ByteDevice dev, EmulatorSpec spec, bool fed_clock)
-    : dev_(std::move(dev)),
-      spec_(spec),
-      fed_clock_(fed_clock),
-      start_ns_(monotonic_ns()),
-      thread_([this] { loop(); }) {}
+EmulatorHost::EmulatorHost(ByteDevice dev, EmulatorSpec spec, bool stepped)
+    : dev_(std::move(dev)), spec_(spec), start_ns_(monotonic_ns()), rng_(spec_.seed) {
+  if (!stepped) thread_ = std::thread([this] { loop(); });
+}
 
 EmulatorHost::~EmulatorHost() {
   stop_ = true;
-  thread_.join();
+  if (thread_.joinable()) thread_.join();
 }
 
-Time EmulatorHost::now() const {
-  return Time{fed_clock_ ? fed_ns_.load(std::memory_order_acquire) : monotonic_ns() - start_ns_};
+void EmulatorHost::step(Time t, uint64_t written, bool at_once) {
+  if (hung_up_) return;
+  std::string in;
+  const int64_t deadline = monotonic_ns() + kStepDeadline_ns;
+  while (received_ + in.size() < written) {
+    const int64_t left = deadline - monotonic_ns();
+    if (left <= 0 ||
+        read_fd(pty_.master(), in, left, written - received_ - in.size()) == ReadResult::kClosed)
+      throw DeviceError("the emulator on " + path() + " received " +
+                        std::to_string(received_ + in.size()) + " of the " +
+                        std::to_string(written) + " bytes written to it within " +
+                        format_duration(Duration{kStepDeadline_ns}));
+  }
+  received_ += in.size();
+  serve(t, in, at_once);
 }
 
 void EmulatorHost::loop() {
-  std::mt19937_64 rng(spec_.seed);
-  std::uniform_real_distribution<double> u01(0, 1);
-  struct Pending {
-    int64_t due_ns;  // monotonic: latency is the cable's, in wall-clock time
-    uint8_t byte;
-  };
-  std::deque<Pending> outq;
-  std::vector<uint8_t> out;
   std::string in;
-  bool unplugged = false;
-  while (!stop_) {
-    const Time t = now();
-    if (spec_.disconnect_at && t >= *spec_.disconnect_at) {
-      pty_.hang_up();
-      hung_up_ = true;
-      return;
-    }
-    if (spec_.unplug_at && !unplugged && t >= *spec_.unplug_at && dev_.set_plugged) {
-      dev_.set_plugged(false);
-      unplugged = true;
-    }
-    // Wait for host bytes at most until the next thing due (and 1 ms, to follow a fed clock).
-    int64_t wait_ns = 1'000'000;
-    if (!outq.empty()) wait_ns = std::min(wait_ns, outq.front().due_ns - monotonic_ns());
-    if (!fed_clock_) wait_ns = std::min(wait_ns, dev_.next_due().ns - t.ns);
+  while (!stop_ && !hung_up_) {
+    const Time t{monotonic_ns() - start_ns_};
+    // Wait for host bytes at most until the next thing due (and 1 ms, to see stop_).
+    int64_t wait_ns = std::min<int64_t>(1'000'000, dev_.next_due().ns - t.ns);
+    if (!outq_.empty()) wait_ns = std::min(wait_ns, outq_.front().due.ns - t.ns);
     in.clear();
     // The host keeps the slave open itself, so the master never reads as closed.
     read_fd(pty_.master(), in, std::max<int64_t>(wait_ns, 0), 4096);
-    const Time t2 = now();
-    out.clear();
-    if (!in.empty())
-      dev_.receive(std::span(reinterpret_cast<const uint8_t*>(in.data()), in.size()), t2, out);
-    dev_.advance(t2, out);
-    const bool silent = spec_.silent_at && t2 >= *spec_.silent_at;
-    for (uint8_t b : out) {
-      if (silent) continue;
-      if (spec_.drop > 0 && u01(rng) < spec_.drop) {
-        ++dropped_;
-        continue;
-      }
-      if (spec_.corrupt > 0 && u01(rng) < spec_.corrupt) {
-        b = static_cast<uint8_t>(rng());
-        ++corrupted_;
-      }
-      outq.push_back({monotonic_ns() + spec_.latency.ns, b});
-    }
-    std::vector<uint8_t> ready;
-    while (!outq.empty() && outq.front().due_ns <= monotonic_ns()) {
-      ready.push_back(outq.front().byte);
-      outq.pop_front();
-    }
-    if (!ready.empty() && write_fd(pty_.master(), ready)) sent_ += ready.size();
+    received_ += in.size();
+    serve(Time{monotonic_ns() - start_ns_}, in);
   }
+}
+
+void EmulatorHost::serve(Time t, const std::string& in, bool at_once) {
+  if (spec_.disconnect_at && t >= *spec_.disconnect_at) {
+    pty_.hang_up();
+    hung_up_ = true;
+    return;
+  }
+  if (spec_.unplug_at && !unplugged_ && t >= *spec_.unplug_at && dev_.set_plugged) {
+    dev_.set_plugged(false);
+    unplugged_ = true;
+  }
+  out_.clear();
+  if (!in.empty())
+    dev_.receive(std::span(reinterpret_cast<const uint8_t*>(in.data()), in.size()), t, out_);
+  dev_.advance(t, out_);
+  const bool silent = spec_.silent_at && t >= *spec_.silent_at;
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (uint8_t b : out_) {
+    if (silent) continue;
+    if (spec_.drop > 0 && u01(rng_) < spec_.drop) {
+      ++dropped_;
+      continue;
+    }
+    if (spec_.corrupt > 0 && u01(rng_) < spec_.corrupt) {
+      b = static_cast<uint8_t>(rng_());
+      ++corrupted_;
+    }
+    outq_.push_back({t + spec_.latency, b});
+  }
+  std::vector<uint8_t> ready;
+  while (!outq_.empty() && (at_once || outq_.front().due <= t)) {
+    ready.push_back(outq_.front().byte);
+    outq_.pop_front();
+  }
+  if (!ready.empty() && write_fd(pty_.master(), ready)) sent_ += ready.size();
 }
 
 }  // namespace tactus::hw

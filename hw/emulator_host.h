@@ -1,13 +1,14 @@
 // Runs a byte-level device emulator on a pseudo-terminal, with injectable faults.
 //
 // The emulators in models/devices/ are pure: bytes and a time in, bytes out. The host gives one
-// a pty and a thread: it reads what the host program writes to the pty, hands it to the
-// emulator with the current time, writes the replies and streamed records back, and applies
-// the faults on the way out (device -> host), as a bad cable or a failing device would:
+// a pty: it reads what the host program writes to the pty, hands it to the emulator with the
+// emulator's time, writes the replies and streamed records back, and applies the faults on the
+// way out (device -> host), as a bad cable or a failing device would:
 //
 //   corrupt=P      each byte is replaced by a random byte with probability P
 //   drop=P         each byte is lost with probability P
-//   latency=D      every byte leaves D later (a duration: 5ms)
+//   latency=D      every byte leaves D later on the emulator's clock (a duration: 5ms); an
+//                  emulator a run starts answers the adapter's init sequence at once
 //   silent_at=T    from time T on, nothing is sent (the device hangs)
 //   unplug_at=T    at time T the glove is unplugged from its interface unit (CyberGlove only)
 //   disconnect_at=T  at time T the line hangs up: the pty closes, a host's read fails
@@ -18,22 +19,27 @@
 //   stations=N     the FASTRAK's receivers, 1 (default) to 4
 //
 // written as `key=value` words separated by spaces or commas, e.g. "corrupt=0.01 silent_at=2s".
-// Time is the emulator's clock: the wall clock since start for a standalone emulator
-// (`tactus emulate`), or the run's simulated time when a run starts the emulator itself (the
-// adapter feeds it every activation), so a fault at 2 s happens at 2 s of the schedule.
+//
+// Pacing. A standalone emulator (`tactus emulate`) has a thread that serves the pty by its own
+// clock, the wall clock since start. An emulator a run starts has no thread and no clock: the
+// run steps it (step(), called by the adapter's line through LineLink) with the run's simulated
+// time and the count of bytes it has written, so a fault at 2 s happens at 2 s of the schedule
+// and what the emulator sends depends on the bytes and times alone, never on machine load.
 #pragma once
 
 #include <atomic>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <random>
 #include <span>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "hw/serial.h"
 #include "components/kernel/time.h"
+#include "hw/serial.h"
 
 namespace tactus::hw {
 
@@ -69,32 +75,49 @@ ByteDevice byte_device(Emulator& e) {
   return d;
 }
 
+// How long a step waits for bytes already written to reach the other end of the pty. Only a
+// failure (a stuck emulator, a lost byte) ever waits this long; a loaded machine takes micro- to
+// milliseconds.
+constexpr int64_t kStepDeadline_ns = 10'000'000'000;
+
 class EmulatorHost {
  public:
-  // Starts the thread. With `fed_clock`, time stands still until feed_time() moves it.
-  EmulatorHost(ByteDevice dev, EmulatorSpec spec, bool fed_clock);
+  // `stepped`: an emulator a run starts, served by step(). Otherwise a thread serves it by the
+  // wall clock from now on.
+  EmulatorHost(ByteDevice dev, EmulatorSpec spec, bool stepped);
   ~EmulatorHost();
   EmulatorHost(const EmulatorHost&) = delete;
   EmulatorHost& operator=(const EmulatorHost&) = delete;
 
   // The pty a host program opens, e.g. /dev/pts/4.
   const std::string& path() const { return pty_.slave_path(); }
-  // The run's time, for a fed clock (called by the adapter before it talks to the device).
-  void feed_time(Time t) { fed_ns_.store(t.ns, std::memory_order_release); }
+  // Stepped: reads the bytes the host program has written up to `written` in all (waiting at
+  // most kStepDeadline_ns for them to cross the pty), hands them to the emulator at time t,
+  // advances it to t and writes what is due by t; with `at_once` (the init sequence, before
+  // the run starts and the emulator's clock with it) everything, latency or not. Throws
+  // DeviceError if the bytes never come.
+  void step(Time t, uint64_t written, bool at_once);
   bool hung_up() const { return hung_up_.load(); }
   uint64_t bytes_sent() const { return sent_.load(); }
   uint64_t bytes_corrupted() const { return corrupted_.load(); }
   uint64_t bytes_dropped() const { return dropped_.load(); }
 
  private:
-  void loop();
-  Time now() const;
+  void loop();  // the standalone emulator's thread
+  void serve(Time t, const std::string& in, bool at_once = false);  // one step at time t
   ByteDevice dev_;
   EmulatorSpec spec_;
-  bool fed_clock_;
   int64_t start_ns_;
   Pty pty_;
-  std::atomic<int64_t> fed_ns_{0};
+  std::mt19937_64 rng_;
+  struct Pending {
+    Time due;  // on the emulator's clock
+    uint8_t byte;
+  };
+  std::deque<Pending> outq_;
+  std::vector<uint8_t> out_;
+  bool unplugged_ = false;
+  uint64_t received_ = 0;  // bytes read from the host program
   std::atomic<bool> stop_{false}, hung_up_{false};
   std::atomic<uint64_t> sent_{0}, corrupted_{0}, dropped_{0};
   std::thread thread_;

@@ -48,15 +48,16 @@ FastrakAdapter::FastrakAdapter(Config& cfg)
 }
 
 void FastrakAdapter::initialize(Context& ctx) {
-  start_ns_ = monotonic_ns();
   link_->feed_time(ctx.now());
+  start_ns_ = link_->now_ns();
   link_->start();
   // An emulator started by the run has not been fed the simulated hand yet: its first record
   // is asked for after the first activation has fed it (emit()).
   if (!link_->emulated()) poll();
 }
 
-void FastrakAdapter::evaluate(Context&) {
+void FastrakAdapter::evaluate(Context& ctx) {
+  link_->feed_time(ctx.now());
   const size_t n = stations_.size();
   std::array<TrackerRecord, 4> got;  // stations 1..n, no allocation per activation
   std::array<bool, 4> fresh{};
@@ -89,13 +90,12 @@ void FastrakAdapter::evaluate(Context&) {
     for (auto& s : stations_) s->set(devices::TrackerSample{});
 }
 
-void FastrakAdapter::emit(Context& ctx) {
+void FastrakAdapter::emit(Context&) {
   if (link_->emulated()) {
     std::array<devices::Pose, 4> poses{};
     for (size_t i = 0; i < poses_.size(); ++i) poses[i] = poses_[i]->get();
     link_->feed(poses);
   }
-  link_->feed_time(ctx.now());
   poll();
 }
 

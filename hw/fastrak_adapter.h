@@ -10,13 +10,14 @@
 //                                                            converted), with the quaternion, the
 //                                                            Euler angles in rad and the error
 //                                                            letter; sample_time_ns = arrival, wall
-//                                                            clock since the start of the run
+//                                                            clock since the start of the run (run
+//                                                            time with port: emulator)
 //   out health      devices.Health         unit ""  frame -  stale while a station waits for a
 //                                                            record, fault past `timeout`
 // timeout, on_timeout and on_disconnect: hw/policy.h.
 // Parameters:
 //   timeout        default 0.1 s           unit ""    range (0, inf)
-//       wall-clock time without a fresh sample before health is a fault
+//       time without a fresh sample before health is a fault (run time with port: emulator)
 //   on_timeout     default "hold"          unit ""    range {hold, zero, stop}
 //       past the timeout: hold (last sample), zero (zeros) or stop (end the run)
 //   on_disconnect  default "stop"          unit ""    range {stop, hold, zero}

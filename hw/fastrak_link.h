@@ -22,7 +22,7 @@ namespace tactus::hw {
 
 struct TrackerRecord {
   devices::fastrak::Record record;
-  int64_t rx_ns = 0;  // monotonic arrival time
+  int64_t rx_ns = 0;  // arrival time on the line's clock
 };
 
 class FastrakLink final : public LineLink {

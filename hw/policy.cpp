@@ -34,9 +34,10 @@ LineParams read_line(Config& cfg, int default_baud) {
 
 Policy read_policy(Config& cfg, Duration default_timeout) {
   Policy p;
-  p.timeout =
-      cfg.duration("timeout", default_timeout,
-                   "wall-clock time without a fresh sample before health is a fault", above(0));
+  p.timeout = cfg.duration(
+      "timeout", default_timeout,
+      "time without a fresh sample before health is a fault (run time with port: emulator)",
+      above(0));
   p.on_timeout = action(cfg, "on_timeout", "hold",
                         "past the timeout: hold (last sample), zero (zeros) or stop (end the run)");
   p.on_disconnect = action(cfg, "on_disconnect", "stop",
@@ -45,7 +46,7 @@ Policy read_policy(Config& cfg, Duration default_timeout) {
 }
 
 bool Freshness::check(bool fresh, int64_t rx_ns, const LineLink& link, const char* refused) {
-  const int64_t now = monotonic_ns();
+  const int64_t now = link.now_ns();
   if (start_ns_ < 0) start_ns_ = now;
   if (fresh) {
     last_rx_ns_ = rx_ns;

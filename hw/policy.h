@@ -7,7 +7,9 @@
 //   baud           line speed
 //   emulator       what the emulator the run starts emulates, and its faults (see
 //                  hw/emulator_host.h), e.g. "sensors=22 corrupt=0.01 disconnect_at=2s"
-//   timeout        how long without a fresh sample (wall clock) before health turns to fault
+//   timeout        how long without a fresh sample before health turns to fault, on the line's
+//                  clock (LineLink::now_ns): the wall clock, or the run's time for an emulator
+//                  the run started
 //   on_timeout     hold | zero | stop: keep the last sample, deliver zeros, or end the run
 //   on_disconnect  stop | hold | zero: the same choice when the line hangs up
 // A run that stops ends with a RunError naming the device, the port and the fix; the trace
@@ -17,9 +19,9 @@
 #include <string>
 
 #include "components/devices/types.h"
+#include "components/kernel/config.h"
 #include "hw/emulator_host.h"
 #include "hw/line_link.h"
-#include "components/kernel/config.h"
 
 namespace tactus::hw {
 
@@ -44,9 +46,9 @@ Policy read_policy(Config& cfg, Duration default_timeout);
 class Freshness {
  public:
   Freshness(std::string device, Policy p) : device_(std::move(device)), policy_(p) {}
-  // Called every activation: `fresh` is whether a new sample arrived, `rx_ns` (monotonic)
-  // when the delivered sample arrived, `link` the line (closed or not), `refused` a reason the
-  // device itself gave for having no sample (a fault at once), or nullptr. Returns whether the
+  // Called every activation: `fresh` is whether a new sample arrived, `rx_ns` (the line's
+  // clock) when the delivered sample arrived, `link` the line (closed or not), `refused` a reason
+  // the device itself gave for having no sample (a fault at once), or nullptr. Returns whether the
   // outputs should be zeroed; throws RunError when the policy says stop.
   bool check(bool fresh, int64_t rx_ns, const LineLink& link, const char* refused = nullptr);
   devices::Health& health() { return health_; }

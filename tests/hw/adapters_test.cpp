@@ -98,12 +98,15 @@ TEST(Adapters, SameScheduleWithSimulatedDevicesAdaptersOverPtysAndReplay) {
     const std::string key = "  - name: " + std::string(inst) + "\n";
     hil.replace(hil.find(key), key.size(), key + "    journal: " + dir + "/" + inst + ".journal\n");
   }
-  RunResult adapters;
-  {
+  const auto run_adapters = [&] {
     System sys = make_system(hil);
-    adapters = run_system(sys);
-  }
+    return run_system(sys);
+  };
+  const RunResult adapters = run_adapters();
   expect_all_pass(adapters, "adapters against emulators");
+  // The run steps its emulators with its own time: what the adapters deliver, sample times
+  // and health included, does not depend on how fast the machine answers.
+  EXPECT_EQ(run_adapters().digest, adapters.digest) << "a second adapter run is the same run";
 
   System replay = make_system(schedule("glove.replay", "tracker.replay", "haptic.replay", dir));
   const RunResult replayed = run_system(replay);
@@ -172,26 +175,24 @@ std::vector<uint8_t> counts_at(const Series& hand, size_t k) {
       .counts(hand.at<devices::JointAngles>(k));
 }
 
-// Stream mode: the unit streams at its period on its own; each activation delivers the newest
-// record, which is the counts of a hand fed a few activations before.
+// Stream mode: the unit streams at its period on its own clock, here the run's time (the
+// stream started at 0 s during the init sequence); each activation delivers the newest record,
+// the one the unit sent at that instant, sampling the hand the adapter fed it one activation
+// before.
 TEST(Adapters, GloveStreamModeDeliversTheNewestRecord) {
   const std::string trace = temp_path("stream.trace");
   System sys = make_system(glove_alone("0.6 s", "mode: stream, period: 10 ms"));
-  ASSERT_EQ(run_to_end(sys, trace, true).fault, "");
+  ASSERT_EQ(run_to_end(sys, trace).fault, "");
   const TraceData d = read_trace(trace);
   const Series& raw = d.ports.at("glove.raw_counts");
   const Series& time = d.ports.at("glove.sample_time_ns");
-  size_t fresh = 0;
+  ASSERT_EQ(raw.t.size(), 60u);
+  EXPECT_EQ(time.at<int64_t>(0), -1) << "the first record is streamed at 10 ms";
   for (size_t k = 1; k < raw.t.size(); ++k) {
-    if (time.at<int64_t>(k) == time.at<int64_t>(k - 1)) continue;
-    ++fresh;
-    const auto got = raw.at<std::vector<uint8_t>>(k);
-    bool matches = false;
-    for (size_t j = k >= 6 ? k - 6 : 0; j < k; ++j)
-      matches = matches || got == counts_at(d.ports.at("user.hand_rad"), j);
-    EXPECT_TRUE(matches) << "activation " << k;
+    EXPECT_EQ(time.at<int64_t>(k), raw.t[k].ns) << "activation " << k;
+    EXPECT_EQ(raw.at<std::vector<uint8_t>>(k), counts_at(d.ports.at("user.hand_rad"), k - 1))
+        << "activation " << k;
   }
-  EXPECT_GT(fresh, 30u) << "of 60 activations";
 }
 
 // Two stations in continuous mode, in inches, with the 16-bit items: the device's 120 Hz is
@@ -209,7 +210,7 @@ instances:
       pose1: [0.30, -0.20, 0.10, 0.9238795325112867, 0, 0, 0.3826834323650898]
       pose2: [-0.45, 0.05, 0.25, 1, 0, 0, 0]
 )");
-  ASSERT_EQ(run_to_end(sys, trace, true).fault, "");
+  ASSERT_EQ(run_to_end(sys, trace).fault, "");
   const TraceData d = read_trace(trace);
   const size_t last = d.ports.at("tracker.health").t.size() - 1;
   const auto s1 = d.ports.at("tracker.station1").at<devices::TrackerSample>(last);
@@ -224,21 +225,35 @@ instances:
   EXPECT_NEAR(s1.q[3], 0.3826834323650898, count_q);
   EXPECT_NEAR(s1.euler_rad[0], M_PI / 4, 2 * count_q);  // 45 degrees of azimuth
   EXPECT_NEAR(s2.q[0], 1.0, count_q);
+  // Frames every 1/120 s from 0 s, stations taking turns: at each 60 Hz activation after the
+  // first, each station has sent one record since the last.
   const auto h = d.ports.at("tracker.health").at<devices::Health>(last);
-  EXPECT_GT(h.samples, 10u);
+  EXPECT_EQ(h.samples, last);
   EXPECT_EQ(h.corrupt, 0u);
 }
 
-// latency=30ms delays every byte the glove sends, so polled records arrive 30 ms apart or more.
+// latency=30ms delays every byte the glove sends by 30 ms of the emulator's clock, which is the
+// run's time: the record polled after activation k (at k * 10 ms) arrives at activation k + 3,
+// and until the first one comes the adapter has nothing fresh (stale, within its timeout).
 TEST(Adapters, EmulatorLatencyDelaysEveryReply) {
   const std::string trace = temp_path("latency.trace");
-  System sys = make_system(glove_alone("0.1 s", "emulator: \"latency=30ms\""));
+  System sys = make_system(glove_alone("0.2 s", "emulator: \"latency=30ms\""));
   ASSERT_EQ(run_to_end(sys, trace).fault, "");
   const TraceData d = read_trace(trace);
+  const Series& raw = d.ports.at("glove.raw_counts");
   const Series& time = d.ports.at("glove.sample_time_ns");
-  ASSERT_EQ(time.t.size(), 10u);
-  for (size_t k = 2; k < time.t.size(); ++k)
-    EXPECT_GE(time.at<int64_t>(k) - time.at<int64_t>(k - 1), 29'000'000) << "activation " << k;
+  const Series& health = d.ports.at("glove.health");
+  ASSERT_EQ(time.t.size(), 20u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(time.at<int64_t>(k), -1) << "activation " << k;
+    EXPECT_EQ(health.at<devices::Health>(k).state, devices::Health::kStale) << "activation " << k;
+  }
+  for (size_t k = 3; k < time.t.size(); ++k) {
+    EXPECT_EQ(time.at<int64_t>(k), raw.t[k - 3].ns + 30'000'000) << "activation " << k;
+    EXPECT_EQ(raw.at<std::vector<uint8_t>>(k), counts_at(d.ports.at("user.hand_rad"), k - 3))
+        << "activation " << k;
+    EXPECT_EQ(health.at<devices::Health>(k).state, devices::Health::kOk) << "activation " << k;
+  }
 }
 
 // Without a calibration file the adapter uses the default calibration of the hand the glove

@@ -20,7 +20,9 @@ namespace {
 using devices::Health;
 
 // A user closing and opening the hand, and a glove adapter on an emulator with `emulator`
-// settings and `params` (a YAML map body).
+// settings and `params` (a YAML map body, may be empty). The run steps the emulator with its
+// own time, so each fault happens at the same activation and has the same effect on every run,
+// however loaded the machine (hw/line_link.h).
 std::string glove_run(const std::string& emulator, const std::string& params,
                       const std::string& journal = "") {
   return R"(
@@ -38,7 +40,8 @@ instances:
     impl: glove.hw.cyberglove
     rate: 100 Hz
 )" + (journal.empty() ? "" : "    journal: " + journal + "\n") +
-         R"(    params: {port: emulator, emulator: ")" + emulator + "\", " + params + R"(}
+         R"(    params: {port: emulator, emulator: ")" + emulator + "\"" +
+         (params.empty() ? "" : ", " + params) + R"(}
 connections:
   - user.hand_rad -> glove.hand_rad
 )";
@@ -52,7 +55,7 @@ struct GloveTrace {
   Health health(size_t k) const { return d.ports.at("glove.health").at<Health>(k); }
 };
 
-GloveTrace run_glove(const std::string& emulator, const std::string& params,
+GloveTrace run_glove(const std::string& emulator, const std::string& params = "",
                      std::string* fault = nullptr, const std::string& journal = "") {
   const std::string trace = temp_path("run.trace");
   System sys = make_system(glove_run(emulator, params, journal));
@@ -64,26 +67,19 @@ GloveTrace run_glove(const std::string& emulator, const std::string& params,
   return {read_trace(trace)};
 }
 
-// The wall-clock timeout only bounds how long an adapter waits for a late record; on a
-// loaded machine the emulator's thread can be late by more than a few milliseconds, so the
-// tests that count fresh records wait up to 50 ms (the tracker test below, likewise).
-constexpr const char* kLoadedTimeout = "timeout: 50 ms";
-
 // A dropped byte always breaks a record's framing (its length or its terminator), so no
 // record the emulator sent is ever delivered changed: each delivered record is the counts of
-// a hand the adapter fed shortly before.
+// the hand the adapter fed with the poll before.
 TEST(Faults, DroppedBytesNeverDeliverACorruptGloveRecord) {
-  const GloveTrace g = run_glove("drop=0.01 seed=3", kLoadedTimeout);
+  const GloveTrace g = run_glove("drop=0.01 seed=3");
   const devices::GloveCalibration cal(18, devices::Hand::kRight);
   size_t fresh = 0;
   for (size_t k = 1; k < g.raw().t.size(); ++k) {
     if (g.time().at<int64_t>(k) == g.time().at<int64_t>(k - 1)) continue;  // held
     ++fresh;
-    const auto got = g.raw().at<std::vector<uint8_t>>(k);
-    bool matches = false;
-    for (size_t j = k >= 4 ? k - 4 : 0; j < k; ++j)
-      matches = matches || got == cal.counts(g.hand().at<devices::JointAngles>(j));
-    EXPECT_TRUE(matches) << "activation " << k << " delivered a record nobody sent";
+    EXPECT_EQ(g.raw().at<std::vector<uint8_t>>(k),
+              cal.counts(g.hand().at<devices::JointAngles>(k - 1)))
+        << "activation " << k << " delivered a record nobody sent";
   }
   const Health h = g.health(g.raw().t.size() - 1);
   EXPECT_GT(h.corrupt, 0u);
@@ -95,7 +91,7 @@ TEST(Faults, DroppedBytesNeverDeliverACorruptGloveRecord) {
 // Random replaced bytes: rejected records are counted, and the stream recovers at the next
 // record (never more than a few activations without a fresh sample).
 TEST(Faults, CorruptedBytesResynchroniseWithinARecord) {
-  const GloveTrace g = run_glove("corrupt=0.01 seed=5", kLoadedTimeout);
+  const GloveTrace g = run_glove("corrupt=0.01 seed=5");
   size_t run = 0, longest = 0;
   for (size_t k = 1; k < g.raw().t.size(); ++k) {
     run = g.time().at<int64_t>(k) == g.time().at<int64_t>(k - 1) ? run + 1 : 0;
