@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "components/devices/calibration.h"
-#include "tests/support/device_support.h"
 #include "models/devices/virtual_user.h"
+#include "tests/support/device_support.h"
 
 namespace tactus::test {
 namespace {

@@ -109,16 +109,21 @@ size_t index_at(const Series& s, Time t) {
   return k;
 }
 
+// Silent from 500 ms: the last record is the one polled at 490 ms and delivered at 500 ms; the
+// timeout counts from its arrival, on the run's time (the emulator's clock).
 TEST(Faults, SilentGloveHoldsTheLastSampleAndTurnsFaulty) {
   const GloveTrace g = run_glove("silent_at=500ms", "timeout: 20 ms, on_timeout: hold");
-  const size_t before = index_at(g.raw(), Time{480'000'000});
-  const size_t end = g.raw().t.size() - 1;
-  EXPECT_EQ(g.health(before).state, Health::kOk);
+  ASSERT_EQ(g.raw().t.size(), 100u);
+  const size_t last = index_at(g.raw(), Time{500'000'000}), end = g.raw().t.size() - 1;
+  EXPECT_EQ(g.health(last).state, Health::kOk);
+  EXPECT_EQ(g.health(last + 1).state, Health::kStale) << "20 ms since the last record";
+  EXPECT_EQ(g.health(last + 2).state, Health::kFault) << "30 ms since the last record";
   EXPECT_EQ(g.health(end).state, Health::kFault);
-  EXPECT_GT(g.health(end).timeouts, 0u);
+  EXPECT_EQ(g.health(end).timeouts, end - last - 1);
+  EXPECT_EQ(g.health(end).samples, last) << "one per activation from the second to 500 ms";
   // Held: the last delivered record stays.
-  EXPECT_EQ(g.raw().at<std::vector<uint8_t>>(end),
-            g.raw().at<std::vector<uint8_t>>(index_at(g.raw(), Time{520'000'000})));
+  EXPECT_EQ(g.raw().at<std::vector<uint8_t>>(end), g.raw().at<std::vector<uint8_t>>(last));
+  EXPECT_EQ(g.time().at<int64_t>(end), 490'000'000);
 }
 
 TEST(Faults, SilentGloveDeliversZerosWhenThePolicySaysZero) {
@@ -133,13 +138,12 @@ TEST(Faults, SilentGloveStopsTheRunWithTheTraceAndJournalOnDisk) {
   const std::string journal = temp_path("glove.journal");
   const GloveTrace g =
       run_glove("silent_at=500ms", "timeout: 20 ms, on_timeout: stop", &fault, journal);
-  EXPECT_NE(fault.find("glove 'glove': no sample for"), std::string::npos) << fault;
-  EXPECT_NE(fault.find("check power, cable and baud rate, or set on_timeout: hold"),
-            std::string::npos)
-      << fault;
+  EXPECT_EQ(fault,
+            "glove 'glove': no sample for 0.03 s (timeout 0.02 s); check power, cable and baud "
+            "rate, or set on_timeout: hold");
   ASSERT_TRUE(g.d.fault.has_value());
-  EXPECT_NE(g.d.fault->find("no sample for"), std::string::npos);
-  EXPECT_GE(g.raw().t.size(), 50u);  // everything before the silence is there
+  EXPECT_TRUE(g.d.fault->ends_with(": " + fault)) << *g.d.fault;
+  EXPECT_EQ(g.raw().t.size(), 52u) << "every instant before the fault at 520 ms is there";
   const TraceData j = read_trace(journal);
   ASSERT_TRUE(j.fault.has_value());
   EXPECT_EQ(j.ports.at("raw_counts").t.size(), g.raw().t.size());
@@ -149,11 +153,14 @@ TEST(Faults, DisconnectEndsTheRunWithTheTraceAndJournalComplete) {
   std::string fault;
   const std::string journal = temp_path("glove.journal");
   const GloveTrace g = run_glove("disconnect_at=300ms", "timeout: 50 ms", &fault, journal);
-  EXPECT_NE(fault.find("hung up"), std::string::npos) << fault;
-  EXPECT_NE(fault.find("or set on_disconnect: hold"), std::string::npos) << fault;
+  EXPECT_TRUE(fault.starts_with("glove 'glove': the line /dev/pts/")) << fault;
+  EXPECT_TRUE(
+      fault.ends_with(" hung up (the device was disconnected or switched off); reconnect "
+                      "the device and run again, or set on_disconnect: hold"))
+      << fault;
   ASSERT_TRUE(g.d.fault.has_value());
-  EXPECT_GE(g.raw().t.size(), 29u);
-  EXPECT_LE(g.raw().t.size(), 35u);
+  EXPECT_TRUE(g.d.fault->ends_with(": " + fault)) << *g.d.fault;
+  EXPECT_EQ(g.raw().t.size(), 30u) << "every instant before the hang-up at 300 ms is there";
   const TraceData j = read_trace(journal);
   ASSERT_TRUE(j.fault.has_value());
   EXPECT_EQ(j.ports.at("raw_counts").t.size(), g.raw().t.size());
@@ -161,20 +168,28 @@ TEST(Faults, DisconnectEndsTheRunWithTheTraceAndJournalComplete) {
 
 TEST(Faults, DisconnectDegradesWhenThePolicySaysHold) {
   const GloveTrace g = run_glove("disconnect_at=300ms", "timeout: 50 ms, on_disconnect: hold");
-  EXPECT_EQ(g.raw().t.size(), 100u);
+  ASSERT_EQ(g.raw().t.size(), 100u);
+  EXPECT_EQ(g.health(29).state, Health::kOk);
+  EXPECT_EQ(g.health(30).state, Health::kFault) << "at 300 ms";
   EXPECT_EQ(g.health(99).state, Health::kFault);
+  EXPECT_EQ(g.time().at<int64_t>(99), 290'000'000) << "the last sample, polled at 290 ms, held";
 }
 
+// Unplugged at 500 ms: the poll after that activation is answered `e g`, a fault at once.
 TEST(Faults, UnpluggedGloveReportsItselfDisconnected) {
   const GloveTrace g = run_glove("unplug_at=500ms", "timeout: 20 ms");
   const auto& status = g.d.ports.at("glove.status");
-  EXPECT_TRUE(status.at<devices::GloveStatus>(index_at(status, Time{400'000'000})).connected);
+  const size_t at = index_at(status, Time{500'000'000});
+  EXPECT_TRUE(status.at<devices::GloveStatus>(at).connected);
+  EXPECT_EQ(g.health(at).state, Health::kOk);
+  EXPECT_FALSE(status.at<devices::GloveStatus>(at + 1).connected);
+  EXPECT_EQ(g.health(at + 1).state, Health::kFault);
   EXPECT_FALSE(status.at<devices::GloveStatus>(status.t.size() - 1).connected);
   EXPECT_EQ(g.health(g.raw().t.size() - 1).state, Health::kFault);
 }
 
-// The tracker's ASCII records survive dropped bytes the same way: what is delivered is a pose
-// that was fed, to the 0.01 cm of the ASCII fields.
+// The tracker's ASCII records survive dropped bytes the same way: what is delivered is the pose
+// fed with the previous poll, to the 0.01 cm of the ASCII fields.
 TEST(Faults, TrackerAsciiRecordsWithDroppedBytesAreNeverDeliveredChanged) {
   const std::string trace = temp_path("tracker.trace");
   System sys = make_system(R"(
@@ -190,7 +205,7 @@ instances:
   - name: tracker
     impl: tracker.hw.fastrak
     rate: 60 Hz
-    params: {port: emulator, emulator: "drop=0.005 seed=2", format: ascii, timeout: 50 ms}
+    params: {port: emulator, emulator: "drop=0.005 seed=2", format: ascii}
 connections:
   - user.wrist -> tracker.pose1
 )");
@@ -204,14 +219,9 @@ connections:
     const auto got = st.at<devices::TrackerSample>(k);
     if (got.sample_time_ns == st.at<devices::TrackerSample>(k - 1).sample_time_ns) continue;
     ++fresh;
-    bool matches = false;
-    for (size_t j = k >= 4 ? k - 4 : 0; j < k; ++j) {
-      const auto fed = wrist.at<devices::Pose>(j);
-      bool near = true;
-      for (int a = 0; a < 3; ++a) near = near && std::abs(got.p_m[a] - fed.p_m[a]) <= 0.5e-4;
-      matches = matches || near;
-    }
-    EXPECT_TRUE(matches) << "activation " << k;
+    const auto fed = wrist.at<devices::Pose>(k - 1);  // polled with the previous activation
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(got.p_m[a], fed.p_m[a], 0.5e-4) << "activation " << k << ", axis " << a;
   }
   EXPECT_GT(d.ports.at("tracker.health").at<Health>(st.t.size() - 1).corrupt, 0u);
   EXPECT_GT(fresh, 30u);

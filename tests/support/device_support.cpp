@@ -2,9 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "components/devices/types.h"
 #include "components/kernel/executor.h"
@@ -68,28 +66,10 @@ TraceData read_trace(const std::string& path) {
   return d;
 }
 
-namespace {
-
-// Sleeps until each instant's wall-clock time.
-class WallClock final : public RunHooks {
- public:
-  bool before_instant(Time now) override {
-    std::this_thread::sleep_until(start_ + std::chrono::nanoseconds(now.ns));
-    return true;
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-}  // namespace
-
-Ended run_to_end(System& sys, const std::string& trace_file, bool realtime) {
-  WallClock wall;
+Ended run_to_end(System& sys, const std::string& trace_file) {
   ExecOptions opts;
   opts.trace_file = trace_file;
   opts.profile = "test";
-  if (realtime) opts.hooks = &wall;
   Executor ex(sys, opts);
   Ended e;
   try {

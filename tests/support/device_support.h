@@ -60,8 +60,8 @@ struct Ended {
   std::string fault;  // the RunError's message, "" if the run completed
 };
 // Like run_system, but a RunError aborts the run the way `tactus run` does (trace and
-// journals get their fault record) and is returned instead of thrown. With `realtime`, each
-// instant waits for its wall-clock time, as `tactus run --realtime` does (streaming devices).
-Ended run_to_end(System& sys, const std::string& trace_file, bool realtime = false);
+// journals get their fault record) and is returned instead of thrown. As fast as possible: an
+// emulator the run starts follows the run's time, streaming included (hw/line_link.h).
+Ended run_to_end(System& sys, const std::string& trace_file);
 
 }  // namespace tactus::test
