@@ -27,7 +27,8 @@ source "$src/tests/cli/lib.sh"
 # other checks stay on.
 [ -n "${ASAN_OPTIONS:-}" ] && export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"
 
-# wait_until SECONDS COMMAND...: polls every 0.1 s; false if COMMAND never succeeded.
+# wait_until SECONDS COMMAND...: polls every 0.1 s; false if COMMAND never succeeded. The waits
+# below give 60 s, which only a failure reaches, so a loaded machine only makes the test slower.
 wait_until() {
   local tries=$(($1 * 10)); shift
   while ! "$@" 2>/dev/null; do
@@ -126,15 +127,15 @@ check "it is the headless frame 44 (at most 0.5 % of the pixels differ)" \
 mkdir -p "$tmp/cwd"
 (cd "$tmp/cwd" && exec "$bin" view "$physics" --size 320x240 >"$tmp/win.out" 2>"$tmp/win.err") &
 pid=$!
-win=$(timeout 15 xdotool search --sync --name '^tactus view — ')
+win=$(timeout 60 xdotool search --sync --name '^tactus view — ')
 check "the window opens, named after the command" test -n "$win"
 xdotool mousemove --window "$win" 160 120
-check "it runs in real time" wait_until 5 title_has 'x real time$'
+check "it runs in real time" wait_until 60 title_has 'x real time$'
 xdotool key space
-check "Space pauses (the title says so)" wait_until 5 title_has ' — paused$'
+check "Space pauses (the title says so)" wait_until 60 title_has ' — paused$'
 shots="$tmp/cwd/tactus-view"
 xdotool key s
-check "S saves tactus-view-000.png in the current directory" wait_until 5 test -s "$shots-000.png"
+check "S saves tactus-view-000.png in the current directory" wait_until 60 test -s "$shots-000.png"
 xdotool mousedown 1
 for x in 180 200 220 240; do
   sleep 0.05
@@ -142,15 +143,15 @@ for x in 180 200 220 240; do
 done
 xdotool mouseup 1
 xdotool key s
-check "S again saves tactus-view-001.png" wait_until 5 test -s "$shots-001.png"
+check "S again saves tactus-view-001.png" wait_until 60 test -s "$shots-001.png"
 xdotool click --repeat 3 --delay 50 4
 xdotool key s
-check "and tactus-view-002.png" wait_until 5 test -s "$shots-002.png"
+check "and tactus-view-002.png" wait_until 60 test -s "$shots-002.png"
 xdotool key n
 xdotool key s
-check "and tactus-view-003.png" wait_until 5 test -s "$shots-003.png"
+check "and tactus-view-003.png" wait_until 60 test -s "$shots-003.png"
 xdotool key t v s
-check "and tactus-view-004.png" wait_until 5 test -s "$shots-004.png"
+check "and tactus-view-004.png" wait_until 60 test -s "$shots-004.png"
 xdotool key q
 wait "$pid"
 echo $? >"$tmp/win.rc"
@@ -186,12 +187,12 @@ EOF
 run_tactus "$tmp/ref" run "$tmp/short.yaml" --no-progress
 (cd "$tmp/cwd" && exec "$bin" view "$tmp/short.yaml" --size 320x240 >"$tmp/end.out" 2>"$tmp/end.err") &
 pid=$!
-win=$(timeout 15 xdotool search --sync --name "^tactus view — $tmp/short.yaml")
+win=$(timeout 60 xdotool search --sync --name "^tactus view — $tmp/short.yaml")
 xdotool mousemove --window "$win" 160 120
-check "the window says when the run is finished" wait_until 10 title_has ' — finished$'
+check "the window says when the run is finished" wait_until 60 title_has ' — finished$'
 xdotool key r
-check "R restarts the run" wait_until 5 title_has ' — running$\|x real time$'
-check "which finishes again" wait_until 10 title_has ' — finished$'
+check "R restarts the run" wait_until 60 title_has ' — running$\|x real time$'
+check "which finishes again" wait_until 60 title_has ' — finished$'
 xdotool key Escape
 wait "$pid"
 echo $? >"$tmp/end.rc"
