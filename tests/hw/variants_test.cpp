@@ -43,10 +43,10 @@ connections:
          "\n";
 }
 
-TraceData run_trace(const std::string& yaml, bool realtime = false) {
+TraceData run_trace(const std::string& yaml) {
   const std::string trace = temp_path("run.trace");
   System sys = make_system(yaml);
-  EXPECT_EQ(run_to_end(sys, trace, realtime).fault, "");
+  EXPECT_EQ(run_to_end(sys, trace).fault, "");
   return read_trace(trace);
 }
 
@@ -90,8 +90,7 @@ TEST(Variants, GloveStreamsWhateverFormTheUnitAcknowledgesThePeriodIn) {
           run_with("glove.hw.cyberglove",
                    "port: emulator, mode: stream, period: 10 ms, timeout: 1 s, emulator: \"reply=" +
                        std::string(reply) + " t_order=" + order + "\"",
-                   "0.2 s"),
-          true);
+                   "0.2 s"));
       const Health h = last_health(d);
       EXPECT_GT(h.samples, 0u);
       EXPECT_EQ(h.corrupt, 0u);
