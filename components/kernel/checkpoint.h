@@ -1,15 +1,20 @@
 // The checkpoint file: everything a run needs to continue bit for bit from an instant.
 //
-// Layout (kernel/bytes.h encoding): the magic "TACTUSCP", the format version (u32), then the
-// run (schedule digest, seed, build profile, time reached, instants, run and state digests,
-// the next timeline stimulus), then per instance in declaration order: its activation index,
-// its digest, its random streams' counters, the committed value of every output, the default
-// of every input (timelines write them), every declared state (kernel/state.h), and the bytes
-// of its foreign state (Component::save); then the events so far and the expectation checker.
+// Layout: the magic "TACTUSCP", the format version (u32), then framed records with a chained
+// checksum (records.h), each in the kernel/bytes.h encoding:
+//   'R' the run: schedule digest, seed, build profile, time reached, instants, run and state
+//       digests, the next timeline stimulus, the number of instances;
+//   'N' per instance, in declaration order: its activation index, its digest, its random
+//       streams' counters, the committed value of every output, the default of every input
+//       (timelines write them), every declared state (kernel/state.h), and the bytes of its
+//       foreign state (Component::save);
+//   'V' the events so far;  'C' the expectation checker (the last record).
 // Each value is a length-prefixed blob, so a reader can tell which instance left bytes unread.
+// The file is written beside its path and renamed onto it (output_file.h): whole or absent.
 //
-// Version 2 added declared state and the state digest. A file of another version is refused
-// with a message that says which version it is and to make the checkpoint again.
+// Version 2 added declared state and the state digest, version 3 the records and their
+// checksums. A file of another version is refused with a message that says which version it
+// is and to make the checkpoint again; a damaged one with the byte offset of the damage.
 #pragma once
 
 #include <cstdint>
@@ -17,10 +22,11 @@
 #include <vector>
 
 #include "components/kernel/component.h"
+#include "components/kernel/output_file.h"
 
 namespace tactus {
 
-inline constexpr uint32_t kCheckpointVersion = 2;
+inline constexpr uint32_t kCheckpointVersion = 3;
 
 struct InstanceCheckpoint {
   int64_t k = 0;
@@ -40,10 +46,10 @@ struct Checkpoint {
   std::string expectations;  // ExpectChecker::save's bytes
 };
 
-// Throws RunError naming the file if it cannot be written whole.
-void write_checkpoint(const std::string& path, const Checkpoint& cp);
-// Throws SpecError at the file if it cannot be read, is not a checkpoint, is of another
-// version, or is truncated.
+// Writes `cp` into `out` (a kWhole file) and closes it; RunError naming the file if it cannot.
+void write_checkpoint(OutputFile& out, const Checkpoint& cp);
+// Throws SpecError at the file if it cannot be read, is not a regular file, not a checkpoint,
+// of another version, damaged or truncated.
 Checkpoint read_checkpoint(const std::string& path);
 
 }  // namespace tactus

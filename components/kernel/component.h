@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "components/kernel/config.h"
+#include "components/kernel/file_roles.h"
 #include "components/kernel/port.h"
 #include "components/kernel/rng.h"
 #include "components/kernel/state.h"
@@ -111,6 +112,9 @@ class Component {
   // A few lines for the person who ran the schedule: what happened, in words and numbers
   // (`tactus run` prints them after the run). Reads state only; nothing in the run depends on it.
   virtual std::vector<std::string> report() const { return {}; }
+  // Files the instance reads while the run goes on (the journal a replay plays back), with
+  // their roles, so that no output of the run is written onto them (file_roles.h).
+  virtual std::vector<FileRole> files_read() const { return {}; }
 
  protected:
   Rng& make_rng(std::string_view stream);

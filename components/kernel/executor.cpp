@@ -4,8 +4,6 @@
 
 #include <xxhash.h>
 
-#include "components/kernel/checkpoint.h"
-
 namespace tactus {
 namespace {
 
@@ -33,7 +31,26 @@ std::string encoded(const TypeInfo& t, const void* v) {
   return blob([&](ByteWriter& w) { t.encode(v, w); });
 }
 
+std::string trace_path(const System& sys, const ExecOptions& opts) {
+  return !opts.trace_file.empty() ? opts.trace_file : sys.schedule.resolve(sys.schedule.trace.file);
+}
+
 }  // namespace
+
+std::vector<FileRole> files_read(const System& sys) {
+  std::vector<FileRole> v{{sys.schedule.file, "the schedule"}};
+  for (const auto& in : sys.instances)
+    for (auto& f : in.component->files_read()) v.push_back(std::move(f));
+  return v;
+}
+
+std::vector<FileRole> files_written(const System& sys, const ExecOptions& opts) {
+  std::vector<FileRole> v;
+  if (const std::string t = trace_path(sys, opts); !t.empty()) v.push_back({t, "the trace"});
+  for (const auto& in : sys.instances)
+    if (!in.journal.empty()) v.push_back({in.journal, "the journal of instance '" + in.name + "'"});
+  return v;
+}
 
 struct Executor::Slot {
   int instance;
@@ -107,9 +124,7 @@ Executor::Executor(System& sys, ExecOptions opts)
     return TracePort{qualified ? in.name + "." + o.name() : o.name(), o.type().name,
                      o.type().schema, o.spec().unit, o.spec().frame};
   };
-  const std::string trace_file = !opts_.trace_file.empty()
-                                     ? opts_.trace_file
-                                     : sys_.schedule.resolve(sys_.schedule.trace.file);
+  const std::string trace_file = trace_path(sys_, opts_);
   trace_index_.assign(id, -1);
   if (!trace_file.empty()) {
     TraceHeader h = header("trace");
@@ -291,16 +306,30 @@ void Executor::digest_events(size_t first) {
   }
 }
 
-void Executor::close_files() {
+void Executor::close_files(const std::string& stopped_by) {
   for (auto& slot : slots_) slot->c->finish();
-  if (trace_) trace_->finish(digest_, instants_);
-  for (auto& j : journals_) j->finish(digest_, instants_);
+  const std::string m = "at " + format_time(reached_) + ": " + stopped_by;
+  auto end = [&](TraceWriter& w) {
+    if (stopped_by.empty())
+      w.finish(digest_, instants_);
+    else
+      w.stop(m);
+  };
+  if (trace_) end(*trace_);
+  for (auto& j : journals_) end(*j);
 }
 
 void Executor::abort(const std::string& message) {
   const std::string m = "at " + format_time(reached_) + ": " + message;
-  if (trace_) trace_->fault(m);
-  for (auto& j : journals_) j->fault(m);
+  auto stop = [&](TraceWriter& w) {
+    try {
+      w.stop(m);
+    } catch (const RunError&) {
+      // Cut back to its last whole record; the run reports its own error.
+    }
+  };
+  if (trace_) stop(*trace_);
+  for (auto& j : journals_) stop(*j);
 }
 
 std::vector<ExpectResult> Executor::expectations() {
@@ -322,7 +351,7 @@ std::vector<std::string> Executor::output_files() const {
   return v;
 }
 
-void Executor::save_checkpoint(const std::string& path) const {
+Checkpoint Executor::checkpoint() const {
   Checkpoint cp;
   cp.schedule_digest = sys_.schedule.digest;
   cp.seed = sys_.schedule.seed;
@@ -347,11 +376,10 @@ void Executor::save_checkpoint(const std::string& path) const {
   }
   cp.events = events_;
   cp.expectations = blob([&](ByteWriter& w) { checker_.save(w); });
-  write_checkpoint(path, cp);
+  return cp;
 }
 
-void Executor::load_checkpoint(const std::string& path) {
-  const Checkpoint cp = read_checkpoint(path);
+void Executor::load_checkpoint(const Checkpoint& cp, const std::string& path) {
   const SourceLoc at{path};
   if (cp.schedule_digest != sys_.schedule.digest)
     throw SpecError(

@@ -29,8 +29,10 @@
 #include <string>
 #include <vector>
 
+#include "components/kernel/checkpoint.h"
 #include "components/kernel/elaborate.h"
 #include "components/kernel/expect.h"
+#include "components/kernel/file_roles.h"
 #include "components/kernel/trace.h"
 
 namespace tactus {
@@ -59,6 +61,11 @@ struct ExecOptions {
   CallHooks* calls = nullptr;
 };
 
+// The files a run of `sys` reads (the schedule, the files instances read) and writes (the trace,
+// the journals), with their roles, for refuse_clobbering (file_roles.h).
+std::vector<FileRole> files_read(const System& sys);
+std::vector<FileRole> files_written(const System& sys, const ExecOptions& opts);
+
 class Executor {
  public:
   // Opens the trace and journal files; throws SpecError if one cannot be created.
@@ -75,17 +82,22 @@ class Executor {
   bool run_until(Time end);
   // Time up to which the run has executed (all instants before it are done).
   Time reached() const { return reached_; }
-  // Calls every component's finish() (in evaluation order), then writes the footers of trace
-  // and journals; call once, after the last run_until.
-  void close_files();
-  // Marks trace and journals as ended by a fault and flushes them.
+  // Calls every component's finish() (in evaluation order), then ends trace and journals with
+  // their footer, or, if `stopped_by` is given (a signal stopped the run between instants),
+  // with a stop record that says so; call once, after the last run_until. RunError naming the
+  // file if one cannot be written.
+  void close_files(const std::string& stopped_by = "");
+  // Ends trace and journals with a fault record, as far as they can still be written; never
+  // throws (the run already has its error).
   void abort(const std::string& message);
   // Expectation results; complete only if the run reached the schedule's duration.
   std::vector<ExpectResult> expectations();
 
-  void save_checkpoint(const std::string& path) const;
-  // Call after initialize(); the run continues from the saved time.
-  void load_checkpoint(const std::string& path);
+  // The run's state now, for write_checkpoint (checkpoint.h).
+  Checkpoint checkpoint() const;
+  // Call after initialize(); the run continues from the saved time. SpecError at `path` (the
+  // file `cp` was read from) if it is of another schedule, seed, build or shape.
+  void load_checkpoint(const Checkpoint& cp, const std::string& path);
 
   uint64_t digest() const { return digest_; }
   uint64_t state_digest() const { return state_digest_; }

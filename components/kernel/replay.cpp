@@ -8,8 +8,9 @@ Replay::Replay(Config& cfg, const std::vector<IgnoredInput>& accepted) : Compone
   file_ = cfg.path("file", "", "journal to play back (written by an instance with `journal:`)");
   if (file_.empty()) cfg.fail("file", "required: the journal file to replay");
   try {
+    verify();
     open();
-  } catch (const RunError& e) {
+  } catch (const SpecError& e) {
     cfg.fail("file", e.what());
   }
   const TraceHeader& h = reader_->header();
@@ -32,6 +33,13 @@ Replay::Replay(Config& cfg, const std::vector<IgnoredInput>& accepted) : Compone
   set_default_rate(Rate(h.rate_num, h.rate_den, Duration{h.rate_offset_ns}));
 }
 
+void Replay::verify() const {
+  TraceReader r(file_);
+  TraceInstant in;
+  while (r.next(in)) {
+  }
+}
+
 void Replay::open() {
   reader_ = std::make_unique<TraceReader>(file_);
   consumed_ = 0;
@@ -42,7 +50,11 @@ void Replay::evaluate(Context& ctx) {
     throw RunError(
         "replay '" + name() + "': journal " + file_ + " has no more records at " +
         format_time(ctx.now()) +
-        (reader_->fault() ? " (the recorded run stopped: " + *reader_->fault() + ")" : ""));
+        (reader_->fault() ? " (the recorded run stopped: " + *reader_->fault() + ")" : "") +
+        (reader_->cut_off()
+             ? " (the journal ends at byte offset " + std::to_string(*reader_->cut_off()) +
+                   " without an end record: the recording was cut off)"
+             : ""));
   if (rec_.t != ctx.now())
     throw RunError("replay '" + name() + "': journal " + file_ + " has its next record at " +
                    format_time(rec_.t) + " but this activation is at " + format_time(ctx.now()) +
@@ -58,6 +70,10 @@ void Replay::evaluate(Context& ctx) {
                      format_time(rec_.t) + ": " + e.what());
     }
   }
+}
+
+std::vector<FileRole> Replay::files_read() const {
+  return {{file_, "the journal instance '" + name() + "' replays"}};
 }
 
 void Replay::save(ByteWriter& w) const {

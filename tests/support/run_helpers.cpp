@@ -67,12 +67,13 @@ RunResult resumed_run(const std::function<System()>& make, Time split) {
     Executor ex(sys, {"", "test", nullptr});
     ex.initialize();
     ex.run_until(split);
-    ex.save_checkpoint(ck);
+    OutputFile out(ck, OutputFile::Mode::kWhole, "checkpoint");
+    write_checkpoint(out, ex.checkpoint());
   }
   System sys = make();
   Executor ex(sys, {"", "test", nullptr});
   ex.initialize();
-  ex.load_checkpoint(ck);
+  ex.load_checkpoint(read_checkpoint(ck), ck);
   ex.run_until(Time{sys.schedule.duration.ns});
   RunResult r = result_of(ex, sys);
   r.expects = ex.expectations();

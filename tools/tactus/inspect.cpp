@@ -2,11 +2,12 @@
 // without running anything.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "components/kernel/file_roles.h"
+#include "components/kernel/output_file.h"
 #include "tools/tactus/commands.h"
 
 namespace tactus::cli {
@@ -66,9 +67,10 @@ int graph(const std::string& file, const std::string& out) {
   if (out.empty() || out == "-") {
     std::fputs(d.str().c_str(), stdout);
   } else {
-    std::ofstream f(out);
-    f << d.str();
-    if (!f) throw SpecError(SourceLoc{out}, "cannot write the graph");
+    refuse_clobbering(files_read(sys), {{out, "the graph (-o)"}});
+    OutputFile f(out, OutputFile::Mode::kWhole, "graph");
+    f.append(d.str());
+    f.close();
   }
   return kOk;
 }

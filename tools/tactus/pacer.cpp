@@ -8,19 +8,31 @@
 
 namespace tactus::cli {
 namespace {
-volatile std::sig_atomic_t g_interrupted = 0;
-void on_sigint(int) {
-  g_interrupted = 1;
+volatile std::sig_atomic_t g_signal = 0;
+void on_signal(int sig) {
+  g_signal = sig;
 }
 }  // namespace
 
 void install_interrupt_handler() {
-  std::signal(SIGINT, on_sigint);
-  std::signal(SIGTERM, on_sigint);
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;  // the same signal again ends the process at once
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
 }
 
 bool interrupted() {
-  return g_interrupted != 0;
+  return g_signal != 0;
+}
+
+int interrupt_signal() {
+  return g_signal;
+}
+
+const char* signal_name(int sig) {
+  return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
 }
 
 Pacer::Pacer(bool realtime, bool progress, Time start, Time end)
@@ -36,12 +48,8 @@ double Pacer::wall_s() const {
   return std::chrono::duration<double>(Clock::now() - wall0_).count();
 }
 
-bool Pacer::interrupted() const {
-  return g_interrupted != 0;
-}
-
 bool Pacer::before_instant(Time now) {
-  if (g_interrupted) return false;
+  if (g_signal != 0) return false;
   const auto due = wall0_ + std::chrono::nanoseconds((now - start_).ns);
   if (realtime_) {
     const auto t = Clock::now();

@@ -20,7 +20,6 @@ class Pacer final : public RunHooks {
   int64_t overruns() const { return overruns_; }
   double max_lateness_s() const { return max_lateness_s_; }
   double wall_s() const;
-  bool interrupted() const;
   void finish_progress() const;
 
  private:
@@ -32,9 +31,14 @@ class Pacer final : public RunHooks {
   double max_lateness_s_ = 0;
 };
 
-// Installs a SIGINT/SIGTERM handler that asks running pacers (and `tactus emulate`) to stop.
+// Installs a SIGINT/SIGTERM handler that asks running pacers (and `tactus emulate`) to stop
+// before their next instant; the same signal a second time ends the process at once.
 void install_interrupt_handler();
 // True once SIGINT or SIGTERM arrived.
 bool interrupted();
+// The signal that arrived (SIGINT or SIGTERM), or 0.
+int interrupt_signal();
+// "SIGINT", "SIGTERM".
+const char* signal_name(int sig);
 
 }  // namespace tactus::cli

@@ -1,9 +1,11 @@
 // `tactus run`: elaborate, run, check expectations, print and write the summary.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 
 #include "components/kernel/executor.h"
+#include "components/kernel/file_roles.h"
+#include "components/kernel/output_file.h"
 #include "tools/app/registry.h"
 #include "tools/tactus/commands.h"
 #include "tools/tactus/json.h"
@@ -104,8 +106,8 @@ int report_run(const System& sys, const Executor& ex, const RunEnd& end,
 
 namespace {
 
-void write_summary(const std::string& path, const System& sys, Executor& ex, const Pacer& pacer,
-                   const std::vector<ExpectResult>& results, bool complete) {
+void write_summary(OutputFile& out, const System& sys, Executor& ex, const Pacer& pacer,
+                   const std::vector<ExpectResult>& results, bool complete, int signal) {
   const double sim_s = ex.reached().to_seconds(), wall_s = pacer.wall_s();
   Json j;
   j.begin_object();
@@ -114,6 +116,8 @@ void write_summary(const std::string& path, const System& sys, Executor& ex, con
   j.key("profile").value(TACTUS_PROFILE);
   j.key("digest").value(hex(ex.digest()));
   j.key("complete").value(complete);
+  j.key("interrupted").value(signal != 0);
+  if (signal != 0) j.key("signal").value(signal_name(signal));
   j.key("sim_time_s").value(sim_s);
   j.key("instants").value(ex.instants());
   j.key("wall_time_s").value(wall_s);
@@ -153,14 +157,18 @@ void write_summary(const std::string& path, const System& sys, Executor& ex, con
   }
   j.end_array();
   j.end_object();
-  std::ofstream out(path);
-  out << j.str() << "\n";
-  if (!out) throw RunError("cannot write summary " + path);
+  out.append(j.str() + "\n");
+  out.close();
 }
 
 }  // namespace
 
 int run(const RunArgs& a) {
+  // From here a signal stops the run at the next instant, with every file whole.
+  install_interrupt_handler();
+  if (!a.video.empty() && std::filesystem::is_directory(a.video))
+    throw SpecError(SourceLoc{a.video},
+                    "--video: this is a directory; give the video file to write, e.g. out/run.mp4");
   Overrides o{a.seed, a.journals, a.impls, {}};
   if (!a.frames.empty() || !a.video.empty())
     o.frames =
@@ -174,23 +182,40 @@ int run(const RunArgs& a) {
   System sys = load_system(a.schedule, o);
   const Time end{sys.schedule.duration.ns};
   const Time until = parse_until(a.until, sys.schedule.duration);
-  // Fail before the run on unwritable outputs.
-  for (const std::string* p : {&a.summary, &a.checkpoint})
-    if (!p->empty() && !std::ofstream(*p, std::ios::app))
-      throw SpecError(SourceLoc{*p}, "cannot write this file (check the directory exists)");
+  std::optional<Checkpoint> resume;
+  if (!a.resume.empty()) {
+    resume = read_checkpoint(a.resume);
+    if (until < Time{resume->reached_ns})
+      throw SpecError(SourceLoc{a.resume}, "the checkpoint is at " +
+                                               format_time(Time{resume->reached_ns}) +
+                                               ", after --until " + format_time(until) +
+                                               ": give a later --until, or none");
+  }
   ExecOptions opts;
   opts.trace_file = a.trace;
   opts.profile = TACTUS_PROFILE;
+  // No output onto an input or onto another output; checked before anything is written.
+  std::vector<FileRole> inputs = files_read(sys), outputs = files_written(sys, opts);
+  if (!a.resume.empty()) inputs.push_back({a.resume, "the checkpoint being resumed (--resume)"});
+  for (const auto& [path, role] : {std::pair{&a.summary, "the summary (--summary)"},
+                                   {&a.checkpoint, "the checkpoint (--checkpoint)"},
+                                   {&a.video, "the video (--video)"}})
+    if (!path->empty()) outputs.push_back({*path, role});
+  refuse_clobbering(inputs, outputs);
+  // Created now, so that an unwritable path stops the run before it starts; written at the end.
+  std::optional<OutputFile> summary, checkpoint;
+  if (!a.summary.empty()) summary.emplace(a.summary, OutputFile::Mode::kWhole, "summary");
+  if (!a.checkpoint.empty())
+    checkpoint.emplace(a.checkpoint, OutputFile::Mode::kWhole, "checkpoint");
   Profiler profiler(sys.instances.size());
   if (a.profile) opts.calls = &profiler;
   Executor ex(sys, opts);
   ex.initialize();
-  if (!a.resume.empty()) ex.load_checkpoint(a.resume);
+  if (resume) ex.load_checkpoint(*resume, a.resume);
   profiler.start();
   // The pacer's clock starts after initialisation (device opening) and checkpoint loading.
   Pacer pacer(a.realtime || sys.schedule.realtime, a.progress && !a.quiet, ex.reached(), until);
   ex.set_hooks(&pacer);
-  install_interrupt_handler();
   bool finished;
   try {
     finished = ex.run_until(until);
@@ -200,24 +225,27 @@ int run(const RunArgs& a) {
   }
   pacer.finish_progress();
   const bool complete = finished && until == end;
+  const int signal = finished ? 0 : interrupt_signal();
   try {
-    if (!finished)
-      ex.abort("interrupted");
-    else
-      ex.close_files();  // observers flush here (the last frames, the video)
+    // Observers flush here (the last frames, the video), also when a signal stopped the run.
+    ex.close_files(signal != 0 ? std::string("interrupted by ") + signal_name(signal) : "");
   } catch (const std::exception& e) {
     ex.abort(e.what());
     throw;
   }
-  if (!a.checkpoint.empty()) ex.save_checkpoint(a.checkpoint);
+  if (checkpoint) write_checkpoint(*checkpoint, ex.checkpoint());
   std::vector<ExpectResult> results;
   if (complete) results = ex.expectations();
-  if (!a.summary.empty()) write_summary(a.summary, sys, ex, pacer, results, complete);
+  if (summary) write_summary(*summary, sys, ex, pacer, results, complete, signal);
 
   if (a.profile) profiler.print(sys, ex, pacer.wall_s());
-  return report_run(sys, ex,
-                    {finished, complete, pacer.wall_s(), pacer.overruns(), pacer.max_lateness_s()},
-                    results, a.quiet);
+  const int code = report_run(
+      sys, ex, {finished, complete, pacer.wall_s(), pacer.overruns(), pacer.max_lateness_s()},
+      results, a.quiet);
+  if (signal == 0) return code;
+  std::fprintf(stderr, "tactus: interrupted by %s at t = %s; the files written are whole\n",
+               signal_name(signal), format_time(ex.reached()).c_str());
+  return 128 + signal;
 }
 
 }  // namespace tactus::cli

@@ -1,10 +1,14 @@
 // `tactus trace diff` and `tactus trace export`: read trace files through their schemas.
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <map>
+#include <optional>
 
-#include "tools/tactus/commands.h"
+#include "components/kernel/file_roles.h"
+#include "components/kernel/output_file.h"
 #include "components/kernel/trace.h"
+#include "tools/tactus/commands.h"
 
 namespace tactus::cli {
 namespace {
@@ -22,6 +26,20 @@ std::string shown(const TracePort& p, const std::vector<uint8_t>& bytes) {
   }
 }
 
+// A note on standard error if `r` ended without its end record: a fault, a signal, or a file
+// cut off (SIGKILL, a full disk); what came before is whole (checked).
+void note_ending(const TraceReader& r, uint64_t instants) {
+  if (r.fault())
+    std::fprintf(stderr, "tactus: note: %s: the run stopped %s; %llu instants before that\n",
+                 r.path().c_str(), r.fault()->c_str(), static_cast<unsigned long long>(instants));
+  else if (r.cut_off())
+    std::fprintf(stderr,
+                 "tactus: note: %s ends at byte offset %llu without an end record (the run was "
+                 "killed or its disk was full); it is complete up to there: %llu instants\n",
+                 r.path().c_str(), static_cast<unsigned long long>(*r.cut_off()),
+                 static_cast<unsigned long long>(instants));
+}
+
 std::string seconds(Time t) {
   std::string s = format_time(t);
   return s.substr(0, s.size() - 2);  // drop " s"
@@ -35,6 +53,8 @@ int trace_diff(const std::string& a_path, const std::string& b_path) {
   uint64_t n = 0;
   for (;;) {
     const bool ha = a.next(ia), hb = b.next(ib);
+    if (!ha) note_ending(a, n);
+    if (!hb) note_ending(b, n);
     if (!ha && !hb) break;
     if (ha != hb) {
       const Time t = ha ? ia.t : ib.t;
@@ -109,8 +129,21 @@ int trace_export(const std::string& file, const std::vector<std::string>& ports,
   // Columns come from each port's first value; values are held until the port next changes.
   std::vector<std::vector<std::string>> columns(h.ports.size());
   std::vector<std::vector<std::string>> held(h.ports.size());
-  std::FILE* out = out_path.empty() || out_path == "-" ? stdout : std::fopen(out_path.c_str(), "w");
-  if (!out) throw SpecError(SourceLoc{out_path}, "cannot write the CSV file");
+  std::optional<OutputFile> out;  // standard output if none
+  if (!out_path.empty() && out_path != "-") {
+    refuse_clobbering({{file, "the trace being exported"}}, {{out_path, "the CSV (-o)"}});
+    out.emplace(out_path, OutputFile::Mode::kWhole, "CSV");
+  }
+  auto emit = [&](std::string line) {
+    line += '\n';
+    if (out) {
+      out->append(line);
+      out->end_record();
+    } else {
+      std::fwrite(line.data(), 1, line.size(), stdout);
+    }
+  };
+  uint64_t instants = 0;
   std::vector<TraceInstant> buffered;
   TraceInstant in;
   bool header_done = false;
@@ -118,7 +151,7 @@ int trace_export(const std::string& file, const std::vector<std::string>& ports,
     std::string line = "t_s";
     for (int i : selected)
       for (const auto& c : columns[static_cast<size_t>(i)]) line += "," + c;
-    std::fprintf(out, "%s\n", line.c_str());
+    emit(std::move(line));
     header_done = true;
   };
   auto write_row = [&](const TraceInstant& inst) {
@@ -135,7 +168,7 @@ int trace_export(const std::string& file, const std::vector<std::string>& ports,
       for (size_t k = 0; k < columns[static_cast<size_t>(i)].size(); ++k)
         line += "," + (k < cells.size() ? cells[k] : "");
     }
-    std::fprintf(out, "%s\n", line.c_str());
+    emit(std::move(line));
   };
   auto all_known = [&] {
     for (int i : selected)
@@ -143,6 +176,7 @@ int trace_export(const std::string& file, const std::vector<std::string>& ports,
     return true;
   };
   while (r.next(in)) {
+    ++instants;
     for (const auto& [port, bytes] : in.values)
       if (columns[port].empty())
         for (const auto& f : fields_of(h.ports[port], bytes))
@@ -162,7 +196,11 @@ int trace_export(const std::string& file, const std::vector<std::string>& ports,
     write_header();
     for (const auto& b : buffered) write_row(b);
   }
-  if (out != stdout) std::fclose(out);
+  if (out)
+    out->close();
+  else if (std::fflush(stdout) != 0 || std::ferror(stdout))
+    throw RunError(std::string("cannot write the CSV to standard output: ") + std::strerror(errno));
+  note_ending(r, instants);
   return kOk;
 }
 

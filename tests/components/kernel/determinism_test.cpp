@@ -136,7 +136,8 @@ TEST(Determinism, ACheckpointFromAnotherScheduleIsRefused) {
     Executor ex(sys, {"", "test", nullptr});
     ex.initialize();
     ex.run_until(Time{1'000'000'000});
-    ex.save_checkpoint(ck);
+    OutputFile out(ck, OutputFile::Mode::kWhole, "checkpoint");
+    write_checkpoint(out, ex.checkpoint());
   }
   System other = test::make_system(
       "run: {duration: 1 s}\n"
@@ -144,7 +145,7 @@ TEST(Determinism, ACheckpointFromAnotherScheduleIsRefused) {
       "other.yaml");
   Executor ex(other, {"", "test", nullptr});
   try {
-    ex.load_checkpoint(ck);
+    ex.load_checkpoint(read_checkpoint(ck), ck);
     FAIL() << "loaded a foreign checkpoint";
   } catch (const SpecError& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -159,14 +160,12 @@ TEST(Determinism, ACheckpointOfAnotherFormatVersionIsRefusedWithWhatToDo) {
     const char v1[12] = {'T', 'A', 'C', 'T', 'U', 'S', 'C', 'P', 1, 0, 0, 0};
     f.write(v1, sizeof v1);
   }
-  System sys = elaborate(demo_schedule(), test::test_registry());
-  Executor ex(sys, {"", "test", nullptr});
   try {
-    ex.load_checkpoint(ck);
+    read_checkpoint(ck);
     FAIL() << "loaded a version-1 checkpoint";
   } catch (const SpecError& e) {
     EXPECT_EQ(std::string(e.what()),
-              ck + ": checkpoint format version 1; this build reads version 2 only: make it "
+              ck + ": checkpoint format version 1; this build reads version 3 only: make it "
                    "again with `tactus run ... --checkpoint FILE`");
   }
 }
