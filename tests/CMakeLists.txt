@@ -4,7 +4,7 @@ include(GoogleTest)
 # schedules, device, physics and rendering helpers. The tests mirror the source tree.
 find_package(PNG REQUIRED)
 add_library(tactus_test_support STATIC support/probes.cpp support/run_helpers.cpp
-            support/device_support.cpp support/viz_support.cpp)
+            support/device_support.cpp support/viz_support.cpp support/record_files.cpp)
 target_link_libraries(tactus_test_support PUBLIC tactus_app GTest::gtest
                       GTest::gmock PRIVATE PNG::PNG)
 target_compile_definitions(tactus_test_support PUBLIC
@@ -19,6 +19,11 @@ add_executable(tactus_tests
   components/kernel/determinism_test.cpp
   components/kernel/schedule_errors_test.cpp
   components/kernel/config_test.cpp
+  components/kernel/output_file_test.cpp
+  components/kernel/records_test.cpp
+  components/kernel/trace_test.cpp
+  components/kernel/checkpoint_test.cpp
+  components/kernel/file_roles_test.cpp
   components/physics/dynamics_test.cpp
   components/physics/solver_test.cpp
   components/signal/signal_test.cpp)

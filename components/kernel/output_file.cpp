@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <utility>
@@ -101,6 +102,11 @@ void OutputFile::close() {
   if (temp_.empty()) return;
   if (::rename(temp_.c_str(), target_.c_str()) != 0) fail("write", errno);
   temp_.clear();
+}
+
+void flush_standard_output(const std::string& what) {
+  if (std::fflush(stdout) != 0 || std::ferror(stdout))
+    throw RunError("cannot write the " + what + " to standard output: " + std::strerror(errno));
 }
 
 }  // namespace tactus

@@ -61,4 +61,7 @@ class OutputFile {
   std::vector<size_t> boundaries_;  // kRecords: where records end in buf_
 };
 
+// Flushes standard output: RunError naming `what` if it could not be written (`> /dev/full`).
+void flush_standard_output(const std::string& what);
+
 }  // namespace tactus

@@ -81,6 +81,9 @@ class ContactSolver final : public Component {
   // How many dynamic bodies moved more than 2 cm from where the scene put them, and how many
   // turned more than 45 degrees (toppled, for boxes standing on a face).
   std::vector<std::string> report() const override;
+  std::vector<FileRole> files_read() const override {
+    return {{scene_.file, "the scene of instance '" + name() + "'"}};
+  }
 
  private:
   void check(Context& ctx, double energy_before_J);

@@ -66,6 +66,7 @@ int graph(const std::string& file, const std::string& out) {
   d << "}\n";
   if (out.empty() || out == "-") {
     std::fputs(d.str().c_str(), stdout);
+    flush_standard_output("graph");
   } else {
     refuse_clobbering(files_read(sys), {{out, "the graph (-o)"}});
     OutputFile f(out, OutputFile::Mode::kWhole, "graph");

@@ -1,7 +1,5 @@
 // `tactus trace diff` and `tactus trace export`: read trace files through their schemas.
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <optional>
 
@@ -198,8 +196,8 @@ int trace_export(const std::string& file, const std::vector<std::string>& ports,
   }
   if (out)
     out->close();
-  else if (std::fflush(stdout) != 0 || std::ferror(stdout))
-    throw RunError(std::string("cannot write the CSV to standard output: ") + std::strerror(errno));
+  else
+    flush_standard_output("CSV");
   note_ending(r, instants);
   return kOk;
 }
