@@ -173,26 +173,31 @@ int trace_export(const std::string& file, const std::vector<std::string>& ports,
       if (columns[static_cast<size_t>(i)].empty()) return false;
     return true;
   };
-  while (r.next(in)) {
-    ++instants;
-    for (const auto& [port, bytes] : in.values)
-      if (columns[port].empty())
-        for (const auto& f : fields_of(h.ports[port], bytes))
-          columns[port].push_back(h.ports[port].name + (f.name.empty() ? "" : "." + f.name));
-    if (header_done) {
-      write_row(in);
-      continue;
+  try {
+    while (r.next(in)) {
+      ++instants;
+      for (const auto& [port, bytes] : in.values)
+        if (columns[port].empty())
+          for (const auto& f : fields_of(h.ports[port], bytes))
+            columns[port].push_back(h.ports[port].name + (f.name.empty() ? "" : "." + f.name));
+      if (header_done) {
+        write_row(in);
+        continue;
+      }
+      buffered.push_back(in);
+      if (all_known()) {
+        write_header();
+        for (const auto& b : buffered) write_row(b);
+        buffered.clear();
+      }
     }
-    buffered.push_back(in);
-    if (all_known()) {
+    if (!header_done) {
       write_header();
       for (const auto& b : buffered) write_row(b);
-      buffered.clear();
     }
-  }
-  if (!header_done) {
-    write_header();
-    for (const auto& b : buffered) write_row(b);
+  } catch (const DecodeError& e) {
+    throw SpecError(SourceLoc{file},
+                    std::string("a value does not match its port's schema: ") + e.what());
   }
   if (out)
     out->close();
