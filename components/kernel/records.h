@@ -2,8 +2,9 @@
 //
 //   file:    8-byte magic, u32 format version, then records
 //   record:  u8 tag, u32 body length, body, u64 check
-//   check:   XXH3-64 of tag, length and body, seeded with the previous record's check (0 for
-//            the first), so a record that was changed, removed, repeated or moved fails it.
+//   check:   XXH3-64 of the body, seeded with XXH3-64 of tag and length, which is seeded with
+//            the previous record's check (0 for the first): a record that was changed, removed,
+//            repeated or moved fails it.
 //
 // A reader reports damage as a SpecError naming the file and the byte offset of the record
 // (docs/schedules.md, "Output files"). A file that ends exactly after a record reads as ending

@@ -122,6 +122,16 @@ run_tactus "$tmp/cl5" trace export "$tmp/t.trace" --csv -o "$tmp/t.trace"
 check "export onto its own trace exits 2" test "$(rc "$tmp/cl5")" = 2
 check "naming both" has "$tmp/cl5.err" \
   "the CSV (-o) is the same file as the trace being exported; write it to another path$"
+mkdir -p "$tmp/phys/scenes"
+cp "$src/schedules/physics.yaml" "$tmp/phys/"
+sed "s|\.\./\.\./models|$src/models|" "$src/schedules/scenes/drop_wall.yaml" \
+  >"$tmp/phys/scenes/drop_wall.yaml"
+cp "$tmp/phys/scenes/drop_wall.yaml" "$tmp/scene.orig"
+run_tactus "$tmp/cl7" run "$tmp/phys/physics.yaml" --summary "$tmp/phys/scenes/drop_wall.yaml"
+check "--summary onto the scene exits 2" test "$(rc "$tmp/cl7")" = 2
+check "naming both" has "$tmp/cl7.err" \
+  "the summary (--summary) is the same file as the scene of instance 'world'"
+check "the scene is untouched" cmp -s "$tmp/phys/scenes/drop_wall.yaml" "$tmp/scene.orig"
 run_tactus "$tmp/cl6" graph "$sched" -o "$tmp/link.yaml"
 check "graph onto its schedule exits 2" test "$(rc "$tmp/cl6")" = 2
 check "the schedule is still untouched" cmp -s "$sched" "$tmp/pristine.yaml"
