@@ -165,8 +165,7 @@ done
 "$bin" run "$sched" --realtime --trace "$tmp/kill.trace" --no-progress >/dev/null 2>&1 &
 pid=$!
 wait_for bigger_than "$tmp/kill.trace" 65536  # the first records written out (64 KiB)
-kill -KILL "$pid"
-wait "$pid" 2>/dev/null
+{ kill -KILL "$pid"; wait "$pid"; } 2>/dev/null  # quietly: the kill is the point
 size=$(stat -c %s "$tmp/kill.trace")
 run_tactus "$tmp/kill" trace export "$tmp/kill.trace" --csv
 check "a killed run's trace exports" test "$(rc "$tmp/kill")" = 0
