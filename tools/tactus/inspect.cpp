@@ -2,11 +2,12 @@
 // without running anything.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "components/kernel/file_roles.h"
+#include "components/kernel/output_file.h"
 #include "tools/tactus/commands.h"
 
 namespace tactus::cli {
@@ -65,10 +66,12 @@ int graph(const std::string& file, const std::string& out) {
   d << "}\n";
   if (out.empty() || out == "-") {
     std::fputs(d.str().c_str(), stdout);
+    flush_standard_output("graph");
   } else {
-    std::ofstream f(out);
-    f << d.str();
-    if (!f) throw SpecError(SourceLoc{out}, "cannot write the graph");
+    refuse_clobbering(files_read(sys), {{out, "the graph (-o)"}});
+    OutputFile f(out, OutputFile::Mode::kWhole, "graph");
+    f.append(d.str());
+    f.close();
   }
   return kOk;
 }
