@@ -1,6 +1,7 @@
 # Model import (assimp, Coin3D). Owned by the scene-import work.
 find_package(Coin CONFIG REQUIRED)
-add_library(tactus_models STATIC scene/import.cpp scene/import_assimp.cpp scene/import_coin.cpp)
+add_library(tactus_models STATIC scene/import.cpp scene/import_assimp.cpp scene/import_coin.cpp
+            scene/import_guard.cpp)
 target_link_libraries(tactus_models PUBLIC tactus_geometry tactus_kernel
                       PRIVATE assimp::assimp Coin::Coin)
 

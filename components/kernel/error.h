@@ -22,10 +22,32 @@ struct SourceLoc {
   }
 };
 
+// `s` with its control bytes written as escapes (\0, \r, \x1b; newline and tab stay), so that
+// a NUL or a terminal escape read from an input neither cuts a message short nor acts on the
+// terminal.
+inline std::string escape_controls(const std::string& s) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u == 0)
+      out += "\\0";
+    else if (u == '\r')
+      out += "\\r";
+    else if ((u < 0x20 && u != '\n' && u != '\t') || u == 0x7f)
+      out += {'\\', 'x', kHex[u >> 4], kHex[u & 15]};
+    else
+      out += c;
+  }
+  return out;
+}
+
 struct SpecError : std::runtime_error {
   SpecError(const SourceLoc& where, const std::string& what)
-      : std::runtime_error(where.file.empty() ? what : where.str() + ": " + what) {}
-  explicit SpecError(const std::string& what) : std::runtime_error(what) {}
+      : std::runtime_error(escape_controls(where.file.empty() ? what : where.str() + ": " + what)) {
+  }
+  explicit SpecError(const std::string& what) : std::runtime_error(escape_controls(what)) {}
 };
 
 struct RunError : std::runtime_error {

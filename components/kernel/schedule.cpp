@@ -1,13 +1,10 @@
 #include "components/kernel/schedule.h"
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <xxhash.h>
 
+#include "components/kernel/input_file.h"
 #include "components/kernel/yaml_util.h"
 
 namespace tactus {
@@ -243,6 +240,14 @@ class Parser {
       e.event = yaml_text(f_, ev, "expectation event");
       for (const char* k : {"port", "field", "at", "value", "tol", "min", "max"})
         if (n[k]) fail(n[k], std::string("'") + k + "' does not apply to an event expectation");
+      for (const char* k : {"min_count", "max_count", "happened"})
+        if (n["count"] && n[k])
+          fail(n[k], std::string("'count' and '") + k +
+                         "' contradict each other; give 'count' alone, or the bounds");
+      for (const char* k : {"min_count", "max_count"})
+        if (n["happened"] && n[k])
+          fail(n[k], std::string("'happened' and '") + k +
+                         "' contradict each other; give 'happened' alone, or the bounds");
       if (const auto v = n["source"]) e.source = yaml_text(f_, v, "expectation source");
       if (const auto v = n["count"]) e.min_count = e.max_count = yaml_integer(f_, v, "count");
       if (const auto v = n["min_count"]) e.min_count = yaml_integer(f_, v, "min_count");
@@ -308,13 +313,7 @@ Schedule parse_schedule(const std::string& text, const std::string& file_name) {
   s.file = file_name;
   s.base_dir = std::filesystem::path(file_name).parent_path().string();
   s.digest = XXH3_64bits(text.data(), text.size());
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SpecError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
-                    "not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = yaml_load(text, file_name);
   try {
     Parser(s).parse(root);
   } catch (const YAML::Exception& e) {
@@ -324,12 +323,7 @@ Schedule parse_schedule(const std::string& text, const std::string& file_name) {
 }
 
 Schedule load_schedule(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw SpecError(SourceLoc{path}, std::string("cannot open schedule: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_schedule(ss.str(), path);
+  return parse_schedule(read_input_file(path, "schedule", kMaxTextInputBytes), path);
 }
 
 }  // namespace tactus

@@ -122,9 +122,9 @@ Duration parse_duration(std::string_view text) {
     throw std::invalid_argument("duration '" + std::string(trim(text)) +
                                 "' is not a whole number of nanoseconds");
   const __int128 ns = scaled / p;
-  if (ns > INT64_MAX)
-    throw std::invalid_argument("duration '" + std::string(trim(text)) +
-                                "' is too long (at most 9223372036 s)");
+  if (ns > kMaxDuration.ns)
+    throw std::invalid_argument("duration '" + std::string(trim(text)) + "' is too long (at most " +
+                                format_duration(kMaxDuration) + ", about 31 years)");
   return Duration{static_cast<int64_t>(ns)};
 }
 
@@ -151,6 +151,15 @@ Rate parse_rate(std::string_view text, Duration offset) {
     throw std::invalid_argument("rate '" + std::string(trim(text)) + "' must be positive");
   if (nm > INT64_MAX || den > INT64_MAX)
     throw std::invalid_argument("rate '" + std::string(trim(text)) + "' has too many digits");
+  // The period 1e9 den / nm ns must lie in [1 ns, kMaxDuration].
+  if (nm > den * kNsPerS)
+    throw std::invalid_argument("rate '" + std::string(trim(text)) +
+                                "' is above 1 GHz: time counts whole nanoseconds, so activations "
+                                "less than 1 ns apart cannot be told apart");
+  if (den * kNsPerS > nm * kMaxDuration.ns)
+    throw std::invalid_argument("rate '" + std::string(trim(text)) +
+                                "' is too slow: its period is longer than " +
+                                format_duration(kMaxDuration));
   return Rate(static_cast<int64_t>(nm), static_cast<int64_t>(den), offset);
 }
 

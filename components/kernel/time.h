@@ -33,6 +33,10 @@ struct Time {
 };
 
 inline constexpr Time kTimeMax{INT64_MAX};
+// The longest duration or point in time a schedule can write (10^18 ns, about 31.7 years).
+// Every activation time of a run stays below offset + duration + period, at most three of
+// these: far from INT64_MAX, so no sum of schedule times can overflow.
+inline constexpr Duration kMaxDuration{1'000'000'000'000'000'000};
 
 // A rational rate num/den Hz (num, den > 0, stored reduced) with an offset.
 class Rate {
@@ -65,10 +69,11 @@ class Rate {
   int64_t period_ns_ = 0;  // 1e9 * den / num when that is a whole number, else 0
 };
 
-// Parses "10 s", "2.5 ms", "250 us", "7 ns", "1.000000001 s" exactly (no floating point).
-// Throws std::invalid_argument with a message saying what was expected.
+// Parses "10 s", "2.5 ms", "250 us", "7 ns", "1.000000001 s" exactly (no floating point), at
+// most kMaxDuration. Throws std::invalid_argument with a message saying what was expected.
 Duration parse_duration(std::string_view text);
-// Parses "90 Hz", "1000/3 Hz", "0.5 Hz", "2 kHz" exactly.
+// Parses "90 Hz", "1000/3 Hz", "0.5 Hz", "2 kHz" exactly; the rate is at most 1 GHz and its
+// period at most kMaxDuration.
 Rate parse_rate(std::string_view text, Duration offset = {});
 // Exact decimal seconds: "1.5 s", "0.011111111 s", "0 s".
 std::string format_time(Time t);

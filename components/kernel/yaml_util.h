@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 
@@ -32,6 +33,14 @@ inline std::string yaml_kind(const YAML::Node& n) {
       return "an undefined value";
   }
 }
+
+// Parses a whole YAML document of `file`. SpecError at the place of the first problem: a syntax
+// error ("not valid YAML: ..."), a key given twice in one map (naming both places), or a
+// document whose aliases expand to more than kYamlNodeBudget nodes beyond its own size in
+// bytes (an alias bomb) or never end (an alias inside its own anchor), so that walking the
+// result is bounded by the file's size.
+inline constexpr uint64_t kYamlNodeBudget = 1'000'000;
+YAML::Node yaml_load(const std::string& text, const std::string& file);
 
 // Parses a YAML scalar as a finite double; throws SpecError naming `what`.
 double yaml_number(const std::string& file, const YAML::Node& n, const std::string& what);

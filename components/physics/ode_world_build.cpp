@@ -2,16 +2,41 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdint>
+#include <cstdio>
 #include <mutex>
 #include <string>
+
+#include "components/kernel/error.h"
 
 namespace tactus::physics::ode_build {
 namespace {
 
+std::string ode_text(int num, const char* msg, va_list ap) {
+  char buf[512];
+  std::vsnprintf(buf, sizeof buf, msg, ap);
+  return "ODE " + std::to_string(num) + ": " + buf;
+}
+
+// ODE's errors (dError) and failed internal checks (dDebug: Debian builds ODE with them on)
+// would print and abort(); they become a RunError, so the run ends as a run-time fault (exit 3)
+// with its trace and journals intact. The scene's physical ranges (scene.h) keep a valid scene
+// away from them. Messages (dMessage) are warnings after which ODE goes on: printed.
+[[noreturn]] void ode_fault(int num, const char* msg, va_list ap) {
+  throw RunError("the physics engine stopped on an internal error (" + ode_text(num, msg, ap) +
+                 "); the scene or the step drove it outside what it can compute");
+}
+void ode_message(int num, const char* msg, va_list ap) {
+  std::fprintf(stderr, "tactus: %s\n", ode_text(num, msg, ap).c_str());
+}
+
 void init_ode_once() {
   static std::once_flag once;
   std::call_once(once, [] {
+    dSetErrorHandler(ode_fault);
+    dSetDebugHandler(ode_fault);
+    dSetMessageHandler(ode_message);
     dInitODE2(0);
     dAllocateODEDataForThread(dAllocateMaskAll);
   });

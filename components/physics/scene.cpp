@@ -1,12 +1,12 @@
 #include "components/physics/scene.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
 
+#include "components/kernel/input_file.h"
+#include "components/kernel/value.h"
 #include "components/kernel/yaml_util.h"
 #include "components/physics/types.h"
 
@@ -29,7 +29,8 @@ class Parser {
     yaml_check_keys(f_, root, "the scene",
                     {"gravity_m_s2", "materials", "pairs", "bodies", "hands", "static", "joints",
                      "springs", "no_collide"});
-    if (const auto g = root["gravity_m_s2"]) s_.gravity_m_s2 = vec3(g, "gravity_m_s2");
+    if (const auto g = root["gravity_m_s2"])
+      s_.gravity_m_s2 = bounded(g, "gravity_m_s2", kMaxGravity_m_s2, "m/s^2");
     s_.materials.push_back(Material{"default"});
     if (const auto m = root["materials"]) each(m, "materials", [&](auto& n) { material(n); });
     if (const auto p = root["pairs"]) each(p, "pairs", [&](auto& n) { pair(n); });
@@ -67,7 +68,29 @@ class Parser {
     if (!(x > 0)) fail(v, where + ": " + key + " must be positive, got " + v.Scalar());
     return x;
   }
+  // A radius or a length of a shape, in kLength_m.
+  double length(const YAML::Node& map, const char* key, const std::string& where) {
+    const double x = positive(map, key, where);
+    within(map[key], x, kLength_m, where + ": " + key, "m");
+    return x;
+  }
   Vec3 vec3(const YAML::Node& n, const std::string& what) { return yaml_numbers_n<3>(f_, n, what); }
+  // SpecError at `at` unless lo <= x <= hi (docs/scenes.md, "Physical ranges").
+  void within(const YAML::Node& at, double x, PhysicalRange r, const std::string& what,
+              const char* unit) const {
+    if (!(x >= r.lo && x <= r.hi))
+      fail(at, what + " must be between " + format_number(r.lo) + " and " + format_number(r.hi) +
+                   " " + unit + ", got " + format_number(x));
+  }
+  // Three numbers, each of magnitude at most max_abs.
+  Vec3 bounded(const YAML::Node& n, const std::string& what, double max_abs, const char* unit) {
+    const Vec3 v = vec3(n, what);
+    for (double x : v)
+      if (!(std::abs(x) <= max_abs))
+        fail(n, what + ": each component must be within ±" + format_number(max_abs) + " " + unit +
+                    ", got " + format_number(x));
+    return v;
+  }
   Vec3 unit(const YAML::Node& n, const std::string& what) {
     Vec3 a = vec3(n, what);
     const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
@@ -77,7 +100,7 @@ class Parser {
   // p_m and q or rpy_deg of an entry (default: the origin, unrotated).
   Pose pose(const YAML::Node& n, const std::string& where) {
     Pose x;
-    if (const auto v = n["p_m"]) x.p_m = vec3(v, where + ": p_m");
+    if (const auto v = n["p_m"]) x.p_m = bounded(v, where + ": p_m", kMaxCoordinate_m, "m");
     if (n["q"] && n["rpy_deg"]) fail(n["q"], where + ": give q or rpy_deg, not both");
     if (const auto v = n["q"]) {
       const auto q = yaml_numbers_n<4>(f_, v, where + ": q (w, x, y, z)");
@@ -122,6 +145,15 @@ class Parser {
     if (m.mu < 0) fail(n["mu"], where + ": mu must not be negative");
     if (m.restitution < 0 || m.restitution > 1)
       fail(n["restitution"], where + ": restitution must be in [0, 1]");
+    if (m.bounce_threshold_m_s < 0)
+      fail(n["bounce_threshold_m_s"], where + ": bounce_threshold_m_s must not be negative");
+    // ODE: an error reduction parameter is a fraction of the error fixed per step, in [0, 1];
+    // constraint force mixing softens a constraint and must not be negative.
+    if (m.soft_erp < 0 || m.soft_erp > 1)
+      fail(n["soft_erp"], where + ": soft_erp must be in [0, 1], got " + format_number(m.soft_erp));
+    if (m.soft_cfm < 0)
+      fail(n["soft_cfm"],
+           where + ": soft_cfm must not be negative, got " + format_number(m.soft_cfm));
   }
 
   void material(const YAML::Node& n) {
@@ -130,9 +162,12 @@ class Parser {
                      "max_contacts"});
     const std::string name =
         yaml_text(f_, yaml_need(f_, n, "a material", "name", "its name"), "material name");
+    const auto [first, fresh] = material_loc_.emplace(name, loc_of(f_, n));
+    if (!fresh)
+      fail(n, "material '" + name + "' is declared twice (first at " + first->second.str() + ")");
     Material* m = nullptr;
     for (auto& existing : s_.materials)
-      if (existing.name == name) m = &existing;  // "default" may be redefined
+      if (existing.name == name) m = &existing;  // "default" may be redefined, once
     if (!m) {
       s_.materials.push_back(Material{name});
       m = &s_.materials.back();
@@ -187,11 +222,20 @@ class Parser {
     if (!is_static) {
       if (n["mass_kg"] && n["density_kg_m3"])
         fail(n["mass_kg"], where + ": give mass_kg or density_kg_m3, not both");
-      if (n["mass_kg"]) b.mass_kg = positive(n, "mass_kg", where);
-      if (n["density_kg_m3"]) b.density_kg_m3 = positive(n, "density_kg_m3", where);
-      if (const auto v = n["v_m_s"]) b.v_m_s = vec3(v, where + ": v_m_s");
-      if (const auto v = n["w_rad_s"]) b.w_rad_s = vec3(v, where + ": w_rad_s");
+      if (n["mass_kg"]) {
+        b.mass_kg = positive(n, "mass_kg", where);
+        within(n["mass_kg"], b.mass_kg, kMass_kg, where + ": mass_kg", "kg");
+      }
+      if (n["density_kg_m3"]) {
+        b.density_kg_m3 = positive(n, "density_kg_m3", where);
+        within(n["density_kg_m3"], b.density_kg_m3, kDensity_kg_m3, where + ": density_kg_m3",
+               "kg/m^3");
+      }
+      if (const auto v = n["v_m_s"]) b.v_m_s = bounded(v, where + ": v_m_s", kMaxSpeed_m_s, "m/s");
+      if (const auto v = n["w_rad_s"])
+        b.w_rad_s = bounded(v, where + ": w_rad_s", kMaxSpin_rad_s, "rad/s");
       if (const auto v = n["kinematic"]) b.kinematic = yaml_bool(f_, v, where + ": kinematic");
+      check_mass(n, b, where);
     }
     if (model_parts_.empty()) {
       s_.bodies.push_back(std::move(b));
@@ -208,6 +252,54 @@ class Parser {
       s_.bodies.push_back(std::move(p));
     }
     model_parts_.clear();
+  }
+
+  // The mass ODE will derive (mass_kg, or density × volume) must be in kMass_kg; a mesh must
+  // enclose a solid wound outward (geometry::mass_properties), which is checked here, at the
+  // body's entry, rather than when the world is built.
+  void check_mass(const YAML::Node& n, const Body& b, const std::string& where) {
+    const Shape& s = b.shape;
+    const double r = s.radius_m, l = s.length_m;
+    double volume_m3 = 0;
+    switch (s.kind) {
+      case Shape::kSphere:
+        volume_m3 = 4.0 / 3.0 * M_PI * r * r * r;
+        break;
+      case Shape::kBox:
+        volume_m3 = s.size_m[0] * s.size_m[1] * s.size_m[2];
+        break;
+      case Shape::kCapsule:
+        volume_m3 = M_PI * r * r * l + 4.0 / 3.0 * M_PI * r * r * r;
+        break;
+      case Shape::kCylinder:
+        volume_m3 = M_PI * r * r * l;
+        break;
+      case Shape::kMesh:
+        try {
+          volume_m3 = geometry::mass_properties(s.mesh, b.density_kg_m3, where).volume_m3;
+        } catch (const std::invalid_argument& e) {
+          fail(n, e.what());
+        }
+        break;
+      case Shape::kPlane:
+        return;
+    }
+    if (b.mass_kg > 0 || b.kinematic) return;
+    const double m = b.density_kg_m3 * volume_m3;
+    if (!(m >= kMass_kg.lo && m <= kMass_kg.hi))
+      fail(n, where + ": its mass from density_kg_m3 × volume, " + format_number(m) +
+                  " kg, must be between " + format_number(kMass_kg.lo) + " and " +
+                  format_number(kMass_kg.hi) + " kg; give mass_kg or change the density");
+  }
+
+  // Every vertex within kMaxCoordinate_m of the file's origin.
+  void check_vertices(const YAML::Node& at, const geometry::TriMesh& m, const std::string& where) {
+    for (const auto& v : m.vertices)
+      for (double x : v)
+        if (!(std::abs(x) <= kMaxCoordinate_m))
+          fail(at, where + ": the mesh has a vertex coordinate of " + format_number(x) +
+                       " m (after mesh_scale); coordinates must be within ±" +
+                       format_number(kMaxCoordinate_m) + " m");
   }
 
   // A new body or hand name: an identifier, not `world`, not a solver port, not taken.
@@ -267,17 +359,18 @@ class Parser {
     Shape& s = b.shape;
     if (k == "sphere") {
       s.kind = Shape::kSphere;
-      s.radius_m = positive(n, "radius_m", where);
+      s.radius_m = length(n, "radius_m", where);
     } else if (k == "box") {
       s.kind = Shape::kBox;
       s.size_m = vec3(yaml_need(f_, n, where, "size_m", "[x, y, z] edge lengths in m"),
                       where + ": size_m");
       for (double e : s.size_m)
         if (!(e > 0)) fail(n["size_m"], where + ": size_m must be positive");
+      for (double e : s.size_m) within(n["size_m"], e, kLength_m, where + ": size_m", "m");
     } else if (k == "capsule" || k == "cylinder") {
       s.kind = k == "capsule" ? Shape::kCapsule : Shape::kCylinder;
-      s.radius_m = positive(n, "radius_m", where);
-      s.length_m = positive(n, "length_m", where);
+      s.radius_m = length(n, "radius_m", where);
+      s.length_m = length(n, "length_m", where);
     } else if (k == "mesh") {
       s.kind = Shape::kMesh;
       const auto file = yaml_need(f_, n, where, "mesh", "the model file");
@@ -290,6 +383,7 @@ class Parser {
         fail(file, where + ": " + e.what());
       }
       s.mesh.name = b.name;
+      check_vertices(file, s.mesh, where);
     } else if (k == "model" && b.is_static) {
       const auto file = yaml_need(f_, n, where, "mesh", "the model file");
       const double scale = n["mesh_scale"] ? positive(n, "mesh_scale", where) : 1.0;
@@ -301,10 +395,14 @@ class Parser {
         fail(file, where + ": " + e.what());
       }
       if (model_parts_.empty()) fail(file, where + ": the model holds no mesh");
+      for (const auto& part : model_parts_) check_vertices(file, part, where);
     } else if (k == "plane" && b.is_static) {
       s.kind = Shape::kPlane;
       s.normal = unit(yaml_need(f_, n, where, "normal", "[x, y, z]"), where + ": normal");
       s.offset_m = number(n, "offset_m", 0.0, where);
+      if (!(std::abs(s.offset_m) <= kMaxCoordinate_m))
+        fail(n["offset_m"], where + ": offset_m must be within ±" +
+                                format_number(kMaxCoordinate_m) + " m");
     } else {
       fail(kind, where + ": unknown shape '" + k +
                      "'; expected sphere, box, capsule, cylinder, "
@@ -318,7 +416,11 @@ class Parser {
                     {"name", "type", "bodies", "axis", "anchor_m", "limits", "motor", "spring"});
     Joint j;
     j.loc = loc_of(f_, n);
-    j.name = yaml_text(f_, yaml_need(f_, n, "a joint", "name", "its name"), "joint name");
+    const auto name = yaml_need(f_, n, "a joint", "name", "its name");
+    j.name = yaml_text(f_, name, "joint name");
+    const auto [first, fresh] = joint_loc_.emplace(j.name, loc_of(f_, name));
+    if (!fresh)
+      fail(name, "joint '" + j.name + "' is declared twice (first at " + first->second.str() + ")");
     const std::string where = "joint '" + j.name + "'";
     const auto type = yaml_need(f_, n, where, "type", "slider, hinge, ball or fixed");
     const std::string t = yaml_text(f_, type, where + ": type");
@@ -339,6 +441,10 @@ class Parser {
     if (bodies.size() == 2) j.body2 = body_index(bodies[1], where + ": bodies");
     if (j.body1 < 0) std::swap(j.body1, j.body2);
     if (j.body1 < 0) fail(bodies, where + ": a joint needs at least one body");
+    if (j.body1 == j.body2)
+      fail(bodies, where + ": bodies: '" + s_.bodies[static_cast<size_t>(j.body1)].name +
+                       "' is named twice; a joint joins two different bodies (or a body and "
+                       "`world`)");
     for (int b : {j.body1, j.body2})
       if (b >= 0 && s_.bodies[static_cast<size_t>(b)].is_static)
         fail(bodies, where + ": '" + s_.bodies[static_cast<size_t>(b)].name +
@@ -346,8 +452,8 @@ class Parser {
     if (j.kind == Joint::kSlider || j.kind == Joint::kHinge)
       j.axis = unit(yaml_need(f_, n, where, "axis", "[x, y, z] in W"), where + ": axis");
     if (j.kind == Joint::kHinge || j.kind == Joint::kBall)
-      j.anchor_m =
-          vec3(yaml_need(f_, n, where, "anchor_m", "[x, y, z] in W"), where + ": anchor_m");
+      j.anchor_m = bounded(yaml_need(f_, n, where, "anchor_m", "[x, y, z] in W"),
+                           where + ": anchor_m", kMaxCoordinate_m, "m");
     if (const auto l = n["limits"]) {
       const auto lim = yaml_numbers_n<2>(f_, l, where + ": limits [lo, hi]");
       if (lim[0] > lim[1]) fail(l, where + ": limits: lo must not exceed hi");
@@ -359,6 +465,7 @@ class Parser {
       yaml_check_keys(f_, m, where + ": motor", {"velocity", "max_force"});
       j.motor_velocity = number(m, "velocity", 0.0, where + ": motor");
       j.motor_max_force = number(m, "max_force", 0.0, where + ": motor");
+      if (j.motor_max_force < 0) fail(m["max_force"], where + ": motor: max_force must not be negative");
     }
     if (const auto sp = n["spring"]) {
       if (j.kind != Joint::kSlider && j.kind != Joint::kHinge)
@@ -400,6 +507,7 @@ class Parser {
   std::filesystem::path dir_;
   const SceneLoaders& load_;
   std::vector<geometry::TriMesh> model_parts_;  // the nodes of a static model being read
+  std::unordered_map<std::string, SourceLoc> material_loc_, joint_loc_;  // first declarations
 };
 
 }  // namespace
@@ -430,24 +538,12 @@ int Scene::find_body(const std::string& name) const {
 Scene parse_scene(const std::string& text, const std::string& file, const SceneLoaders& loaders) {
   Scene s;
   s.file = file;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SpecError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1},
-                    "not valid YAML: " + e.msg);
-  }
-  Parser(s, loaders).parse(root);
+  Parser(s, loaders).parse(yaml_load(text, file));
   return s;
 }
 
 Scene load_scene(const std::string& path, const SceneLoaders& loaders) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw SpecError(SourceLoc{path}, std::string("cannot open scene: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_scene(ss.str(), path, loaders);
+  return parse_scene(read_input_file(path, "scene", kMaxTextInputBytes), path, loaders);
 }
 
 }  // namespace tactus::physics

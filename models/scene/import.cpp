@@ -4,16 +4,15 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
 #include "components/kernel/error.h"
+#include "components/kernel/input_file.h"
 #include "models/scene/import_detail.h"
+#include "models/scene/import_guard.h"
 
 namespace tactus::models {
 namespace detail {
@@ -219,14 +218,7 @@ ImportedModel import_model(const std::string& path, double scale) {
     s << "scale must be positive and finite, got " << scale;
     throw SpecError(where, s.str());
   }
-  {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-      throw SpecError(where, std::string("cannot open model: ") + std::strerror(EISDIR));
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw SpecError(where, std::string("cannot open model: ") + std::strerror(errno));
-    std::fclose(f);
-  }
+  check_input_file(path, "model", kMaxModelBytes);
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -236,6 +228,7 @@ ImportedModel import_model(const std::string& path, double scale) {
                                (ext.empty() ? std::string("(no extension)") : "\"" + ext + "\"") +
                                "; supported: " + join(known, " "));
 
+  detail::guard_model(path);
   ImportedModel model;
   try {
     model = ext == ".wrl" ? detail::read_with_coin(path) : detail::read_with_assimp(path);
