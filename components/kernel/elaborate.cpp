@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <unordered_map>
 
 #include "components/kernel/yaml_util.h"
 
@@ -170,6 +171,7 @@ class Elaborator {
       scheduled_default_.insert(target);
     }
     if (!spec.journal.empty()) in.journal = sys_.schedule.resolve(spec.journal);
+    sys_.by_name.emplace(in.name, static_cast<int>(sys_.instances.size()));
     sys_.instances.push_back(std::move(in));
   }
 
@@ -205,13 +207,14 @@ class Elaborator {
   void connect(const ConnectionSpec& c) {
     const OutputBase& from = output(c.from);
     InputBase& to = input(c.to);
-    for (const auto& prev : sys_.connections)
-      if (prev.to == &to)
-        throw SpecError(c.loc, "input '" + c.to.str() +
-                                   "' already has a source: " + prev.from->owner().name() + "." +
-                                   prev.from->name() + " (at " + prev.loc.str() +
-                                   "); an input reads exactly one source — remove one "
-                                   "connection, or add a component that combines them");
+    if (const auto it = source_of_.find(&to); it != source_of_.end()) {
+      const Connection& prev = sys_.connections[it->second];
+      throw SpecError(c.loc, "input '" + c.to.str() + "' already has a source: " +
+                                 prev.from->owner().name() + "." + prev.from->name() + " (at " +
+                                 prev.loc.str() +
+                                 "); an input reads exactly one source — remove one "
+                                 "connection, or add a component that combines them");
+    }
     if (scheduled_default_.count(&to))
       throw SpecError(c.loc, "input '" + c.to.str() +
                                  "' is connected and also has a schedule default; remove one");
@@ -231,6 +234,7 @@ class Elaborator {
                                  "'; insert a component that changes the frame");
     const bool observer = to.owner().is_observer();
     to.bind((c.delayed || observer) ? from.committed() : from.next());
+    source_of_.emplace(&to, sys_.connections.size());
     sys_.connections.push_back({&from, &to, c.delayed, c.loc});
   }
 
@@ -249,10 +253,9 @@ class Elaborator {
 
   void stimulus(const StimulusSpec& st) {
     InputBase& target = input(st.target);
-    for (const auto& c : sys_.connections)
-      if (c.to == &target)
-        throw SpecError(st.loc, "timeline: input '" + st.target.str() +
-                                    "' is connected; a timeline sets only unconnected inputs");
+    if (source_of_.count(&target))
+      throw SpecError(st.loc, "timeline: input '" + st.target.str() +
+                                  "' is connected; a timeline sets only unconnected inputs");
     if (st.at.ns >= sys_.schedule.duration.ns)
       throw SpecError(st.loc, "timeline: entry at " + format_time(st.at) +
                                   " is not before the end of the run (" +
@@ -281,7 +284,11 @@ class Elaborator {
       edges.push_back({idx(c.from->owner()), idx(target), &c});
     }
     std::vector<int> indegree(static_cast<size_t>(n), 0);
-    for (const auto& e : edges) ++indegree[static_cast<size_t>(e.to)];
+    std::vector<std::vector<int>> successors(static_cast<size_t>(n));
+    for (const auto& e : edges) {
+      ++indegree[static_cast<size_t>(e.to)];
+      successors[static_cast<size_t>(e.from)].push_back(e.to);
+    }
     std::set<int> ready;  // declaration order breaks ties
     for (int i = 0; i < n; ++i)
       if (indegree[static_cast<size_t>(i)] == 0 && !is_observer(i)) ready.insert(i);
@@ -291,8 +298,8 @@ class Elaborator {
       ready.erase(ready.begin());
       placed[static_cast<size_t>(i)] = true;
       sys_.order.push_back(i);
-      for (const auto& e : edges)
-        if (e.from == i && --indegree[static_cast<size_t>(e.to)] == 0) ready.insert(e.to);
+      for (const int to : successors[static_cast<size_t>(i)])
+        if (--indegree[static_cast<size_t>(to)] == 0) ready.insert(to);
     }
     for (int i = 0; i < n; ++i)
       if (!placed[static_cast<size_t>(i)] && !is_observer(i)) report_loop(edges, placed, i);
@@ -406,6 +413,7 @@ class Elaborator {
   const Registry& reg_;
   const std::string& f_;
   std::set<const InputBase*> scheduled_default_;
+  std::unordered_map<const InputBase*, size_t> source_of_;  // connected input -> its connection
 };
 
 void collect_numbers(const std::string& file, const YAML::Node& n, const std::string& what,
@@ -422,9 +430,8 @@ void collect_numbers(const std::string& file, const YAML::Node& n, const std::st
 }  // namespace
 
 int System::find(std::string_view instance) const {
-  for (size_t i = 0; i < instances.size(); ++i)
-    if (instances[i].name == instance) return static_cast<int>(i);
-  return -1;
+  const auto it = by_name.find(instance);
+  return it == by_name.end() ? -1 : it->second;
 }
 
 std::vector<double> yaml_numbers(const std::string& file, const YAML::Node& n,

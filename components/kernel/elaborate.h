@@ -12,6 +12,7 @@
 //    declaration order; observers come last, in declaration order.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,7 @@ struct System {
   std::vector<Stimulus> timeline;  // by time, then file order
   std::vector<const OutputBase*> traced;      // the trace selection (all outputs by default)
   int find(std::string_view instance) const;  // index, or -1
+  std::map<std::string, int, std::less<>> by_name;  // instance name -> index (elaborate fills it)
 };
 
 System elaborate(Schedule schedule, const Registry& registry);

@@ -1,6 +1,7 @@
 #include "components/kernel/schedule.h"
 
 #include <filesystem>
+#include <unordered_map>
 
 #include <xxhash.h>
 
@@ -124,10 +125,9 @@ class Parser {
     if (!identifier(i.name))
       fail(name, "instance name '" + i.name +
                      "' must be an identifier (letters, digits, '_'; not starting with a digit)");
-    for (const auto& other : s_.instances)
-      if (other.name == i.name)
-        fail(name,
-             "instance '" + i.name + "' is declared twice (first at " + other.loc.str() + ")");
+    if (const auto [first, fresh] = declared_.emplace(i.name, i.loc); !fresh)
+      fail(name,
+           "instance '" + i.name + "' is declared twice (first at " + first->second.str() + ")");
     const auto impl =
         need(n, "an instance", "impl", "the implementation, e.g. signal.sine; see `tactus list`");
     i.impl = yaml_text(f_, impl, "instance '" + i.name + "': impl");
@@ -299,6 +299,7 @@ class Parser {
 
   Schedule& s_;
   const std::string& f_;
+  std::unordered_map<std::string, SourceLoc> declared_;  // instance name -> its entry
 };
 
 }  // namespace

@@ -126,7 +126,7 @@ class Parser {
   int body_index(const YAML::Node& n, const std::string& where) {
     const std::string name = yaml_text(f_, n, where);
     if (name == "world") return -1;
-    const int i = s_.find_body(name);
+    const int i = find_body(name);
     if (i < 0) fail(n, where + ": unknown body '" + name + "' (or `world`)");
     return i;
   }
@@ -238,7 +238,7 @@ class Parser {
       check_mass(n, b, where);
     }
     if (model_parts_.empty()) {
-      s_.bodies.push_back(std::move(b));
+      add_body(std::move(b));
       return;
     }
     // A static model: one static trimesh per node of the file, named "<name>/<node path>",
@@ -249,7 +249,7 @@ class Parser {
       p.shape.kind = Shape::kMesh;
       p.shape.mesh = std::move(part);
       p.shape.mesh.name = p.name;
-      s_.bodies.push_back(std::move(p));
+      add_body(std::move(p));
     }
     model_parts_.clear();
   }
@@ -302,6 +302,16 @@ class Parser {
                        format_number(kMaxCoordinate_m) + " m");
   }
 
+  // Scene::find_body, by name in constant time (a scene may have thousands of bodies).
+  int find_body(const std::string& name) const {
+    const auto it = body_at_.find(name);
+    return it == body_at_.end() ? -1 : it->second;
+  }
+  void add_body(Body b) {
+    body_at_.emplace(b.name, static_cast<int>(s_.bodies.size()));
+    s_.bodies.push_back(std::move(b));
+  }
+
   // A new body or hand name: an identifier, not `world`, not a solver port, not taken.
   void check_name(const YAML::Node& at, const std::string& name, const char* what) {
     if (!identifier(name) || name == "world")
@@ -311,7 +321,7 @@ class Parser {
       if (name == port)
         fail(at,
              std::string(what) + " name '" + name + "' is taken by a port of the contact solver");
-    if (s_.find_body(name) >= 0) fail(at, "body '" + name + "' is declared twice");
+    if (find_body(name) >= 0) fail(at, "body '" + name + "' is declared twice");
     for (const auto& h : s_.hands)
       if (h.name == name) fail(at, "'" + name + "' is already the name of a hand");
   }
@@ -342,10 +352,10 @@ class Parser {
     if (const auto v = n["material"]) h.material = material_index(v, where);
     h.first_body = static_cast<int>(s_.bodies.size());
     for (Body& b : load_.hand(h)) {
-      if (s_.find_body(b.name) >= 0)
+      if (find_body(b.name) >= 0)
         fail(name, where + ": its body '" + b.name + "' is already declared");
       b.loc = h.loc;
-      s_.bodies.push_back(std::move(b));
+      add_body(std::move(b));
     }
     h.body_count = static_cast<int>(s_.bodies.size()) - h.first_body;
     s_.hands.push_back(std::move(h));
@@ -508,6 +518,7 @@ class Parser {
   const SceneLoaders& load_;
   std::vector<geometry::TriMesh> model_parts_;  // the nodes of a static model being read
   std::unordered_map<std::string, SourceLoc> material_loc_, joint_loc_;  // first declarations
+  std::unordered_map<std::string, int> body_at_;                          // body name -> index
 };
 
 }  // namespace
