@@ -21,6 +21,8 @@ add_executable(tactus_tests
   components/kernel/config_test.cpp
   components/physics/dynamics_test.cpp
   components/physics/solver_test.cpp
+  components/physics/scene_limits_test.cpp
+  components/kernel/input_file_test.cpp
   components/signal/signal_test.cpp)
 target_link_libraries(tactus_tests PRIVATE tactus_test_support tactus_models GTest::gtest_main)
 gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
@@ -28,7 +30,8 @@ gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)
 # Geometry and model import, on real files (the bunny, Debian's assimp-testmodels).
 add_executable(tactus_model_tests components/geometry/trimesh_test.cpp
                                  components/geometry/spatial_test.cpp
-                                 models/scene/import_test.cpp)
+                                 models/scene/import_test.cpp
+                                 models/scene/import_guard_test.cpp)
 target_link_libraries(tactus_model_tests PRIVATE tactus_test_support tactus_models
                       GTest::gtest_main)
 gtest_discover_tests(tactus_model_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,5 @@
 add_library(tactus_kernel STATIC
   checkpoint.cpp component.cpp config.cpp elaborate.cpp executor.cpp expect.cpp input_file.cpp
-  port.cpp
-  register.cpp registry.cpp replay.cpp rng.cpp schedule.cpp suggest.cpp time.cpp trace.cpp
-  value.cpp yaml_util.cpp)
+  port.cpp register.cpp registry.cpp replay.cpp rng.cpp schedule.cpp suggest.cpp time.cpp
+  trace.cpp value.cpp yaml_util.cpp)
 target_link_libraries(tactus_kernel PUBLIC yaml-cpp PkgConfig::XXHASH)

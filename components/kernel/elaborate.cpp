@@ -209,9 +209,9 @@ class Elaborator {
     InputBase& to = input(c.to);
     if (const auto it = source_of_.find(&to); it != source_of_.end()) {
       const Connection& prev = sys_.connections[it->second];
-      throw SpecError(c.loc, "input '" + c.to.str() + "' already has a source: " +
-                                 prev.from->owner().name() + "." + prev.from->name() + " (at " +
-                                 prev.loc.str() +
+      throw SpecError(c.loc, "input '" + c.to.str() +
+                                 "' already has a source: " + prev.from->owner().name() + "." +
+                                 prev.from->name() + " (at " + prev.loc.str() +
                                  "); an input reads exactly one source — remove one "
                                  "connection, or add a component that combines them");
     }

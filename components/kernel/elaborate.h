@@ -51,8 +51,8 @@ struct System {
   std::vector<Connection> connections;
   std::vector<int> order;          // indices into instances: evaluation order, observers last
   std::vector<Stimulus> timeline;  // by time, then file order
-  std::vector<const OutputBase*> traced;      // the trace selection (all outputs by default)
-  int find(std::string_view instance) const;  // index, or -1
+  std::vector<const OutputBase*> traced;            // the trace selection (all outputs by default)
+  int find(std::string_view instance) const;        // index, or -1
   std::map<std::string, int, std::less<>> by_name;  // instance name -> index (elaborate fills it)
 };
 

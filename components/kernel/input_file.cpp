@@ -12,8 +12,7 @@
 namespace tactus {
 namespace {
 
-[[noreturn]] void refuse(const std::string& path, const std::string& what,
-                         const std::string& why) {
+[[noreturn]] void refuse(const std::string& path, const std::string& what, const std::string& why) {
   throw SpecError(SourceLoc{path}, "cannot open " + what + ": " + why);
 }
 
@@ -26,6 +25,7 @@ const char* kind(mode_t m) {
 }
 
 std::string mib(uint64_t bytes) {
+  if (bytes % (1 << 20) != 0) return std::to_string(bytes) + " bytes";
   return std::to_string(bytes >> 20) + " MiB";
 }
 
@@ -76,8 +76,7 @@ uint64_t check_input_file(const std::string& path, const std::string& what, uint
   return Opened(path, what, max_bytes).size;
 }
 
-std::string read_input_file(const std::string& path, const std::string& what,
-                            uint64_t max_bytes) {
+std::string read_input_file(const std::string& path, const std::string& what, uint64_t max_bytes) {
   const Opened file(path, what, max_bytes);
   std::string text;
   text.reserve(static_cast<size_t>(file.size));

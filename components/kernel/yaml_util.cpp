@@ -15,7 +15,8 @@ class Walk {
     // yaml-cpp refuses documents nested deeper than about 500 levels; deeper is an alias
     // inside its own anchor.
     if (depth > 1000)
-      throw SpecError(loc_of(f_, n), "an alias refers to a node that contains it (endless nesting)");
+      throw SpecError(loc_of(f_, n),
+                      "an alias refers to a node that contains it (endless nesting)");
     if (left_-- == 0)
       throw SpecError(loc_of(f_, n),
                       "the document's aliases expand to more than " +

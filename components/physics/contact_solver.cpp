@@ -32,14 +32,13 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   const std::string file = cfg.path("scene", "", "scene file (docs/scenes.md)");
   step_ = cfg.duration("step", Duration::millis(5), "integration step; the instance's period",
                        above(0));
-  params_.erp = cfg.number("erp", params_.erp, "1", "world error reduction parameter",
-                           between(0, 1));
-  params_.cfm = cfg.number("cfm", params_.cfm, "1", "world constraint force mixing",
-                           at_least(0));
+  params_.erp =
+      cfg.number("erp", params_.erp, "1", "world error reduction parameter", between(0, 1));
+  params_.cfm = cfg.number("cfm", params_.cfm, "1", "world constraint force mixing", at_least(0));
   params_.iterations = static_cast<int>(cfg.integer("iterations", params_.iterations, "",
                                                     "QuickStep iterations per step", at_least(1)));
-  params_.sor = cfg.number("sor", params_.sor, "1", "QuickStep over-relaxation",
-                           strictly_between(0, 2));
+  params_.sor =
+      cfg.number("sor", params_.sor, "1", "QuickStep over-relaxation", strictly_between(0, 2));
   params_.surface_layer_m = cfg.number("surface_layer_m", params_.surface_layer_m, "m",
                                        "ODE's contact surface layer: depth allowed before "
                                        "contacts push apart",
@@ -47,16 +46,16 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   params_.sleep_distance_m =
       cfg.number("sleep_distance_m", params_.sleep_distance_m, "m",
                  "a free body that moves less than this and sleep_angle_rad ...", at_least(0));
-  params_.sleep_angle_rad =
-      cfg.number("sleep_angle_rad", params_.sleep_angle_rad, "rad", "... and turns less than this",
-                 at_least(0));
+  params_.sleep_angle_rad = cfg.number("sleep_angle_rad", params_.sleep_angle_rad, "rad",
+                                       "... and turns less than this", at_least(0));
   params_.sleep_steps = static_cast<int>(cfg.integer(
       "sleep_steps", params_.sleep_steps, "",
       "... over this many steps sleeps until touched or pushed (0: never sleep)", at_least(0)));
-  max_speed_m_s_ = cfg.number("max_speed_m_s", 100.0, "m/s", "a faster body stops the run",
-                              above(0));
-  energy_jump_J_ = cfg.number("energy_jump_J", 1000.0, "J",
-                              "a larger rise of kinetic energy in one step stops the run", above(0));
+  max_speed_m_s_ =
+      cfg.number("max_speed_m_s", 100.0, "m/s", "a faster body stops the run", above(0));
+  energy_jump_J_ =
+      cfg.number("energy_jump_J", 1000.0, "J",
+                 "a larger rise of kinetic energy in one step stops the run", above(0));
   if (file.empty()) cfg.fail("scene", "required: the scene file, e.g. scene: scenes/drop.yaml");
   scene_ = load_scene(file, loaders);
   world_ = std::make_unique<OdeWorld>(scene_, params_);

@@ -411,8 +411,8 @@ class Parser {
       s.normal = unit(yaml_need(f_, n, where, "normal", "[x, y, z]"), where + ": normal");
       s.offset_m = number(n, "offset_m", 0.0, where);
       if (!(std::abs(s.offset_m) <= kMaxCoordinate_m))
-        fail(n["offset_m"], where + ": offset_m must be within ±" +
-                                format_number(kMaxCoordinate_m) + " m");
+        fail(n["offset_m"],
+             where + ": offset_m must be within ±" + format_number(kMaxCoordinate_m) + " m");
     } else {
       fail(kind, where + ": unknown shape '" + k +
                      "'; expected sphere, box, capsule, cylinder, "
@@ -475,7 +475,8 @@ class Parser {
       yaml_check_keys(f_, m, where + ": motor", {"velocity", "max_force"});
       j.motor_velocity = number(m, "velocity", 0.0, where + ": motor");
       j.motor_max_force = number(m, "max_force", 0.0, where + ": motor");
-      if (j.motor_max_force < 0) fail(m["max_force"], where + ": motor: max_force must not be negative");
+      if (j.motor_max_force < 0)
+        fail(m["max_force"], where + ": motor: max_force must not be negative");
     }
     if (const auto sp = n["spring"]) {
       if (j.kind != Joint::kSlider && j.kind != Joint::kHinge)
@@ -518,7 +519,7 @@ class Parser {
   const SceneLoaders& load_;
   std::vector<geometry::TriMesh> model_parts_;  // the nodes of a static model being read
   std::unordered_map<std::string, SourceLoc> material_loc_, joint_loc_;  // first declarations
-  std::unordered_map<std::string, int> body_at_;                          // body name -> index
+  std::unordered_map<std::string, int> body_at_;                         // body name -> index
 };
 
 }  // namespace

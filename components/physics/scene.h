@@ -25,9 +25,9 @@ struct PhysicalRange {
   double lo, hi;
 };
 inline constexpr double kMaxCoordinate_m = 1e4;  // |each coordinate|: positions, anchors, vertices
-inline constexpr PhysicalRange kLength_m{1e-4, 1e3};        // radii, edge and cylinder lengths
-inline constexpr PhysicalRange kMass_kg{1e-6, 1e6};         // given, or from density and volume
-inline constexpr PhysicalRange kDensity_kg_m3{1e-3, 1e6};   // density_kg_m3
+inline constexpr PhysicalRange kLength_m{1e-4, 1e3};       // radii, edge and cylinder lengths
+inline constexpr PhysicalRange kMass_kg{1e-6, 1e6};        // given, or from density and volume
+inline constexpr PhysicalRange kDensity_kg_m3{1e-3, 1e6};  // density_kg_m3
 inline constexpr double kMaxSpeed_m_s = 1e4, kMaxSpin_rad_s = 1e4;  // initial |v|, |w| components
 inline constexpr double kMaxGravity_m_s2 = 1e3;                     // |each component|
 

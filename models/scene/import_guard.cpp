@@ -43,8 +43,9 @@ class Scanner {
     frames_.push_back({});
   }
 
+  // At the start of the token being read.
   [[noreturn]] void refuse(const std::string& what) const {
-    throw SpecError(SourceLoc{path_, line_, column_}, what);
+    throw SpecError(SourceLoc{path_, token_line_, token_column_}, what);
   }
 
   // Expanded bytes of the whole file.
@@ -55,9 +56,10 @@ class Scanner {
     uint64_t& size = frames_.back().size;
     size = std::min(size + bytes, kMaxModelBytes + 1);
     if (size > kMaxModelBytes)
-      refuse("written out (every USE, PROTO instance and Inline expanded), the model is larger "
-             "than " +
-             std::to_string(kMaxModelBytes >> 20) + " MiB (a USE bomb?)");
+      refuse(
+          "written out (every USE, PROTO instance and Inline expanded), the model is larger "
+          "than " +
+          std::to_string(kMaxModelBytes >> 20) + " MiB (a USE bomb?)");
   }
   void open(Frame f) {
     if (static_cast<int>(frames_.size()) > kMaxModelNesting)
@@ -121,7 +123,10 @@ class Scanner {
   const std::string& text_;
   size_t pos_ = 0;
   int line_ = 1, column_ = 1;
+  int token_line_ = 1, token_column_ = 1;
   std::vector<Frame> frames_;
+
+  void mark() { token_line_ = line_, token_column_ = column_; }
 
   void advance(size_t n) {
     for (size_t i = 0; i < n && pos_ < text_.size(); ++i, ++pos_) {
@@ -156,6 +161,7 @@ class VrmlScanner : public Scanner {
     bool extern_urls = false;  // after an EXTERNPROTO's interface: its URLs
     std::string extern_name;
     while (skip_space(), pos_ < text_.size()) {
+      mark();
       const char c = text_[pos_];
       if (c == '"') {
         const std::string s = string_token();
@@ -276,6 +282,7 @@ class X3dScanner : public Scanner {
       const size_t lt = text_.find('<', pos_);
       if (lt == std::string::npos) break;
       advance(lt - pos_);
+      mark();
       if (skip("<!--", "-->") || skip("<![CDATA[", "]]>") || skip("<?", "?>") || skip("<!", ">"))
         continue;
       const size_t start = pos_;
@@ -333,8 +340,8 @@ class X3dScanner : public Scanner {
       while (pos_ < text_.size() && text_[pos_] != '=' && text_[pos_] != '>' &&
              !std::isspace(static_cast<unsigned char>(text_[pos_])))
         key += text_[pos_], advance(1);
-      while (pos_ < text_.size() && (std::isspace(static_cast<unsigned char>(text_[pos_])) ||
-                                     text_[pos_] == '='))
+      while (pos_ < text_.size() &&
+             (std::isspace(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '='))
         advance(1);
       std::string value;
       if (pos_ < text_.size() && (text_[pos_] == '"' || text_[pos_] == '\'')) {

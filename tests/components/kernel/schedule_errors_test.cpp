@@ -32,6 +32,15 @@ void PrintTo(const BadCase& c, std::ostream* os) {
 // wiring checks, timeline, expectations.
 const BadCase kCases[] = {
     {"yaml_syntax.yaml", "@:10:1: not valid YAML: end of map flow not found"},
+    {"duplicate_key.yaml",
+     "@:5:3: key 'duration' is given twice in this map (first at @:4:3); keep one"},
+    {"alias_bomb.yaml",
+     "@:7:49: the document's aliases expand to more than 1000000 nodes beyond its size (an "
+     "alias bomb); write the values out"},
+    {"alias_cycle.yaml", "@:7:42: an alias refers to a node that contains it (endless nesting)"},
+    {"nul_in_impl.yaml",
+     "@:5:23: instance 'src': unknown implementation 'signal.si\\0ne'; did you mean "
+     "'signal.sine'? (`tactus list` shows all)"},
     {"top_level_unknown_key.yaml",
      "@:9:1: unknown key 'connection' in the schedule; expected one of: tactus, run, "
      "instances, connections, timeline, trace, expect"},
@@ -44,6 +53,9 @@ const BadCase kCases[] = {
     {"duration_bad_unit.yaml",
      "@:4:13: run.duration: expected a duration such as '10 s', '5 ms', '250 us' or '100 "
      "ns', got '10 parsecs'"},
+    {"duration_too_long.yaml",
+     "@:3:17: run.duration: duration '9223372036 s' is too long (at most 1000000000 s, about "
+     "31 years)"},
     {"seed_negative.yaml", "@:5:9: run.seed: expected a non-negative integer, got -1"},
     {"pacing_unknown.yaml", "@:5:11: run.pacing: expected 'fast' or 'realtime', got 'slow'"},
     {"instance_unknown_key.yaml",
@@ -63,6 +75,15 @@ const BadCase kCases[] = {
      "@:8:11: instance 'src': rate: expected a rate such as '90 Hz', '1000/3 Hz' or '2 "
      "kHz', got '90 Hertz'"},
     {"rate_zero.yaml", "@:8:11: instance 'src': rate: rate '0 Hz' must be positive"},
+    {"rate_above_1ghz.yaml",
+     "@:5:42: instance 'src': rate: rate '2000000 kHz' is above 1 GHz: time counts whole "
+     "nanoseconds, so activations less than 1 ns apart cannot be told apart"},
+    {"rate_too_slow.yaml",
+     "@:5:42: instance 'src': rate: rate '1/10000000000 Hz' is too slow: its period is longer "
+     "than 1000000000 s"},
+    {"offset_too_long.yaml",
+     "@:5:57: instance 'src': offset: duration '9000000000 s' is too long (at most 1000000000 "
+     "s, about 31 years)"},
     {"missing_rate.yaml",
      "@:6:5: instance 'src' (signal.sine) has no rate; add e.g. `rate: 100 Hz`"},
     {"rate_not_fixed_step.yaml",
@@ -135,6 +156,11 @@ const BadCase kCases[] = {
     {"expect_at_after_end.yaml",
      "@:10:5: expectation 'final value' at 1 s is not before the end of the run (1 s)"},
     {"expect_at_and_during.yaml", "@:11:9: an expectation has either 'at' or 'during', not both"},
+    {"expect_count_and_min_count.yaml",
+     "@:7:41: 'count' and 'min_count' contradict each other; give 'count' alone, or the bounds"},
+    {"expect_happened_and_max_count.yaml",
+     "@:7:48: 'happened' and 'max_count' contradict each other; give 'happened' alone, or the "
+     "bounds"},
 };
 
 std::string bad_dir() {

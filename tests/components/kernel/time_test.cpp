@@ -120,6 +120,11 @@ TEST(ParseDuration, RejectsWithAMessage) {
             "expected a duration such as '10 s', '5 ms', '250 us' or '100 ns', got 'x s'");
   EXPECT_EQ(msg("-1 s"),
             "expected a duration such as '10 s', '5 ms', '250 us' or '100 ns', got '-1 s'");
+  // At most 10^9 s, so that no sum of a schedule's times can overflow int64.
+  EXPECT_EQ(parse_duration("1000000000 s").ns, kMaxDuration.ns);
+  EXPECT_EQ(msg("1000000000.000000001 s"),
+            "duration '1000000000.000000001 s' is too long (at most 1000000000 s, about 31 "
+            "years)");
 }
 
 TEST(ParseRate, IsExactAndRational) {
@@ -130,6 +135,11 @@ TEST(ParseRate, IsExactAndRational) {
   EXPECT_EQ(parse_rate("59.94 Hz"), Rate(5994, 100));
   EXPECT_THROW(parse_rate("90 Hertz"), std::invalid_argument);
   EXPECT_THROW(parse_rate("0 Hz"), std::invalid_argument);
+  // From a period of 10^9 s up to 1 GHz (a period of 1 ns), both ends included.
+  EXPECT_EQ(parse_rate("1000000 kHz"), Rate(1'000'000'000));
+  EXPECT_EQ(parse_rate("1/1000000000 Hz"), Rate(1, 1'000'000'000));
+  EXPECT_THROW(parse_rate("1000000001 Hz"), std::invalid_argument);
+  EXPECT_THROW(parse_rate("1/1000000001 Hz"), std::invalid_argument);
 }
 
 TEST(FormatTime, IsExactDecimalSeconds) {
