@@ -50,8 +50,9 @@ target_link_libraries(tactus_device_tests PRIVATE tactus_test_support tactus_hw
                       tactus_device_models GTest::gtest_main)
 gtest_discover_tests(tactus_device_tests DISCOVERY_TIMEOUT 60)
 
-# Both record parsers under libFuzzer (clang) for a few seconds each.
-add_test(NAME fuzz_parsers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh
+# The record parsers and the schedule, scene and grasp loaders under libFuzzer (clang), a few
+# seconds each (tests/fuzz/CMakeLists.txt).
+add_test(NAME fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 5)
 
 # The virtual hand and the vibrotactile output.

@@ -1,0 +1,1 @@
+bodies: [{name: a, shape: sphere, radius_m: 0.1}
