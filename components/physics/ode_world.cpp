@@ -177,6 +177,10 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   const size_t first = raw_.size();
   for (int k = 0; k < n; ++k) {
     dContactGeom cg = scratch_[static_cast<size_t>(k)];
+    // ODE's cylinder-sphere test gives a NaN normal for a sphere whose centre lies on the
+    // cylinder's axis inside it: a contact without a direction pushes nothing (and NaN in a
+    // contact joint would end the step in ODE's abort), so it is left out.
+    if (!std::isfinite(cg.normal[0] + cg.normal[1] + cg.normal[2] + cg.depth)) continue;
     if (cg.g1 != a) {  // keep the normal pointing from b into a
       std::swap(cg.g1, cg.g2);
       std::swap(cg.side1, cg.side2);

@@ -66,6 +66,29 @@ bodies:
   EXPECT_GT(seen, 100u);  // the box's corners and the sphere rest on the ground throughout
 }
 
+TEST(Contacts, ASphereCentredInsideACylinderGetsNoContactRatherThanANaNNormal) {
+  // ODE's cylinder-sphere test returns a NaN normal when the sphere's centre lies on the
+  // cylinder's axis inside it, which used to abort the step (ODE's quaternion check; found by
+  // tests/fuzz/scene_fuzz). Such contacts are left out: the ball falls freely through the post,
+  // to rounding (1e-9 m), and the run completes.
+  const auto run = run_scene(R"(
+static:
+  - {name: post, shape: cylinder, radius_m: 0.015, length_m: 0.4, p_m: [0, 0, 0.2]}
+bodies:
+  - {name: ball, shape: sphere, radius_m: 0.04, mass_kg: 0.15, p_m: [0, 0, 0.3]}
+)",
+                             "0.1 s", "ball");
+  ASSERT_EQ(run.states.size(), 20u);
+  const double h = 0.005;
+  for (size_t n = 0; n < run.states.size(); ++n) {
+    const BodyState& s = run.states[n].second;
+    const double k = static_cast<double>(n);
+    EXPECT_EQ(s.p_m[0], 0.0);
+    EXPECT_EQ(s.p_m[1], 0.0);
+    EXPECT_NEAR(s.p_m[2], 0.3 - kG * h * h * k * (k + 1) / 2, 1e-9) << n;
+  }
+}
+
 TEST(Diagnostics, ASpeedAboveTheLimitStopsTheRunNamingBodyAndTime) {
   System sys = test::scene_system(
       "bodies:\n  - {name: rocket, shape: sphere, radius_m: 0.1, mass_kg: 1, "
