@@ -2,7 +2,7 @@
 # (cmake -DTACTUS_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++) or standalone, which is what the test
 # suite does (tests/fuzz/run_fuzz.sh, a few seconds per target from its seed corpus):
 #   cmake -G Ninja -S tests/fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++
-# Each target compiles only the sources it exercises, with ASan and UBSan:
+# Each target links only the sources it exercises, all built with ASan and UBSan:
 #   cyberglove_fuzz  the CyberGlove record parser (components/devices/cyberglove_protocol.h)
 #   fastrak_fuzz     the FASTRAK record and reply parser (components/devices/fastrak_parser.h)
 #   schedule_fuzz    a schedule file parsed and elaborated against the kernel's and the signal
@@ -30,42 +30,47 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FUZZ_ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(FUZZ_XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 get_filename_component(TACTUS_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
-set(devices ${TACTUS_ROOT}/components/devices)
-set(kernel ${TACTUS_ROOT}/components/kernel)
+set(instrument -g -O1 -Wall -Wextra -fsanitize=fuzzer,address,undefined
+    -fno-sanitize-recover=undefined)
+
+# The kernel and the geometry module as two instrumented libraries that the loaders share (the
+# linker takes only what each target uses); the other sources as each target needs them.
+file(GLOB kernel_sources CONFIGURE_DEPENDS ${TACTUS_ROOT}/components/kernel/*.cpp)
 set(geometry ${TACTUS_ROOT}/components/geometry/spatial.cpp
     ${TACTUS_ROOT}/components/geometry/trimesh.cpp)
-set(model ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model.cpp)
+add_library(fuzz_kernel STATIC ${kernel_sources})
+target_link_libraries(fuzz_kernel PUBLIC yaml-cpp PkgConfig::FUZZ_XXHASH)
+add_library(fuzz_geometry STATIC ${geometry})
+target_link_libraries(fuzz_geometry PUBLIC Eigen3::Eigen)
+foreach(library fuzz_kernel fuzz_geometry)
+  target_include_directories(${library} PUBLIC ${TACTUS_ROOT})
+  target_compile_options(${library} PRIVATE ${instrument})
+endforeach()
 
-# The sources each target exercises, and the libraries they need.
-set(cyberglove_sources ${devices}/cyberglove_protocol.cpp ${geometry})
-set(cyberglove_libraries Eigen3::Eigen)
+set(devices ${TACTUS_ROOT}/components/devices)
+set(cyberglove_sources ${devices}/cyberglove_protocol.cpp)
+set(cyberglove_libraries fuzz_geometry)
 set(fastrak_sources ${devices}/fastrak_fields.cpp ${devices}/fastrak_record.cpp
-    ${devices}/fastrak_commands.cpp ${devices}/fastrak_replies.cpp ${devices}/fastrak_parser.cpp
-    ${geometry})
-set(fastrak_libraries Eigen3::Eigen)
-set(schedule_sources ${kernel}/component.cpp ${kernel}/config.cpp ${kernel}/elaborate.cpp
-    ${kernel}/port.cpp ${kernel}/register.cpp ${kernel}/registry.cpp ${kernel}/replay.cpp
-    ${kernel}/rng.cpp ${kernel}/schedule.cpp ${kernel}/suggest.cpp ${kernel}/time.cpp
-    ${kernel}/trace.cpp ${kernel}/value.cpp ${kernel}/yaml_util.cpp
-    ${TACTUS_ROOT}/components/signal/filters.cpp ${TACTUS_ROOT}/components/signal/math.cpp
-    ${TACTUS_ROOT}/components/signal/register.cpp ${TACTUS_ROOT}/components/signal/sinks.cpp
-    ${TACTUS_ROOT}/components/signal/sources.cpp)
-set(schedule_libraries yaml-cpp PkgConfig::FUZZ_XXHASH)
+    ${devices}/fastrak_commands.cpp ${devices}/fastrak_replies.cpp ${devices}/fastrak_parser.cpp)
+set(fastrak_libraries fuzz_geometry)
+set(signal ${TACTUS_ROOT}/components/signal)
+set(schedule_sources ${signal}/filters.cpp ${signal}/math.cpp ${signal}/register.cpp
+    ${signal}/sinks.cpp ${signal}/sources.cpp)
+set(schedule_libraries fuzz_kernel)
 set(physics ${TACTUS_ROOT}/components/physics)
+set(model ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model.cpp)
 set(scene_sources ${physics}/scene.cpp ${physics}/ode_world.cpp ${physics}/ode_world_build.cpp
-    ${kernel}/yaml_util.cpp ${geometry} ${model})
-set(scene_libraries yaml-cpp Eigen3::Eigen PkgConfig::FUZZ_ODE)
+    ${model})
+set(scene_libraries fuzz_kernel fuzz_geometry PkgConfig::FUZZ_ODE)
 set(grasp ${TACTUS_ROOT}/components/grasp)
-set(grasp_sources ${TACTUS_ROOT}/tools/tactus/grasp.cpp ${TACTUS_ROOT}/tools/tactus/json.cpp
-    ${grasp}/analysis.cpp ${grasp}/hull.cpp ${grasp}/lp.cpp ${grasp}/nearest_facet.cpp
-    ${kernel}/value.cpp ${kernel}/yaml_util.cpp ${geometry} ${model})
-set(grasp_libraries yaml-cpp Eigen3::Eigen Qhull::qhull_r)
+set(cli ${TACTUS_ROOT}/tools/tactus)
+set(grasp_sources ${cli}/grasp.cpp ${cli}/json.cpp ${cli}/json_check.cpp ${grasp}/analysis.cpp
+    ${grasp}/hull.cpp ${grasp}/lp.cpp ${grasp}/nearest_facet.cpp ${model})
+set(grasp_libraries fuzz_kernel fuzz_geometry Qhull::qhull_r)
 
 foreach(target cyberglove fastrak schedule scene grasp)
   add_executable(${target}_fuzz ${target}_fuzz.cpp ${${target}_sources})
-  target_include_directories(${target}_fuzz PRIVATE ${TACTUS_ROOT})
   target_link_libraries(${target}_fuzz PRIVATE ${${target}_libraries})
-  target_compile_options(${target}_fuzz PRIVATE -g -O1 -Wall -Wextra
-                         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_compile_options(${target}_fuzz PRIVATE ${instrument})
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
