@@ -39,6 +39,7 @@ geometry::TriMesh merged_mesh(const ImportedModel& model) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::stringbuf in(std::string(reinterpret_cast<const char*>(data), size));
   std::streambuf* const previous = std::cin.rdbuf(&in);
+  std::cin.clear();  // the previous input's end of file
   const int code = tactus::cli::grasp("-");
   std::cin.rdbuf(previous);
   if (code != tactus::cli::kOk && code != tactus::cli::kBadInput) std::abort();

@@ -144,10 +144,14 @@ std::string read_text(const std::string& file, const std::string& name) {
     if (!f) throw SpecError(SourceLoc{name, 0, 0}, "cannot read the file");
   }
   std::istream& in = file == "-" ? std::cin : f;
-  std::string text(kMaxGraspBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  // In chunks, so that a small file costs a small buffer (not kMaxGraspBytes zeroed each time).
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxGraspBytes && in) {
+    in.read(chunk, sizeof chunk);
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+  }
   if (in.bad()) throw SpecError(SourceLoc{name, 0, 0}, "cannot read the file");
-  text.resize(static_cast<size_t>(in.gcount()));
   if (text.size() > kMaxGraspBytes)
     throw SpecError(SourceLoc{name, 0, 0}, "larger than " + std::to_string(kMaxGraspBytes >> 20) +
                                                " MiB; a grasp file is a few kilobytes");
