@@ -1,5 +1,5 @@
 add_library(tactus_kernel STATIC
   checkpoint.cpp component.cpp config.cpp elaborate.cpp executor.cpp expect.cpp file_roles.cpp
-  output_file.cpp port.cpp records.cpp register.cpp registry.cpp replay.cpp rng.cpp schedule.cpp
+  output_file.cpp overrides.cpp port.cpp records.cpp register.cpp registry.cpp replay.cpp rng.cpp schedule.cpp
   suggest.cpp time.cpp trace.cpp value.cpp yaml_util.cpp)
 target_link_libraries(tactus_kernel PUBLIC yaml-cpp PkgConfig::XXHASH)

@@ -118,6 +118,7 @@ Executor::Executor(System& sys, ExecOptions opts)
     h.seed = sys_.schedule.seed;
     h.profile = opts_.profile;
     h.schedule_file = sys_.schedule.file;
+    h.overrides = sys_.schedule.overrides;
     return h;
   };
   auto port_of = [](const Instance& in, const OutputBase& o, bool qualified) {

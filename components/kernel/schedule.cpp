@@ -303,7 +303,8 @@ std::string Schedule::resolve(const std::string& path) const {
   return (std::filesystem::path(base_dir) / path).lexically_normal().string();
 }
 
-Schedule parse_schedule(const std::string& text, const std::string& file_name) {
+Schedule parse_schedule(const std::string& text, const std::string& file_name,
+                        const std::vector<Override>& overrides) {
   Schedule s;
   s.file = file_name;
   s.base_dir = std::filesystem::path(file_name).parent_path().string();
@@ -315,6 +316,8 @@ Schedule parse_schedule(const std::string& text, const std::string& file_name) {
     throw SpecError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
                     "not valid YAML: " + e.msg);
   }
+  apply_schedule_overrides(root, overrides, s.base_dir);
+  for (const auto& o : overrides) s.overrides.push_back(o.text);
   try {
     Parser(s).parse(root);
   } catch (const YAML::Exception& e) {
@@ -323,13 +326,13 @@ Schedule parse_schedule(const std::string& text, const std::string& file_name) {
   return s;
 }
 
-Schedule load_schedule(const std::string& path) {
+Schedule load_schedule(const std::string& path, const std::vector<Override>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw SpecError(SourceLoc{path}, std::string("cannot open schedule: ") + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parse_schedule(ss.str(), path);
+  return parse_schedule(ss.str(), path, overrides);
 }
 
 }  // namespace tactus

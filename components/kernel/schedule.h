@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "components/kernel/error.h"
+#include "components/kernel/overrides.h"
 #include "components/kernel/time.h"
 
 namespace tactus {
@@ -76,6 +77,7 @@ struct Schedule {
   std::string file;      // as given
   std::string base_dir;  // directory that relative paths in the file resolve against
   uint64_t digest = 0;   // xxHash3 of the file's bytes
+  std::vector<std::string> overrides;  // the `--set PATH=VALUE` applied, in order
   Duration duration{};
   uint64_t seed = 0;
   bool realtime = false;
@@ -88,7 +90,9 @@ struct Schedule {
   std::string resolve(const std::string& path) const;
 };
 
-Schedule load_schedule(const std::string& path);
-Schedule parse_schedule(const std::string& text, const std::string& file_name);
+// Both apply `overrides` to the document before parsing it (overrides.h).
+Schedule load_schedule(const std::string& path, const std::vector<Override>& overrides = {});
+Schedule parse_schedule(const std::string& text, const std::string& file_name,
+                        const std::vector<Override>& overrides = {});
 
 }  // namespace tactus

@@ -28,6 +28,10 @@ Bytes header_bytes(const TraceHeader& h) {
     w.str(p.unit);
     w.str(p.frame);
   }
+  if (!h.overrides.empty()) {
+    w.u32(static_cast<uint32_t>(h.overrides.size()));
+    for (const auto& o : h.overrides) w.str(o);
+  }
   return b;
 }
 
@@ -51,6 +55,8 @@ TraceHeader header_of(ByteReader& r) {
     p.unit = r.str();
     p.frame = r.str();
   }
+  if (!r.at_end())
+    for (uint32_t i = 0, count = r.u32(); i < count; ++i) h.overrides.push_back(r.str());
   return h;
 }
 

@@ -5,7 +5,8 @@
 //   'H' header: str kind ("trace" | "journal"), u64 schedule digest, u64 seed, str build
 //       profile, str schedule file, str instance (journal: the recorded instance), rate
 //       (i64 num, i64 den, i64 offset ns; zero for a trace), u32 port count, and per port
-//       str name ("instance.port"), str type, str schema, str unit, str frame
+//       str name ("instance.port"), str type, str schema, str unit, str frame; then, only if
+//       the run had overrides, u32 count and per override str "PATH=VALUE" (--set)
 //   'I' i64 t_ns u32 n, then n x (u32 port, u32 byte length, canonical bytes)
 //   'X' str message   (the run stopped on a fault or a signal; the last record)
 //   'E' u64 run digest u64 instants   (the run finished; the last record)
@@ -39,6 +40,7 @@ struct TraceHeader {
   std::string profile, schedule_file, instance;
   int64_t rate_num = 0, rate_den = 0, rate_offset_ns = 0;
   std::vector<TracePort> ports;
+  std::vector<std::string> overrides;  // the run's `--set PATH=VALUE`, in order
   int find(std::string_view port_name) const;  // index, or -1
 };
 

@@ -8,10 +8,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include "components/kernel/error.h"
+#include "components/kernel/overrides.h"
 
 namespace tactus {
 
+// Where `n` was written: file:line:column, or "--set PATH=VALUE" for a value an override gave.
 inline SourceLoc loc_of(const std::string& file, const YAML::Node& n) {
+  if (auto o = override_loc(n)) return *o;
   const YAML::Mark m = n.Mark();
   if (m.line < 0) return SourceLoc{file, 0, 0};
   return SourceLoc{file, m.line + 1, m.column + 1};

@@ -437,6 +437,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneL
     throw SpecError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1},
                     "not valid YAML: " + e.msg);
   }
+  apply_file_overrides(root, file);
   Parser(s, loaders).parse(root);
   return s;
 }

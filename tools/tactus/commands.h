@@ -22,6 +22,7 @@ struct RunArgs {
   std::string trace, summary, checkpoint, resume;
   std::vector<std::string> journals;  // "instance=FILE"
   std::vector<std::string> impls;     // "instance=IMPL"
+  std::vector<std::string> sets;      // "PATH=VALUE" (components/kernel/overrides.h)
   // --frames DIR, --video FILE, --size WIDTHxHEIGHT, --backend osmesa|egl ("" = unset)
   std::string frames, video, size, backend;
   std::optional<int64_t> fps;
@@ -37,6 +38,7 @@ struct Overrides {
   std::vector<std::string> journals;         // "INSTANCE=FILE": adds a `journal:` entry
   std::vector<std::string> impls;            // "INSTANCE=IMPL": replaces the instance's `impl:`
   std::optional<viz::FramesRequest> frames;  // adds or configures the viz.frames renderer
+  std::vector<std::string> sets;             // "PATH=VALUE": changes the YAML before parsing
 };
 // Parses the schedule, applies the overrides, elaborates.
 System load_system(const std::string& file, const Overrides& o = {});
@@ -65,6 +67,7 @@ struct ViewArgs {
   std::string schedule;
   std::optional<uint64_t> seed;
   std::vector<std::string> impls;  // "instance=IMPL"
+  std::vector<std::string> sets;   // "PATH=VALUE"
   std::string size;                // window WIDTHxHEIGHT ("" = 1280x720)
   std::string screenshot;          // --screenshot FILE.png: save a frame and exit (tests)
   std::string until;               // with --screenshot: the simulated time to show
@@ -92,7 +95,7 @@ struct CalibrateArgs {
   double seconds = 10;
 };
 int devices_calibrate(const CalibrateArgs& args);
-int validate(const std::vector<std::string>& files);
+int validate(const std::vector<std::string>& files, const std::vector<std::string>& sets);
 int graph(const std::string& file, const std::string& out);
 int list(const std::vector<std::string>& names);
 int trace_diff(const std::string& a, const std::string& b);

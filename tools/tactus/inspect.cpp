@@ -32,9 +32,9 @@ std::string dot_escape(const std::string& s) {
 
 }  // namespace
 
-int validate(const std::vector<std::string>& files) {
+int validate(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
   for (const auto& f : files) {
-    const System sys = load_system(f);
+    const System sys = load_system(f, Overrides{{}, {}, {}, {}, sets});
     std::printf("%s: ok — %zu instances, %zu connections, %zu expectations, %s\n", f.c_str(),
                 sys.instances.size(), sys.connections.size(), sys.schedule.expects.size(),
                 format_duration(sys.schedule.duration).c_str());

@@ -31,6 +31,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--impl", ra.impls,
                       "Use another implementation for INSTANCE: INSTANCE=IMPL (its `variants:` "
                       "entry supplies the parameters)");
+  const char* set_help =
+      "Change the schedule before it is checked: PATH=VALUE, VALUE in YAML; PATH is "
+      "INSTANCE.PARAM or a schedule key, then .KEY, [INDEX] or [NAME] (the item whose name: "
+      "is NAME), and goes on into a scene file a parameter names: "
+      "world.scene.materials[skin].mu=0.8 (docs/schedules.md, Overrides). Repeatable";
+  run_cmd->add_option("--set", ra.sets, set_help);
   run_cmd->add_option("--checkpoint", ra.checkpoint, "Save the run state to FILE at the end");
   run_cmd->add_option("--resume", ra.resume, "Continue from a checkpoint FILE");
   run_cmd->add_option("--frames", ra.frames,
@@ -53,15 +59,17 @@ int main(int argc, char** argv) {
   view_cmd->add_option("schedule", va.schedule, "Schedule file (YAML)")->required();
   view_cmd->add_option("--seed", va.seed, "Master seed (overrides run.seed)")->check(seed);
   view_cmd->add_option("--impl", va.impls, "Use another implementation: INSTANCE=IMPL");
+  view_cmd->add_option("--set", va.sets, set_help);
   view_cmd->add_option("--size", va.size, "Window size WIDTHxHEIGHT (default 1280x720)");
   auto* shot_opt = view_cmd->add_option(
       "--screenshot", va.screenshot, "Save the window's frame as PNG FILE at --until, then exit");
   view_cmd->add_option("--until", va.until, "With --screenshot: simulated time of the frame")
       ->needs(shot_opt);
 
-  std::vector<std::string> validate_files;
+  std::vector<std::string> validate_files, validate_sets;
   auto* validate_cmd = app.add_subcommand("validate", "Check schedules without running them");
   validate_cmd->add_option("schedules", validate_files, "Schedule files")->required();
+  validate_cmd->add_option("--set", validate_sets, set_help);
 
   std::string graph_file, graph_out;
   auto* graph_cmd = app.add_subcommand("graph", "Print the wiring as Graphviz DOT");
@@ -139,7 +147,7 @@ int main(int argc, char** argv) {
   try {
     if (run_cmd->parsed()) return run(ra);
     if (view_cmd->parsed()) return view(va);
-    if (validate_cmd->parsed()) return validate(validate_files);
+    if (validate_cmd->parsed()) return validate(validate_files, validate_sets);
     if (graph_cmd->parsed()) return graph(graph_file, graph_out);
     if (list_cmd->parsed()) return list(list_names);
     if (emulate_cmd->parsed()) return emulate(ea);

@@ -40,7 +40,9 @@ void for_instance(Schedule& s, const std::string& arg, const char* flag, const c
 }  // namespace
 
 System load_system(const std::string& file, const Overrides& o) {
-  Schedule s = load_schedule(file);
+  std::vector<Override> sets;
+  for (const auto& arg : o.sets) sets.push_back(parse_override(arg));
+  Schedule s = load_schedule(file, sets);
   if (o.seed) s.seed = *o.seed;
   for (const auto& j : o.journals)
     for_instance(s, j, "--journal", "FILE", [](InstanceSpec& in, const std::string& v) {
@@ -52,7 +54,9 @@ System load_system(const std::string& file, const Overrides& o) {
       in.impl_loc = SourceLoc{"--impl " + in.name + "=" + v, 0, 0};
     });
   if (o.frames) viz::add_frames(s, *o.frames, app::scene_loaders());
-  return elaborate(std::move(s), registry());
+  System sys = elaborate(std::move(s), registry());
+  check_file_overrides_applied();
+  return sys;
 }
 
 std::string hex(uint64_t v) {
@@ -113,6 +117,9 @@ void write_summary(OutputFile& out, const System& sys, Executor& ex, const Pacer
   j.begin_object();
   j.key("schedule").value(sys.schedule.file);
   j.key("seed").value(sys.schedule.seed);
+  j.key("overrides").begin_array();
+  for (const auto& o : sys.schedule.overrides) j.value(o);
+  j.end_array();
   j.key("profile").value(TACTUS_PROFILE);
   j.key("digest").value(hex(ex.digest()));
   j.key("complete").value(complete);
@@ -169,7 +176,7 @@ int run(const RunArgs& a) {
   if (!a.video.empty() && std::filesystem::is_directory(a.video))
     throw SpecError(SourceLoc{a.video},
                     "--video: this is a directory; give the video file to write, e.g. out/run.mp4");
-  Overrides o{a.seed, a.journals, a.impls, {}};
+  Overrides o{a.seed, a.journals, a.impls, {}, a.sets};
   if (!a.frames.empty() || !a.video.empty())
     o.frames =
         viz::FramesRequest{a.frames, a.video, a.backend, a.fps,

@@ -80,7 +80,7 @@ struct Session {
 // Elaborates the schedule with the renderer wired for a window (no files written).
 std::unique_ptr<Session> load(const ViewArgs& a) {
   auto s = std::make_unique<Session>();
-  s->sys = load_system(a.schedule, Overrides{a.seed, {}, a.impls, viz::FramesRequest{}});
+  s->sys = load_system(a.schedule, Overrides{a.seed, {}, a.impls, viz::FramesRequest{}, a.sets});
   for (size_t i = 0; i < s->sys.instances.size(); ++i)
     if (auto* f = dynamic_cast<viz::Frames*>(s->sys.instances[i].component.get())) {
       s->frames = f;
