@@ -24,6 +24,7 @@ add_executable(tactus_tests
   components/kernel/trace_test.cpp
   components/kernel/checkpoint_test.cpp
   components/kernel/file_roles_test.cpp
+  components/kernel/overrides_test.cpp
   components/physics/dynamics_test.cpp
   components/physics/solver_test.cpp
   components/signal/signal_test.cpp)

@@ -132,8 +132,8 @@ std::optional<FileOverride> walk(YAML::Node node, const std::vector<Step>& steps
       if (st.text.find_first_not_of("0123456789") == std::string::npos) {
         k = std::stoul(st.text);
         if (k >= node.size())
-          fail(o, "'" + at + "' has " + std::to_string(node.size()) + " items (0 to " +
-                      std::to_string(node.size()) + " - 1), no [" + st.text + "]");
+          fail(o, "'" + at + "' has " + std::to_string(node.size()) + " items, no [" + st.text +
+                      "] (the first is [0])");
       } else {
         std::vector<std::string> names;
         for (; k < node.size() && item_name(node[k]) != st.text; ++k)
@@ -193,8 +193,8 @@ void apply_schedule_overrides(YAML::Node& root, const std::vector<Override>& ove
   t.overrides = overrides;
   t.files.clear();
   t.nodes.clear();
-  static const std::vector<std::string> kTop = {"tactus",      "run",      "instances", "connections",
-                                                "timeline",    "trace",    "expect"};
+  static const std::vector<std::string> kTop = {"tactus",   "run",   "instances", "connections",
+                                                "timeline", "trace", "expect"};
   for (size_t n = 0; n < t.overrides.size(); ++n) {
     const Override& o = t.overrides[n];
     std::vector<Step> steps = steps_of(o.path);
@@ -232,8 +232,7 @@ void apply_file_overrides(YAML::Node& root, const std::string& file) {
   const std::string canonical = std::filesystem::weakly_canonical(file, ec).string();
   for (FileOverride& f : t.files)
     if (f.file == canonical) {
-      walk(root, f.steps, 0, *f.from, nullptr,
-           static_cast<size_t>(f.from - t.overrides.data()));
+      walk(root, f.steps, 0, *f.from, nullptr, static_cast<size_t>(f.from - t.overrides.data()));
       f.applied = true;
     }
 }

@@ -40,7 +40,7 @@ struct TraceHeader {
   std::string profile, schedule_file, instance;
   int64_t rate_num = 0, rate_den = 0, rate_offset_ns = 0;
   std::vector<TracePort> ports;
-  std::vector<std::string> overrides;  // the run's `--set PATH=VALUE`, in order
+  std::vector<std::string> overrides;          // the run's `--set PATH=VALUE`, in order
   int find(std::string_view port_name) const;  // index, or -1
 };
 
