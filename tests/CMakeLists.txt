@@ -89,6 +89,8 @@ add_test(NAME cli_args COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/args_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/grasp_cli_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_overrides COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/overrides_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 

@@ -61,6 +61,18 @@ TEST(Trace, ReadsBackEveryInstantAndTheFooter) {
   EXPECT_FALSE(r.cut_off);
 }
 
+TEST(Trace, TheHeaderCarriesTheOverridesAndReadsWithoutThem) {
+  const std::string path = test::temp_path("overrides.trace");
+  for (const std::vector<std::string>& overrides :
+       {std::vector<std::string>{}, {"a.gain=2", "world.scene.materials[skin].mu=0.8"}}) {
+    TraceHeader h;
+    h.ports.push_back({"a.y", "f64", "f64", "V", ""});
+    h.overrides = overrides;
+    TraceWriter(path, h).finish(1, 0);
+    EXPECT_EQ(TraceReader(path).header().overrides, overrides);
+  }
+}
+
 TEST(Trace, AFileCutAfterARecordIsCompleteUpToThatOffset) {
   const std::string bytes = small_trace(3);
   const auto at = test::record_offsets(bytes);
