@@ -383,8 +383,8 @@ Checkpoint Executor::checkpoint() const {
 void Executor::load_checkpoint(const Checkpoint& cp, const std::string& path) {
   const SourceLoc at{path};
   if (cp.schedule_digest != sys_.schedule.digest)
-    throw SpecError(
-        at, "checkpoint was made from a different schedule file than " + sys_.schedule.file);
+    throw SpecError(at, "checkpoint was made from a different schedule file than " +
+                            sys_.schedule.file + " (or with other --set overrides)");
   if (cp.seed != sys_.schedule.seed)
     throw SpecError(at, "checkpoint was made with another seed; pass the same --seed");
   if (cp.profile != opts_.profile)

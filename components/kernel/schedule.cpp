@@ -317,7 +317,10 @@ Schedule parse_schedule(const std::string& text, const std::string& file_name,
                     "not valid YAML: " + e.msg);
   }
   apply_schedule_overrides(root, overrides, s.base_dir);
-  for (const auto& o : overrides) s.overrides.push_back(o.text);
+  for (const auto& o : overrides) {
+    s.overrides.push_back(o.text);
+    s.digest = XXH3_64bits_withSeed(o.text.data(), o.text.size(), s.digest);
+  }
   try {
     Parser(s).parse(root);
   } catch (const YAML::Exception& e) {

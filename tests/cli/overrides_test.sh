@@ -18,7 +18,7 @@ demo="$src/schedules/demo.yaml"
 # A parameter, and a list item by index: the digest equals that of the edited copy's run.
 sed 's/cutoff_Hz: 2,/cutoff_Hz: 3,/' "$demo" >"$tmp/schedules/cutoff.yaml"
 sed 's/gains: \[1, 1, -1\]/gains: [1, 1, -0.5]/' "$demo" >"$tmp/schedules/gains.yaml"
-run_tactus "$tmp/base" run "$demo" --quiet
+run_tactus "$tmp/base" run "$demo" --quiet --trace "$tmp/base.trace"
 run_tactus "$tmp/cutoff_edit" run "$tmp/schedules/cutoff.yaml" --quiet
 run_tactus "$tmp/cutoff_set" run "$demo" --quiet --set smooth.cutoff_Hz=3 \
   --summary "$tmp/cutoff.json" --trace "$tmp/cutoff.trace"
@@ -45,7 +45,19 @@ check "a scene override gives the edited scene's digest" \
 # The summary and the trace header name the overrides.
 check "the summary lists the override" has "$tmp/cutoff.json" '"overrides": \["smooth.cutoff_Hz=3"\]'
 check "the trace header holds the override" grep -q -a 'smooth.cutoff_Hz=3' "$tmp/cutoff.trace"
+run_tactus "$tmp/diff" trace diff "$tmp/base.trace" "$tmp/cutoff.trace"
+check "trace diff names the overrides" has "$tmp/diff.out" \
+  "^note: the runs had different overrides: $tmp/base.trace: no --set; $tmp/cutoff.trace: --set smooth.cutoff_Hz=3\$"
 check "no override, an empty list" bash -c "'$bin' run '$demo' --quiet --summary '$tmp/b.json' >/dev/null && grep -q '\"overrides\": \[\]' '$tmp/b.json'"
+
+# A checkpoint remembers the overrides: resuming it with others is refused.
+run_tactus "$tmp/ck" run "$demo" --quiet --until "1 s" --set smooth.cutoff_Hz=3 --checkpoint "$tmp/ck.bin"
+run_tactus "$tmp/resume_same" run "$demo" --quiet --set smooth.cutoff_Hz=3 --resume "$tmp/ck.bin"
+check "resuming with the same overrides gives the digest" \
+  [ "$(digest_of "$tmp/resume_same")" = "$(digest_of "$tmp/cutoff_set")" ]
+run_tactus "$tmp/resume_other" run "$demo" --quiet --resume "$tmp/ck.bin"
+check "resuming without them: exit 2" [ "$(rc "$tmp/resume_other")" = 2 ]
+check "resuming without them: message" has "$tmp/resume_other.err" "(or with other --set overrides)"
 
 # Errors: exit 2, naming the override.
 expect_error() {  # expect_error NAME MESSAGE ARGS...

@@ -47,6 +47,15 @@ std::string seconds(Time t) {
 
 int trace_diff(const std::string& a_path, const std::string& b_path) {
   TraceReader a(a_path), b(b_path);
+  if (a.header().overrides != b.header().overrides) {
+    auto sets = [](const TraceReader& r) {
+      std::string s;
+      for (const auto& o : r.header().overrides) s += " --set " + o;
+      return s.empty() ? std::string(" no --set") : s;
+    };
+    std::printf("note: the runs had different overrides: %s:%s; %s:%s\n", a_path.c_str(),
+                sets(a).c_str(), b_path.c_str(), sets(b).c_str());
+  }
   TraceInstant ia, ib;
   uint64_t n = 0;
   for (;;) {

@@ -149,7 +149,8 @@ TEST(Determinism, ACheckpointFromAnotherScheduleIsRefused) {
     FAIL() << "loaded a foreign checkpoint";
   } catch (const SpecError& e) {
     EXPECT_EQ(std::string(e.what()),
-              ck + ": checkpoint was made from a different schedule file than other.yaml");
+              ck + ": checkpoint was made from a different schedule file than other.yaml (or with "
+                   "other --set overrides)");
   }
 }
 
