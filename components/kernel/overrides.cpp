@@ -1,6 +1,7 @@
 #include "components/kernel/overrides.h"
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <mutex>
 #include <string_view>
@@ -90,7 +91,11 @@ std::string item_name(const YAML::Node& item) {
   return name && name.IsScalar() ? name.Scalar() : "";
 }
 
+// Records `n` and every node inside it as given by override `index` (once: a file loaded again
+// shares the value's nodes).
 void remember(const YAML::Node& n, size_t index) {
+  for (const auto& [node, i] : table().nodes)
+    if (node.is(n)) return;
   table().nodes.emplace_back(n, index);
   if (n.IsMap())
     for (auto it = n.begin(); it != n.end(); ++it) {
@@ -130,8 +135,8 @@ std::optional<FileOverride> walk(YAML::Node node, const std::vector<Step>& steps
       if (!node.IsSequence()) fail(o, "'" + at + "' is " + yaml_kind(node) + ", not a list");
       size_t k = 0;
       if (st.text.find_first_not_of("0123456789") == std::string::npos) {
-        k = std::stoul(st.text);
-        if (k >= node.size())
+        const auto [end, ec] = std::from_chars(st.text.data(), st.text.data() + st.text.size(), k);
+        if (ec != std::errc() || k >= node.size())
           fail(o, "'" + at + "' has " + std::to_string(node.size()) + " items, no [" + st.text +
                       "] (the first is [0])");
       } else {

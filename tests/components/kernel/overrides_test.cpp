@@ -71,6 +71,9 @@ TEST(Overrides, UnknownPathsNameThePathAndTheClosestName) {
   EXPECT_EQ(error_of("src.gains[3]=1"),
             "--set src.gains[3]: 'instances[src].params.gains' has 3 items, no [3] (the first "
             "is [0])");
+  EXPECT_EQ(error_of("src.gains[99999999999999999999999]=1"),
+            "--set src.gains[99999999999999999999999]: 'instances[src].params.gains' has 3 "
+            "items, no [99999999999999999999999] (the first is [0])");
   EXPECT_EQ(error_of("instances[snk].impl=x"),
             "--set instances[snk].impl: no item named 'snk' in 'instances'; did you mean 'sink'?");
   EXPECT_EQ(error_of("run.durat.x=1"),
