@@ -74,10 +74,11 @@ struct TraceSpec {
 };
 
 struct Schedule {
-  std::string file;                    // as given
-  std::string base_dir;                // directory that relative paths in the file resolve against
-  uint64_t digest = 0;                 // xxHash3 of the file's bytes, then of each override's text
-  std::vector<std::string> overrides;  // the `--set PATH=VALUE` applied, in order
+  std::string file;      // as given
+  std::string base_dir;  // directory that relative paths in the file resolve against
+  uint64_t digest = 0;   // xxHash3 of the file's bytes, then of each override's text
+  // The `--set PATH=VALUE` applied, in order (overrides.h).
+  std::vector<std::string> overrides;
   Duration duration{};
   uint64_t seed = 0;
   bool realtime = false;

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "components/kernel/executor.h"
 #include "tools/tactus/commands.h"
+#include "components/kernel/executor.h"
 #include "tools/tactus/pacer.h"
 #include "viz/frames.h"
 #include "viz/orbit.h"
