@@ -24,6 +24,7 @@ add_executable(tactus_tests
   components/kernel/trace_test.cpp
   components/kernel/checkpoint_test.cpp
   components/kernel/file_roles_test.cpp
+  components/kernel/overrides_test.cpp
   components/physics/dynamics_test.cpp
   components/physics/solver_test.cpp
   components/physics/scene_limits_test.cpp
@@ -91,6 +92,8 @@ add_test(NAME cli_devices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/devices_c
 add_test(NAME cli_args COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/args_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_grasp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/grasp_cli_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_overrides COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/overrides_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

@@ -309,12 +309,18 @@ std::string Schedule::resolve(const std::string& path) const {
   return (std::filesystem::path(base_dir) / path).lexically_normal().string();
 }
 
-Schedule parse_schedule(const std::string& text, const std::string& file_name) {
+Schedule parse_schedule(const std::string& text, const std::string& file_name,
+                        const std::vector<Override>& overrides) {
   Schedule s;
   s.file = file_name;
   s.base_dir = std::filesystem::path(file_name).parent_path().string();
   s.digest = XXH3_64bits(text.data(), text.size());
-  const YAML::Node root = yaml_load(text, file_name);
+  YAML::Node root = yaml_load(text, file_name);
+  apply_schedule_overrides(root, overrides, s.base_dir);
+  for (const auto& o : overrides) {
+    s.overrides.push_back(o.text);
+    s.digest = XXH3_64bits_withSeed(o.text.data(), o.text.size(), s.digest);
+  }
   try {
     Parser(s).parse(root);
   } catch (const YAML::Exception& e) {
@@ -323,8 +329,8 @@ Schedule parse_schedule(const std::string& text, const std::string& file_name) {
   return s;
 }
 
-Schedule load_schedule(const std::string& path) {
-  return parse_schedule(read_input_file(path, "schedule", kMaxTextInputBytes), path);
+Schedule load_schedule(const std::string& path, const std::vector<Override>& overrides) {
+  return parse_schedule(read_input_file(path, "schedule", kMaxTextInputBytes), path, overrides);
 }
 
 }  // namespace tactus

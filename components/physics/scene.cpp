@@ -550,7 +550,9 @@ int Scene::find_body(const std::string& name) const {
 Scene parse_scene(const std::string& text, const std::string& file, const SceneLoaders& loaders) {
   Scene s;
   s.file = file;
-  Parser(s, loaders).parse(yaml_load(text, file));
+  YAML::Node root = yaml_load(text, file);
+  apply_file_overrides(root, file);
+  Parser(s, loaders).parse(root);
   return s;
 }
 
