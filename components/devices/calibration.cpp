@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
+#include "components/kernel/input_file.h"
+#include "components/kernel/output_file.h"
 #include "components/kernel/suggest.h"
 #include "components/kernel/value.h"
 #include "components/kernel/yaml_util.h"
@@ -134,19 +135,11 @@ GloveCalibration::GloveCalibration(int sensors, Hand hand)
 }
 
 GloveCalibration GloveCalibration::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError(path + ": cannot open the glove calibration file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse(text, path);
+  return parse(read_input_file(path, "the glove calibration file", kMaxTextInputBytes), path);
 }
 
 GloveCalibration GloveCalibration::parse(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SpecError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1}, e.msg);
-  }
+  const YAML::Node root = yaml_load(text, file);
   const std::string where = "glove calibration";
   yaml_check_keys(file, root, where, {"sensors", "hand", "map"});
   const YAML::Node n_sensors = yaml_need(file, root, where, "sensors", "18 or 22");
@@ -220,9 +213,9 @@ std::string GloveCalibration::to_yaml() const {
 }
 
 void GloveCalibration::save(const std::string& path) const {
-  std::ofstream out(path, std::ios::binary);
-  out << to_yaml();
-  if (!out.flush()) throw SpecError(path + ": cannot write the glove calibration file");
+  OutputFile out(path, OutputFile::Mode::kWhole, "glove calibration file");
+  out.append(to_yaml());
+  out.close();
 }
 
 double GloveCalibration::sign(int sensor) const {

@@ -85,7 +85,8 @@ class GloveCalibration {
   static GloveCalibration from_range(Hand hand, std::span<const uint8_t> min_counts,
                                      std::span<const uint8_t> max_counts);
 
-  // Writes the file format above (gain form). Throws SpecError if the file cannot be written.
+  // Writes the file format above (gain form), whole or not at all (OutputFile): SpecError if it
+  // cannot be created, RunError naming it if a write fails (a full disk).
   void save(const std::string& path) const;
   std::string to_yaml() const;
 

@@ -42,42 +42,36 @@ uint64_t check(const struct stat& st, const std::string& path, const std::string
   return size;
 }
 
-// An open descriptor of a regular file of at most max_bytes, after stat and fstat; its size.
-struct Opened {
-  int fd = -1;
-  uint64_t size = 0;
-  Opened(const std::string& path, const std::string& what, uint64_t max_bytes) {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) refuse(path, what, std::strerror(errno));
-    check(st, path, what, max_bytes);
-    // O_NONBLOCK: should the path have become a FIFO since the stat, open returns at once.
-    fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) refuse(path, what, std::strerror(errno));
-    if (::fstat(fd, &st) != 0) {
-      const int err = errno;
-      ::close(fd);
-      refuse(path, what, std::strerror(err));
-    }
-    try {
-      size = check(st, path, what, max_bytes);
-    } catch (...) {
-      ::close(fd);
-      throw;
-    }
-  }
-  ~Opened() { ::close(fd); }
-  Opened(const Opened&) = delete;
-  Opened& operator=(const Opened&) = delete;
-};
-
 }  // namespace
 
+InputFd open_input_file(const std::string& path, const std::string& what, uint64_t max_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) refuse(path, what, std::strerror(errno));
+  check(st, path, what, max_bytes);
+  // O_NONBLOCK: should the path have become a FIFO since the stat, open returns at once.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) refuse(path, what, std::strerror(errno));
+  try {
+    if (::fstat(fd, &st) != 0) refuse(path, what, std::strerror(errno));
+    return {fd, check(st, path, what, max_bytes)};
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+}
+
 uint64_t check_input_file(const std::string& path, const std::string& what, uint64_t max_bytes) {
-  return Opened(path, what, max_bytes).size;
+  const InputFd file = open_input_file(path, what, max_bytes);
+  ::close(file.fd);
+  return file.size;
 }
 
 std::string read_input_file(const std::string& path, const std::string& what, uint64_t max_bytes) {
-  const Opened file(path, what, max_bytes);
+  const InputFd file = open_input_file(path, what, max_bytes);
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{file.fd};
   std::string text;
   text.reserve(static_cast<size_t>(file.size));
   char buf[1 << 16];

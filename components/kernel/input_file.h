@@ -17,8 +17,15 @@ inline constexpr uint64_t kMaxTextInputBytes = uint64_t{64} << 20;
 // Model files (meshes), and all the files a model pulls in through Inline: 256 MiB.
 inline constexpr uint64_t kMaxModelBytes = uint64_t{256} << 20;
 
-// Throws SpecError "<path>: cannot open <what>: <reason>" unless `path` names a regular file
-// of at most `max_bytes`; returns its size. For readers that take a path (assimp, Coin3D).
+// A read-only descriptor (opened with O_NONBLOCK) of a regular file of at most `max_bytes`,
+// and its size; the caller closes it. Throws SpecError "<path>: cannot open <what>: <reason>"
+// otherwise (a directory, a FIFO, a device, a missing or too large file).
+struct InputFd {
+  int fd;
+  uint64_t size;
+};
+InputFd open_input_file(const std::string& path, const std::string& what, uint64_t max_bytes);
+// The same checks, for readers that take a path (assimp, Coin3D); returns the size.
 uint64_t check_input_file(const std::string& path, const std::string& what, uint64_t max_bytes);
 // The whole file, after the same checks.
 std::string read_input_file(const std::string& path, const std::string& what, uint64_t max_bytes);

@@ -1,15 +1,15 @@
 #include "components/kernel/records.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <limits>
 
 #include <xxhash.h>
 
 #include "components/kernel/error.h"
+#include "components/kernel/input_file.h"
 
 namespace tactus {
 namespace {
@@ -30,15 +30,6 @@ uint64_t get_le(const uint8_t* p, size_t n) {
   uint64_t v = 0;
   for (size_t i = 0; i < n; ++i) v |= static_cast<uint64_t>(p[i]) << (8 * i);
   return v;
-}
-
-const char* kind_of(mode_t m) {
-  if (S_ISDIR(m)) return "a directory";
-  if (S_ISFIFO(m)) return "a FIFO";
-  if (S_ISCHR(m)) return "a character device";
-  if (S_ISBLK(m)) return "a block device";
-  if (S_ISSOCK(m)) return "a socket";
-  return "not a regular file";
 }
 
 }  // namespace
@@ -66,24 +57,15 @@ RecordReader::RecordReader(const std::string& path, const std::string& what, con
                            uint32_t version, const std::string& remedy)
     : path_(path), what_(what) {
   const SourceLoc at{path};
-  // O_NONBLOCK: opening a FIFO without a writer returns at once (and is refused below).
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) {
-    const int err = errno;
-    throw SpecError(at, "cannot open the " + what + ": " + std::strerror(err));
-  }
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    throw SpecError(at, std::string("is ") + kind_of(st.st_mode) + ", not a " + what +
-                            " file: give the file tactus wrote");
-  }
+  // No size limit: a record that claims more bytes than the file holds is refused when read.
+  const auto [fd, size] =
+      open_input_file(path, "the " + what, std::numeric_limits<uint64_t>::max());
   f_ = ::fdopen(fd, "rb");
   if (f_ == nullptr) {
     ::close(fd);
     throw SpecError(at, "cannot open the " + what + ": " + std::strerror(errno));
   }
-  size_ = static_cast<uint64_t>(st.st_size);
+  size_ = size;
   if (size_ == 0) throw SpecError(at, "is empty, not a tactus " + what);
   uint8_t start[sizeof(Magic) + 4];
   if (!read(start, sizeof start) || std::memcmp(start, magic, sizeof(Magic)) != 0)

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include "components/devices/calibration.h"
+#include "components/kernel/input_file.h"
 #include "components/kernel/value.h"
 #include "components/kernel/yaml_util.h"
 #include "models/devices/postures.h"
@@ -117,15 +117,8 @@ Script Script::parse(const YAML::Node& list, const std::string& file) {
 }
 
 Script Script::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError(path + ": cannot open the script file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SpecError(SourceLoc{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
-  }
+  const YAML::Node root =
+      yaml_load(read_input_file(path, "the script file", kMaxTextInputBytes), path);
   yaml_check_keys(path, root, "script", {"keyframes"});
   return parse(yaml_need(path, root, "script", "keyframes", "the list of keyframes"), path);
 }

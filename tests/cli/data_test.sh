@@ -224,13 +224,13 @@ for f in "$tmp/missing" "$tmp" /dev/zero "$tmp/fifo"; do
   run_bounded "$tmp/sp" run "$tmp/sp.yaml" --quiet
   check "a replay of $f exits 2" test "$(rc "$tmp/sp")" = 2
 done
-check "a FIFO is named as such" has "$tmp/sp.err" "$tmp/fifo: is a FIFO, not a trace or journal file"
+check "a FIFO is named as such" has "$tmp/sp.err" "$tmp/fifo: cannot open the trace or journal: it is a FIFO, not a regular file"
 run_tactus "$tmp/dir" run "$sched" --resume "$tmp" --quiet
 check "--resume DIR says it is a directory" has "$tmp/dir.err" \
-  "^tactus: error: $tmp: is a directory, not a checkpoint file: give the file tactus wrote$"
+  "^tactus: error: $tmp: cannot open the checkpoint: Is a directory$"
 run_tactus "$tmp/zero" trace export /dev/zero --csv
 check "/dev/zero is named a device" has "$tmp/zero.err" \
-  "^tactus: error: /dev/zero: is a character device, not a trace or journal file"
+  "^tactus: error: /dev/zero: cannot open the trace or journal: it is a character device, not a regular file"
 run_tactus "$tmp/until" run "$sched" --resume "$tmp/half.ckpt" --until "2 s" --quiet
 check "--resume with --until before the checkpoint exits 2" test "$(rc "$tmp/until")" = 2
 check "saying both times" has "$tmp/until.err" \

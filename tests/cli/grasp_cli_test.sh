@@ -131,15 +131,20 @@ bad empty "2:1: not valid JSON: the file ends where a value was expected" ""
 mkdir "$tmp/dir.json"
 run_tactus "$tmp/dir" grasp "$tmp/dir.json"
 check "a directory exits 2" test "$(rc "$tmp/dir")" = 2
-check "a directory message" has "$tmp/dir.err" "^tactus grasp: $tmp/dir.json: is a directory; expected a JSON file$"
+check "a directory message" has "$tmp/dir.err" "^tactus grasp: $tmp/dir.json: cannot open the grasp file: Is a directory$"
 head -c 17000000 /dev/zero >"$tmp/big.json"
 run_tactus "$tmp/big" grasp "$tmp/big.json"
 check "a file over 16 MiB exits 2" test "$(rc "$tmp/big")" = 2
 check "a file over 16 MiB message" has "$tmp/big.err" \
-  "^tactus grasp: $tmp/big.json: larger than 16 MiB; a grasp file is a few kilobytes$"
+  "^tactus grasp: $tmp/big.json: cannot open the grasp file: it is too large (17000000 bytes; at most 16 MiB)$"
 
 run_tactus "$tmp/unreadable" grasp "$tmp/does_not_exist.json"
 check "unreadable file exits 2" test "$(rc "$tmp/unreadable")" = 2
 check "unreadable file message" has "$tmp/unreadable.err" \
-  "^tactus grasp: $tmp/does_not_exist.json: cannot read the file$"
+  "^tactus grasp: $tmp/does_not_exist.json: cannot open the grasp file: No such file or directory$"
+mkfifo "$tmp/fifo.json"
+run_tactus "$tmp/fifo" grasp "$tmp/fifo.json"
+check "a FIFO without a writer exits 2 at once" test "$(rc "$tmp/fifo")" = 2
+check "a FIFO message" has "$tmp/fifo.err" \
+  "^tactus grasp: $tmp/fifo.json: cannot open the grasp file: it is a FIFO, not a regular file$"
 finish

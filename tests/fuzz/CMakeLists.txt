@@ -13,8 +13,8 @@
 #                    epsilon, qhull volume); object meshes from fuzz_model.h
 # The device targets check their parsers' invariants; the loaders count a SpecError (exit 2)
 # as handled and anything else as a finding: a crash, abort, sanitizer report, leak, other
-# exception, or a hang (-timeout). Seeds: corpus/<target without _fuzz>/; reproducers of
-# findings left to another change: findings/ (README.md there).
+# exception, or a hang (-timeout). Seeds: corpus/<target without _fuzz>/, where a fixed
+# finding's reproducer stays as a seed.
 cmake_minimum_required(VERSION 3.25)
 project(tactus_fuzz LANGUAGES CXX)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 
 #include "components/grasp/analysis.h"
+#include "components/kernel/input_file.h"
 #include "components/kernel/yaml_util.h"
 #include "models/scene/import.h"
 #include "tools/tactus/commands.h"
@@ -134,24 +134,18 @@ GraspInput read_input(const std::string& file, const std::string& text) {
   return in;
 }
 
-// The file's text, at most kMaxGraspBytes (a grasp at the size limits is far smaller).
+// The file's text, at most kMaxGraspBytes (a grasp at the size limits is far smaller); a path
+// is read like every input file (a regular file only, so a FIFO or a device cannot hang it).
 std::string read_text(const std::string& file, const std::string& name) {
-  std::ifstream f;
-  if (file != "-") {
-    if (std::filesystem::is_directory(file))
-      throw SpecError(SourceLoc{name, 0, 0}, "is a directory; expected a JSON file");
-    f.open(file, std::ios::binary);
-    if (!f) throw SpecError(SourceLoc{name, 0, 0}, "cannot read the file");
-  }
-  std::istream& in = file == "-" ? std::cin : f;
-  // In chunks, so that a small file costs a small buffer (not kMaxGraspBytes zeroed each time).
+  if (file != "-") return read_input_file(file, "the grasp file", kMaxGraspBytes);
+  // In chunks, so that a small input costs a small buffer (not kMaxGraspBytes zeroed each time).
   std::string text;
   char chunk[1 << 16];
-  while (text.size() <= kMaxGraspBytes && in) {
-    in.read(chunk, sizeof chunk);
-    text.append(chunk, static_cast<size_t>(in.gcount()));
+  while (text.size() <= kMaxGraspBytes && std::cin) {
+    std::cin.read(chunk, sizeof chunk);
+    text.append(chunk, static_cast<size_t>(std::cin.gcount()));
   }
-  if (in.bad()) throw SpecError(SourceLoc{name, 0, 0}, "cannot read the file");
+  if (std::cin.bad()) throw SpecError(SourceLoc{name, 0, 0}, "cannot read standard input");
   if (text.size() > kMaxGraspBytes)
     throw SpecError(SourceLoc{name, 0, 0}, "larger than " + std::to_string(kMaxGraspBytes >> 20) +
                                                " MiB; a grasp file is a few kilobytes");

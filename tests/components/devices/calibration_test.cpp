@@ -172,7 +172,8 @@ TEST(Calibration, FileErrorsNameTheirPlace) {
     FAIL();
   } catch (const SpecError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "/nonexistent/glove.yaml: cannot open the glove calibration file");
+              "/nonexistent/glove.yaml: cannot open the glove calibration file: No such file or "
+              "directory");
   }
 }
 

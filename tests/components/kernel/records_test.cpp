@@ -122,14 +122,13 @@ std::string open_message(const std::string& path) {
 
 TEST(Records, ADeviceAFifoOrADirectoryIsRefusedWithoutReadingIt) {
   EXPECT_EQ(open_message("/dev/zero"),
-            "/dev/zero: is a character device, not a sample file: give the file tactus wrote");
+            "/dev/zero: cannot open the sample: it is a character device, not a regular file");
   const std::string fifo = test::temp_path("fifo");
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(open_message(fifo),
-            fifo + ": is a FIFO, not a sample file: give the file tactus wrote");
+            fifo + ": cannot open the sample: it is a FIFO, not a regular file");
   const std::string dir = std::filesystem::path(fifo).parent_path().string();
-  EXPECT_EQ(open_message(dir),
-            dir + ": is a directory, not a sample file: give the file tactus wrote");
+  EXPECT_EQ(open_message(dir), dir + ": cannot open the sample: Is a directory");
   EXPECT_EQ(open_message(dir + "/missing"),
             dir + "/missing: cannot open the sample: No such file or directory");
 }
