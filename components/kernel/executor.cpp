@@ -189,6 +189,7 @@ bool Executor::run_until(Time end) {
 
 // The crunch loop of one instant. Its phases are the rules of executor.h, in this order.
 void Executor::step(Time now) {
+  instant_ = now;
   // 1. Stimuli: timeline entries due at or before now set their inputs.
   checker_.before_instant(now);
   while (next_stimulus_ < sys_.timeline.size() && sys_.timeline[next_stimulus_].at <= now) {
@@ -321,7 +322,8 @@ void Executor::close_files(const std::string& stopped_by) {
 }
 
 void Executor::abort(const std::string& message) {
-  const std::string m = "at " + format_time(reached_) + ": " + message;
+  // A fault inside an instant is dated by that instant; one after the run, by its end.
+  const std::string m = "at " + format_time(std::max(reached_, instant_)) + ": " + message;
   auto stop = [&](TraceWriter& w) {
     try {
       w.stop(m);

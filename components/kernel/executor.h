@@ -134,6 +134,7 @@ class Executor {
   std::vector<Event> events_;
   size_t next_stimulus_ = 0;
   Time reached_{};
+  Time instant_{};  // the instant being run, or the last one run: the time a fault is dated
   Bytes state_bytes_;
   uint64_t digest_ = 0;
   uint64_t state_digest_ = 0;

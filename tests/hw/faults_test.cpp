@@ -142,7 +142,7 @@ TEST(Faults, SilentGloveStopsTheRunWithTheTraceAndJournalOnDisk) {
             "glove 'glove': no sample for 0.03 s (timeout 0.02 s); check power, cable and baud "
             "rate, or set on_timeout: hold");
   ASSERT_TRUE(g.d.fault.has_value());
-  EXPECT_TRUE(g.d.fault->ends_with(": " + fault)) << *g.d.fault;
+  EXPECT_EQ(*g.d.fault, "at 0.52 s: " + fault) << "dated by the instant that faulted";
   EXPECT_EQ(g.raw().t.size(), 52u) << "every instant before the fault at 520 ms is there";
   const TraceData j = read_trace(journal);
   ASSERT_TRUE(j.fault.has_value());
@@ -159,7 +159,7 @@ TEST(Faults, DisconnectEndsTheRunWithTheTraceAndJournalComplete) {
                       "the device and run again, or set on_disconnect: hold"))
       << fault;
   ASSERT_TRUE(g.d.fault.has_value());
-  EXPECT_TRUE(g.d.fault->ends_with(": " + fault)) << *g.d.fault;
+  EXPECT_EQ(*g.d.fault, "at 0.3 s: " + fault);
   EXPECT_EQ(g.raw().t.size(), 30u) << "every instant before the hang-up at 300 ms is there";
   const TraceData j = read_trace(journal);
   ASSERT_TRUE(j.fault.has_value());
