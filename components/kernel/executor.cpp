@@ -382,19 +382,24 @@ Checkpoint Executor::checkpoint() const {
   return cp;
 }
 
-void Executor::load_checkpoint(const Checkpoint& cp, const std::string& path) {
+void check_checkpoint(const System& sys, const Checkpoint& cp, const std::string& path,
+                      const std::string& profile) {
   const SourceLoc at{path};
-  if (cp.schedule_digest != sys_.schedule.digest)
+  if (cp.schedule_digest != sys.schedule.digest)
     throw SpecError(at, "checkpoint was made from a different schedule file than " +
-                            sys_.schedule.file + " (or with other --set overrides)");
-  if (cp.seed != sys_.schedule.seed)
+                            sys.schedule.file + " (or with other --set overrides)");
+  if (cp.seed != sys.schedule.seed)
     throw SpecError(at, "checkpoint was made with another seed; pass the same --seed");
-  if (cp.profile != opts_.profile)
-    throw SpecError(at, "checkpoint was made by a '" + cp.profile + "' build; this build is '" +
-                            opts_.profile + "'");
-  if (cp.instances.size() != by_instance_.size())
+  if (cp.profile != profile)
+    throw SpecError(
+        at, "checkpoint was made by a '" + cp.profile + "' build; this build is '" + profile + "'");
+  if (cp.instances.size() != sys.instances.size())
     throw SpecError(at, "checkpoint has " + std::to_string(cp.instances.size()) +
-                            " instances, the schedule " + std::to_string(by_instance_.size()));
+                            " instances, the schedule " + std::to_string(sys.instances.size()));
+}
+
+void Executor::load_checkpoint(const Checkpoint& cp, const std::string& path) {
+  check_checkpoint(sys_, cp, path, opts_.profile);
   try {
     for (size_t i = 0; i < by_instance_.size(); ++i) {
       Slot* s = by_instance_[i];
@@ -433,7 +438,7 @@ void Executor::load_checkpoint(const Checkpoint& cp, const std::string& path) {
     read_blob(
         cp.expectations, [&](ByteReader& r) { checker_.load(r); }, "the expectations");
   } catch (const DecodeError& e) {
-    throw SpecError(at, std::string("corrupt or mismatched checkpoint: ") + e.what());
+    throw SpecError(SourceLoc{path}, std::string("corrupt or mismatched checkpoint: ") + e.what());
   }
   reached_ = Time{cp.reached_ns};
   instants_ = cp.instants;

@@ -66,6 +66,12 @@ struct ExecOptions {
 std::vector<FileRole> files_read(const System& sys);
 std::vector<FileRole> files_written(const System& sys, const ExecOptions& opts);
 
+// SpecError at `path` unless `cp` was made from this system's schedule (and overrides), seed
+// and a build of `profile`, with as many instances: what load_checkpoint checks first, for a
+// caller that must refuse a checkpoint before creating any output.
+void check_checkpoint(const System& sys, const Checkpoint& cp, const std::string& path,
+                      const std::string& profile);
+
 class Executor {
  public:
   // Opens the trace and journal files; throws SpecError if one cannot be created.

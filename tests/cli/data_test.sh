@@ -235,6 +235,13 @@ run_tactus "$tmp/until" run "$sched" --resume "$tmp/half.ckpt" --until "2 s" --q
 check "--resume with --until before the checkpoint exits 2" test "$(rc "$tmp/until")" = 2
 check "saying both times" has "$tmp/until.err" \
   "^tactus: error: $tmp/half.ckpt: the checkpoint is at 5 s, after --until 2 s: give a later --until, or none$"
+# A checkpoint of another seed is refused before the trace is opened: the trace stays as it was.
+cp "$tmp/t.trace" "$tmp/keep.trace"
+run_tactus "$tmp/seed" run "$sched" --resume "$tmp/half.ckpt" --seed 99 --trace "$tmp/keep.trace"
+check "--resume of another seed exits 2" test "$(rc "$tmp/seed")" = 2
+check "saying so" has "$tmp/seed.err" \
+  "^tactus: error: $tmp/half.ckpt: checkpoint was made with another seed; pass the same --seed$"
+check "and leaves the trace it would have written untouched" cmp -s "$tmp/t.trace" "$tmp/keep.trace"
 run_tactus "$tmp/vid" run "$sched" --video "$tmp" --no-progress
 check "--video onto a directory exits 2" test "$(rc "$tmp/vid")" = 2
 check "before the run" test ! -s "$tmp/vid.out"

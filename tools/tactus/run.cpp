@@ -192,6 +192,7 @@ int run(const RunArgs& a) {
   std::optional<Checkpoint> resume;
   if (!a.resume.empty()) {
     resume = read_checkpoint(a.resume);
+    check_checkpoint(sys, *resume, a.resume, TACTUS_PROFILE);  // before any output is opened
     if (until < Time{resume->reached_ns})
       throw SpecError(SourceLoc{a.resume}, "the checkpoint is at " +
                                                format_time(Time{resume->reached_ns}) +
