@@ -47,11 +47,15 @@ VideoPipe::VideoPipe(const std::string& ffmpeg, const std::string& file, int wid
     : file_(file),
       frame_bytes_(static_cast<size_t>(width_px) * static_cast<size_t>(height_px) * 4) {
   // yuv420p needs even sizes: the scale filter rounds down to them.
-  const std::string cmd =
-      shell_quoted(ffmpeg) + " -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgba -s " +
-      std::to_string(width_px) + "x" + std::to_string(height_px) + " -framerate " +
-      std::to_string(fps) + " -i - -vf " + shell_quoted("vflip,scale=trunc(iw/2)*2:trunc(ih/2)*2") +
-      " -pix_fmt yuv420p -threads 1 " + shell_quoted(file);
+  // `exec setsid`: ffmpeg in a session of its own, so a Ctrl-C at the terminal (SIGINT to the
+  // whole process group) reaches only tactus, which then closes the pipe and ffmpeg finishes
+  // the video; otherwise ffmpeg would die with it and the run would end in a write error.
+  const std::string cmd = "exec setsid " + shell_quoted(ffmpeg) +
+                          " -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgba -s " +
+                          std::to_string(width_px) + "x" + std::to_string(height_px) +
+                          " -framerate " + std::to_string(fps) + " -i - -vf " +
+                          shell_quoted("vflip,scale=trunc(iw/2)*2:trunc(ih/2)*2") +
+                          " -pix_fmt yuv420p -threads 1 " + shell_quoted(file);
   // A dead ffmpeg must be an error from fwrite, not SIGPIPE ending the process (and its trace).
   signal(SIGPIPE, SIG_IGN);
   pipe_ = popen(cmd.c_str(), "w");

@@ -39,6 +39,20 @@ check "a run with --video exits 0" test "$(rc "$tmp/v")" = 0
 frames=$(ffprobe -v error -count_frames -select_streams v:0 \
   -show_entries stream=nb_read_frames,width,height -of csv=p=0 "$tmp/v.mp4")
 check "the video has ceil(0.5 s x 10) = 5 frames of 160x90" test "$frames" = "160,90,5"
+# Ctrl-C at a terminal signals the whole process group: the run stops at an instant (130) and
+# ffmpeg, in a session of its own, still finishes a playable video of the frames before it.
+setsid "$bin" run "$physics" --realtime --video "$tmp/int.mp4" --fps 10 --size 160x90 \
+  --no-progress >"$tmp/int.out" 2>"$tmp/int.err" &
+pid=$!
+for _ in $(seq 600); do [ -s "$tmp/int.mp4" ] && break; sleep 0.1; done  # ffmpeg has started
+sleep 1  # some frames encoded (any number will do)
+kill -INT -- -"$pid"
+wait "$pid"
+echo $? >"$tmp/int.rc"
+check "SIGINT to the run's process group with --video exits 130" test "$(rc "$tmp/int")" = 130
+int_frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries \
+  stream=nb_read_frames -of csv=p=0 "$tmp/int.mp4")
+check "and the video plays: $int_frames frames" test "${int_frames:-0}" -gt 0
 mkdir -p "$tmp/nobin"
 ln -s "$(command -v bash)" "$tmp/nobin/bash"
 PATH="$tmp/nobin" run_tactus "$tmp/noff" run "$physics" --video "$tmp/no.mp4" --no-progress
