@@ -189,6 +189,7 @@ bool Executor::run_until(Time end) {
 
 // The crunch loop of one instant. Its phases are the rules of executor.h, in this order.
 void Executor::step(Time now) {
+  instant_ = now;
   // 1. Stimuli: timeline entries due at or before now set their inputs.
   checker_.before_instant(now);
   while (next_stimulus_ < sys_.timeline.size() && sys_.timeline[next_stimulus_].at <= now) {
@@ -321,7 +322,8 @@ void Executor::close_files(const std::string& stopped_by) {
 }
 
 void Executor::abort(const std::string& message) {
-  const std::string m = "at " + format_time(reached_) + ": " + message;
+  // A fault inside an instant is dated by that instant; one after the run, by its end.
+  const std::string m = "at " + format_time(std::max(reached_, instant_)) + ": " + message;
   auto stop = [&](TraceWriter& w) {
     try {
       w.stop(m);
@@ -380,19 +382,24 @@ Checkpoint Executor::checkpoint() const {
   return cp;
 }
 
-void Executor::load_checkpoint(const Checkpoint& cp, const std::string& path) {
+void check_checkpoint(const System& sys, const Checkpoint& cp, const std::string& path,
+                      const std::string& profile) {
   const SourceLoc at{path};
-  if (cp.schedule_digest != sys_.schedule.digest)
+  if (cp.schedule_digest != sys.schedule.digest)
     throw SpecError(at, "checkpoint was made from a different schedule file than " +
-                            sys_.schedule.file + " (or with other --set overrides)");
-  if (cp.seed != sys_.schedule.seed)
+                            sys.schedule.file + " (or with other --set overrides)");
+  if (cp.seed != sys.schedule.seed)
     throw SpecError(at, "checkpoint was made with another seed; pass the same --seed");
-  if (cp.profile != opts_.profile)
-    throw SpecError(at, "checkpoint was made by a '" + cp.profile + "' build; this build is '" +
-                            opts_.profile + "'");
-  if (cp.instances.size() != by_instance_.size())
+  if (cp.profile != profile)
+    throw SpecError(
+        at, "checkpoint was made by a '" + cp.profile + "' build; this build is '" + profile + "'");
+  if (cp.instances.size() != sys.instances.size())
     throw SpecError(at, "checkpoint has " + std::to_string(cp.instances.size()) +
-                            " instances, the schedule " + std::to_string(by_instance_.size()));
+                            " instances, the schedule " + std::to_string(sys.instances.size()));
+}
+
+void Executor::load_checkpoint(const Checkpoint& cp, const std::string& path) {
+  check_checkpoint(sys_, cp, path, opts_.profile);
   try {
     for (size_t i = 0; i < by_instance_.size(); ++i) {
       Slot* s = by_instance_[i];
@@ -431,7 +438,7 @@ void Executor::load_checkpoint(const Checkpoint& cp, const std::string& path) {
     read_blob(
         cp.expectations, [&](ByteReader& r) { checker_.load(r); }, "the expectations");
   } catch (const DecodeError& e) {
-    throw SpecError(at, std::string("corrupt or mismatched checkpoint: ") + e.what());
+    throw SpecError(SourceLoc{path}, std::string("corrupt or mismatched checkpoint: ") + e.what());
   }
   reached_ = Time{cp.reached_ns};
   instants_ = cp.instants;
