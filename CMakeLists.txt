@@ -38,6 +38,9 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # ("components/kernel/port.h", "models/devices/glove_model.h", "hw/serial.h").
 include_directories(${PROJECT_SOURCE_DIR})
 
+# install() and export rules for every library (cmake/TactusInstall.cmake, docs/install.md).
+include(cmake/TactusInstall.cmake)
+
 add_subdirectory(components)
 add_subdirectory(models)
 add_subdirectory(hw)
@@ -46,6 +49,9 @@ add_subdirectory(tools/app)
 add_subdirectory(tools/tactus)
 add_subdirectory(tools/sweep)
 add_subdirectory(examples)
+
+# share/tactus/, the CMake package config and the .deb (cmake/TactusPackage.cmake).
+include(cmake/TactusPackage.cmake)
 
 option(TACTUS_TESTS "Build the test suite" ON)
 if(TACTUS_TESTS)

@@ -4,3 +4,6 @@ add_library(tactus_hw STATIC
   cyberglove_adapters.cpp cyberglove_link.cpp emulator_host.cpp fastrak_adapter.cpp
   fastrak_link.cpp line_link.cpp policy.cpp register.cpp serial.cpp)
 target_link_libraries(tactus_hw PUBLIC tactus_devices tactus_device_models Threads::Threads)
+
+tactus_install_library(tactus_hw hw)
+tactus_install_headers()

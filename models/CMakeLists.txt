@@ -24,3 +24,7 @@ target_link_options(tactus_device_models INTERFACE "LINKER:--exclude-libs,ALL")
 
 # Virtual users: the population and the task-driven user (models/users/CMakeLists.txt).
 add_subdirectory(users)
+
+tactus_install_library(tactus_models models)
+tactus_install_library(tactus_device_models device_models)
+tactus_install_headers(scene devices)

@@ -205,3 +205,13 @@ add_test(NAME cli_view COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viz/view_test.sh
 add_test(NAME sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The installable package (docs/install.md): `cmake --install` with examples/ built out of tree
+# against it, and the .deb of `cpack -G DEB` unpacked into a scratch root. Not in the sanitizer
+# profile: its libraries need the sanitizers' flags in every program that links them.
+if(NOT TACTUS_SANITIZE)
+  add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+           $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER})
+  add_test(NAME install_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
+           $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
+endif()

@@ -10,3 +10,6 @@ add_library(tactus_viz STATIC
 target_include_directories(tactus_viz PRIVATE ${OSMESA_INCLUDE_DIR})
 target_link_libraries(tactus_viz PUBLIC tactus_physics tactus_devices tactus_grasp tactus_hand
                       PRIVATE PNG::PNG glfw Threads::Threads assimp::assimp ${CMAKE_DL_LIBS})
+
+tactus_install_library(tactus_viz viz)
+tactus_install_headers()

@@ -6,3 +6,6 @@ add_library(tactus_grasp STATIC analysis.cpp classifier.cpp coupling.cpp hull.cp
   lp.cpp nearest_facet.cpp register.cpp state_machine.cpp)
 target_link_libraries(tactus_grasp PUBLIC tactus_kernel tactus_geometry tactus_physics
                       tactus_devices Eigen3::Eigen Qhull::qhull_r)
+
+tactus_install_library(tactus_grasp grasp)
+tactus_install_headers()

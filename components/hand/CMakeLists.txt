@@ -4,3 +4,6 @@ add_library(tactus_hand STATIC hand_model.cpp joint_mapping.cpp kinematics.cpp r
   scene_proxies.cpp velocity.cpp)
 target_link_libraries(tactus_hand PUBLIC tactus_kernel tactus_devices tactus_physics Eigen3::Eigen
                       SimTKsimbody SimTKmath SimTKcommon)
+
+tactus_install_library(tactus_hand hand)
+tactus_install_headers()

@@ -7,3 +7,6 @@ target_link_libraries(tactus_users PUBLIC tactus_kernel)
 target_sources(tactus_users PRIVATE reach.cpp grip.cpp tasks.cpp task_user.cpp register.cpp)
 target_link_libraries(tactus_users PUBLIC tactus_hand tactus_grasp tactus_physics
                       tactus_device_models)
+
+tactus_install_library(tactus_users users)
+tactus_install_headers()

@@ -7,3 +7,7 @@ add_executable(tactus main.cpp)
 target_link_libraries(tactus PRIVATE tactus_cli tactus_sweep)
 set_target_properties(tactus PROPERTIES OUTPUT_NAME tactus-bin
                       RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Installed as `tactus`: in the tree that name is the launcher script (./tactus).
+install(PROGRAMS $<TARGET_FILE:tactus> DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME tactus
+        COMPONENT tactus)
