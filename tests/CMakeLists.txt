@@ -109,6 +109,11 @@ add_test(NAME cli_overrides COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/overrid
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_measure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/measure_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+# tactus trace export (CSV wide and long, HDF5 read back by h5py) and tactus plot.
+add_test(NAME cli_trace_export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/trace_export_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 # tactus sweep report over hand-written results tables (tests/sweep/data/results_*.csv).
 add_test(NAME sweep_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/report_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

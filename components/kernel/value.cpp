@@ -6,15 +6,6 @@
 namespace tactus {
 namespace {
 
-// A parsed schema: scalar, text, fixed array, list, or struct.
-struct SchemaNode {
-  enum Kind { kScalar, kText, kArray, kList, kStruct } kind = kScalar;
-  std::string scalar;                                                       // "f64", "u8", ...
-  size_t count = 0;                                                         // kArray
-  std::vector<std::pair<std::string, std::unique_ptr<SchemaNode>>> fields;  // kStruct
-  std::unique_ptr<SchemaNode> element;                                      // kArray, kList
-};
-
 class SchemaParser {
  public:
   explicit SchemaParser(std::string_view s) : s_(s) {}
@@ -84,6 +75,8 @@ class SchemaParser {
   size_t i_ = 0;
 };
 
+}  // namespace
+
 double read_scalar(const std::string& t, ByteReader& r) {
   if (t == "f64") return r.f64();
   if (t == "f32") return std::bit_cast<float>(r.le<uint32_t>());
@@ -98,6 +91,8 @@ double read_scalar(const std::string& t, ByteReader& r) {
   if (t == "i64") return static_cast<double>(r.i64());
   throw DecodeError("unknown scalar type '" + t + "' in schema");
 }
+
+namespace {
 
 void walk(const SchemaNode& n, ByteReader& r, std::string& path, std::vector<Field>& out) {
   const size_t len = path.size();
@@ -133,8 +128,12 @@ void walk(const SchemaNode& n, ByteReader& r, std::string& path, std::vector<Fie
 
 }  // namespace
 
+std::unique_ptr<SchemaNode> parse_schema(std::string_view schema) {
+  return SchemaParser(schema).parse();
+}
+
 std::vector<Field> flatten_by_schema(std::string_view schema, ByteReader& r) {
-  const auto root = SchemaParser(schema).parse();
+  const auto root = parse_schema(schema);
   std::vector<Field> out;
   std::string path;
   walk(*root, r, path, out);

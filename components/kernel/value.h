@@ -19,6 +19,7 @@
 #include <array>
 #include <concepts>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -313,6 +314,20 @@ const TypeInfo& type_of() {
   };
   return info;
 }
+
+// A parsed schema: scalar ("f64", "u8", ...), text, fixed array, list, or struct. Tools that
+// lay values out by their structure (trace export) walk it; parse_schema throws DecodeError.
+struct SchemaNode {
+  enum Kind { kScalar, kText, kArray, kList, kStruct } kind = kScalar;
+  std::string scalar;                                                       // kScalar
+  size_t count = 0;                                                         // kArray
+  std::vector<std::pair<std::string, std::unique_ptr<SchemaNode>>> fields;  // kStruct
+  std::unique_ptr<SchemaNode> element;                                      // kArray, kList
+};
+std::unique_ptr<SchemaNode> parse_schema(std::string_view schema);
+// One scalar of type `scalar` ("f64", "i32", "bool", ...) as a double (64-bit integers are
+// exact up to 2^53). DecodeError on an unknown type or too few bytes.
+double read_scalar(const std::string& scalar, ByteReader& r);
 
 // Decodes bytes laid out by `schema` (a TypeInfo::schema string) into named numbers, without
 // the C++ type: trace tools read any trace this way. Throws DecodeError on malformed input.

@@ -135,7 +135,7 @@ std::string gnuplot_data(const Figure& fig) {
 }
 
 std::string gnuplot_script(const Figure& fig, const std::string& name) {
-  std::string g = "# " + name + ".gp, written by tactus (docs/sweeps.md, \"Report\").\n# Restyle " +
+  std::string g = "# " + name + ".gp, written by tactus (" + fig.doc + ").\n# Restyle " +
                   "it and run `gnuplot " + name + ".gp` in this folder:\n# it reads " + name +
                   ".dat and writes " + name + ".png.\n";
   g += "set encoding utf8\n";
@@ -186,7 +186,7 @@ std::string gnuplot_script(const Figure& fig, const std::string& name) {
   return g + "\n";
 }
 
-void require_gnuplot() {
+void require_gnuplot(std::string_view who) {
   const char* path = std::getenv("PATH");
   std::string_view dirs = path ? path : "";
   for (size_t b = 0; b <= dirs.size();) {
@@ -196,13 +196,13 @@ void require_gnuplot() {
     if (::access(((dir.empty() ? "." : dir) + "/gnuplot").c_str(), X_OK) == 0) return;
     b = e + 1;
   }
-  throw SpecError(
-      "gnuplot not found on PATH: the report draws its plots with it; install Debian's "
-      "gnuplot-nox (apt-get install gnuplot-nox)");
+  throw SpecError("gnuplot not found on PATH: " + std::string(who) +
+                  "; install Debian's gnuplot-nox (apt-get install gnuplot-nox)");
 }
 
-void render(const Figure& fig, const std::string& dir, const std::string& name) {
-  require_gnuplot();
+void render(const Figure& fig, const std::string& dir, const std::string& name,
+            std::string_view who) {
+  require_gnuplot(who);
   const std::string data = gnuplot_data(fig);
   write_file(dir + "/" + name + ".dat", data, "plot data");
   write_file(dir + "/" + name + ".gp", gnuplot_script(fig, name), "plot script");

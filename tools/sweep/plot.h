@@ -2,7 +2,7 @@
 // histograms, vertical marks, titles and axis labels with units. Each figure is a script NAME.gp
 // and its data NAME.dat written beside the NAME.png that gnuplot renders from them, so a
 // researcher can restyle a plot and run `gnuplot NAME.gp` again. Used by `tactus sweep report`
-// (docs/sweeps.md, "Report"); general enough for plots of traces against time.
+// (docs/sweeps.md, "Report") and `tactus plot` (docs/traces.md, "Plots").
 #pragma once
 
 #include <optional>
@@ -44,6 +44,7 @@ struct Figure {
   std::vector<Series> series;  // drawn in order; the legend follows it
   std::vector<Mark> marks;
   int width_px = 800, height_px = 500;
+  std::string doc = "docs/sweeps.md, \"Report\"";  // the page the script's comment names
 };
 
 // Equal-width bins for a histogram of `values` (finite numbers, at least one): for integers
@@ -69,11 +70,13 @@ std::string gnuplot_data(const Figure& fig);
 // The script that draws NAME.dat into NAME.png (both named relative to its own folder).
 std::string gnuplot_script(const Figure& fig, const std::string& name);
 
-// SpecError "gnuplot not found on PATH ..." naming Debian's gnuplot-nox, unless it is there.
-void require_gnuplot();
+// SpecError "gnuplot not found on PATH: WHO; install ..." naming Debian's gnuplot-nox, unless
+// it is there.
+void require_gnuplot(std::string_view who = "the report draws its plots with it");
 // Writes DIR/NAME.gp and DIR/NAME.dat, then runs `gnuplot NAME.gp` in DIR, which writes
-// DIR/NAME.png. SpecError if gnuplot is missing; RunError with gnuplot's messages if it fails;
-// std::invalid_argument if no series has a point.
-void render(const Figure& fig, const std::string& dir, const std::string& name);
+// DIR/NAME.png. SpecError if gnuplot is missing (require_gnuplot(who)); RunError with gnuplot's
+// messages if it fails; std::invalid_argument if no series has a point.
+void render(const Figure& fig, const std::string& dir, const std::string& name,
+            std::string_view who = "the report draws its plots with it");
 
 }  // namespace tactus::plot

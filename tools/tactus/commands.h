@@ -100,8 +100,16 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
 int graph(const std::string& file, const std::string& out);
 int list(const std::vector<std::string>& names);
 int trace_diff(const std::string& a, const std::string& b);
-int trace_export(const std::string& file, const std::vector<std::string>& ports,
-                 const std::string& out);
+// `tactus plot TRACE --ports ... -o FILE.png` (docs/traces.md, "Plots").
+struct PlotArgs {
+  std::string trace;
+  std::vector<std::string> ports;  // "instance.port" or "instance.port[field]"
+  std::optional<double> from_s, to_s;
+  std::string events;  // a run's --summary JSON: its events drawn as marks; "" = none
+  std::string output;  // FILE.png; FILE.gp and FILE.dat are written beside it
+  std::string title;
+};
+int plot(const PlotArgs& args);
 // `tactus grasp FILE.json` (or - for standard input): docs/grasp.md.
 int grasp(const std::string& file);
 

@@ -7,9 +7,26 @@
 #include "tools/sweep/sweep_cli.h"
 #include "tools/tactus/commands.h"
 #include "tools/tactus/options.h"
+#include "tools/tactus/trace_export.h"
 
 using namespace tactus;
 using namespace tactus::cli;
+
+namespace {
+
+// "a.y,b.z" -> {"a.y", "b.z"} (empty items dropped).
+std::vector<std::string> comma_list(const std::string& text) {
+  std::vector<std::string> out;
+  for (size_t b = 0; b < text.size();) {
+    size_t e = text.find(',', b);
+    if (e == std::string::npos) e = text.size();
+    if (e > b) out.push_back(text.substr(b, e - b));
+    b = e + 1;
+  }
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"tactus: physics-based virtual grasping as a deterministic component model"};
@@ -87,13 +104,39 @@ int main(int argc, char** argv) {
   auto* diff_cmd = trace_cmd->add_subcommand("diff", "Name the first divergent time and port");
   diff_cmd->add_option("a", diff_a, "First trace")->required();
   diff_cmd->add_option("b", diff_b, "Second trace")->required();
-  std::string export_file, export_out, export_ports;
-  bool csv = false;
-  auto* export_cmd = trace_cmd->add_subcommand("export", "Export a trace as CSV");
-  export_cmd->add_option("file", export_file, "Trace file")->required();
-  export_cmd->add_flag("--csv", csv, "CSV output (the only format)")->required();
+  ExportArgs xa;
+  std::string export_ports;
+  auto* export_cmd = trace_cmd->add_subcommand(
+      "export", "Export a trace as CSV (wide, or long for a list port) or HDF5, every number");
+  export_cmd->add_option("file", xa.file, "Trace file")->required();
+  auto* csv_flag = export_cmd->add_flag("--csv", xa.csv, "CSV (the default for -o FILE.csv)");
+  export_cmd->add_flag("--hdf5", xa.hdf5, "HDF5 (the default for -o FILE.h5); needs -o")
+      ->excludes(csv_flag);
+  export_cmd
+      ->add_option("--layout", xa.layout,
+                   "CSV: wide (a row per instant; lists padded to their longest) or long (a row "
+                   "per element of one list port's list; docs/traces.md)")
+      ->check(CLI::IsMember({"wide", "long"}));
   export_cmd->add_option("--ports", export_ports, "Comma-separated instance.port list");
-  export_cmd->add_option("-o,--output", export_out, "Write to FILE instead of standard output");
+  export_cmd->add_option("-o,--output", xa.out, "Write to FILE instead of standard output");
+
+  PlotArgs pl;
+  std::string plot_ports;
+  auto* plot_cmd =
+      app.add_subcommand("plot", "Draw trace port fields against simulated time (gnuplot, PNG)");
+  plot_cmd->add_option("trace", pl.trace, "Trace file")->required();
+  plot_cmd
+      ->add_option("--ports", plot_ports,
+                   "Comma-separated instance.port or instance.port[field], e.g. "
+                   "haptics.amplitude[1]")
+      ->required();
+  plot_cmd->add_option("--from", pl.from_s, "Start of the time range, in seconds");
+  plot_cmd->add_option("--to", pl.to_s, "End of the time range, in seconds");
+  plot_cmd->add_option("--events", pl.events,
+                       "A run's summary (tactus run --summary FILE.json): its events as marks");
+  plot_cmd->add_option("--title", pl.title, "The figure's title (default: the trace's path)");
+  plot_cmd->add_option("-o,--output", pl.output, "FILE.png (FILE.gp, FILE.dat beside it)")
+      ->required();
 
   EmulateArgs ea;
   auto* emulate_cmd = app.add_subcommand(
@@ -159,15 +202,13 @@ int main(int argc, char** argv) {
     if (calibrate_cmd->parsed()) return devices_calibrate(ca);
     if (diff_cmd->parsed()) return trace_diff(diff_a, diff_b);
     if (grasp_cmd->parsed()) return grasp(grasp_file);
+    if (plot_cmd->parsed()) {
+      pl.ports = comma_list(plot_ports);
+      return plot(pl);
+    }
     if (export_cmd->parsed()) {
-      std::vector<std::string> ports;
-      for (size_t b = 0; b < export_ports.size();) {
-        size_t e = export_ports.find(',', b);
-        if (e == std::string::npos) e = export_ports.size();
-        if (e > b) ports.push_back(export_ports.substr(b, e - b));
-        b = e + 1;
-      }
-      return trace_export(export_file, ports, export_out);
+      xa.ports = comma_list(export_ports);
+      return trace_export(xa);
     }
   } catch (const SpecError& e) {
     std::fprintf(stderr, "tactus: error: %s\n", e.what());

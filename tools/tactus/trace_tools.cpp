@@ -1,12 +1,11 @@
 // `tactus trace diff` and `tactus trace export`: read trace files through their schemas.
 #include <cstdio>
 #include <map>
-#include <optional>
 
 #include "components/kernel/file_roles.h"
-#include "components/kernel/output_file.h"
 #include "components/kernel/trace.h"
 #include "tools/tactus/commands.h"
+#include "tools/tactus/trace_export.h"
 
 namespace tactus::cli {
 namespace {
@@ -22,25 +21,6 @@ std::string shown(const TracePort& p, const std::vector<uint8_t>& bytes) {
   } catch (const DecodeError& e) {
     return std::string("(undecodable: ") + e.what() + ")";
   }
-}
-
-// A note on standard error if `r` ended without its end record: a fault, a signal, or a file
-// cut off (SIGKILL, a full disk); what came before is whole (checked).
-void note_ending(const TraceReader& r, uint64_t instants) {
-  if (r.fault())
-    std::fprintf(stderr, "tactus: note: %s: the run stopped %s; %llu instants before that\n",
-                 r.path().c_str(), r.fault()->c_str(), static_cast<unsigned long long>(instants));
-  else if (r.cut_off())
-    std::fprintf(stderr,
-                 "tactus: note: %s ends at byte offset %llu without an end record (the run was "
-                 "killed or its disk was full); it is complete up to there: %llu instants\n",
-                 r.path().c_str(), static_cast<unsigned long long>(*r.cut_off()),
-                 static_cast<unsigned long long>(instants));
-}
-
-std::string seconds(Time t) {
-  std::string s = format_time(t);
-  return s.substr(0, s.size() - 2);  // drop " s"
 }
 
 }  // namespace
@@ -115,104 +95,27 @@ int trace_diff(const std::string& a_path, const std::string& b_path) {
   return kOk;
 }
 
-int trace_export(const std::string& file, const std::vector<std::string>& ports,
-                 const std::string& out_path) {
-  TraceReader r(file);
-  const auto& h = r.header();
-  std::vector<int> selected;  // trace port indices, in column order
-  if (ports.empty()) {
-    for (size_t i = 0; i < h.ports.size(); ++i) selected.push_back(static_cast<int>(i));
-  } else {
-    for (const auto& p : ports) {
-      const int i = h.find(p);
-      if (i < 0) {
-        std::string known;
-        for (const auto& q : h.ports) known += (known.empty() ? "" : ", ") + q.name;
-        throw SpecError("--ports: '" + p + "' is not in " + file + "; it holds: " + known);
-      }
-      selected.push_back(i);
-    }
-  }
-  // Columns come from each port's first value; values are held until the port next changes.
-  std::vector<std::vector<std::string>> columns(h.ports.size());
-  std::vector<std::vector<std::string>> held(h.ports.size());
-  std::optional<OutputFile> out;  // standard output if none
-  if (!out_path.empty() && out_path != "-") {
-    refuse_clobbering({{file, "the trace being exported"}}, {{out_path, "the CSV (-o)"}});
-    out.emplace(out_path, OutputFile::Mode::kWhole, "CSV");
-  }
-  auto emit = [&](std::string line) {
-    line += '\n';
-    if (out) {
-      out->append(line);
-      out->end_record();
-    } else {
-      std::fwrite(line.data(), 1, line.size(), stdout);
-    }
+int trace_export(const ExportArgs& a) {
+  const bool by_name = !a.csv && !a.hdf5;
+  const auto ends = [&](const char* ext) {
+    const std::string e = ext;
+    return a.out.size() > e.size() && a.out.compare(a.out.size() - e.size(), e.size(), e) == 0;
   };
-  uint64_t instants = 0;
-  std::vector<TraceInstant> buffered;
-  TraceInstant in;
-  bool header_done = false;
-  auto write_header = [&] {
-    std::string line = "t_s";
-    for (int i : selected)
-      for (const auto& c : columns[static_cast<size_t>(i)]) line += "," + c;
-    emit(std::move(line));
-    header_done = true;
-  };
-  auto write_row = [&](const TraceInstant& inst) {
-    for (const auto& [port, bytes] : inst.values) {
-      const auto f = fields_of(h.ports[port], bytes);
-      auto& cells = held[port];
-      cells.assign(columns[port].size(), "");
-      for (size_t k = 0; k < f.size() && k < cells.size(); ++k)
-        cells[k] = format_number(f[k].value);
-    }
-    std::string line = seconds(inst.t);
-    for (int i : selected) {
-      const auto& cells = held[static_cast<size_t>(i)];
-      for (size_t k = 0; k < columns[static_cast<size_t>(i)].size(); ++k)
-        line += "," + (k < cells.size() ? cells[k] : "");
-    }
-    emit(std::move(line));
-  };
-  auto all_known = [&] {
-    for (int i : selected)
-      if (columns[static_cast<size_t>(i)].empty()) return false;
-    return true;
-  };
-  try {
-    while (r.next(in)) {
-      ++instants;
-      for (const auto& [port, bytes] : in.values)
-        if (columns[port].empty())
-          for (const auto& f : fields_of(h.ports[port], bytes))
-            columns[port].push_back(h.ports[port].name + (f.name.empty() ? "" : "." + f.name));
-      if (header_done) {
-        write_row(in);
-        continue;
-      }
-      buffered.push_back(in);
-      if (all_known()) {
-        write_header();
-        for (const auto& b : buffered) write_row(b);
-        buffered.clear();
-      }
-    }
-    if (!header_done) {
-      write_header();
-      for (const auto& b : buffered) write_row(b);
-    }
-  } catch (const DecodeError& e) {
-    throw SpecError(SourceLoc{file},
-                    std::string("a value does not match its port's schema: ") + e.what());
-  }
-  if (out)
-    out->close();
+  const bool hdf5 = a.hdf5 || (by_name && (ends(".h5") || ends(".hdf5")));
+  if (by_name && !hdf5 && !ends(".csv"))
+    throw SpecError("trace export: say which format: --csv or --hdf5 (or -o FILE.csv, -o FILE.h5)");
+  if (hdf5 && a.layout != "wide")
+    throw SpecError("--layout " + a.layout + " is for CSV; HDF5 holds every list as a long table");
+  if (hdf5 && (a.out.empty() || a.out == "-"))
+    throw SpecError("--hdf5 writes a file, not standard output: give -o FILE.h5");
+  if (!a.out.empty() && a.out != "-")
+    refuse_clobbering({{a.file, "the trace being exported"}},
+                      {{a.out, hdf5 ? "the HDF5 file (-o)" : "the CSV (-o)"}});
+  const TraceTables t = read_tables(a.file, a.ports);
+  if (hdf5)
+    write_hdf5(t, a.out);
   else
-    flush_standard_output("CSV");
-  note_ending(r, instants);
+    write_csv(t, a.layout == "long", a.file, a.out);
   return kOk;
 }
 
