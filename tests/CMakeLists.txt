@@ -140,7 +140,7 @@ endforeach()
 # the user's outcome (exit 0 or 1, never 2 or 3; tests/models/users/user_schedule_test.sh prints
 # it), and in the three device variants (OUTCOME_FREE: each variant exits 0 or 1, the replay as
 # the adapter run, with its digest). schedule_users_cube_table, variants_users_cube_table, ...
-foreach(schedule cube_table ball bunny tray_carry throw)
+foreach(schedule cube_table ball bunny tray_carry throw lift)
   add_test(NAME schedule_users_${schedule}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/users/user_schedule_test.sh
            $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/users/${schedule}.yaml)
