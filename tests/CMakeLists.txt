@@ -190,8 +190,8 @@ foreach(schedule demo physics devices)
 endforeach()
 
 # The renderer: headless frames (OSMesa), their wiring by --frames, and the command line.
-add_executable(tactus_viz_tests viz/egl_test.cpp viz/frames_test.cpp viz/hand_skin_test.cpp
-                                viz/orbit_test.cpp viz/wiring_test.cpp)
+add_executable(tactus_viz_tests viz/egl_test.cpp viz/frames_test.cpp viz/ghost_test.cpp
+                                viz/hand_skin_test.cpp viz/orbit_test.cpp viz/wiring_test.cpp)
 target_link_libraries(tactus_viz_tests PRIVATE tactus_test_support tactus_cli tactus_viz PNG::PNG
                       GTest::gtest_main)
 gtest_discover_tests(tactus_viz_tests DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 #include "viz/draw.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tactus::viz {
@@ -308,6 +309,38 @@ void SceneDrawer::draw(const GlApi& gl, const Camera& camera, int width_px, int 
     draw_mesh(gl, item.mesh, mark == kHighlighted);  // a held body in its tint
     gl.PopMatrix();
   }
+  gl.DisableClientState(GL_NORMAL_ARRAY);
+  gl.Disable(GL_LIGHTING);
+}
+
+void SceneDrawer::draw_ghost(const GlApi& gl, size_t hand,
+                             const std::vector<physics::BodyState>& states, const DrawMesh* skin,
+                             double alpha) const {
+  if (!(alpha > 0)) return;
+  const auto first = static_cast<size_t>(hands_[hand].first_body);
+  const auto geometry = [&] {
+    if (skin != nullptr) return draw_mesh(gl, *skin, true);
+    for (size_t j = 0; j < states.size(); ++j) {
+      gl.PushMatrix();
+      gl.MultMatrixd(frame_matrix(states[j]).data());
+      draw_mesh(gl, items_[first + j].mesh, true);
+      gl.PopMatrix();
+    }
+  };
+  if (style_.lighting) gl.Enable(GL_LIGHTING);
+  gl.EnableClientState(GL_VERTEX_ARRAY);
+  gl.EnableClientState(GL_NORMAL_ARRAY);
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  geometry();  // depth only: the ghost's nearest surface
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.DepthMask(GL_FALSE);
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  const Colour& c = style_.hand;
+  gl.Color4ub(c.r, c.g, c.b, static_cast<uint8_t>(std::lround(std::min(alpha, 1.0) * 255)));
+  geometry();  // colour where the depth is the nearest surface's
+  gl.Disable(GL_BLEND);
+  gl.DepthMask(GL_TRUE);
   gl.DisableClientState(GL_NORMAL_ARRAY);
   gl.Disable(GL_LIGHTING);
 }

@@ -74,6 +74,12 @@ class SceneDrawer {
   void draw(const GlApi& gl, const Camera& camera, int width_px, int height_px,
             const std::vector<physics::BodyState>& states,
             const std::vector<char>& marks = {}) const;
+  // After draw(): a ghost of hand `hand` in the hand colour at opacity `alpha` (0..1) over what
+  // is drawn: its proxies at `states` (one per proxy, in scene order), or `skin` (triangles in
+  // W) if given. Each pixel gets the ghost's nearest surface once (a depth-only pass first);
+  // what is drawn in front of the ghost hides it. alpha 0 draws nothing.
+  void draw_ghost(const GlApi& gl, size_t hand, const std::vector<physics::BodyState>& states,
+                  const DrawMesh* skin, double alpha) const;
   const SceneStyle& style() const { return style_; }
   // The scene's hands (which bodies are each hand's proxies).
   const std::vector<physics::HandSpec>& hands() const { return hands_; }

@@ -26,6 +26,16 @@ void render_frame(const GlApi& gl, const SceneDrawer& drawer, const Camera& came
   const Colour& skin = drawer.style().hand;
   gl.Color3ub(skin.r, skin.g, skin.b);
   for (size_t h : skinned) draw_mesh(gl, skins[h].pose(frame.hand_links[h]));
+  for (size_t h = 0; h < hands.size(); ++h) {
+    const bool links = h < skins.size() && h < frame.ghost_links.size() &&
+                       frame.ghost_links[h].size() == static_cast<size_t>(hand::kLinkCount);
+    const bool proxies = h < frame.ghost_proxies.size() &&
+                         frame.ghost_proxies[h].size() == static_cast<size_t>(hands[h].body_count);
+    if (links)
+      drawer.draw_ghost(gl, h, {}, &skins[h].pose(frame.ghost_links[h]), overlays.ghost_alpha);
+    else if (proxies)
+      drawer.draw_ghost(gl, h, frame.ghost_proxies[h], nullptr, overlays.ghost_alpha);
+  }
   if (overlays.contacts || overlays.normals)
     draw_contacts(gl, frame.contacts, overlays.contacts, overlays.normals,
                   overlays.normal_length_m);

@@ -94,6 +94,8 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
   overlays_.time = cfg.flag("show_time", true, "draw the simulated time");
   overlays_.normal_length_m =
       cfg.number("normal_length_m", 0.05, "m", "length of a contact normal");
+  overlays_.ghost_alpha = cfg.number("ghost_alpha", 0.3, "1",
+                                     "opacity of a hand's ghost (0: not drawn)", between(0, 1));
   SceneStyle style = style_of(cfg, lighting);
   if (file.empty()) cfg.fail("scene", "required: the physics instance's scene file");
   for (const auto* v : {&eye, &target})
@@ -130,6 +132,16 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
     links_.push_back(std::make_unique<Input<std::vector<devices::Pose>>>(
         this, PortSpec{h.name + "_links", "", "W", "every link frame of hand " + h.name},
         std::vector<devices::Pose>{}));
+    ghost_hands_.push_back(std::make_unique<Input<physics::HandProxies>>(
+        this,
+        PortSpec{h.name + "_ghost_proxies", "", "W",
+                 "the proxies of hand " + h.name + "'s ghost, drawn translucent"},
+        physics::HandProxies{}));
+    ghost_links_.push_back(std::make_unique<Input<std::vector<devices::Pose>>>(
+        this,
+        PortSpec{h.name + "_ghost_links", "", "W",
+                 "every link frame of hand " + h.name + "'s ghost, for its skin"},
+        std::vector<devices::Pose>{}));
     if (!skin_dir.empty())
       skins_.emplace_back(
           (std::filesystem::path(skin_dir) / (h.left ? "left.glb" : "right.glb")).string(),
@@ -137,6 +149,8 @@ Frames::Frames(Config& cfg, const physics::SceneLoaders& loaders)
                                h.left ? devices::Hand::kLeft : devices::Hand::kRight});
   }
   latest_.hand_links.resize(scene_.hands.size());
+  latest_.ghost_proxies.resize(scene_.hands.size());
+  latest_.ghost_links.resize(scene_.hands.size());
   for (size_t i = 0; i < scene_.bodies.size(); ++i) {
     const physics::Body& b = scene_.bodies[i];
     const bool moving = !b.is_static && !in_hand[i];
@@ -187,6 +201,10 @@ void Frames::evaluate(Context& ctx) {
     for (int j = 0; j < spec.body_count; ++j)
       f.states[static_cast<size_t>(spec.first_body + j)] = proxies[static_cast<size_t>(j)];
     f.hand_links[h] = links_[h]->get();
+  }
+  for (size_t h = 0; h < hands_.size(); ++h) {
+    f.ghost_proxies[h] = ghost_hands_[h]->get().bodies;
+    f.ghost_links[h] = ghost_links_[h]->get();
   }
   f.objects.clear();
   for (size_t i = 0; i < grasps_.size(); ++i)

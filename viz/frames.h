@@ -19,6 +19,11 @@
 //   in  <hand>_links    [{p_m: f64[3], q: f64[4]}]  unit ""   frame W
 //       per scene hand: every link frame (17 devices.Pose, hand.kinematics' `links`), for the skin
 //       (default: none)
+//   in  <hand>_ghost_proxies  physics.HandProxies  unit ""   frame W
+//       per scene hand: a ghost of it drawn translucent (the tracked hand when the drawn one is
+//       physics.ode's simulated hand; default: none, no ghost)
+//   in  <hand>_ghost_links    [{p_m: f64[3], q: f64[4]}]  unit ""   frame W
+//       per scene hand: the ghost's link frames, for its skin (default: none)
 //   in  contacts        physics.ContactList         unit ""   frame W
 //       dots and normals (default none)
 //   in  amplitude       f64[6]                      unit "1"  frame -
@@ -67,6 +72,8 @@
 //       overlay: the simulated time
 //   normal_length_m  default 0.05       unit "m"    range (0, inf)
 //       length of a contact normal's line
+//   ghost_alpha      default 0.3        unit "1"    range [0, 1]
+//       opacity of a hand's ghost (0: not drawn)
 //   colours          default none       unit ""     range -
 //       map body name -> [r, g, b] in 0..1 (default: draw.h's colour rules)
 #pragma once
@@ -119,7 +126,9 @@ class Frames final : public Component {
   std::vector<std::unique_ptr<Input<physics::BodyState>>> bodies_;   // per scene body; null if none
   std::vector<std::unique_ptr<Input<grasp::ObjectGrasp>>> grasps_;   // per scene body; null if none
   std::vector<std::unique_ptr<Input<physics::HandProxies>>> hands_;  // per scene hand
-  std::vector<std::unique_ptr<Input<std::vector<devices::Pose>>>> links_;  // per scene hand
+  std::vector<std::unique_ptr<Input<std::vector<devices::Pose>>>> links_;        // per scene hand
+  std::vector<std::unique_ptr<Input<physics::HandProxies>>> ghost_hands_;        // per scene hand
+  std::vector<std::unique_ptr<Input<std::vector<devices::Pose>>>> ghost_links_;  // per scene hand
   std::vector<HandSkin> skins_;
   Input<physics::ContactList> contacts_;
   Input<devices::Amplitudes> amplitude_;

@@ -14,8 +14,9 @@ namespace tactus::viz {
 
 // clang-format off
 #define TACTUS_GL_FUNCTIONS(X)                                                                  \
-  X(Clear) X(ClearColor) X(Color3ub) X(ColorMaterial) X(ColorPointer) X(DepthFunc) X(Disable)  \
-  X(DisableClientState) X(DrawArrays) X(Enable) X(EnableClientState) X(Finish) X(GetString)    \
+  X(BlendFunc) X(Clear) X(ClearColor) X(Color3ub) X(Color4ub) X(ColorMask) X(ColorMaterial)   \
+  X(ColorPointer) X(DepthFunc) X(DepthMask) X(Disable) X(DisableClientState) X(DrawArrays)     \
+  X(Enable) X(EnableClientState) X(Finish) X(GetString)                                        \
   X(Lightfv) X(LightModelfv) X(LineWidth) X(LoadIdentity) X(LoadMatrixd) X(Materialfv)         \
   X(MatrixMode) X(MultMatrixd) X(NormalPointer) X(PointSize) X(PopMatrix) X(PushMatrix)        \
   X(PixelStorei) X(ReadPixels) X(ShadeModel) X(VertexPointer) X(Viewport)
