@@ -39,6 +39,7 @@ add_executable(tactus_tests
   components/signal/signal_test.cpp
   models/users/population_test.cpp
   models/users/reach_test.cpp
+  models/users/roll_test.cpp
   models/users/task_user_test.cpp
   models/users/tasks_test.cpp)
 target_link_libraries(tactus_tests PRIVATE tactus_test_support tactus_models tactus_users

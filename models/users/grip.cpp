@@ -26,13 +26,6 @@ GraspType all_digits(std::string name, const devices::JointAngles& end) {
   return t;
 }
 
-std::array<double, hand::HandModel::kJoints> model_order(const hand::HandModel& m,
-                                                         const devices::JointAngles& q) {
-  std::array<double, hand::HandModel::kJoints> out{};
-  for (int i = 0; i < hand::HandModel::kJoints; ++i) out[i] = q[m.joints()[i].glove];
-  return out;
-}
-
 // Linear interpolation in samples of s = 0, 1/(n-1), ..., 1.
 template <class T>
 T sample(const std::vector<T>& v, double s) {
@@ -58,6 +51,13 @@ std::optional<GraspType> find_grasp_type(std::string_view name) {
 
 std::string grasp_type_names() {
   return "power, pinch, tripod, lateral or a posture (" + devices::posture_names() + ")";
+}
+
+std::array<double, hand::HandModel::kJoints> model_angles(const hand::HandModel& model,
+                                                          const devices::JointAngles& q) {
+  std::array<double, hand::HandModel::kJoints> out{};
+  for (int i = 0; i < hand::HandModel::kJoints; ++i) out[i] = q[model.joints()[i].glove];
+  return out;
 }
 
 int digit_of_joint(int joint) {
@@ -91,7 +91,7 @@ GripGeometry::GripGeometry(const hand::HandDimensions& dims, const GraspType& ty
   palm_face_ = to_eigen(palm.p_m) + to_eigen(palm.q) * Eigen::Vector3d(0, -half_thickness, 0);
   for (int k = 0; k < kSamples; ++k) {
     const double s = static_cast<double>(k) / (kSamples - 1);
-    model.set_state(model_order(model, path_posture(type, {s, s, s, s, s})));
+    model.set_state(model_angles(model, path_posture(type, {s, s, s, s, s})));
     std::array<Eigen::Vector3d, kDigits> tip;
     for (int f = 0; f < kDigits; ++f) tip[f] = to_eigen(model.fingertip(f));
     aperture_.push_back((tip[1] - tip[0]).norm());

@@ -55,6 +55,11 @@ std::string grasp_type_names();
 // The digit (0..4) a glove joint (kGloveJointNames index) belongs to, -1 for the wrist joints.
 int digit_of_joint(int joint);
 
+// The glove-order angles q in the hand model's order (JointInfo::glove), for
+// HandModel::set_state.
+std::array<double, hand::HandModel::kJoints> model_angles(const hand::HandModel& model,
+                                                          const devices::JointAngles& q);
+
 // The hand with digit f at s[f] on the path of `type`.
 devices::JointAngles path_posture(const GraspType& type, const std::array<double, kDigits>& s);
 

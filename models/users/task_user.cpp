@@ -107,6 +107,9 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
          std::make_unique<Input<grasp::ObjectGrasp>>(
              this, PortSpec{n + "_grasp", "", "", "whether the classifier holds " + n})});
   }
+  if (std::any_of(tasks_.begin(), tasks_.end(),
+                  [](const Task& t) { return t.kind == Task::kRoll; }))
+    model_ = std::make_unique<hand::HandModel>(dims);
   rest_ = *find_grasp_type("relaxed");
   set_no_feedthrough();
   Memory m;
@@ -115,6 +118,7 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
   m.q_from[20] = m.q_from[21] = 0;
   m.blend_t0_ns = INT64_MAX;
   m.outcomes.assign(tasks_.size(), -1);
+  m.roll_q0 = {1, 0, 0, 0};
   memory_.reset(m);
   wrist_.value() = compose(compose(inverse(mount_.X_TW), hand_.wrist), mount_.X_HR);
   hand_rad_.value() = m.q_from;
@@ -133,7 +137,12 @@ Pose TaskUser::wrist_W(const Memory& m, int64_t t) const {
 
 devices::JointAngles TaskUser::hand_of(const Memory& m, int64_t t) const {
   const GraspType& type = m.grip_task >= 0 ? tasks_[static_cast<size_t>(m.grip_task)].grasp : rest_;
-  const devices::JointAngles target = path_posture(type, m.s);
+  devices::JointAngles target = path_posture(type, m.s);
+  if (!m.roll_path.empty()) {
+    const devices::JointAngles roll = roll_offset(m, t);
+    for (int j = 0; j < devices::kHandJoints; ++j)
+      if (roll[j] != 0) target[j] += roll[j];
+  }
   double b = t >= m.blend_t0_ns ? 1 : 0;
   if (m.blend_ns > 0 && t >= m.blend_t0_ns)
     b = devices::min_jerk(static_cast<double>(t - m.blend_t0_ns) / static_cast<double>(m.blend_ns));
@@ -174,6 +183,8 @@ void TaskUser::move(Memory& m, int64_t t, const Pose& to, double width_m) {
 
 void TaskUser::open_hand(Memory& m, int64_t t) {
   m.q_from = hand_of(m, t);
+  m.roll_base = {};
+  m.roll_path.clear();
   m.s = {};
   m.mode = {};
   m.blend_t0_ns = t;
@@ -247,6 +258,8 @@ void TaskUser::begin(Context& ctx, Memory& m) {
           fitts_duration_s(traits_.fitts_a_s, traits_.fitts_b_s, approach_m_, g.width_m);
       m.wrist_next = {pre, g.X_WH, m.wrist.end_ns(), ns_of(approach_s)};
       m.q_from = hand_of(m, t);
+      m.roll_base = {};
+      m.roll_path.clear();
       m.grip_task = m.task;
       m.s_mga = g.s_mga;
       m.s_pre = std::max(g.s_mga, g.s_pre);
@@ -300,7 +313,45 @@ void TaskUser::begin(Context& ctx, Memory& m) {
     case Task::kWait:
       m.phase = kWait;
       return;
+    case Task::kRoll:
+      begin_roll(m, t, task);
+      return;
   }
+}
+
+devices::JointAngles TaskUser::roll_offset(const Memory& m, int64_t t) const {
+  double r = t >= m.roll_t0_ns ? 1 : 0;
+  if (m.roll_ns > 0 && t >= m.roll_t0_ns)
+    r = devices::min_jerk(static_cast<double>(t - m.roll_t0_ns) / static_cast<double>(m.roll_ns));
+  const size_t samples = m.roll_path.size() / devices::kHandJoints;
+  const double x = r * static_cast<double>(samples - 1);
+  const size_t i = std::min(static_cast<size_t>(x), samples > 1 ? samples - 2 : 0);
+  const double f = samples > 1 ? x - static_cast<double>(i) : 0;
+  devices::JointAngles q = m.roll_base;
+  for (int j = 0; j < devices::kHandJoints; ++j) {
+    const double a = m.roll_path[i * devices::kHandJoints + j];
+    const double b = samples > 1 ? m.roll_path[(i + 1) * devices::kHandJoints + j] : a;
+    q[j] += a + f * (b - a);
+  }
+  return q;
+}
+
+void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
+  const Object& o = object_of(task.object);
+  const devices::JointAngles q = hand_of(m, t);
+  if (!m.roll_path.empty()) m.roll_base = roll_offset(m, INT64_MAX);
+  const Eigen::Quaterniond R_WH = to_eigen(wrist_W(m, t).q);
+  const auto [thumb, index] = thumb_index_tips_H(*model_, q);
+  const double width = o.shape.extent_m(o.state->get().q, R_WH * (index - thumb).normalized());
+  const RollPlan plan = plan_roll(*model_, q, width, task.angle_rad, traits_.close_speed_rad_s);
+  m.roll_path.clear();
+  for (const devices::JointAngles& p : plan.path)
+    m.roll_path.insert(m.roll_path.end(), p.begin(), p.end());
+  m.roll_t0_ns = t;
+  m.roll_ns = ns_of(plan.duration_s);
+  m.roll_q0 = o.state->get().q;
+  m.roll_axis_W = to_vec3(R_WH * plan.axis_H);
+  m.phase = kRoll;
 }
 
 void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
@@ -409,6 +460,19 @@ void TaskUser::update(Context& ctx) {
       const Vec3& v = object_of(task.object).state->get().v_m_s;
       ctx.event("release", {{"task", m.task + 1.0}, {"outcome", 0}});
       return finish_task(ctx, m, "throw", kSuccess, {{"speed_m_s", eig(v).norm()}});
+    }
+    case kRoll: {
+      // The object's turn about the roll axis since the roll began (its twist, in (−π, π]).
+      const Eigen::Quaterniond d =
+          to_eigen(object_of(task.object).state->get().q) * to_eigen(m.roll_q0).conjugate();
+      double turned = 2 * std::atan2(d.vec().dot(eig(m.roll_axis_W)), d.w());
+      if (turned > kPi) turned -= 2 * kPi;
+      if (turned <= -kPi) turned += 2 * kPi;
+      if (!held(m)) return finish_task(ctx, m, "roll", kDropped, {{"angle_rad", turned}});
+      if (t < m.roll_t0_ns + m.roll_ns) return;
+      const bool enough =
+          turned * std::copysign(1.0, task.angle_rad) >= 0.5 * std::abs(task.angle_rad);
+      return finish_task(ctx, m, "roll", enough ? kSuccess : kSlipped, {{"angle_rad", turned}});
     }
     case kWait:
       if (task.object >= 0 && !held(m)) return finish_task(ctx, m, "wait", kDropped);

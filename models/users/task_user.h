@@ -18,7 +18,9 @@
 // number from 1, and `outcome`: 0 success, 1 no_contact, 2 pushed_away, 3 slipped, 4 dropped,
 // 5 released_early, 6 timed_out, 7 out_of_reach): reach, close, contact (one per digit at its
 // first felt contact, with `digit` 0..4 and `s` its path value), lift, carry, place, throw
-// (with `speed_m_s`, the object's speed at the release), release, wait. A failure also emits
+// (with `speed_m_s`, the object's speed at the release), release, wait, roll (with `angle_rad`,
+// the object's turn about the roll axis, roll.h: success if at least half the angle asked,
+// else slipped; dropped if the classifier lets go during it). A failure also emits
 // an event named by its outcome (`no_contact`, ..., `out_of_reach`, with `task`) and ends the
 // task list: the user opens the hand and stays. After the last task succeeds: event `done`
 // with `tasks`. Expectations check these (docs/users.md "Events").
@@ -82,6 +84,7 @@
 #include "models/users/grip.h"
 #include "models/users/population.h"
 #include "models/users/reach.h"
+#include "models/users/roll.h"
 #include "models/users/tasks.h"
 
 namespace tactus::users {
@@ -119,7 +122,8 @@ class TaskUser final : public Component {
     kStroke,
     kWait,
     kDone,
-    kFailed
+    kFailed,
+    kRoll
   };
   enum Mode : int32_t { kPlan, kClosing, kGripping, kHolding, kLimit };
   struct Memory {
@@ -138,6 +142,15 @@ class TaskUser final : public Component {
     Vec3 ref_m{};                   // the object's position when the task began
     Vec3 goal_m{};                  // where the object should end
     std::vector<int32_t> outcomes;  // per task, -1 not reached
+    // Rolls (roll.h): the finished ones' joint change; the current one's path (its samples'
+    // joint changes, kHandJoints each, flattened) followed on a minimum-jerk profile over
+    // [roll_t0_ns, +roll_ns]; the object's orientation at its start and the axis it should turn
+    // about (W). Cleared when the hand opens or grasps anew.
+    devices::JointAngles roll_base{};
+    std::vector<double> roll_path;
+    int64_t roll_t0_ns = 0, roll_ns = 0;
+    Quat roll_q0{};
+    Vec3 roll_axis_W{};
     template <class V>
     void visit(V& v) {
       v("task", task), v("phase", phase), v("t0_ns", t0_ns), v("wrist", wrist);
@@ -145,7 +158,9 @@ class TaskUser final : public Component {
       v("blend_ns", blend_ns), v("grip_task", grip_task), v("s", s), v("s_goal", s_goal);
       v("mode", mode), v("s_mga", s_mga), v("s_pre", s_pre), v("pre_t0_ns", pre_t0_ns);
       v("pre_t1_ns", pre_t1_ns), v("mark_ns", mark_ns), v("ref_m", ref_m), v("goal_m", goal_m);
-      v("outcomes", outcomes);
+      v("outcomes", outcomes), v("roll_base", roll_base), v("roll_path", roll_path);
+      v("roll_t0_ns", roll_t0_ns), v("roll_ns", roll_ns), v("roll_q0", roll_q0);
+      v("roll_axis_W", roll_axis_W);
     }
   };
 
@@ -165,6 +180,9 @@ class TaskUser final : public Component {
                    std::vector<Field> extra = {});
   void move(Memory& m, int64_t t_ns, const Pose& to, double width_m);
   void open_hand(Memory& m, int64_t t_ns);
+  void begin_roll(Memory& m, int64_t t_ns, const Task& task);
+  // The joint change of the rolls so far at t (roll_base plus the current path's point).
+  devices::JointAngles roll_offset(const Memory& m, int64_t t_ns) const;
   bool held(const Memory& m) const;
   Vec3 object_p(const Memory& m) const;
 
@@ -175,7 +193,8 @@ class TaskUser final : public Component {
   std::vector<Task> tasks_;
   std::vector<std::optional<GripGeometry>> grips_;  // per task (grasp lines)
   std::vector<Object> objects_;
-  GraspType rest_;  // the relaxed hand's path before the first grasp
+  GraspType rest_;                          // the relaxed hand's path before the first grasp
+  std::unique_ptr<hand::HandModel> model_;  // for planning rolls (null without a roll line)
   double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_;
   Duration hold_timeout_, open_time_;
   Output<Pose> wrist_;

@@ -1,6 +1,7 @@
 #include "models/users/tasks.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "components/kernel/suggest.h"
@@ -133,7 +134,7 @@ size_t place(const Line& l, size_t i, const physics::Scene& scene, Task& t) {
 
 const char* task_kind_name(Task::Kind kind) {
   static constexpr const char* kNames[] = {"grasp", "lift",    "carry", "place",
-                                           "throw", "release", "wait"};
+                                           "throw", "release", "wait",  "roll"};
   return kNames[kind];
 }
 
@@ -143,7 +144,8 @@ std::vector<Task> parse_tasks(const YAML::Node& list, const std::string& file,
     throw SpecError(loc_of(file, list),
                     "tasks: expected a non-empty list of task lines, got " + yaml_kind(list));
   std::vector<Task> out;
-  int held = -1;  // the object in the hand after the lines so far
+  int held = -1;          // the object in the hand after the lines so far
+  std::string held_type;  // the grasp type it is held in
   for (size_t n = 0; n < list.size(); ++n) {
     const Line l(file, list[n], static_cast<int>(n + 1));
     Task t;
@@ -151,10 +153,10 @@ std::vector<Task> parse_tasks(const YAML::Node& list, const std::string& file,
     t.loc = l.loc();
     const std::string& verb = l.word(0);
     static const std::vector<std::string_view> kVerbs = {"grasp", "lift",    "carry", "place",
-                                                         "throw", "release", "wait"};
+                                                         "throw", "release", "wait",  "roll"};
     size_t next = 1;
     const bool needs_object =
-        verb == "lift" || verb == "carry" || verb == "place" || verb == "throw";
+        verb == "lift" || verb == "carry" || verb == "place" || verb == "throw" || verb == "roll";
     if (needs_object && held < 0)
       l.fail(0, "no object is in the hand here; put a 'grasp OBJECT' line before it");
     t.object = held;
@@ -177,6 +179,22 @@ std::vector<Task> parse_tasks(const YAML::Node& list, const std::string& file,
         }
       }
       held = t.object;
+      held_type = t.grasp.name;
+    } else if (verb == "roll") {
+      t.kind = Task::kRoll;
+      if (held_type != "pinch" && held_type != "tripod")
+        l.fail(0,
+               "a roll needs thumb and index opposed: grasp the object with 'pinch' or "
+               "'tripod', not '" +
+                   held_type + "'");
+      const double v = number(l, 1, "an angle such as '90 deg'");
+      const std::string& unit = l.need(2, "a unit of angle (deg or rad)");
+      if (unit != "deg" && unit != "rad")
+        l.fail(2, "unknown unit '" + unit + "'; expected deg or rad");
+      t.angle_rad = unit == "deg" ? v * std::numbers::pi / 180 : v;
+      if (!(v != 0) || std::abs(t.angle_rad) > std::numbers::pi + 1e-12)
+        l.fail(1, "the angle must be nonzero and at most 180 deg either way (roll twice for more)");
+      next = 3;
     } else if (verb == "lift") {
       t.kind = Task::kLift;
       t.height_m = length_m(l, 1, "a height");
@@ -216,7 +234,7 @@ std::vector<Task> parse_tasks(const YAML::Node& list, const std::string& file,
       const std::string close = closest_name(verb, kVerbs);
       l.fail(0, "unknown task '" + verb + "'" +
                     (close.empty() ? "" : "; did you mean '" + close + "'?") +
-                    " (tasks: grasp, lift, carry, place, throw, release, wait)");
+                    " (tasks: grasp, lift, carry, place, throw, release, wait, roll)");
     }
     l.end(next);
     out.push_back(std::move(t));

@@ -11,8 +11,12 @@
 //                                      released at SPEED
 //   release                            open the hand
 //   wait DURATION                      e.g. `wait 0.5 s`
+//   roll ANGLE                         e.g. `roll 90 deg` (deg or rad, 0 < |ANGLE| ≤ 180°):
+//                                      the held object rolled between thumb and index by
+//                                      finger motion alone (roll.h); needs a pinch or tripod
+//                                      grasp
 //
-// lift, carry, place and throw need an object in the hand: a grasp line before them (and no
+// lift, carry, place, throw and roll need an object in the hand: a grasp line before them (and no
 // release, place or throw in between). Errors are SpecErrors at the offending word's
 // file:line:column.
 #pragma once
@@ -34,7 +38,7 @@ class Node;
 namespace tactus::users {
 
 struct Task {
-  enum Kind { kGrasp, kLift, kCarry, kPlace, kThrow, kRelease, kWait } kind = kWait;
+  enum Kind { kGrasp, kLift, kCarry, kPlace, kThrow, kRelease, kWait, kRoll } kind = kWait;
   std::string text;  // the line as written
   SourceLoc loc;
   int object = -1;  // scene body: the grasped (grasp) or held one (lift, carry, place, throw)
@@ -45,6 +49,7 @@ struct Task {
   Vec3 point_m{};       // carry, throw: the point in W
   double speed_m_s = 0;
   Duration wait;
+  double angle_rad = 0;  // roll
 };
 
 // The name of a kind: "grasp", "lift", ...

@@ -54,12 +54,15 @@ const Registry& registry() {
 
 // The user grasps the cube of schedules/users/scenes/cube_table.yaml (its state from a
 // motionless test.mover), feeling what test.feel says; grip and feel threshold fixed.
-std::string closing_schedule(const std::string& contact_rad, double grip_rad) {
+// `tasks` and `held` (the classifier's held flag, fixed) replace the defaults.
+std::string closing_schedule(const std::string& contact_rad, double grip_rad,
+                             const std::string& tasks = "grasp cube power above", int held = 0) {
   return "tactus: 1\nrun: {duration: 3 s, seed: 4}\ninstances:\n"
          "  - name: user\n    impl: user.task\n    rate: 100 Hz\n"
-         "    defaults: {cube_grasp: [0, 0, 0, 0, 0]}\n    params:\n      scene: " +
-         test::source_path("schedules/users/scenes/cube_table.yaml") +
-         "\n      tasks: [grasp cube power above]\n"
+         "    defaults: {cube_grasp: [" +
+         std::to_string(held) + ", 0, 0, 0, 0]}\n    params:\n      scene: " +
+         test::source_path("schedules/users/scenes/cube_table.yaml") + "\n      tasks: [" + tasks +
+         "]\n"
          "      population_params: {grip_mean_rad: " +
          std::to_string(grip_rad) +
          ", grip_sd_rad: 0}\n"
@@ -123,6 +126,57 @@ TEST(TaskUser, AfterTheFirstFeltContactADigitSqueezesOnByTheGrip) {
   EXPECT_NEAR(f.most[0] - f.at[0], 0.1, 1e-9);
   for (int d = 1; d < kDigits; ++d)
     EXPECT_NEAR(f.most[d] - f.at[d], 0.1 * 1.45 / 1.65, 1e-9) << "digit " << d;
+}
+
+// A roll moves the thumb and index joints alone, within the joint limits, the tips
+// monotonically in opposite directions; here the cube (a motionless test.mover) does not turn,
+// so the roll's outcome is slipped with angle_rad 0.
+TEST(TaskUser, ARollMovesOnlyTheThumbAndIndexTipsOppositeWaysWithinTheLimits) {
+  g_hands.clear();
+  System sys = test::make_system(
+      closing_schedule("[0.1, 0.1, 9, 9, 9]", 0.05, "grasp cube pinch above, roll 60 deg", 1),
+      "t.yaml", registry());
+  const test::RunResult r = test::run_system(sys);
+  const Event* close = nullptr;
+  const Event* roll = nullptr;
+  for (const Event& e : r.events) {
+    if (e.type == "close") close = &e;
+    if (e.type == "roll") roll = &e;
+  }
+  ASSERT_TRUE(close && roll);
+  auto field = [](const Event& e, const std::string& name) {
+    for (const Field& f : e.values)
+      if (f.name == name) return f.value;
+    return -1.0;
+  };
+  EXPECT_EQ(field(*roll, "task"), 2);
+  EXPECT_EQ(field(*roll, "outcome"), kSlipped);
+  EXPECT_NEAR(field(*roll, "angle_rad"), 0, 1e-12);
+  // The hands from the close to the roll's end.
+  std::vector<devices::JointAngles> q;
+  for (const auto& [t, h] : g_hands)
+    if (t >= close->t.ns && t <= roll->t.ns) q.push_back(h);
+  ASSERT_GT(q.size(), 10u);
+  hand::HandModel model(hand::HandDimensions{0.19, 0.085, devices::Hand::kRight});
+  for (int j = 7; j < devices::kHandJoints; ++j)
+    EXPECT_EQ(q.back()[j], q.front()[j]) << "joint " << j << " moved";
+  const RollPlan plan = plan_roll(model, q.front(), 0.05, 1, 1);  // its tangent at the start
+  const auto [thumb0, index0] = thumb_index_tips_H(model, q.front());
+  double thumb_last = 0, index_last = 0;
+  for (const auto& h : q) {
+    for (const hand::JointInfo& j : model.joints())
+      if (h[j.glove] != q.front()[j.glove]) {
+        EXPECT_GE(h[j.glove], j.min_rad) << j.name;
+        EXPECT_LE(h[j.glove], j.max_rad) << j.name;
+      }
+    const auto [thumb, index] = thumb_index_tips_H(model, h);
+    const double t = (thumb - thumb0).dot(plan.tangent_H), i = (index - index0).dot(plan.tangent_H);
+    EXPECT_LE(t, thumb_last + 1e-9);
+    EXPECT_GE(i, index_last - 1e-9);
+    thumb_last = t, index_last = i;
+  }
+  EXPECT_LT(thumb_last, -0.005);
+  EXPECT_GT(index_last, 0.005);
 }
 
 TEST(TaskUser, TheSameSeedGivesTheSameUserAndDigest) {

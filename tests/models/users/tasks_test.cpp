@@ -2,6 +2,8 @@
 // of every error.
 #include "models/users/tasks.h"
 
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "components/kernel/yaml_util.h"
@@ -53,6 +55,40 @@ TEST(Tasks, LinesNameBodiesAndCarryUnits) {
   EXPECT_EQ(t[7].kind, Task::kRelease);
 }
 
+TEST(Tasks, ARollTurnsTheHeldObjectByAnAngleInDegreesOrRadians) {
+  const std::vector<Task> t =
+      parse("- grasp cube pinch\n- roll 90 deg\n- grasp cube tripod side\n- roll -1.2 rad\n");
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[1].kind, Task::kRoll);
+  EXPECT_EQ(t[1].object, scene().find_body("cube"));
+  EXPECT_DOUBLE_EQ(t[1].angle_rad, std::numbers::pi / 2);
+  EXPECT_DOUBLE_EQ(t[3].angle_rad, -1.2);
+  EXPECT_STREQ(task_kind_name(Task::kRoll), "roll");
+}
+
+TEST(Tasks, BadRollLinesNameTheWordsPlace) {
+  EXPECT_EQ(error_of("- roll 90 deg\n"),
+            "s.yaml:1:3: task 1 'roll 90 deg': no object is in the hand here; put a 'grasp "
+            "OBJECT' line before it");
+  EXPECT_EQ(error_of("- grasp cube\n- roll 90 deg\n"),
+            "s.yaml:2:3: task 2 'roll 90 deg': a roll needs thumb and index opposed: grasp the "
+            "object with 'pinch' or 'tripod', not 'power'");
+  EXPECT_EQ(error_of("- grasp cube pinch\n- roll 90 degrees\n"),
+            "s.yaml:2:11: task 2 'roll 90 degrees': unknown unit 'degrees'; expected deg or rad");
+  EXPECT_EQ(error_of("- grasp cube pinch\n- roll 90\n"),
+            "s.yaml:2:10: task 2 'roll 90': expected a unit of angle (deg or rad) here");
+  EXPECT_EQ(error_of("- grasp cube pinch\n- roll far deg\n"),
+            "s.yaml:2:8: task 2 'roll far deg': 'far' is not a number; expected an angle such as "
+            "'90 deg'");
+  for (const char* angle : {"0", "200", "-181"})
+    EXPECT_EQ(error_of("- grasp cube pinch\n- roll " + std::string(angle) + " deg\n"),
+              "s.yaml:2:8: task 2 'roll " + std::string(angle) +
+                  " deg': the angle must be nonzero and at most 180 deg either way (roll twice "
+                  "for more)");
+  EXPECT_EQ(error_of("- grasp cube pinch\n- roll 90 deg now\n"),
+            "s.yaml:2:15: task 2 'roll 90 deg now': unexpected 'now' after the end of the task");
+}
+
 TEST(Tasks, BadLinesNameTheWordsPlace) {
   EXPECT_EQ(error_of("- grasp cub power\n"),
             "s.yaml:1:9: task 1 'grasp cub power': 'cub' is not a dynamic body of " + scene().file +
@@ -91,7 +127,7 @@ TEST(Tasks, BadLinesNameTheWordsPlace) {
       }());
   EXPECT_EQ(error_of("- grap cube\n"),
             "s.yaml:1:3: task 1 'grap cube': unknown task 'grap'; did you mean 'grasp'? (tasks: "
-            "grasp, lift, carry, place, throw, release, wait)");
+            "grasp, lift, carry, place, throw, release, wait, roll)");
   EXPECT_EQ(error_of("- release now\n"),
             "s.yaml:1:11: task 1 'release now': unexpected 'now' after the end of the task");
   EXPECT_EQ(error_of("- \"grasp  cub\"\n"),

@@ -1,0 +1,57 @@
+// The roll of a held object between thumb and index (user.task's `roll` line, tasks.h): the
+// two fingertips move in opposite directions along a tangent t, by finger joints alone (the
+// wrist still), and the object between them rolls. docs/users.md "Roll" gives the rule.
+//
+//   o   the opposition axis, thumb tip to index tip (unit, in H), at the hand's posture q;
+//   t   across o in the plane the index's three flexion joints move its tip in (t = n × o, n
+//       the plane's normal: the least left singular vector of the index tip's Jacobian),
+//       signed toward the wrist (+Z of H: proximal): a positive angle moves the index tip along
+//       t (proximally, along the thumb's pad) and the thumb tip along −t, a negative one the
+//       reverse;
+//   a   = o × t: the axis the object turns about (through the grip centre), by θ = 2 s / w for
+//       tips that each travel s and an object w wide across the grip (rolling without slip
+//       at both tips, the object's centre still). So s = θ w / 2.
+// Each digit's joints (thumb roll, mcp, ip, abd; index mcp, pip, dip) are solved so that its
+// tip moves on a straight line along ±t, the other fingers and the wrist still: kSamples steps
+// of s / kSamples, each four damped least-squares steps Jᵀ(J Jᵀ + λ² I)⁻¹(goal − tip) (J the
+// tip's Jacobian in H by finite differences of hand/hand_model.h, λ = 2 mm: the index's hinges
+// are parallel, so its tip cannot leave their plane and that part of the goal is not asked). The
+// path ends early at the last sample within the joint limits (hand_model.h) whose tips are within a
+// quarter of the samples' spacing of their goals (so the tips' travel is monotone; the joints need
+// not be), and the planned angle is then the part reached. The duration is the largest joint travel
+// over `speed_rad_s` (the user's closing speed); user.task follows the samples (linear between
+// them) on a minimum-jerk profile.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "components/devices/types.h"
+#include "components/hand/hand_model.h"
+
+namespace tactus::users {
+
+struct RollPlan {
+  static constexpr int kSamples = 20;
+  // The joint change from the start at each sample (glove order): path[0] is zero, path[k]
+  // after k / kSamples of the tips' travel; fewer than kSamples + 1 if a limit ended it.
+  std::vector<devices::JointAngles> path;
+  Eigen::Vector3d opposition_H{0, 0, 0};  // o
+  Eigen::Vector3d tangent_H{0, 0, 0};     // t
+  Eigen::Vector3d axis_H{0, 0, 0};        // a = o × t
+  double tip_m = 0;                       // each tip's planned travel (s, or the part reached)
+  double angle_rad = 0;  // the planned angle (θ, or the part reached; signed as θ)
+  double duration_s = 0;
+};
+
+// The thumb tip and the index tip in H with the hand at q (glove order).
+std::array<Eigen::Vector3d, 2> thumb_index_tips_H(hand::HandModel& model,
+                                                  const devices::JointAngles& q);
+
+// The plan for rolling an object `width_m` wide across the grip by `angle_rad` from posture q.
+RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double width_m,
+                   double angle_rad, double speed_rad_s);
+
+}  // namespace tactus::users
