@@ -57,6 +57,34 @@ bool within_limits(const hand::HandModel& model, const devices::JointAngles& q,
   return true;
 }
 
+// Digit's tip from its place at q along the unit u by `travel_m` in `samples` equal steps (its
+// joints only): the joint change at each step from q, [0] zero; it ends early at a step past a
+// joint limit or one whose tip misses its goal by more than a quarter of the step.
+std::vector<devices::JointAngles> digit_line(hand::HandModel& model, const devices::JointAngles& q,
+                                             int digit, std::span<const int> joints,
+                                             const Eigen::Vector3d& u, double travel_m,
+                                             int samples) {
+  std::vector<devices::JointAngles> out(1);
+  if (!(travel_m > 0)) {
+    out.resize(static_cast<size_t>(samples) + 1);
+    return out;
+  }
+  const Eigen::Vector3d tip0 = tip_H(model, q, digit);
+  const double step = travel_m / samples;
+  devices::JointAngles at = q;
+  for (int k = 1; k <= samples; ++k) {
+    const Eigen::Vector3d goal = tip0 + k * step * u;
+    for (int iteration = 0; iteration < kIterations; ++iteration)
+      step_toward(model, at, digit, joints, goal);
+    if ((tip_H(model, at, digit) - goal).norm() > 0.25 * step || !within_limits(model, at, q))
+      break;
+    devices::JointAngles offset{};
+    for (int j : joints) offset[j] = at[j] - q[j];
+    out.push_back(offset);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::array<Eigen::Vector3d, 2> thumb_index_tips_H(hand::HandModel& model,
@@ -72,39 +100,37 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   // The index's flexion joints move its tip in a plane: the normal n of that plane is the
   // Jacobian's least left singular vector; t = n × o lies in it, across o, signed proximal.
   const Eigen::MatrixXd J = jacobian(model, q, 1, kIndexJoints);
-  const Eigen::Vector3d n = J.jacobiSvd(Eigen::ComputeFullU).matrixU().col(2);
+  const Eigen::Vector3d normal = J.jacobiSvd(Eigen::ComputeFullU).matrixU().col(2);
   const Eigen::Vector3d& o = plan.opposition_H;
-  plan.tangent_H = n.cross(o).normalized();
+  plan.tangent_H = normal.cross(o).normalized();
   if (plan.tangent_H.z() < 0) plan.tangent_H = -plan.tangent_H;
   plan.axis_H = o.cross(plan.tangent_H);
-  const double s = 0.5 * angle_rad * width_m;  // signed: negative moves the index along −t
-  devices::JointAngles at = q;
+  const double total = std::abs(angle_rad) * width_m;                       // s_index + s_thumb
+  const Eigen::Vector3d u = (angle_rad < 0 ? -1.0 : 1.0) * plan.tangent_H;  // the index's way
+  const auto reach = [&](int digit, std::span<const int> joints, const Eigen::Vector3d& dir) {
+    const size_t n = digit_line(model, q, digit, joints, dir, total, 2 * RollPlan::kSamples).size();
+    return total * static_cast<double>(n - 1) / (2 * RollPlan::kSamples);
+  };
+  const double reach_index = reach(1, kIndexJoints, u), reach_thumb = reach(0, kThumbJoints, -u);
+  const double s_index = std::min(reach_index, std::max(0.5 * total, total - reach_thumb));
+  const double s_thumb = std::min(reach_thumb, total - s_index);
+  const auto index = digit_line(model, q, 1, kIndexJoints, u, s_index, RollPlan::kSamples);
+  const auto thumb = digit_line(model, q, 0, kThumbJoints, -u, s_thumb, RollPlan::kSamples);
+  const size_t n = std::min(index.size(), thumb.size());
   std::array<double, devices::kHandJoints> travel{};
-  plan.path.push_back({});
-  for (int k = 1; k <= RollPlan::kSamples; ++k) {
-    const double f = static_cast<double>(k) / RollPlan::kSamples;
-    devices::JointAngles next = at;
-    for (int iteration = 0; iteration < kIterations; ++iteration) {
-      step_toward(model, next, 1, kIndexJoints, index0 + f * s * plan.tangent_H);
-      step_toward(model, next, 0, kThumbJoints, thumb0 - f * s * plan.tangent_H);
-    }
-    // A sample the tips miss by more than a quarter of the samples' spacing, or past a joint
-    // limit, ends the path: the tips' travel stays monotone.
-    const auto [thumb, index] = thumb_index_tips_H(model, next);
-    const double miss = std::max((index - (index0 + f * s * plan.tangent_H)).norm(),
-                                 (thumb - (thumb0 - f * s * plan.tangent_H)).norm());
-    if (miss > 0.25 * std::abs(s) / RollPlan::kSamples || !within_limits(model, next, q)) break;
+  for (size_t k = 0; k < n; ++k) {
     devices::JointAngles offset{};
     for (int j = 0; j < devices::kHandJoints; ++j) {
-      offset[j] = next[j] - q[j];
-      travel[j] += std::abs(next[j] - at[j]);
+      offset[j] = index[k][j] + thumb[k][j];
+      if (k > 0) travel[j] += std::abs(offset[j] - plan.path.back()[j]);
     }
     plan.path.push_back(offset);
-    at = next;
   }
-  const double reached = static_cast<double>(plan.path.size() - 1) / RollPlan::kSamples;
-  plan.tip_m = std::abs(s) * reached;
-  plan.angle_rad = angle_rad * reached;
+  const double reached = static_cast<double>(n - 1) / RollPlan::kSamples;
+  plan.index_m = s_index * reached;
+  plan.thumb_m = s_thumb * reached;
+  plan.angle_rad =
+      width_m > 0 ? std::copysign((plan.index_m + plan.thumb_m) / width_m, angle_rad) : 0;
   const double most = *std::max_element(travel.begin(), travel.end());
   plan.duration_s = speed_rad_s > 0 ? most / speed_rad_s : 0;
   return plan;

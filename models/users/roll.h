@@ -8,18 +8,20 @@
 //       signed toward the wrist (+Z of H: proximal): a positive angle moves the index tip along
 //       t (proximally, along the thumb's pad) and the thumb tip along −t, a negative one the
 //       reverse;
-//   a   = o × t: the axis the object turns about (through the grip centre), by θ = 2 s / w for
-//       tips that each travel s and an object w wide across the grip (rolling without slip
-//       at both tips, the object's centre still). So s = θ w / 2.
-// Each digit's joints (thumb roll, mcp, ip, abd; index mcp, pip, dip) are solved so that its
-// tip moves on a straight line along ±t, the other fingers and the wrist still: kSamples steps
-// of s / kSamples, each four damped least-squares steps Jᵀ(J Jᵀ + λ² I)⁻¹(goal − tip) (J the
-// tip's Jacobian in H by finite differences of hand/hand_model.h, λ = 2 mm: the index's hinges
-// are parallel, so its tip cannot leave their plane and that part of the goal is not asked). The
-// path ends early at the last sample within the joint limits (hand_model.h) whose tips are within a
-// quarter of the samples' spacing of their goals (so the tips' travel is monotone; the joints need
-// not be), and the planned angle is then the part reached. The duration is the largest joint travel
-// over `speed_rad_s` (the user's closing speed); user.task follows the samples (linear between
+//   a   = o × t: the axis the object turns about, by θ = (s_i + s_t) / w for an index tip
+//       travelling s_i, a thumb tip s_t the other way and an object w wide across the grip
+//       (rolling without slip at both tips; its centre moves by (s_i − s_t) / 2 along t).
+// Each digit's joints (thumb roll, mcp, ip, abd; index mcp, pip, dip) move its tip on a straight
+// line, the other fingers and the wrist still, by damped least squares (four steps
+// Jᵀ(J Jᵀ + λ² I)⁻¹(goal − tip) per sample, J the tip's Jacobian in H by finite differences of
+// hand/hand_model.h, λ = 2 mm: the index's hinges are parallel, so its tip cannot leave their
+// plane and that part of the goal is not asked). A line ends at a sample past a joint limit
+// (hand_model.h) or one its tip misses by more than a quarter of a step, so the tips' travel is
+// monotone (the joints need not be). The split: s_i = s_t = θ w / 2 if both digits reach that;
+// else the one that falls short goes as far as it can (measured in 2·kSamples steps) and the
+// other takes the rest, up to its own reach; the planned angle is then what the two reach. The
+// path is kSamples steps of both lines together. The duration is the largest joint travel over
+// `speed_rad_s` (the user's closing speed); user.task follows the samples (linear between
 // them) on a minimum-jerk profile.
 #pragma once
 
@@ -41,8 +43,8 @@ struct RollPlan {
   Eigen::Vector3d opposition_H{0, 0, 0};  // o
   Eigen::Vector3d tangent_H{0, 0, 0};     // t
   Eigen::Vector3d axis_H{0, 0, 0};        // a = o × t
-  double tip_m = 0;                       // each tip's planned travel (s, or the part reached)
-  double angle_rad = 0;  // the planned angle (θ, or the part reached; signed as θ)
+  double index_m = 0, thumb_m = 0;  // each tip's planned travel (s_i along ±t, s_t the other way)
+  double angle_rad = 0;             // the planned angle (θ, or the part reached; signed as θ)
   double duration_s = 0;
 };
 

@@ -62,7 +62,8 @@ TEST(Roll, OnlyTheThumbAndIndexJointsMoveTheWristStays) {
 TEST(Roll, TheTipsMoveInOppositeDirectionsByThetaWOverTwo) {
   const devices::JointAngles q = pinched();
   const RollPlan p = plan_roll(model(), q, 0.01, kQuarter, 3);  // a pencil by 90°
-  EXPECT_NEAR(p.tip_m, 0.5 * kQuarter * 0.01, 1e-12);
+  EXPECT_NEAR(p.index_m, 0.5 * kQuarter * 0.01, 1e-12);         // both reach: an equal split
+  EXPECT_NEAR(p.thumb_m, 0.5 * kQuarter * 0.01, 1e-12);
   EXPECT_DOUBLE_EQ(p.angle_rad, kQuarter);
   EXPECT_NEAR(p.tangent_H.dot(p.opposition_H), 0, 1e-9);
   EXPECT_GT(p.tangent_H.z(), 0);  // proximal
@@ -72,8 +73,8 @@ TEST(Roll, TheTipsMoveInOppositeDirectionsByThetaWOverTwo) {
     EXPECT_LT(tips[k][0], tips[k - 1][0]) << "sample " << k;  // the thumb along −t
     EXPECT_GT(tips[k][1], tips[k - 1][1]) << "sample " << k;  // the index along +t
   }
-  EXPECT_NEAR(tips.back()[1], p.tip_m, 0.02 * p.tip_m);
-  EXPECT_NEAR(-tips.back()[0], p.tip_m, 0.02 * p.tip_m);
+  EXPECT_NEAR(tips.back()[1], p.index_m, 0.02 * p.index_m);
+  EXPECT_NEAR(-tips.back()[0], p.thumb_m, 0.02 * p.thumb_m);
 }
 
 TEST(Roll, ANegativeAngleReversesTheTipsAndTheDurationIsTheLargestTravelAtTheSpeed) {
@@ -81,8 +82,8 @@ TEST(Roll, ANegativeAngleReversesTheTipsAndTheDurationIsTheLargestTravelAtTheSpe
   const RollPlan n = plan_roll(model(), q, 0.02, -kQuarter / 2, 2);
   EXPECT_DOUBLE_EQ(n.angle_rad, -kQuarter / 2);
   const auto tips = travel(q, n);
-  EXPECT_NEAR(tips.back()[0], n.tip_m, 0.02 * n.tip_m);  // the thumb along +t now
-  EXPECT_NEAR(tips.back()[1], -n.tip_m, 0.02 * n.tip_m);
+  EXPECT_NEAR(tips.back()[0], n.thumb_m, 0.02 * n.thumb_m);  // the thumb along +t now
+  EXPECT_NEAR(tips.back()[1], -n.index_m, 0.02 * n.index_m);
   double most = 0;
   for (int j = 0; j < devices::kHandJoints; ++j) {
     double sum = 0;
@@ -92,17 +93,30 @@ TEST(Roll, ANegativeAngleReversesTheTipsAndTheDurationIsTheLargestTravelAtTheSpe
   EXPECT_NEAR(n.duration_s, most / 2, 1e-12);
 }
 
-// A 3 cm object by 90° needs 24 mm of each tip: more than this hand model's thumb gives.
-TEST(Roll, ARollTheDigitsCannotFollowEndsAtTheLastSampleWithinTheLimitsAndOnItsLine) {
+// From the end of the pinch path the thumb tip extends little: for a 3 cm object by 90° the
+// index takes most of the 47 mm of relative travel.
+TEST(Roll, WhenOneDigitFallsShortTheOtherTakesTheRest) {
   const devices::JointAngles q = pinched();
   const RollPlan p = plan_roll(model(), q, 0.03, kQuarter, 3);
-  ASSERT_LT(p.path.size(), RollPlan::kSamples + 1u);
-  ASSERT_GT(p.path.size(), 1u);
-  const double reached = (p.path.size() - 1.0) / RollPlan::kSamples;
-  EXPECT_DOUBLE_EQ(p.angle_rad, kQuarter * reached);
-  EXPECT_NEAR(p.tip_m, 0.5 * kQuarter * 0.03 * reached, 1e-12);
+  ASSERT_EQ(p.path.size(), RollPlan::kSamples + 1u);
+  EXPECT_NEAR(p.index_m + p.thumb_m, kQuarter * 0.03, 1e-12);
+  EXPECT_GT(p.index_m, 2 * p.thumb_m);
+  EXPECT_DOUBLE_EQ(p.angle_rad, kQuarter);
   const auto tips = travel(q, p);
-  EXPECT_NEAR(tips.back()[1], p.tip_m, 0.25 * 0.5 * kQuarter * 0.03 / RollPlan::kSamples);
+  EXPECT_NEAR(tips.back()[1], p.index_m, 0.25 * p.index_m / RollPlan::kSamples);
+  EXPECT_NEAR(-tips.back()[0], p.thumb_m, 0.25 * p.thumb_m / RollPlan::kSamples);
+}
+
+// A 5 cm object by 180° needs 157 mm of relative travel: more than both digits give. The plan
+// stops where they do, within the joint limits, and says the angle it reaches.
+TEST(Roll, ARollBeyondTheDigitsReachIsPlannedAsFarAsTheyGoWithinTheLimits) {
+  const devices::JointAngles q = pinched();
+  const RollPlan p = plan_roll(model(), q, 0.05, std::numbers::pi, 3);
+  EXPECT_LT(p.angle_rad, 0.9 * std::numbers::pi);
+  EXPECT_GT(p.angle_rad, 0);
+  EXPECT_NEAR(p.angle_rad, (p.index_m + p.thumb_m) / 0.05, 1e-12);
+  const auto tips = travel(q, p);
+  EXPECT_NEAR(tips.back()[1] - tips.back()[0], p.index_m + p.thumb_m, 0.002);
   for (const devices::JointAngles& d : p.path)
     for (const hand::JointInfo& j : model().joints()) {
       if (d[j.glove] == 0) continue;
