@@ -39,6 +39,7 @@ add_executable(tactus_tests
   components/signal/signal_test.cpp
   models/users/population_test.cpp
   models/users/reach_test.cpp
+  models/users/roll_test.cpp
   models/users/task_user_test.cpp
   models/users/tasks_test.cpp)
 target_link_libraries(tactus_tests PRIVATE tactus_test_support tactus_models tactus_users
@@ -145,7 +146,7 @@ endforeach()
 # the user's outcome (exit 0 or 1, never 2 or 3; tests/models/users/user_schedule_test.sh prints
 # it), and in the three device variants (OUTCOME_FREE: each variant exits 0 or 1, the replay as
 # the adapter run, with its digest). schedule_users_cube_table, variants_users_cube_table, ...
-foreach(schedule cube_table ball bunny tray_carry throw)
+foreach(schedule cube_table ball bunny tray_carry throw lift)
   add_test(NAME schedule_users_${schedule}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/users/user_schedule_test.sh
            $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/users/${schedule}.yaml)
@@ -195,8 +196,8 @@ foreach(schedule demo physics devices)
 endforeach()
 
 # The renderer: headless frames (OSMesa), their wiring by --frames, and the command line.
-add_executable(tactus_viz_tests viz/egl_test.cpp viz/frames_test.cpp viz/hand_skin_test.cpp
-                                viz/orbit_test.cpp viz/wiring_test.cpp)
+add_executable(tactus_viz_tests viz/egl_test.cpp viz/frames_test.cpp viz/ghost_test.cpp
+                                viz/hand_skin_test.cpp viz/orbit_test.cpp viz/wiring_test.cpp)
 target_link_libraries(tactus_viz_tests PRIVATE tactus_test_support tactus_cli tactus_viz PNG::PNG
                       GTest::gtest_main)
 gtest_discover_tests(tactus_viz_tests DISCOVERY_TIMEOUT 60)
