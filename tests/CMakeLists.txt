@@ -35,6 +35,7 @@ add_executable(tactus_tests
   components/physics/tunnelling_test.cpp
   components/physics/bounce_test.cpp
   components/physics/softness_test.cpp
+  components/physics/sim_hand_test.cpp
   components/kernel/input_file_test.cpp
   components/signal/signal_test.cpp
   models/users/population_test.cpp

@@ -14,4 +14,11 @@ namespace tactus::hand {
 
 std::vector<physics::Body> proxy_bodies(const physics::HandSpec& hand);
 
+// The same proxies' articulation for physics.ode's simulated hand (physics/hand_articulation.h):
+// one joint per finger joint of the model between the proxies of its links, in H at the flat
+// pose with the model's axes and limits (the two-DOF thumb CMC and finger MCPs as two pins);
+// the middle MCP has no abduction. The palm arch is not articulated: the little metacarpal
+// link rides on the palm body at its flat pose, and the little MCP is a joint of the palm.
+physics::HandArticulation articulation(const physics::HandSpec& hand);
+
 }  // namespace tactus::hand

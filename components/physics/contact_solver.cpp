@@ -64,8 +64,22 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   energy_jump_J_ =
       cfg.number("energy_jump_J", 1000.0, "J",
                  "a larger rise of kinetic energy in one step stops the run", above(0));
+  const bool simulated = cfg.choice("hand_mode", {"kinematic", "simulated"}, "kinematic",
+                                    "kinematic: the scene's hands follow their proxies input; "
+                                    "simulated: dynamic, jointed, driven toward it "
+                                    "(docs/scenes.md, \"Simulated hand\")") == "simulated";
+  const SimHandParams sim = simulated_hand_params(cfg);
   if (file.empty()) cfg.fail("scene", "required: the scene file, e.g. scene: scenes/drop.yaml");
   scene_ = load_scene(file, loaders);
+  std::vector<HandArticulation> articulations;
+  if (simulated) {
+    if (!loaders.articulation)
+      cfg.fail("hand_mode", "this program has no hand model to articulate a simulated hand");
+    for (const HandSpec& hs : scene_.hands) {
+      articulations.push_back(loaders.articulation(hs));
+      make_hand_dynamic(scene_, hs, articulations.back(), sim.hand_mass_kg);
+    }
+  }
   world_ = std::make_unique<OdeWorld>(scene_, params_);
   hand_of_.assign(world_->body_count(), -1);
   for (size_t h = 0; h < scene_.hands.size(); ++h) {
@@ -102,6 +116,12 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
           this, PortSpec{b.name + "_wrench", "", "W", "force at the COM and torque"}, Wrench{}));
     }
   }
+  for (size_t h = 0; h < articulations.size(); ++h) {
+    const HandSpec& hs = scene_.hands[h];
+    sim_hands_.push_back(std::make_unique<SimHand>(*world_, hs, std::move(articulations[h]), sim));
+    sim_ports_.push_back(std::make_unique<SimHandPorts>(this, hs, sim_hands_.back()->bodies()));
+  }
+  sim_to_.resize(sim_hands_.size());
   memory_.reset({BodyPairs{}, std::vector<uint8_t>(world_->body_count(), 0)});
   energy_J_ = world_->kinetic_energy_J();
   for (size_t i = 0; i < world_->body_count(); ++i) start_.push_back(world_->state(i));
@@ -122,6 +142,37 @@ void ContactSolver::evaluate(Context&) {
   d.kinetic_energy_J = energy_J_;
   d.sleeping = static_cast<int64_t>(world_->sleeping());
   diagnostics_.set(d);
+  for (size_t h = 0; h < sim_hands_.size(); ++h)
+    sim_ports_[h]->evaluate(*sim_hands_[h], world_->contacts());
+}
+
+SimHandParams ContactSolver::simulated_hand_params(Config& cfg) {
+  SimHandParams p;
+  p.hand_mass_kg = cfg.number("hand_mass_kg", p.hand_mass_kg, "kg",
+                              "simulated hand: its mass (the phalanges' are fixed, the palm "
+                              "carries the rest)",
+                              between(0.1, 5));
+  p.hand_frequency_Hz = cfg.number("hand_frequency_Hz", p.hand_frequency_Hz, "Hz",
+                                   "simulated hand: the palm drive's natural frequency",
+                                   above(0));
+  p.finger_frequency_Hz = cfg.number("finger_frequency_Hz", p.finger_frequency_Hz, "Hz",
+                                     "simulated hand: each finger joint drive's natural frequency",
+                                     above(0));
+  p.damping_ratio = cfg.number("hand_damping_ratio", p.damping_ratio, "1",
+                               "simulated hand: the drives' damping ratio", above(0));
+  p.max_force_N = cfg.number("hand_max_force_N", p.max_force_N, "N",
+                             "simulated hand: the palm drive's force bound per axis of W",
+                             at_least(0));
+  p.max_torque_N_m = cfg.number("hand_max_torque_N_m", p.max_torque_N_m, "N m",
+                                "simulated hand: the palm drive's torque bound per axis of W",
+                                at_least(0));
+  p.finger_max_torque_N_m =
+      cfg.number("finger_max_torque_N_m", p.finger_max_torque_N_m, "N m",
+                 "simulated hand: each finger joint drive's torque bound", at_least(0));
+  std::string param;
+  const std::string error = stability_error(p, step_.to_seconds(), substeps_, &param);
+  if (!error.empty()) cfg.fail(param, error);
+  return p;
 }
 
 void ContactSolver::update(Context& ctx) {
@@ -142,7 +193,18 @@ void ContactSolver::update(Context& ctx) {
   drive_.clear();
   for (size_t i = 0; i < states_.size(); ++i)
     if (targets_[i]) drive_.push_back({i, world_->state(i), &targets_[i]->get()});
-  for (size_t h = 0; h < hands_.size(); ++h) drive_hand(ctx, h);
+  for (size_t h = 0; h < hands_.size(); ++h) {
+    const std::vector<BodyState>* to = hand_targets(ctx, h);
+    if (!sim_hands_.empty()) {  // simulated: from the last exchange's targets to these
+      sim_to_[h] = to ? *to : sim_ports_[h]->last_targets();
+      continue;
+    }
+    if (!to) continue;  // nothing connected yet: the proxies stay where they are
+    for (size_t k = 0; k < to->size(); ++k) {
+      const size_t i = static_cast<size_t>(scene_.hands[h].first_body) + k;
+      drive_.push_back({i, world_->state(i), &(*to)[k]});
+    }
+  }
   // Targets move only kinematic bodies, which carry no kinetic energy here: the energy
   // before the step is the one computed after the last.
   const double energy_before_J = energy_J_;
@@ -151,18 +213,25 @@ void ContactSolver::update(Context& ctx) {
   for (int k = 0; k < substeps_; ++k) {
     const double t = static_cast<double>(k + 1) / substeps_;
     for (const Drive& d : drive_) world_->set_state(d.body, interpolate(d.from, *d.to, t));
+    for (size_t h = 0; h < sim_hands_.size(); ++h) {
+      const std::vector<BodyState>& from = sim_ports_[h]->last_targets();
+      sim_inner_.resize(from.size());
+      for (size_t b = 0; b < from.size(); ++b) sim_inner_[b] = interpolate(from[b], sim_to_[h][b], t);
+      sim_hands_[h]->drive(sim_inner_);
+    }
     for (size_t i = 0; i < states_.size(); ++i)
       if (wrenches_[i]) world_->add_wrench(i, wrenches_[i]->get());
     world_->step(h, inner_seed(seed, k), k, substeps_);
   }
+  for (size_t h = 0; h < sim_hands_.size(); ++h) sim_ports_[h]->set_targets(sim_to_[h]);
   energy_J_ = world_->kinetic_energy_J();
   check(ctx, energy_before_J);
 }
 
-void ContactSolver::drive_hand(Context& ctx, size_t h) {
+const std::vector<BodyState>* ContactSolver::hand_targets(Context& ctx, size_t h) {
   const HandSpec& hs = scene_.hands[h];
   const HandProxies& in = hands_[h]->get();
-  if (in.bodies.empty()) return;  // nothing connected yet: the proxies stay where they are
+  if (in.bodies.empty()) return nullptr;
   const auto side = [](bool left) { return std::string(left ? "left" : "right"); };
   if (static_cast<bool>(in.left) != hs.left || in.length_m != hs.length_m ||
       in.breadth_m != hs.breadth_m || static_cast<int>(in.bodies.size()) != hs.body_count)
@@ -174,17 +243,15 @@ void ContactSolver::drive_hand(Context& ctx, size_t h) {
                    " m long and " + format_number(hs.breadth_m) + " m broad with " +
                    std::to_string(hs.body_count) +
                    " proxies; give the hand component the scene's side, length_m and breadth_m");
-  for (int k = 0; k < hs.body_count; ++k) {
-    const auto i = static_cast<size_t>(hs.first_body + k);
-    drive_.push_back({i, world_->state(i), &in.bodies[static_cast<size_t>(k)]});
-  }
+  return &in.bodies;
 }
 
 void ContactSolver::check(Context& ctx, double energy_before_J) {
   const Time t = ctx.now() + step_;
   const double h = step_.to_seconds();
   for (size_t i = 0; i < states_.size(); ++i) {
-    if (!wrenches_[i]) continue;  // kinematic
+    const bool sim_hand = !sim_hands_.empty() && hand_of_[i] >= 0;
+    if (!wrenches_[i] && !sim_hand) continue;  // kinematic
     const BodyState s = world_->state(i);
     const std::string& body = scene_.bodies[i].name;
     if (!finite(s))
@@ -195,6 +262,7 @@ void ContactSolver::check(Context& ctx, double energy_before_J) {
       throw RunError("physics '" + name() + "': body '" + body + "' moves at " +
                      format_number(speed) + " m/s at " + format_time(t) + ", above max_speed_m_s " +
                      format_number(max_speed_m_s_));
+    if (sim_hand) continue;  // driven: its tunnelling risk is the tracked hand's
     // With ccd the sweep covers the centre's travel; what it leaves at risk is turning: the
     // body's reach in a direction changes at up to |w| × (largest - smallest radius).
     const double risky_m_s =

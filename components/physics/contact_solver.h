@@ -75,6 +75,8 @@
 #include "components/kernel/component.h"
 #include "components/physics/ode_world.h"
 #include "components/physics/scene.h"
+#include "components/physics/sim_hand.h"
+#include "components/physics/sim_hand_ports.h"
 
 namespace tactus::physics {
 
@@ -95,8 +97,11 @@ class ContactSolver final : public Component {
 
  private:
   void check(Context& ctx, double energy_before_J);
-  // Checks a hand's proxies input and queues its proxies' targets in drive_.
-  void drive_hand(Context& ctx, size_t hand);
+  // Checks a hand's proxies input and returns its targets (null: none connected yet).
+  const std::vector<BodyState>* hand_targets(Context& ctx, size_t hand);
+  // Reads the simulated hand's parameters, checks them and the scene's hands, and makes the
+  // hands' bodies dynamic (before the world is built).
+  SimHandParams simulated_hand_params(Config& cfg);
   Scene scene_;
   WorldParams params_;
   Duration step_;
@@ -112,6 +117,11 @@ class ContactSolver final : public Component {
   std::vector<std::unique_ptr<Input<Wrench>>> wrenches_;    // per ODE body; null if kinematic
   std::vector<std::unique_ptr<Input<HandProxies>>> hands_;  // per scene hand
   std::vector<int> hand_of_;                                // per ODE body: its hand or -1
+  // hand_mode simulated: per scene hand, its joints and drive and its ports (else empty).
+  std::vector<std::unique_ptr<SimHand>> sim_hands_;
+  std::vector<std::unique_ptr<SimHandPorts>> sim_ports_;
+  std::vector<std::vector<BodyState>> sim_to_;  // per simulated hand: this exchange's targets
+  std::vector<BodyState> sim_inner_;            // update()'s work space
   struct Drive {  // a kinematic body's move in one exchange
     size_t body;
     BodyState from;       // at the exchange

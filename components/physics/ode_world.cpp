@@ -41,6 +41,9 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
   const size_t n = scene.bodies.size();
   geoms_.resize(n);
   region_.resize(n);
+  hand_body_.assign(n, 0);
+  for (const HandSpec& h : scene.hands)
+    for (int k = 0; k < h.body_count; ++k) hand_body_[static_cast<size_t>(h.first_body + k)] = 1;
   for (size_t i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     const geometry::MassProperties mp = ode_build::mesh_mass_properties(b);
@@ -167,6 +170,8 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   // Pairs switched off at run time are felt the same way: reported, pushing nothing.
   const size_t pair_index = static_cast<size_t>(ia) * geoms_.size() + static_cast<size_t>(ib);
   if (excluded_[pair_index]) return;
+  // Bodies of hands never collide with each other, kinematic (below) or simulated.
+  if (hand_body_[static_cast<size_t>(ia)] && hand_body_[static_cast<size_t>(ib)]) return;
   if (ka && kb &&
       (region_[static_cast<size_t>(ia)] >= 0) == (region_[static_cast<size_t>(ib)] >= 0))
     return;
@@ -333,7 +338,7 @@ void OdeWorld::sweep(double h) {
   // A body pushes the geoms that collide() would give it contact joints with.
   const auto pushes = [this](size_t i, size_t j) {
     const size_t k = i * geoms_.size() + j;
-    if (excluded_[k] || unpushed_[k]) return false;
+    if (excluded_[k] || unpushed_[k] || (hand_body_[i] && hand_body_[j])) return false;
     const dBodyID other = dGeomGetBody(geoms_[j]);
     return !(other && dAreConnectedExcluding(bodies_[i], other, dJointTypeContact));
   };

@@ -64,6 +64,12 @@ class OdeWorld {
   double mass_kg(size_t i) const { return mass_[i]; }
   // Largest distance from the body's centre of mass to its collision surface.
   double max_radius_m(size_t i) const { return max_radius_[i]; }
+  // For the simulated hand (sim_hand.h): the ODE world and bodies, to join and drive them; a
+  // body that never sleeps; a geom's hand region (-1 none).
+  dWorldID ode_world() const { return world_; }
+  dBodyID ode_body(size_t i) const { return bodies_[i]; }
+  void keep_awake(size_t i) { may_sleep_[i] = 0; }
+  int region(size_t i) const { return region_[i]; }
   // Bodies whose approach the continuous collision cut in the last (inner) step.
   size_t swept() const { return ccd_.cut_count(); }
 
@@ -117,6 +123,7 @@ class OdeWorld {
   std::vector<char> scratch_still_, scratch_group_;  // update_sleep's work space
   std::vector<size_t> scratch_root_;
   std::vector<int> region_;                            // scene index -> region index or -1
+  std::vector<char> hand_body_;                        // scene index -> one of a hand's bodies
   std::vector<char> excluded_;                         // no_collide, [g1 * n + g2], both orders
   std::vector<char> unpushed_;                         // set_disabled_pairs, likewise
   std::vector<std::array<int32_t, 2>> runtime_pairs_;  // the last set_disabled_pairs list

@@ -15,6 +15,7 @@
 #include "components/geometry/spatial.h"
 #include "components/geometry/trimesh.h"
 #include "components/kernel/error.h"
+#include "components/physics/hand_articulation.h"
 
 namespace tactus::physics {
 
@@ -150,6 +151,9 @@ using HandBuilder = std::function<std::vector<Body>(const HandSpec& hand)>;
 struct SceneLoaders {
   MeshLoader mesh;
   HandBuilder hand;  // may be empty: a scene with `hands:` is then refused
+  // The hands' joints for physics.ode's `hand_mode: simulated`; may be empty: that mode is
+  // then refused.
+  HandArticulator articulation;
 };
 
 // Reads a scene file; relative paths in it resolve against its directory.

@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   ph::Scene scene;
   try {
-    scene = ph::parse_scene(text, "fuzz.yaml", ph::SceneLoaders{tactus::fuzz::model_meshes, palm});
+    scene = ph::parse_scene(text, "fuzz.yaml", ph::SceneLoaders{tactus::fuzz::model_meshes, palm, {}});
   } catch (const tactus::SpecError&) {
     return 0;
   }

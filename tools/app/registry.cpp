@@ -20,7 +20,7 @@ physics::SceneLoaders scene_loaders() {
   return {[](const std::string& path, double scale) {
             return models::node_meshes(models::import_model(path, scale));
           },
-          hand::proxy_bodies};
+          hand::proxy_bodies, hand::articulation};
 }
 
 Registry make_registry() {

@@ -93,7 +93,7 @@ TEST(HandScene, BadHandEntriesNameTheirPlace) {
             "hand_scene.yaml:2:20: hand 'h': p_m: expected a list of 3 numbers, got a list");
   // Without a hand model (a program that did not link one) the entry is refused.
   try {
-    physics::parse_scene("hands:\n  - {name: h}\n", "x.yaml", {app::scene_loaders().mesh, {}});
+    physics::parse_scene("hands:\n  - {name: h}\n", "x.yaml", {app::scene_loaders().mesh, {}, {}});
     ADD_FAILURE() << "accepted";
   } catch (const SpecError& e) {
     EXPECT_STREQ(e.what(),

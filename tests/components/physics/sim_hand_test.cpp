@@ -1,0 +1,265 @@
+// The simulated hand (physics/sim_hand.h) on its own: an OdeWorld with one scene hand made
+// dynamic, jointed and driven toward targets computed from the hand model, one 5 ms step per
+// target (the target given for the step's end, as hand.kinematics' proxies are reached at the
+// end of the step that reads them). The wiring through physics.ode, checkpoints and replay:
+// sim_hand_run_test.cpp.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "components/hand/hand_model.h"
+#include "components/physics/ode_world.h"
+#include "components/physics/sim_hand.h"
+#include "tools/app/registry.h"
+
+namespace tactus::test {
+namespace {
+
+using physics::BodyState;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kStep_s = 0.005;
+constexpr size_t kIndexDistal = 6;  // proxies: palm, thumb (3), index proximal, intermediate, distal
+
+// Minimum jerk from 0 to 1 over [0, 1]: position and rate.
+double mj(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10 - 15 * s + 6 * s * s);
+}
+double mj_rate(double s) {
+  if (s <= 0 || s >= 1) return 0;
+  return 30 * s * s * (1 - 2 * s + s * s);
+}
+
+struct Rig {
+  physics::Scene scene;
+  std::unique_ptr<physics::OdeWorld> world;
+  std::unique_ptr<physics::SimHand> sim;
+  hand::HandModel model{hand::HandDimensions{}};
+  explicit Rig(const std::string& statics, const physics::SimHandParams& p = {}) {
+    scene = physics::parse_scene(
+        "hands:\n  - {name: hand, side: right, length_m: 0.19, breadth_m: 0.085, p_m: [0, 0, "
+        "0.5], q: " +
+            wrist_q() + "}\n" + statics,
+        "sim_hand.yaml", app::scene_loaders());
+    const physics::HandArticulation a = app::scene_loaders().articulation(scene.hands[0]);
+    physics::make_hand_dynamic(scene, scene.hands[0], a, p.hand_mass_kg);
+    world = std::make_unique<physics::OdeWorld>(scene, physics::WorldParams{});
+    sim = std::make_unique<physics::SimHand>(*world, scene.hands[0], a, p);
+  }
+  // Palm down, fingers along +x: H's y is W's z, H's -z is W's x.
+  static std::string wrist_q() {
+    const Eigen::Quaterniond q = orientation();
+    return "[" + std::to_string(q.w()) + ", " + std::to_string(q.x()) + ", " +
+           std::to_string(q.y()) + ", " + std::to_string(q.z()) + "]";
+  }
+  static Eigen::Quaterniond orientation() {
+    Eigen::Matrix3d R;
+    R.col(0) = Eigen::Vector3d(0, -1, 0);
+    R.col(1) = Eigen::Vector3d(0, 0, 1);
+    R.col(2) = Eigen::Vector3d(-1, 0, 0);
+    return Eigen::Quaterniond(R);
+  }
+  // The proxies' targets for joints q at wrist pose X_WH moving at v, w (joints at rest).
+  std::vector<BodyState> targets(const std::array<double, 22>& q, const Pose& X_WH,
+                                 const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+    model.set_state(q);
+    std::vector<BodyState> out;
+    for (size_t k = 0; k < model.proxies().size(); ++k) {
+      const Pose X = compose(X_WH, model.proxy_pose(static_cast<int>(k)));
+      const Eigen::Vector3d r = to_eigen(X.p_m) - to_eigen(X_WH.p_m);
+      out.push_back({X.p_m, X.q, to_vec3(v + w.cross(r)), to_vec3(w)});
+    }
+    return out;
+  }
+  void step(const std::vector<BodyState>& targets) {
+    sim->drive(targets);
+    world->step(kStep_s, 1);
+  }
+  static Pose start() {
+    return {{0, 0, 0.5}, to_quat(orientation())};
+  }
+};
+
+double angle_between(const Quat& a, const Quat& b) {
+  return to_eigen(a).angularDistance(to_eigen(b));
+}
+
+TEST(SimHand, StabilityRuleRejectsFrequenciesAboveItsBoundAndSaysTheFix) {
+  EXPECT_NEAR(physics::max_stable_wh(1), 2 + 2 * std::sqrt(2.0), 1e-12);
+  physics::SimHandParams p;
+  std::string param;
+  EXPECT_EQ(physics::stability_error(p, 0.005, 1, &param), "");
+  p.finger_frequency_Hz = 200;  // w h = 6.28 > 4.83
+  EXPECT_EQ(physics::stability_error(p, 0.005, 1, &param),
+            "finger_frequency_Hz 200 is unstable at the inner step h = 5 ms (step / substeps): "
+            "2 pi f h = 6.283185307179586 must stay below 2 zeta + 2 sqrt(zeta^2 + 1) = "
+            "4.82842712474619 (hand_damping_ratio 1); lower finger_frequency_Hz below "
+            "153.6921300767056, or set substeps to 2 or more");
+  EXPECT_EQ(param, "finger_frequency_Hz");
+  EXPECT_EQ(physics::stability_error(p, 0.005, 2, &param), "");  // h = 2.5 ms
+}
+
+// (a) Free space: the tracked hand moves 30 cm along a minimum-jerk path in 0.75 s, turning
+// 40 degrees about W's z, while the index closes 60 degrees at its MCP. Bounds: the palm within
+// 5 mm and 3 degrees of its target at every step, the index tip within 5 mm; nothing touches.
+TEST(SimHand, FollowsATrackedHandAlongAMinimumJerkPathInFreeSpace) {
+  Rig rig("");
+  const double T = 0.75, turn = 40 * kPi / 180;
+  const Eigen::Vector3d travel(0.3, 0.1, -0.1);
+  double worst_p = 0, worst_a = 0, worst_tip = 0;
+  for (int n = 1; n <= 200; ++n) {
+    const double t = n * kStep_s, s = t / T;
+    Pose X = Rig::start();
+    X.p_m = to_vec3(to_eigen(X.p_m) + mj(s) * travel);
+    X.q = to_quat(Eigen::Quaterniond(Eigen::AngleAxisd(turn * mj(s), Eigen::Vector3d::UnitZ())) *
+                  Rig::orientation());
+    std::array<double, 22> q{};
+    q[hand::kIndexProximalFlex] = 60 * kPi / 180 * mj(s);
+    const auto targets =
+        rig.targets(q, X, mj_rate(s) / T * travel, turn * mj_rate(s) / T * Eigen::Vector3d::UnitZ());
+    rig.step(targets);
+    const auto bodies = rig.sim->bodies();
+    worst_p = std::max(worst_p, (to_eigen(bodies[0].p_m) - to_eigen(targets[0].p_m)).norm());
+    worst_a = std::max(worst_a, angle_between(bodies[0].q, targets[0].q));
+    worst_tip = std::max(worst_tip, (to_eigen(bodies[kIndexDistal].p_m) -
+                                     to_eigen(targets[kIndexDistal].p_m)).norm());
+    EXPECT_EQ(rig.sim->stretch_m(targets, rig.world->contacts()), (std::array<double, 6>{}));
+  }
+  EXPECT_LT(worst_p, 0.005);
+  EXPECT_LT(worst_a, 3 * kPi / 180);
+  EXPECT_LT(worst_tip, 0.005);
+  RecordProperty("palm_mm", std::to_string(worst_p * 1e3));
+  std::printf("worst palm %.3f mm, %.3f deg; index distal %.3f mm\n", worst_p * 1e3,
+              worst_a * 180 / kPi, worst_tip * 1e3);
+}
+
+// (a) A step of the tracked hand by 1 cm: the palm settles without oscillation. Bounds:
+// overshoot at most 2 % of the step, within 0.1 mm after 0.2 s, and the error, while above
+// 1 um, changes sign at most once.
+TEST(SimHand, SettlesAfterAStepWithoutOscillation) {
+  Rig rig("");
+  Pose X = Rig::start();
+  X.p_m[2] += 0.01;
+  const auto targets = rig.targets({}, X, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  double overshoot = 0, last = -1;
+  int sign_changes = 0;
+  for (int n = 1; n <= 100; ++n) {
+    rig.step(targets);
+    const double e = targets[0].p_m[2] - rig.sim->bodies()[0].p_m[2];
+    overshoot = std::max(overshoot, -e);
+    if (n > 1 && std::abs(e) > 1e-6 && (e > 0) != (last > 0)) ++sign_changes;
+    if (std::abs(e) > 1e-6) last = e;
+    if (n >= 40) EXPECT_LT(std::abs(e), 1e-4) << n;
+  }
+  EXPECT_LE(overshoot, 0.02 * 0.01);
+  EXPECT_LE(sign_changes, 1);
+  std::printf("overshoot %.4f mm, sign changes %d\n", overshoot * 1e3, sign_changes);
+}
+
+// The lowest point of capsule body `b` of `scene` at pose `s`.
+double lowest_m(const physics::Scene& scene, size_t b, const BodyState& s) {
+  const physics::Shape& c = scene.bodies[b].shape;
+  const Vec3 axis = rotate(s.q, {0, 0, 0.5 * c.length_m});
+  return s.p_m[2] - std::abs(axis[2]) - c.radius_m;
+}
+
+// (b) The tracked index flexes at its MCP until its fingertip is 2 cm inside a table just
+// below the flat fingers: the simulated fingertip stops at the surface (contact depth at most
+// 2 mm) while the tracked one goes on, and the index's stretch is 0 before the touch, then
+// rises with the commanded overshoot o (never falling by more than 0.2 mm while o grows) and
+// ends within 25 % of it. No other region touches, so their stretch stays 0.
+TEST(SimHand, AFingerPressedIntoATableStopsAtItsSurfaceAndItsStretchRises) {
+  // 5 mm under the flat index, from x = 0.16 m on (the thumb, lower, ends before that)
+  const double top = 0.5 - 0.0098 - 0.005;
+  Rig rig("static:\n  - {name: table, shape: box, size_m: [0.5, 0.5, 0.1], p_m: [0.41, 0, " +
+          std::to_string(top - 0.05) + "]}\n");
+  const Pose X = Rig::start();
+  const auto overshoot = [&](double mcp) {
+    std::array<double, 22> q{};
+    q[hand::kIndexProximalFlex] = mcp;
+    const auto t = rig.targets(q, X, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    return top - lowest_m(rig.scene, kIndexDistal, t[kIndexDistal]);
+  };
+  double mcp_max = 0;
+  while (overshoot(mcp_max) < 0.02) mcp_max += 1e-4;
+  const double T = 0.5;
+  double deepest = 0, last_stretch = 0, last_o = 0, sim_low = 1;
+  for (int n = 1; n <= 160; ++n) {
+    const double s = n * kStep_s / T;
+    std::array<double, 22> q{};
+    q[hand::kIndexProximalFlex] = mcp_max * mj(s);
+    const auto targets = rig.targets(q, X, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    rig.step(targets);
+    const auto& contacts = rig.world->contacts();
+    const double o = overshoot(q[hand::kIndexProximalFlex]);
+    const auto stretch = rig.sim->stretch_m(targets, contacts);
+    deepest = std::max(deepest, rig.sim->depth_m(contacts));
+    sim_low = std::min(sim_low, lowest_m(rig.scene, kIndexDistal, rig.sim->bodies()[kIndexDistal]));
+    for (size_t r = 0; r < 6; ++r)
+      if (r != 1) EXPECT_EQ(stretch[r], 0) << r << " at step " << n;
+    if (o < -0.001) EXPECT_EQ(stretch[1], 0) << n;  // 1 mm clear: no contact yet
+    if (o > last_o && o > 0.002) EXPECT_GE(stretch[1], last_stretch - 2e-4) << n;
+    last_stretch = stretch[1];
+    last_o = o;
+    if (std::getenv("SIMHAND_DEBUG")) std::printf("n %d o %.4f stretch %.4f depth %.4f ncontacts %zu\n", n, o, stretch[1], rig.sim->depth_m(contacts), contacts.size());
+  }
+  EXPECT_LE(deepest, 0.002);
+  EXPECT_GE(sim_low, top - 0.002);
+  EXPECT_NEAR(last_stretch, 0.02, 0.25 * 0.02);
+  std::printf("deepest %.3f mm, simulated tip lowest %.3f mm under the top, stretch %.3f mm\n",
+              deepest * 1e3, (top - sim_low) * 1e3, last_stretch * 1e3);
+}
+
+}  // namespace
+}  // namespace tactus::test
+namespace tactus::test {
+TEST(SimHandDebug, Palm) {
+  for (double f : {5.0, 10.0, 30.0})
+  for (int it : {20, 100}) {
+    physics::SimHandParams p;
+    p.finger_frequency_Hz = f;
+    physics::Scene scene = physics::parse_scene(
+        "hands:\n  - {name: hand, side: right, length_m: 0.19, breadth_m: 0.085, p_m: [0, 0, 0.5], q: " + Rig::wrist_q() + "}\n",
+        "sim_hand.yaml", app::scene_loaders());
+    const physics::HandArticulation a = app::scene_loaders().articulation(scene.hands[0]);
+    physics::make_hand_dynamic(scene, scene.hands[0], a, p.hand_mass_kg);
+    physics::WorldParams wp; wp.iterations = it;
+    physics::OdeWorld world(scene, wp);
+    physics::SimHand sim(world, scene.hands[0], a, p);
+    hand::HandModel model{hand::HandDimensions{}};
+    Pose X = Rig::start();
+    X.p_m[2] += 0.01;
+    std::vector<BodyState> targets;
+    for (size_t k = 0; k < model.proxies().size(); ++k) {
+      const Pose Y = compose(X, model.proxy_pose(static_cast<int>(k)));
+      targets.push_back({Y.p_m, Y.q, {}, {}});
+    }
+    double worst = 0;
+    for (int n = 1; n <= 60; ++n) {
+      sim.drive(targets); world.step(kStep_s, 1);
+      const auto b = sim.bodies();
+      for (size_t k = 0; k < b.size(); ++k) worst = std::max(worst, (to_eigen(targets[k].p_m) - to_eigen(b[k].p_m)).norm());
+      if (n == 60) std::printf("f %g it %d final palm %.5f distal %.5f worst %.4f\n", f, it, (to_eigen(targets[0].p_m) - to_eigen(b[0].p_m)).norm(), (to_eigen(targets[6].p_m) - to_eigen(b[6].p_m)).norm(), worst);
+    }
+  }
+}
+}
+namespace tactus::test {
+TEST(SimHandDebug, Angles) {
+  physics::SimHandParams p;
+  p.finger_max_torque_N_m = 0;
+  p.max_force_N = 0; p.max_torque_N_m = 0;
+  Rig rig("", p);
+  // spin each body a bit
+  for (int k = 0; k < 16; ++k) {
+    dBodySetAngularVel(rig.world->ode_body(static_cast<size_t>(k)), 0.3 * (k % 3), 0.2 * (k % 5) - 0.4, 0.1 * k - 0.8);
+  }
+  for (int n = 0; n < 20; ++n) rig.world->step(kStep_s, 1);
+  const auto a = rig.sim->joint_angles(rig.sim->bodies());
+  for (size_t j = 0; j < a.size(); ++j) {
+    const auto o = rig.sim->ode_angles(j);
+    std::printf("joint %zu mine %.5f %.5f ode %.5f %.5f\n", j, a[j][0], a[j][1], o[0], o[1]);
+  }
+}
+}
