@@ -162,8 +162,18 @@ SimHand::SimHand(OdeWorld& world, const HandSpec& hand, HandArticulation a,
       d.id = dJointCreateUniversal(ode, nullptr);
       dJointAttach(d.id, bc, bp);
       dJointSetUniversalAnchor(d.id, anchor[0], anchor[1], anchor[2]);
-      dJointSetUniversalAxis1(d.id, axis_W[1][0], axis_W[1][1], axis_W[1][2]);
-      dJointSetUniversalAxis2(d.id, axis_W[0][0], axis_W[0][1], axis_W[0][2]);
+      // Each setter recomputes the joint's rest rotation from both axes, the other one still
+      // ODE's default (axis 1 along x, axis 2 along y): set first the one that is not
+      // parallel to the other's default.
+      const auto set1 = [&] { dJointSetUniversalAxis1(d.id, axis_W[1][0], axis_W[1][1], axis_W[1][2]); };
+      const auto set2 = [&] { dJointSetUniversalAxis2(d.id, axis_W[0][0], axis_W[0][1], axis_W[0][2]); };
+      if (std::abs(axis_W[1][1]) <= std::abs(axis_W[0][0])) {
+        set1();
+        set2();
+      } else {
+        set2();
+        set1();
+      }
       dJointSetUniversalParam(d.id, dParamLoStop, j.lo_rad[1]);
       dJointSetUniversalParam(d.id, dParamHiStop, j.hi_rad[1]);
       dJointSetUniversalParam(d.id, dParamLoStop2, j.lo_rad[0]);

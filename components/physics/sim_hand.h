@@ -57,7 +57,7 @@ struct SimHandParams {
   double hand_mass_kg = 0.45;
   double hand_frequency_Hz = 10;    // palm, position and rotation
   double finger_frequency_Hz = 30;  // every finger joint axis
-  double damping_ratio = 1;
+  double damping_ratio = 2;
   double max_force_N = 50;            // palm, per axis of W
   double max_torque_N_m = 5;          // palm, per axis of W
   double finger_max_torque_N_m = 1;   // per joint axis
