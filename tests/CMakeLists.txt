@@ -36,6 +36,7 @@ add_executable(tactus_tests
   components/physics/bounce_test.cpp
   components/physics/softness_test.cpp
   components/physics/sim_hand_test.cpp
+  components/physics/sim_hand_run_test.cpp
   components/kernel/input_file_test.cpp
   components/signal/signal_test.cpp
   models/users/population_test.cpp
@@ -131,7 +132,7 @@ add_test(NAME sweep_local COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/local_t
 # Schedules with devices, in their three variants: simulated, adapters against emulators, replay
 # (tests/cli/variants_test.sh), among them the paper's four experiments (schedules/paper/,
 # docs/experiments.md). variants_hand, variants_grasp, variants_paper_throw, ...
-foreach(schedule hand grasp paper/bunny paper/lift paper/throw paper/tray paper/tray_sharp)
+foreach(schedule hand hand_sim grasp paper/bunny paper/lift paper/throw paper/tray paper/tray_sharp)
   string(REPLACE "/" "_" name "${schedule}")
   add_test(NAME variants_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
            $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/${schedule}.yaml

@@ -74,11 +74,11 @@ physics::HandArticulation articulation(const physics::HandSpec& spec) {
     const int link = proxies[i].link;
     proxy_of[static_cast<size_t>(link)] = static_cast<int>(i);
     const std::string& n = model.link_name(link);
-    a.bone.push_back(link == kPalm                          ? A::kPalm
-                     : link == kThumbMetacarpal             ? A::kMetacarpal
-                     : n.ends_with("_proximal")             ? A::kProximal
-                     : n.ends_with("_intermediate")         ? A::kIntermediate
-                                                            : A::kDistal);
+    a.bone.push_back(link == kPalm                  ? A::kPalm
+                     : link == kThumbMetacarpal     ? A::kMetacarpal
+                     : n.ends_with("_proximal")     ? A::kProximal
+                     : n.ends_with("_intermediate") ? A::kIntermediate
+                                                    : A::kDistal);
   }
   for (int l = 0; l < kLinkCount; ++l) {
     const int p = proxy_of[static_cast<size_t>(l)];

@@ -153,19 +153,18 @@ SimHandParams ContactSolver::simulated_hand_params(Config& cfg) {
                               "carries the rest)",
                               between(0.1, 5));
   p.hand_frequency_Hz = cfg.number("hand_frequency_Hz", p.hand_frequency_Hz, "Hz",
-                                   "simulated hand: the palm drive's natural frequency",
-                                   above(0));
-  p.finger_frequency_Hz = cfg.number("finger_frequency_Hz", p.finger_frequency_Hz, "Hz",
-                                     "simulated hand: each finger joint drive's natural frequency",
-                                     above(0));
+                                   "simulated hand: the palm drive's natural frequency", above(0));
+  p.finger_frequency_Hz =
+      cfg.number("finger_frequency_Hz", p.finger_frequency_Hz, "Hz",
+                 "simulated hand: each finger joint drive's natural frequency", above(0));
   p.damping_ratio = cfg.number("hand_damping_ratio", p.damping_ratio, "1",
                                "simulated hand: the drives' damping ratio", above(0));
-  p.max_force_N = cfg.number("hand_max_force_N", p.max_force_N, "N",
-                             "simulated hand: the palm drive's force bound per axis of W",
-                             at_least(0));
-  p.max_torque_N_m = cfg.number("hand_max_torque_N_m", p.max_torque_N_m, "N m",
-                                "simulated hand: the palm drive's torque bound per axis of W",
-                                at_least(0));
+  p.max_force_N =
+      cfg.number("hand_max_force_N", p.max_force_N, "N",
+                 "simulated hand: the palm drive's force bound per axis of W", at_least(0));
+  p.max_torque_N_m =
+      cfg.number("hand_max_torque_N_m", p.max_torque_N_m, "N m",
+                 "simulated hand: the palm drive's torque bound per axis of W", at_least(0));
   p.finger_max_torque_N_m =
       cfg.number("finger_max_torque_N_m", p.finger_max_torque_N_m, "N m",
                  "simulated hand: each finger joint drive's torque bound", at_least(0));
@@ -216,7 +215,8 @@ void ContactSolver::update(Context& ctx) {
     for (size_t h = 0; h < sim_hands_.size(); ++h) {
       const std::vector<BodyState>& from = sim_ports_[h]->last_targets();
       sim_inner_.resize(from.size());
-      for (size_t b = 0; b < from.size(); ++b) sim_inner_[b] = interpolate(from[b], sim_to_[h][b], t);
+      for (size_t b = 0; b < from.size(); ++b)
+        sim_inner_[b] = interpolate(from[b], sim_to_[h][b], t);
       sim_hands_[h]->drive(sim_inner_);
     }
     for (size_t i = 0; i < states_.size(); ++i)

@@ -36,6 +36,22 @@
 //   out <body>          physics.BodyState    unit ""  frame W  every dynamic and kinematic body's
 //                                                              COM pose and velocity (except a
 //                                                              hand's proxies)
+//   hand_mode simulated (docs/scenes.md, "Simulated hand"), per scene hand, named as
+//   hand.kinematics' outputs:
+//   out <hand>_proxies     physics.HandProxies  unit ""     frame W  the simulated proxy bodies'
+//                                                                   states
+//   out <hand>_links       [devices.Pose]       unit ""     frame W  the 17 link frames
+//                                                                   (HandModel::LinkId order)
+//   out <hand>_wrist       devices.Pose         unit ""     frame W  the palm link's frame at the
+//                                                                   wrist centre
+//   out <hand>_palm_frame  devices.Pose         unit ""     frame W  the palm body's frame
+//   out <hand>_v_m_s       f64[3]               unit "m/s"  frame W  the wrist's linear velocity
+//   out <hand>_w_rad_s     f64[3]               unit "rad/s" frame W the hand's angular velocity
+//   out <hand>_stretch_m   f64[6]               unit "m"    frame -  per region, tracked to
+//                                                                   simulated proxies while the
+//                                                                   region touches (else 0)
+//   out <hand>_depth_m     f64                  unit "m"    frame -  the deepest contact of the
+//                                                                   hand's bodies
 // docs/scenes.md describes the parameters.
 // Parameters:
 //   scene             default ""       unit ""     range -
@@ -67,6 +83,23 @@
 //       a faster body stops the run
 //   energy_jump_J     default 1000     unit "J"    range (0, inf)
 //       a larger rise of kinetic energy in one step stops the run
+//   hand_mode         default "kinematic"  unit ""  range {kinematic, simulated}
+//       kinematic: the scene's hands follow their proxies input; simulated: dynamic, jointed,
+//       driven toward it
+//   hand_mass_kg      default 0.45     unit "kg"   range [0.1, 5]
+//       simulated hand: its mass (the phalanges' are fixed, the palm carries the rest)
+//   hand_frequency_Hz default 10       unit "Hz"   range (0, inf)
+//       simulated hand: the palm drive's natural frequency
+//   finger_frequency_Hz  default 30    unit "Hz"   range (0, inf)
+//       simulated hand: each finger joint drive's natural frequency
+//   hand_damping_ratio   default 2     unit "1"    range (0, inf)
+//       simulated hand: the drives' damping ratio
+//   hand_max_force_N     default 50    unit "N"    range [0, inf)
+//       simulated hand: the palm drive's force bound per axis of W
+//   hand_max_torque_N_m  default 5     unit "N m"  range [0, inf)
+//       simulated hand: the palm drive's torque bound per axis of W
+//   finger_max_torque_N_m  default 1   unit "N m"  range [0, inf)
+//       simulated hand: each finger joint drive's torque bound
 #pragma once
 
 #include <memory>
@@ -122,7 +155,7 @@ class ContactSolver final : public Component {
   std::vector<std::unique_ptr<SimHandPorts>> sim_ports_;
   std::vector<std::vector<BodyState>> sim_to_;  // per simulated hand: this exchange's targets
   std::vector<BodyState> sim_inner_;            // update()'s work space
-  struct Drive {  // a kinematic body's move in one exchange
+  struct Drive {                                // a kinematic body's move in one exchange
     size_t body;
     BodyState from;       // at the exchange
     const BodyState* to;  // the target input

@@ -20,10 +20,10 @@ struct HandSpec;
 // point (the model's two-DOF joints: the first axis turns with the parent, the second with the
 // child, perpendicular to it).
 struct HandJointSpec {
-  std::string name;           // the model's joint (the first pin of a two-DOF joint)
-  int parent = 0, child = 0;  // proxy indices within the hand (0 is the palm)
-  int axes = 1;               // 1 or 2
-  Vec3 anchor_m{0, 0, 0};     // joint centre in H, flat pose
+  std::string name;            // the model's joint (the first pin of a two-DOF joint)
+  int parent = 0, child = 0;   // proxy indices within the hand (0 is the palm)
+  int axes = 1;                // 1 or 2
+  Vec3 anchor_m{0, 0, 0};      // joint centre in H, flat pose
   std::array<Vec3, 2> axis{};  // unit axes in H, flat pose (axis[1] unused for a hinge)
   std::array<double, 2> lo_rad{}, hi_rad{};  // limits per axis, from the flat pose
 };

@@ -65,15 +65,16 @@ double max_stable_wh(double zeta) {
 std::string stability_error(const SimHandParams& p, double step_s, int substeps,
                             std::string* param) {
   const double h = step_s / substeps, limit = max_stable_wh(p.damping_ratio);
-  for (const auto& [name, f] : {std::pair<std::string, double>{"hand_frequency_Hz",
-                                                               p.hand_frequency_Hz},
-                                {"finger_frequency_Hz", p.finger_frequency_Hz}}) {
+  for (const auto& [name, f] :
+       {std::pair<std::string, double>{"hand_frequency_Hz", p.hand_frequency_Hz},
+        {"finger_frequency_Hz", p.finger_frequency_Hz}}) {
     const double wh = 2 * kPi * f * h;
     if (wh < limit) continue;
     *param = name;
     const int need = static_cast<int>(std::floor(2 * kPi * f * step_s / limit)) + 1;
-    return name + " " + format_number(f) + " is unstable at the inner step h = " +
-           format_number(h * 1e3) + " ms (step / substeps): 2 pi f h = " + format_number(wh) +
+    return name + " " + format_number(f) +
+           " is unstable at the inner step h = " + format_number(h * 1e3) +
+           " ms (step / substeps): 2 pi f h = " + format_number(wh) +
            " must stay below 2 zeta + 2 sqrt(zeta^2 + 1) = " + format_number(limit) +
            " (hand_damping_ratio " + format_number(p.damping_ratio) + "); lower " + name +
            " below " + format_number(limit / (2 * kPi * h)) + ", or set substeps to " +
@@ -95,10 +96,11 @@ void make_hand_dynamic(Scene& scene, const HandSpec& hand, const HandArticulatio
   }
 }
 
-SimHand::SimHand(OdeWorld& world, const HandSpec& hand, HandArticulation a,
-                 const SimHandParams& p)
+SimHand::SimHand(OdeWorld& world, const HandSpec& hand, HandArticulation a, const SimHandParams& p)
     : world_(world), spec_(hand), a_(std::move(a)) {
-  const auto body = [&](int k) { return world_.ode_body(static_cast<size_t>(hand.first_body + k)); };
+  const auto body = [&](int k) {
+    return world_.ode_body(static_cast<size_t>(hand.first_body + k));
+  };
   const double zeta = p.damping_ratio;
   const double w_hand = 2 * kPi * p.hand_frequency_Hz, w_finger = 2 * kPi * p.finger_frequency_Hz;
   gain_hand_ = w_hand / (2 * zeta);
@@ -165,8 +167,12 @@ SimHand::SimHand(OdeWorld& world, const HandSpec& hand, HandArticulation a,
       // Each setter recomputes the joint's rest rotation from both axes, the other one still
       // ODE's default (axis 1 along x, axis 2 along y): set first the one that is not
       // parallel to the other's default.
-      const auto set1 = [&] { dJointSetUniversalAxis1(d.id, axis_W[1][0], axis_W[1][1], axis_W[1][2]); };
-      const auto set2 = [&] { dJointSetUniversalAxis2(d.id, axis_W[0][0], axis_W[0][1], axis_W[0][2]); };
+      const auto set1 = [&] {
+        dJointSetUniversalAxis1(d.id, axis_W[1][0], axis_W[1][1], axis_W[1][2]);
+      };
+      const auto set2 = [&] {
+        dJointSetUniversalAxis2(d.id, axis_W[0][0], axis_W[0][1], axis_W[0][2]);
+      };
       if (std::abs(axis_W[1][1]) <= std::abs(axis_W[0][0])) {
         set1();
         set2();
@@ -252,8 +258,8 @@ void SimHand::drive(const std::vector<BodyState>& targets) {
     const Eigen::Vector3d dw = ev(tc.w_rad_s) - ev(tp.w_rad_s);
     const std::array<double, 2> now = ode_angles(j);
     // ODE's axis 1 is the hinge's, or the universal's second pin (it turns with the child).
-    const Eigen::Vector3d axis1 = d.axes == 1 ? to_eigen(tp.q) * ev(d.axis_parent[0])
-                                              : to_eigen(tc.q) * ev(d.axis2_child);
+    const Eigen::Vector3d axis1 =
+        d.axes == 1 ? to_eigen(tp.q) * ev(d.axis_parent[0]) : to_eigen(tc.q) * ev(d.axis2_child);
     const double v1 = axis1.dot(dw) + gain_finger_ * wrap(target[j][0] - now[0]);
     dJointSetAMotorParam(d.motor, dParamVel, v1);
     if (d.axes == 1) continue;
@@ -263,7 +269,8 @@ void SimHand::drive(const std::vector<BodyState>& targets) {
   }
 }
 
-std::vector<std::array<double, 2>> SimHand::joint_angles(const std::vector<BodyState>& poses) const {
+std::vector<std::array<double, 2>> SimHand::joint_angles(
+    const std::vector<BodyState>& poses) const {
   std::vector<std::array<double, 2>> out;
   for (const Drive& d : joints_) {
     const Eigen::Quaterniond qp = to_eigen(poses[static_cast<size_t>(d.parent)].q);

@@ -17,10 +17,11 @@
 // (thumb CMC rotation and abduction, index, ring and little MCP abduction and flexion), with
 // the model's limits as ODE stops, and an ODE angular motor on the same axes for the drive
 // (ODE applies a powered joint's whole FMax explicitly while it rests on a stop, which would
-// throw a 1.5 g phalanx away: a straight PIP rests on its limit 0). The wrist joints are not bodies: the palm is driven in W.
-// The palm arch is not articulated (the little finger's MCP sits on the palm at the flat arch).
-// Gravity is off on the hand's bodies (the arm carries the hand); they never collide with
-// each other and never sleep; against objects and static geometry they have contact joints.
+// throw a 1.5 g phalanx away: a straight PIP rests on its limit 0). The wrist joints are not
+// bodies: the palm is driven in W. The palm arch is not articulated (the little finger's MCP sits
+// on the palm at the flat arch). Gravity is off on the hand's bodies (the arm carries the hand);
+// they never collide with each other and never sleep; against objects and static geometry they have
+// contact joints.
 //
 // DRIVE, per inner step of h = step / substeps, toward the targets interpolated between two
 // exchanges: every driven coordinate x (the palm's position along W's axes, its rotation about
@@ -58,9 +59,9 @@ struct SimHandParams {
   double hand_frequency_Hz = 10;    // palm, position and rotation
   double finger_frequency_Hz = 30;  // every finger joint axis
   double damping_ratio = 2;
-  double max_force_N = 50;            // palm, per axis of W
-  double max_torque_N_m = 5;          // palm, per axis of W
-  double finger_max_torque_N_m = 1;   // per joint axis
+  double max_force_N = 50;           // palm, per axis of W
+  double max_torque_N_m = 5;         // palm, per axis of W
+  double finger_max_torque_N_m = 1;  // per joint axis
 };
 
 // The largest w h the stability rule allows at damping ratio zeta: 2 zeta + 2 sqrt(zeta² + 1).

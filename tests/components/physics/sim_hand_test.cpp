@@ -19,7 +19,8 @@ namespace {
 using physics::BodyState;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kStep_s = 0.005;
-constexpr size_t kIndexDistal = 6;  // proxies: palm, thumb (3), index proximal, intermediate, distal
+constexpr size_t kIndexDistal =
+    6;  // proxies: palm, thumb (3), index proximal, intermediate, distal
 
 // Minimum jerk from 0 to 1 over [0, 1]: position and rate.
 double mj(double s) {
@@ -73,8 +74,8 @@ struct Rig {
       const Pose X = compose(X_WH, model.proxy_pose(static_cast<int>(k)));
       const auto& V = model.link_velocity(link);  // in H: angular, then the link origin's
       const Eigen::Vector3d w_link(V[0], V[1], V[2]), v_link(V[3], V[4], V[5]);
-      const Eigen::Vector3d r_H = to_eigen(model.proxy_pose(static_cast<int>(k)).p_m) -
-                                  to_eigen(model.link_pose(link).p_m);
+      const Eigen::Vector3d r_H =
+          to_eigen(model.proxy_pose(static_cast<int>(k)).p_m) - to_eigen(model.link_pose(link).p_m);
       const Eigen::Vector3d r = to_eigen(X.p_m) - to_eigen(X_WH.p_m);
       out.push_back({X.p_m, X.q, to_vec3(v + w.cross(r) + R * (v_link + w_link.cross(r_H))),
                      to_vec3(w + R * w_link)});
@@ -85,9 +86,7 @@ struct Rig {
     sim->drive(targets);
     world->step(kStep_s, 1);
   }
-  static Pose start() {
-    return {{0, 0, 0.5}, to_quat(orientation())};
-  }
+  static Pose start() { return {{0, 0, 0.5}, to_quat(orientation())}; }
 };
 
 double angle_between(const Quat& a, const Quat& b) {
@@ -133,8 +132,9 @@ TEST(SimHand, FollowsATrackedHandAlongAMinimumJerkPathInFreeSpace) {
     const auto bodies = rig.sim->bodies();
     worst_p = std::max(worst_p, (to_eigen(bodies[0].p_m) - to_eigen(targets[0].p_m)).norm());
     worst_a = std::max(worst_a, angle_between(bodies[0].q, targets[0].q));
-    worst_tip = std::max(worst_tip, (to_eigen(bodies[kIndexDistal].p_m) -
-                                     to_eigen(targets[kIndexDistal].p_m)).norm());
+    worst_tip =
+        std::max(worst_tip,
+                 (to_eigen(bodies[kIndexDistal].p_m) - to_eigen(targets[kIndexDistal].p_m)).norm());
     EXPECT_EQ(rig.sim->stretch_m(targets, rig.world->contacts()), (std::array<double, 6>{}));
   }
   EXPECT_LT(worst_p, 0.005);
@@ -209,12 +209,17 @@ TEST(SimHand, AFingerPressedIntoATableStopsAtItsSurfaceAndItsStretchRises) {
     deepest = std::max(deepest, rig.sim->depth_m(contacts));
     sim_low = std::min(sim_low, lowest_m(rig.scene, kIndexDistal, rig.sim->bodies()[kIndexDistal]));
     for (size_t r = 0; r < 6; ++r)
-      if (r != 1) EXPECT_EQ(stretch[r], 0) << r << " at step " << n;
-    if (o < -0.001) EXPECT_EQ(stretch[1], 0) << n;  // 1 mm clear: no contact yet
-    if (o > last_o && o > 0.002) EXPECT_GE(stretch[1], last_stretch - 5e-4) << n;
+      if (r != 1) {
+        EXPECT_EQ(stretch[r], 0) << r << " at step " << n;
+      }
+    if (o < -0.001) {  // 1 mm clear: no contact yet
+      EXPECT_EQ(stretch[1], 0) << n;
+    }
+    if (o > last_o && o > 0.002) {
+      EXPECT_GE(stretch[1], last_stretch - 5e-4) << n;
+    }
     last_stretch = stretch[1];
     last_o = o;
-
   }
   EXPECT_LE(deepest, 0.002);
   EXPECT_GE(sim_low, top - 0.002);
