@@ -10,6 +10,8 @@
 // turning body's reach changes: what the sweep leaves at risk (a spinning plate, not a ball).
 // A non-finite state, a speed above max_speed_m_s or a kinetic-energy rise above
 // energy_jump_J in one step stops the run, naming body and time.
+// With hand_mode simulated (docs/scenes.md, "Simulated hand") each scene hand has the
+// <hand>_... outputs below, named as hand.kinematics' outputs; with kinematic, none of them.
 // Ports:
 //   in  collisions_off  physics.BodyPairs    unit ""  frame -  body pairs (scene indices) that do
 //                                                              not push each other in the next step
@@ -36,22 +38,20 @@
 //   out <body>          physics.BodyState    unit ""  frame W  every dynamic and kinematic body's
 //                                                              COM pose and velocity (except a
 //                                                              hand's proxies)
-//   hand_mode simulated (docs/scenes.md, "Simulated hand"), per scene hand, named as
-//   hand.kinematics' outputs:
-//   out <hand>_proxies     physics.HandProxies  unit ""     frame W  the simulated proxy bodies'
-//                                                                   states
-//   out <hand>_links       [devices.Pose]       unit ""     frame W  the 17 link frames
-//                                                                   (HandModel::LinkId order)
-//   out <hand>_wrist       devices.Pose         unit ""     frame W  the palm link's frame at the
-//                                                                   wrist centre
-//   out <hand>_palm_frame  devices.Pose         unit ""     frame W  the palm body's frame
-//   out <hand>_v_m_s       f64[3]               unit "m/s"  frame W  the wrist's linear velocity
-//   out <hand>_w_rad_s     f64[3]               unit "rad/s" frame W the hand's angular velocity
-//   out <hand>_stretch_m   f64[6]               unit "m"    frame -  per region, tracked to
-//                                                                   simulated proxies while the
-//                                                                   region touches (else 0)
-//   out <hand>_depth_m     f64                  unit "m"    frame -  the deepest contact of the
-//                                                                   hand's bodies
+//   out <hand>_proxies     physics.HandProxies  unit ""       frame W  the simulated proxy bodies'
+//                                                                       states
+//   out <hand>_links       [devices.Pose]       unit ""       frame W  the 17 link frames
+//                                                                       (HandModel::LinkId order)
+//   out <hand>_wrist       devices.Pose         unit ""       frame W  the palm link's frame at
+//                                                                       the wrist centre
+//   out <hand>_palm_frame  devices.Pose         unit ""       frame W  the palm body's frame
+//   out <hand>_v_m_s       f64[3]               unit "m/s"    frame W  the wrist's linear velocity
+//   out <hand>_w_rad_s     f64[3]               unit "rad/s"  frame W  the hand's angular velocity
+//   out <hand>_stretch_m   f64[6]               unit "m"      frame -  per region, tracked to
+//                                                                       simulated proxies while
+//                                                                       it touches (else 0)
+//   out <hand>_depth_m     f64                  unit "m"      frame -  the deepest contact of the
+//                                                                       hand's bodies
 // docs/scenes.md describes the parameters.
 // Parameters:
 //   scene             default ""       unit ""     range -
