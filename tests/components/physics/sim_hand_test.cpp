@@ -224,8 +224,10 @@ TEST(SimHand, AFingerPressedIntoATableStopsAtItsSurfaceAndItsStretchRises) {
   EXPECT_LE(deepest, 0.002);
   EXPECT_GE(sim_low, top - 0.002);
   EXPECT_NEAR(last_stretch, 0.02, 0.25 * 0.02);
-  std::printf("MCP %.4f rad; deepest %.3f mm, simulated tip lowest %.3f mm under the top, stretch %.3f mm\n", mcp_max,
-              deepest * 1e3, (top - sim_low) * 1e3, last_stretch * 1e3);
+  std::printf(
+      "MCP %.4f rad; deepest %.3f mm, simulated tip lowest %.3f mm under the top, stretch %.3f "
+      "mm\n",
+      mcp_max, deepest * 1e3, (top - sim_low) * 1e3, last_stretch * 1e3);
 }
 
 }  // namespace
