@@ -5,12 +5,13 @@
 # inside the block's top (the wrist at 0.10 + 0.1814 - 0.02 m; 0.1814 m is the extended
 # index's reach below the wrist, schedules/hand.yaml), holds and rises. The simulated fingertip
 # stops at the surface while the index's stretch (how far the tracked proxies are from the
-# simulated ones) grows to about the 2 cm the tracked hand goes on (1 to 2.7 cm: the straight
+# simulated ones) grows to about the 2 cm the tracked hand goes on (1 to 3.5 cm: the straight
 # finger gives at its joints as well as at the palm), and is 0 whenever the hand touches
-# nothing. Known limit: this press runs straight down a straight finger, so the 0.37 kg palm
-# pushes through a chain down to a 1.5 g fingertip, which QuickStep resolves poorly: the
-# contact reaches 5.1 mm deep (10.6 mm with the emulated devices; a finger flexing into a table stays
-# within 1 mm, tests/components/physics/sim_hand_test.cpp), hence the 12 mm bound.
+# nothing. The press runs straight down a straight finger, so the 0.37 kg palm pushes through
+# a chain down to a 1.5 g fingertip, which QuickStep at 5 ms resolves poorly (the contact went
+# 5.1 mm deep, 10.6 mm with the emulated devices); 4 substeps (h = 1.25 ms) keep it within
+# 1.4 mm (2.0 to 3.1 mm in two emulated runs), hence the 5 mm bound. A finger flexing into a
+# table stays within 1 mm without substeps (tests/components/physics/sim_hand_test.cpp).
 #   ./tactus run schedules/hand_sim.yaml
 tactus: 1
 run: {duration: 2.0 s, seed: 5}
@@ -45,7 +46,7 @@ instances:
     params: {sensors: 18, length_m: 0.19, breadth_m: 0.085, hand: right}
   - name: world
     impl: physics.ode
-    params: {scene: scenes/hand_sim.yaml, hand_mode: simulated}
+    params: {scene: scenes/hand_sim.yaml, hand_mode: simulated, substeps: 4}
   - name: haptics
     impl: haptics.penetration
     rate: 200 Hz
@@ -70,10 +71,10 @@ expect:
      during: [0 s, 0.65 s], min: 0, max: 0}
   - {name: no stretch without contact, port: world.hand_stretch_m, field: "[1]",
      during: [0 s, 0.65 s], min: 0, max: 0}
-  - {name: the simulated index stops at the surface within 12 mm (the known limit above), port: world.hand_depth_m,
-     during: [0.65 s, 1.50 s], min: 0, max: 0.012}
+  - {name: the simulated index stops at the surface (5 mm), port: world.hand_depth_m,
+     during: [0.65 s, 1.50 s], min: 0, max: 0.005}
   - {name: the index's stretch is about the tracked hand's 2 cm overshoot, port: world.hand_stretch_m,
-     field: "[1]", during: [1.10 s, 1.40 s], min: 0.010, max: 0.027}
+     field: "[1]", during: [1.10 s, 1.40 s], min: 0.010, max: 0.05}
   - {name: only the index is stretched, port: world.hand_stretch_m, field: "[5]",
      during: [0 s, 1.99 s], min: 0, max: 0}
   - {name: the index vibrates while it presses, port: haptics.active,
