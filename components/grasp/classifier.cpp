@@ -26,6 +26,11 @@ double distance2(const Vec3& a, const std::array<double, 3>& b) {
 
 }  // namespace
 
+bool opposing(int32_t regions) {
+  constexpr int32_t kFingers = 0b011110, kThumbOrPalm = 0b100001;
+  return (regions & kFingers) != 0 && (regions & kThumbOrPalm) != 0;
+}
+
 double max_radius_m(const physics::Body& b) {
   const physics::Shape& s = b.shape;
   switch (s.kind) {
@@ -108,6 +113,9 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
                           "contacts of one region closer than this count as one", at_least(0))),
       contacts_(this, {"contacts", "", "W", "the contact solver's contacts"}),
       joints_(this, {"joints_rad", "rad", "", "the hand's joint angles (for the open rule)"}),
+      palm_(this,
+            {"palm", "", "W", "the palm frame (release_rule contact with hold_distance_m > 0)"},
+            devices::Pose{}),
       collisions_off_(this, {"collisions_off", "", "", "(held object, hand body) pairs"}) {
   rule_.grasp_steps =
       static_cast<int>(cfg.integer("grasp_steps", rule_.grasp_steps, "",
@@ -119,6 +127,18 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
                                       "release when the mean finger flexion falls this far "
                                       "below the flexion at the grasp",
                                       above(0));
+  contact_rule_ =
+      cfg.choice("release_rule", {"closure", "contact"}, "closure",
+                 "what keeps a held object held: force closure, or opposing "
+                 "contacts (or the palm's nearness) that noise does not break") == "contact";
+  hold_distance_m_ = cfg.number("hold_distance_m", 0.0, "m",
+                                "release_rule contact: an object whose centre of mass is this "
+                                "close to the palm input's origin is kept (0: unused)",
+                                at_least(0));
+  friction_ = cfg.choice("hold", {"coupling", "friction"}, "coupling",
+                         "coupling: held objects' hand pairs go on collisions_off for "
+                         "grasp.coupling (the paper); friction: report only, the simulated "
+                         "hand holds by friction") == "friction";
   const std::string file = cfg.path("scene", "", "the physics.ode instance's scene file");
   const std::string names =
       cfg.text("objects", "", "space-separated body names (default: every dynamic body)");
@@ -179,9 +199,18 @@ void Classifier::evaluate(Context&) {
       g.force_closure = force_closure(w);
       if (g.force_closure) g.epsilon = epsilon(w);
     }
-    transitions_[i] = next[i].machine.step(g.force_closure, g.epsilon, flexion, rule_);
+    bool kept = g.force_closure;
+    if (contact_rule_ && !kept) {
+      kept = opposing(g.regions);
+      if (!kept && hold_distance_m_ > 0) {
+        const Vec3& p = palm_.get().p_m;
+        kept = distance2(p, o.state->get().p_m) <= hold_distance_m_ * hold_distance_m_;
+      }
+    }
+    transitions_[i] = next[i].machine.step(g.force_closure, kept, g.epsilon, flexion, rule_);
     g.held = next[i].machine.held();
     o.out->set(g);
+    if (friction_) continue;  // report only: the hand holds by friction
     // After a release the pairs stay off until the hand has let go of the object entirely:
     // fingers still inside it must not kick it away from the velocity it was released with.
     next[i].separating = !g.held && (was[i].machine.held() || was[i].separating) && g.contacts > 0;

@@ -21,15 +21,29 @@
 // the mean of the four fingers' MCP and PIP angles:
 //   free -> held   after grasp_steps consecutive force-closed activations: event "grasp"
 //                  {object (scene index), epsilon};
-//   held -> free   after release_steps consecutive activations without closure, or when the
-//                  flexion falls more than open_release_rad below its value at the grasp:
-//                  event "release" {object, epsilon (the last closed one), opened (1 if the
-//                  hand opened, 0 if closure was lost)}.
-// While an object is held, every pair (object, hand body) is on `collisions_off`: from the
-// next step on the hand no longer pushes it (the coupling carries it), but the contacts are
-// still reported, so closure is still judged and the actuators still feel it. After a release
-// the pairs stay off until the first activation without hand contacts on the object, so that
-// fingers still inside it do not kick it away from the velocity it was released with.
+//   held -> free   after release_steps consecutive activations in which the object is not
+//                  kept, or when the flexion falls more than open_release_rad below its value
+//                  at the grasp: event "release" {object, epsilon (the last closed one),
+//                  opened (1 if the hand opened, 0 if the object was not kept)}.
+// Kept, by release_rule:
+//   closure   the activation is force closed (the paper's rule, the default);
+//   contact   force closed, or the hand touches the object with two opposing regions (one of
+//             index .. little, and the thumb or the palm), or, with hold_distance_m > 0, the
+//             object's centre of mass is within hold_distance_m of the `palm` input's origin.
+//             Noise that makes single contacts flicker or closure come and go does not
+//             release; the hand opening or the object leaving it (no opposing contact and
+//             farther than hold_distance_m, for release_steps activations) does.
+// hold, what a held object is:
+//   coupling  while an object is held, every pair (object, hand body) is on `collisions_off`:
+//             from the next step on the hand no longer pushes it (grasp.coupling carries it,
+//             equation 7), but the contacts are still reported, so closure is still judged and
+//             the actuators still feel it. After a release the pairs stay off until the first
+//             activation without hand contacts on the object, so that fingers still inside it
+//             do not kick it away from the velocity it was released with.
+//   friction  the classifier only reports (outputs and events as above); collisions_off stays
+//             empty and the hand (physics.ode's simulated hand) holds the object by its
+//             contacts' friction. Such a schedule has no grasp.coupling instance for the
+//             object: a coupling reads `held` and would pull it.
 //
 // Rate: the schedule's (the physics step). Feedthrough: every output from `contacts`,
 // `joints_rad` and the states (connect the solver's outputs directly: it has none). State: per
@@ -42,6 +56,9 @@
 //       hand.kinematics' joints (the open rule)
 //   in  <object>_state  physics.BodyState    unit ""     frame W
 //       per classified object: its COM state
+//   in  palm            devices.Pose         unit ""     frame W
+//       the palm frame (hand.kinematics' or the simulated hand's palm_frame), read only with
+//       release_rule contact and hold_distance_m > 0; default the identity pose
 //   out <object>        grasp.ObjectGrasp    unit ""     frame -
 //       per classified object: held, closure, epsilon, touching regions, contacts
 //   out collisions_off  physics.BodyPairs    unit ""     frame -
@@ -61,6 +78,12 @@
 //       consecutive activations without closure that release
 //   open_release_rad  default 0.25  unit "rad"  range (0, inf)
 //       release when the mean finger flexion falls this far below the flexion at the grasp
+//   release_rule      default "closure"  unit ""  range {closure, contact}
+//       what keeps a held object held (above)
+//   hold_distance_m   default 0     unit "m"    range [0, inf)
+//       release_rule contact: an object this close to the palm is kept (0: unused)
+//   hold              default "coupling"  unit ""  range {coupling, friction}
+//       coupling: held objects' pairs go on collisions_off (the paper); friction: report only
 #pragma once
 
 #include <memory>
@@ -82,6 +105,10 @@ std::vector<GraspContact> hand_contacts(const physics::ContactList& contacts, in
                                         const physics::Scene& scene,
                                         const std::vector<char>& hand_body, double merge_distance_m,
                                         int32_t* regions);
+
+// Whether `regions` (bit r per touching region) holds two opposing regions: one of index ..
+// little, and the thumb or the palm.
+bool opposing(int32_t regions);
 
 // r of a body: the largest distance from its centre of mass to its surface (see above).
 double max_radius_m(const physics::Body& body);
@@ -124,8 +151,12 @@ class Classifier final : public Component {
   int edges_;
   double merge_m_;
   GraspRule rule_;
+  bool contact_rule_;  // release_rule: contact
+  double hold_distance_m_;
+  bool friction_;  // hold: friction
   Input<physics::ContactList> contacts_;
   Input<devices::JointAngles> joints_;
+  Input<devices::Pose> palm_;
   Output<physics::BodyPairs> collisions_off_;
   std::vector<Object> objects_;
   State<std::vector<ObjectMemory>> memory_{this, "objects",

@@ -1,5 +1,7 @@
 #include "components/grasp/coupling.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "components/grasp/compound.h"
+#include "components/grasp/hand_velocity.h"
 #include "components/kernel/suggest.h"
 #include "components/kernel/value.h"
 #include "components/physics/ode_world.h"
@@ -117,13 +121,25 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
       cfg.choice("integration", {"explicit", "implicit"}, "explicit",
                  "explicit (equation 7) or implicit (backward Euler, any gains)") == "implicit";
   gains_ = gains_of(cfg);
+  gravity_compensation_ =
+      cfg.flag("gravity_compensation", false,
+               "while held, add the weight's feed-forward -M g (no sag of M g/k_T)");
+  const bool compound =
+      cfg.flag("compound", false,
+               "count the dynamic bodies jointed to the held one in its mass and inertia");
+  const Duration window = cfg.duration(
+      "velocity_window", Duration::millis(0),
+      "0: the v_m_s, w_rad_s inputs; else least-squares slopes of the wrist pose over this window",
+      at_least(0));
   if (file.empty()) cfg.fail("scene", "required: the scene file physics.ode reads");
   if (object.empty()) cfg.fail("object", "required: the name of the body this instance holds");
   const physics::Scene scene = physics::load_scene(file, loaders);
   const physics::Body& body = find_object(cfg, scene, object);
-  const physics::MassInertia mi = physics::mass_inertia(body);
+  const int index = static_cast<int>(&body - scene.bodies.data());
+  const CompoundInertia mi = compound_inertia(scene, index, compound);
   mass_kg_ = mi.mass_kg;
   I_kg_m2_ = mi.I_kg_m2;
+  r_m_ = mi.r_m;
   gravity_m_s2_ = scene.gravity_m_s2;
   if (!implicit_) {
     const Gains& g = gains_;
@@ -139,6 +155,11 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
         step_);
   }
   set_fixed_step(step_, "step");
+  if (window.ns > 0) {
+    window_ = std::max<size_t>(2, static_cast<size_t>(window.ns / step_.ns) + 1);
+    wrist_poses_ = std::make_unique<State<WristPoses>>(
+        this, "wrist_poses", "the wrist poses of the velocity window, oldest first");
+  }
 }
 
 void Coupling::evaluate(Context&) {
@@ -146,8 +167,16 @@ void Coupling::evaluate(Context&) {
   const physics::BodyState& O = object_.get();
   const devices::Pose& X_WP = palm_.get();
   const Vec3& p_wrist = wrist_.get().p_m;
-  const Vec3& v_wrist = v_m_s_.get();
-  const Vec3& w = w_rad_s_.get();
+  HandVelocity hand{v_m_s_.get(), w_rad_s_.get()};
+  if (wrist_poses_) {
+    std::vector<devices::Pose>& poses = wrist_poses_->next().poses;
+    poses = wrist_poses_->get().poses;
+    if (poses.size() == window_) poses.erase(poses.begin());
+    poses.push_back(wrist_.get());
+    if (poses.size() >= 2) hand = least_squares_velocity(poses, step_.to_seconds());
+  }
+  const Vec3& v_wrist = hand.v_m_s;
+  const Vec3& w = hand.w_rad_s;
   const Memory& was = memory_.get();
   Memory& next = memory_.next();
   next.held = held;
@@ -163,19 +192,29 @@ void Coupling::evaluate(Context&) {
     T.v_m_s = point_velocity(v_wrist, w, p_wrist, T.p_m);
     T.w_rad_s = w;
     const Deviation e = deviation(T, O);
-    F = implicit_
-            ? implicit_wrench(gains_, e, mass_kg_, world_inertia(I_kg_m2_, O.q), gravity_m_s2_, h)
-            : explicit_wrench(gains_, e);
+    // With the weight carried by the feed-forward, the implicit step sees no gravity.
+    const Vec3 g = gravity_compensation_ ? Vec3{0, 0, 0} : gravity_m_s2_;
+    F = implicit_ ? implicit_wrench(gains_, e, mass_kg_, world_inertia(I_kg_m2_, O.q), g, h)
+                  : explicit_wrench(gains_, e);
+    if (gravity_compensation_) {
+      const physics::Wrench W = weight_compensation(mass_kg_, r_W(O.q), gravity_m_s2_);
+      for (int i = 0; i < 3; ++i) F.f_N[i] += W.f_N[i], F.tau_N_m[i] += W.tau_N_m[i];
+    }
     error = {norm(e.d_m), norm(e.theta_rad)};
   } else if (was.held) {
     T.v_m_s = point_velocity(v_wrist, w, p_wrist, O.p_m);
     T.w_rad_s = w;
     F = release_wrench(O, T.v_m_s, T.w_rad_s, mass_kg_, world_inertia(I_kg_m2_, O.q), gravity_m_s2_,
-                       h);
+                       h, r_W(O.q));
   }
   wrench_.set(F);
   target_.set(T);
   error_.set(error);
+}
+
+Vec3 Coupling::r_W(const Quat& q) const {
+  if (r_m_ == Vec3{0, 0, 0}) return r_m_;
+  return to_vec3(Eigen::Vector3d(to_eigen(q).normalized() * to_eigen(r_m_)));
 }
 
 void Coupling::update(Context& ctx) {

@@ -42,6 +42,18 @@
 //       rotational stiffness
 //   c_R_N_m_s_rad  default 0.015       unit "N m s/rad"  range [0, inf)
 //       rotational damping
+//   gravity_compensation  default false  unit ""  range {false, true}
+//       while held, add the weight's feed-forward F = −M g, τ = −M r × g (impedance.h), so a
+//       held object at rest does not sag by M g/k_T (the paper has no compensation)
+//   compound       default false       unit ""           range {false, true}
+//       the mass and inertia are those of the held body and every dynamic body jointed to it
+//       (compound.h: a handle and a board count together; joints to static geometry, kinematic
+//       bodies or the world are not followed); false: the held body alone
+//   velocity_window  default 0 s       unit ""           range [0 s, inf)
+//       0: the hand's velocity is the v_m_s and w_rad_s inputs; > 0: the least-squares slopes
+//       of the wrist pose over the activations of the last velocity_window (at least 2 poses;
+//       hand_velocity.h), for the target's velocity and the release; the estimate lags by
+//       half the window (its noise reduction at the FASTRAK's noise is not measured yet)
 // The defaults suit the paper's hand-sized objects, a 0.2 kg cube of 6 cm (principal moment
 // I = m s²/6 = 1.2e-4 kg m²): both springs get ω₀ = √(k/m) = √(k_R/I) = 70.7 rad/s (11 Hz)
 // and ζ = c/(2√(k m)) = 0.88, a little below critical: an offset settles within
@@ -57,8 +69,10 @@
 //                v = v_O − v_T, ω_rel = ω_O − ω_T:
 //                  explicit  F = k_T d − c_T v,  τ = k_R θ − c_R ω_rel
 //                  implicit  impedance.h's backward-Euler form (J = R I Rᵀ the world inertia)
-//                No gravity compensation: a held object at rest sags by m g/k_T below its
-//                place, exactly so in both forms (a fixed point of ODE's step). A hand
+//                Without gravity_compensation a held object at rest sags by m g/k_T below
+//                its place, exactly so in both forms (a fixed point of ODE's step); with it
+//                the wrench gains −M g, −M r × g and the implicit form is solved without
+//                gravity, so the place itself is the fixed point. A hand
 //                accelerating at a adds m a/k_T and, in the explicit form, ODE's
 //                end-of-step velocity update another −(c_T h/2k_T) a
 //                (tests/components/grasp/coupling_test.cpp derives both).
@@ -66,7 +80,8 @@
 //                (v ← v + h (F/m + g)) leaves the object with the hand's velocity at its COM,
 //                v_h = v_wrist + ω × (p_O − p_wrist), ω_h = ω:
 //                  F = m (v_h − v_O)/h − m g,  τ = J (ω_h − ω_O)/h
-//                so that a released object flies off with the hand's motion. Contacts during
+//                (with `compound`, impedance.h's form with the compound's M, J about p_O and
+//                r) so that a released object flies off with the hand's motion. Contacts during
 //                that step add their impulses to it, and ODE's gyroscopic term makes ω exact
 //                only to O(h |ω|²). `target` carries (p_O, q_O, v_h, ω_h).
 //   not held     zero wrench.
@@ -74,11 +89,15 @@
 // other than 1 / step, gains not negative, and for `explicit` h² k_T/m + 2 h c_T/m < 4 and
 // h² k_R/I_min + 2 h c_R/I_min < 4 (I_min the smallest principal moment); the error gives the
 // largest stable stiffness.
+// With `compound`, m is M and I the compound's inertia about the held body's centre of mass
+// (compound.h) in the stability rule, the implicit form and the release; the translational and
+// rotational springs are solved apart (their coupling through r is left out).
 // Declared state `memory` (the kernel commits and saves it): held, X_PO, and the releases for
-// report().
+// report(); with velocity_window > 0 also `wrist_poses`, the window's wrist poses.
 #pragma once
 
 #include <array>
+#include <memory>
 
 #include "components/devices/types.h"
 #include "components/grasp/impedance.h"
@@ -98,11 +117,15 @@ class Coupling final : public Component {
   std::vector<std::string> report() const override;
 
  private:
+  Vec3 r_W(const Quat& q) const;  // r_m_ in W for the body's orientation q
   Duration step_;
   Gains gains_;
   bool implicit_;
+  bool gravity_compensation_;
   double mass_kg_;
-  Mat3 I_kg_m2_;  // about the COM, body frame
+  Mat3 I_kg_m2_;       // about the COM, body frame (the compound's about it, with `compound`)
+  Vec3 r_m_{};         // the compound's centre of mass from the body's, body frame (0: alone)
+  size_t window_ = 0;  // poses in the velocity window (0: the inputs' velocities)
   Vec3 gravity_m_s2_;
   Input<ObjectGrasp> grasp_;
   Input<physics::BodyState> object_;
@@ -134,6 +157,15 @@ class Coupling final : public Component {
     }
   };
   State<Memory> memory_{this, "memory", "held, the object's pose in the palm, the releases"};
+  struct WristPoses {
+    static constexpr std::string_view type_name = "tactus.grasp.WristPoses";
+    std::vector<devices::Pose> poses;  // oldest first, at most window_
+    template <class V>
+    void visit(V& v) {
+      v("poses", poses);
+    }
+  };
+  std::unique_ptr<State<WristPoses>> wrist_poses_;  // velocity_window > 0 only
   std::string object_name_;
 };
 

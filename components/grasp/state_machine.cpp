@@ -2,10 +2,10 @@
 
 namespace tactus::grasp {
 
-GraspStateMachine::Transition GraspStateMachine::step(bool closed, double epsilon,
+GraspStateMachine::Transition GraspStateMachine::step(bool closed, bool kept, double epsilon,
                                                       double flexion_rad, const GraspRule& rule) {
   closed_run_ = closed ? closed_run_ + 1 : 0;
-  open_run_ = closed ? 0 : open_run_ + 1;
+  open_run_ = kept ? 0 : open_run_ + 1;
   if (closed) epsilon_ = epsilon;
   if (!held_) {
     if (closed_run_ < rule.grasp_steps) return kNone;

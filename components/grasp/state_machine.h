@@ -1,11 +1,13 @@
 // The grasp state machine of one object: free <-> held with hysteresis (grasp.classifier).
 //
 //   free -> held  when the grasp is force closed for `grasp_steps` consecutive steps;
-//   held -> free  when it is not closed for `release_steps` consecutive steps, or when the
-//                 hand opens: its flexion falls more than `open_release_rad` below the
+//   held -> free  when the object is not kept for `release_steps` consecutive steps, or when
+//                 the hand opens: its flexion falls more than `open_release_rad` below the
 //                 flexion it had at the grasp.
-// A step while held that is closed resets the release count; a step while free that is not
-// closed resets the grasp count. Plain data with a visit, so the classifier declares it as
+// Kept is the caller's judgement of a step (grasp.classifier's release_rule): force closure
+// itself (the four-argument step), or a looser rule that noise does not break. A step while
+// held that is kept resets the release count; a step while free that is not closed resets the
+// grasp count. Plain data with a visit, so the classifier declares it as
 // state (kernel/state.h) and the kernel commits it.
 #pragma once
 
@@ -27,7 +29,12 @@ class GraspStateMachine {
   enum Transition { kNone, kGrasp, kRelease };
   // One step: whether the contacts are force closed, their epsilon (used only if closed) and
   // the hand's flexion (rad, any monotone measure of how closed the hand is).
-  Transition step(bool closed, double epsilon, double flexion_rad, const GraspRule& rule);
+  Transition step(bool closed, double epsilon, double flexion_rad, const GraspRule& rule) {
+    return step(closed, closed, epsilon, flexion_rad, rule);
+  }
+  // The same with `kept` (whether the object still counts as in the hand) judged apart.
+  Transition step(bool closed, bool kept, double epsilon, double flexion_rad,
+                  const GraspRule& rule);
   bool held() const { return held_; }
   // The epsilon of the last closed step (the grasp's, at a release).
   double epsilon() const { return epsilon_; }

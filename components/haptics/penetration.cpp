@@ -18,6 +18,13 @@ devices::Amplitudes deepest_per_region(const physics::ContactList& contacts) {
   return d;
 }
 
+devices::Amplitudes stretch_per_region(const devices::Amplitudes& stretch_m) {
+  devices::Amplitudes d{};
+  for (int r = 0; r < kRegions; ++r)
+    if (stretch_m[r] > 0) d[r] = stretch_m[r];
+  return d;
+}
+
 double PenetrationLaw::amplitude(double depth_m) const {
   if (!(depth_m > dead_zone_m)) return 0;
   const double a = gain_per_m * (depth_m - dead_zone_m);
@@ -60,20 +67,27 @@ PenetrationLaw law_of(Config& cfg) {
 Penetration::Penetration(Config& cfg)
     : Component(cfg),
       law_(law_of(cfg)),
+      stretch_(cfg.choice("source", {"contacts", "stretch"}, "contacts",
+                          "the depth per region: the deepest contact (contacts) or the simulated "
+                          "hand's stretch_m input (stretch)") == "stretch"),
       contacts_(this, {"contacts", "", "W", "contacts with their hand region and depth"}),
+      stretch_m_(
+          this, {"stretch_m", "m", "", "per region, the simulated hand's stretch (source stretch)"},
+          devices::Amplitudes{}),
       amplitude_(this, {"amplitude", "1", "",
                         "commanded vibration per actuator, 0..1 (thumb, index, middle, ring, "
                         "little, palm)"}),
       depth_m_(this, {"depth_m", "m", "", "deepest penetration per hand region"}),
       active_(this,
               {"active", "", "", "bit r set while actuator r vibrates (1 thumb .. 32 palm)"}) {
-  set_feedthrough(amplitude_, {&contacts_});
-  set_feedthrough(depth_m_, {&contacts_});
-  set_feedthrough(active_, {&contacts_});
+  set_feedthrough(amplitude_, {&contacts_, &stretch_m_});
+  set_feedthrough(depth_m_, {&contacts_, &stretch_m_});
+  set_feedthrough(active_, {&contacts_, &stretch_m_});
 }
 
 void Penetration::evaluate(Context&) {
-  const devices::Amplitudes d = deepest_per_region(contacts_.get());
+  const devices::Amplitudes d =
+      stretch_ ? stretch_per_region(stretch_m_.get()) : deepest_per_region(contacts_.get());
   devices::Amplitudes& a = amplitude_.value();
   int32_t active = 0;
   for (int r = 0; r < kRegions; ++r) {

@@ -5,6 +5,8 @@
 // same order as devices::kActuatorNames):
 //
 //   d_r = max(0, max { c.depth_m : c in contacts, c.region == r })   (0 without such contacts)
+//                                                                     (source contacts)
+//   d_r = max(0, stretch_m[r])                                        (source stretch)
 //   a_r = min(1, gain · (d_r − dead_zone_m))   if d_r > dead_zone_m
 //   a_r = 0                                    otherwise
 //
@@ -13,6 +15,10 @@
 // are ignored; a negative depth counts as 0; a depth that is not a number is ignored. Note that
 // physics.ode reports a hand body's contacts with static and kinematic geometry too (without
 // pushing anything), so a hand is felt against every object but its own other proxies.
+// With `source: stretch` the depth is the simulated hand's spring stretch per region (physics.ode's
+// `<hand>_stretch_m` with `hand_mode: simulated`, docs/scenes.md): how far the tracked hand is
+// pushed into what the simulated one touches, 0 while that region touches nothing; the
+// contacts are then not read (but stay connected, so the wiring is the same in both sources).
 //
 // Rate: from the schedule — the physics rate (the contacts change only there, typically
 // 200 Hz) or the haptic device's (typically 1 kHz; between physics steps it reads the held
@@ -21,6 +27,8 @@
 // Ports:
 //   in  contacts   physics.ContactList  unit ""   frame W  the contact solver's contacts (depths in
 //                                                          m)
+//   in  stretch_m  f64[6]               unit "m"  frame -  per region, the simulated hand's
+//                                                          stretch (source stretch); default zeros
 //   out amplitude  f64[6]               unit "1"  frame -  a_r, 0..1 in kActuatorNames order
 //                                                          (Amplitudes): the haptic contract's
 //                                                          input
@@ -41,6 +49,8 @@
 //       (0: unused) if positive, the depth at which the amplitude reaches 1; the gain is then 1 /
 //       (saturation_depth_m − dead_zone_m). Giving both gain_per_m and saturation_depth_m is an
 //       error.
+//   source              default "contacts"  unit ""  range {contacts, stretch}
+//       what d_r is: the deepest contact penetration of region r, or stretch_m[r]
 // Checked: gain_per_m ≥ 0, dead_zone_m ≥ 0, saturation_depth_m ≥ 0 and, if positive, greater
 // than dead_zone_m. The outputs are a pure function of the input; the state is only a tally
 // for report() (per actuator, the activations it vibrated in and its peak amplitude), saved in
@@ -84,6 +94,9 @@ struct PenetrationLaw {
   double amplitude(double depth_m) const;
 };
 
+// d_r from the stretch: max(0, stretch_m[r]), a NaN counting as 0 (as a NaN depth does).
+devices::Amplitudes stretch_per_region(const devices::Amplitudes& stretch_m);
+
 class Penetration final : public Component {
  public:
   explicit Penetration(Config& cfg);
@@ -95,7 +108,9 @@ class Penetration final : public Component {
 
  private:
   PenetrationLaw law_;
+  bool stretch_;  // source: stretch
   Input<physics::ContactList> contacts_;
+  Input<devices::Amplitudes> stretch_m_;
   Output<devices::Amplitudes> amplitude_;
   Output<devices::Amplitudes> depth_m_;
   Output<int32_t> active_;

@@ -4,6 +4,7 @@
 #include "components/haptics/penetration.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -89,9 +90,11 @@ class Standalone {
     c_ = std::make_unique<Penetration>(cfg);
     cfg.check_all_used("haptics.penetration");
     c_->inputs().at(0)->bind(&in_);
+    c_->inputs().at(1)->bind(&stretch_);
   }
-  Mapped map(const ContactList& list) {
+  Mapped map(const ContactList& list, const Amplitudes& stretch_m = {}) {
     in_ = list;
+    stretch_ = stretch_m;
     Context ctx;
     c_->evaluate(ctx);
     return {out("amplitude"), out("depth_m"),
@@ -111,6 +114,7 @@ class Standalone {
     return *static_cast<const Amplitudes*>(c_->find_output(port)->next());
   }
   ContactList in_;
+  Amplitudes stretch_{};
   std::unique_ptr<Penetration> c_;
 };
 
@@ -128,13 +132,19 @@ constexpr Amplitudes kSilent{};
 TEST(PenetrationPorts, MatchThePhysicsOutputAndTheHapticContract) {
   Standalone s;
   const Component& c = s.component();
-  ASSERT_EQ(c.inputs().size(), 1u);
+  ASSERT_EQ(c.inputs().size(), 2u);
   ASSERT_EQ(c.outputs().size(), 3u);
   const InputBase& in = *c.find_input("contacts");
   EXPECT_EQ(in.type().name, "physics.ContactList");
   EXPECT_EQ(in.spec().unit, "");
   EXPECT_EQ(in.spec().frame, "W");
   EXPECT_FALSE(in.has_default());  // a penetration map without contacts is a wiring mistake
+  const InputBase& stretch = *c.find_input("stretch_m");
+  EXPECT_EQ(stretch.type().name, type_of<Amplitudes>().name);
+  EXPECT_EQ(stretch.spec().unit, "m");
+  EXPECT_TRUE(stretch.has_default());  // zeros: only `source: stretch` reads it
+  EXPECT_EQ(*static_cast<const Amplitudes*>(const_cast<InputBase&>(stretch).default_value()),
+            kSilent);
   const OutputBase& a = *c.find_output("amplitude");
   EXPECT_EQ(a.type().name, type_of<Amplitudes>().name);
   EXPECT_EQ(a.spec().unit, "1");
@@ -147,10 +157,11 @@ TEST(PenetrationPorts, MatchThePhysicsOutputAndTheHapticContract) {
   EXPECT_TRUE(c.feeds(a, in));
   EXPECT_TRUE(c.feeds(d, in));
   EXPECT_TRUE(c.feeds(act, in));
+  EXPECT_TRUE(c.feeds(a, stretch));
   // Parameters, with their defaults, for `tactus list`.
   Config cfg{"feel", 0, nullptr, SourceLoc{"test"}, "", registry()};
   Penetration p(cfg);
-  ASSERT_EQ(cfg.declared().size(), 3u);
+  ASSERT_EQ(cfg.declared().size(), 4u);
   EXPECT_EQ(cfg.declared()[0].name, "gain_per_m");
   EXPECT_EQ(cfg.declared()[0].default_text, "200");
   EXPECT_EQ(cfg.declared()[0].unit, "1/m");
@@ -158,6 +169,8 @@ TEST(PenetrationPorts, MatchThePhysicsOutputAndTheHapticContract) {
   EXPECT_EQ(cfg.declared()[1].default_text, "0");
   EXPECT_EQ(cfg.declared()[2].name, "saturation_depth_m");
   EXPECT_EQ(cfg.declared()[2].default_text, "0");
+  EXPECT_EQ(cfg.declared()[3].name, "source");
+  EXPECT_EQ(cfg.declared()[3].default_text, "\"contacts\"");
   EXPECT_EQ(p.law().gain_per_m, 200.0);
   EXPECT_EQ(p.law().dead_zone_m, 0.0);
 }
@@ -304,6 +317,25 @@ std::string with_params(const std::string& params) {
          params + "\n";
 }
 
+// `source: stretch`: d_r is stretch_m[r] (negative and NaN as 0), through the same gain, dead
+// zone and saturation; the contacts are not read. The default source ignores the stretch.
+TEST(PenetrationMap, WithSourceStretchTheDepthIsTheSimulatedHandsStretch) {
+  Standalone s("{source: stretch, dead_zone_m: 0.001, saturation_depth_m: 0.006}");
+  const ContactList deep{{touch(0, 0.05), touch(5, 0.05)}};
+  const Mapped m = s.map(deep, {0.0035, 0.0005, 0.006, 0.02, -0.002, NAN});
+  EXPECT_EQ(m.depth_m, (Amplitudes{0.0035, 0.0005, 0.006, 0.02, 0, 0}));
+  EXPECT_NEAR(m.amplitude[0], 0.5, 1e-12);  // (3.5 - 1) mm of the 5 mm from 1 to 6 mm
+  EXPECT_EQ(m.amplitude[1], 0.0);           // inside the dead zone
+  EXPECT_NEAR(m.amplitude[2], 1.0, 1e-12);  // at saturation
+  EXPECT_EQ(m.amplitude[3], 1.0);           // beyond it
+  EXPECT_EQ(m.amplitude[4], 0.0);
+  EXPECT_EQ(m.amplitude[5], 0.0);  // the palm's 5 cm contact is not read
+  EXPECT_EQ(m.active, 0b1101);
+  EXPECT_EQ(s.map(deep).amplitude, kSilent);  // no stretch, no vibration, whatever touches
+  Standalone contacts;
+  EXPECT_EQ(contacts.map({}, {0.004, 0.004, 0.004, 0.004, 0.004, 0.004}).amplitude, kSilent);
+}
+
 TEST(PenetrationParams, BadValuesAreRejectedAtTheirPlaceWithTheFix) {
   // "    params: {" is 13 characters: the first key's value starts at column 14 + key + 2.
   EXPECT_EQ(spec_error(with_params("{gain_per_m: -1}")),
@@ -331,7 +363,10 @@ TEST(PenetrationParams, BadValuesAreRejectedAtTheirPlaceWithTheFix) {
             "(saturation_depth_m - dead_zone_m)");
   EXPECT_EQ(spec_error(with_params("{gain: 200}")),
             "t.yaml:6:14: instance 'feel': unknown parameter 'gain' for 'haptics.penetration'; "
-            "expected one of: gain_per_m, dead_zone_m, saturation_depth_m");
+            "expected one of: gain_per_m, dead_zone_m, saturation_depth_m, source");
+  EXPECT_EQ(spec_error(with_params("{source: depth}")),
+            "t.yaml:6:22: instance 'feel', parameter 'source': expected contacts or stretch, "
+            "got 'depth'");
   EXPECT_EQ(spec_error(with_params("{gain_per_m: strong}")),
             "t.yaml:6:26: instance 'feel', parameter 'gain_per_m': expected a number, got "
             "'strong'");
