@@ -139,7 +139,14 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
   const CompoundInertia mi = compound_inertia(scene, index, compound);
   mass_kg_ = mi.mass_kg;
   I_kg_m2_ = mi.I_kg_m2;
-  r_m_ = mi.r_m;
+  parts_ = mi.parts;
+  for (size_t i = 1; i < parts_.size(); ++i) {
+    const std::string& name = scene.bodies[static_cast<size_t>(parts_[i].body)].name;
+    part_wrenches_.push_back(std::make_unique<Output<physics::Wrench>>(
+        this, PortSpec{name + "_wrench", "", "W",
+                       "compound: " + name + "'s own weight and release wrench (to physics.ode's " +
+                           name + "_wrench)"}));
+  }
   gravity_m_s2_ = scene.gravity_m_s2;
   if (!implicit_) {
     const Gains& g = gains_;
@@ -182,7 +189,7 @@ void Coupling::evaluate(Context&) {
   next.held = held;
   if (held && !was.held) next.X_PO = relative(X_WP, {O.p_m, O.q});
   const double h = step_.to_seconds();
-  physics::Wrench F;
+  std::vector<physics::Wrench> F(parts_.size());  // per part, the held body's first
   physics::BodyState T = O;
   std::array<double, 2> error{0, 0};
   if (held) {
@@ -192,29 +199,33 @@ void Coupling::evaluate(Context&) {
     T.v_m_s = point_velocity(v_wrist, w, p_wrist, T.p_m);
     T.w_rad_s = w;
     const Deviation e = deviation(T, O);
-    // With the weight carried by the feed-forward, the implicit step sees no gravity.
+    // With the weights carried by the feed-forward, the implicit step sees no gravity.
     const Vec3 g = gravity_compensation_ ? Vec3{0, 0, 0} : gravity_m_s2_;
-    F = implicit_ ? implicit_wrench(gains_, e, mass_kg_, world_inertia(I_kg_m2_, O.q), g, h)
-                  : explicit_wrench(gains_, e);
-    if (gravity_compensation_) {
-      const physics::Wrench W = weight_compensation(mass_kg_, r_W(O.q), gravity_m_s2_);
-      for (int i = 0; i < 3; ++i) F.f_N[i] += W.f_N[i], F.tau_N_m[i] += W.tau_N_m[i];
-    }
+    F[0] = implicit_ ? implicit_wrench(gains_, e, mass_kg_, world_inertia(I_kg_m2_, O.q), g, h)
+                     : explicit_wrench(gains_, e);
+    if (gravity_compensation_)  // each part's weight at its own centre of mass
+      for (size_t i = 0; i < parts_.size(); ++i)
+        for (int k = 0; k < 3; ++k) F[i].f_N[k] -= parts_[i].mass_kg * gravity_m_s2_[k];
     error = {norm(e.d_m), norm(e.theta_rad)};
   } else if (was.held) {
     T.v_m_s = point_velocity(v_wrist, w, p_wrist, O.p_m);
     T.w_rad_s = w;
-    F = release_wrench(O, T.v_m_s, T.w_rad_s, mass_kg_, world_inertia(I_kg_m2_, O.q), gravity_m_s2_,
-                       h, r_W(O.q));
+    // Each part lands on the hand's rigid motion at its own centre of mass: no joint has to
+    // pass an impulse on (ODE's QuickStep would only approximately).
+    const Eigen::Quaterniond q = to_eigen(O.q).normalized();
+    for (size_t i = 0; i < parts_.size(); ++i) {
+      const Eigen::Vector3d r = q * to_eigen(parts_[i].d_m);
+      physics::BodyState P = O;
+      P.p_m = to_vec3(Eigen::Vector3d(to_eigen(O.p_m) + r));
+      P.v_m_s = to_vec3(Eigen::Vector3d(to_eigen(O.v_m_s) + to_eigen(O.w_rad_s).cross(r)));
+      F[i] = release_wrench(P, point_velocity(v_wrist, w, p_wrist, P.p_m), w, parts_[i].mass_kg,
+                            world_inertia(parts_[i].I_kg_m2, O.q), gravity_m_s2_, h);
+    }
   }
-  wrench_.set(F);
+  wrench_.set(F[0]);
+  for (size_t i = 1; i < parts_.size(); ++i) part_wrenches_[i - 1]->set(F[i]);
   target_.set(T);
   error_.set(error);
-}
-
-Vec3 Coupling::r_W(const Quat& q) const {
-  if (r_m_ == Vec3{0, 0, 0}) return r_m_;
-  return to_vec3(Eigen::Vector3d(to_eigen(q).normalized() * to_eigen(r_m_)));
 }
 
 void Coupling::update(Context& ctx) {

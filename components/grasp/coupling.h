@@ -23,6 +23,10 @@
 //                                                           held), for traces
 //   out error    f64[2]             unit "m, rad"  frame -  [|d| in m, |θ| in rad] while held, else
 //                                                           [0, 0]
+//   out <b>_wrench  physics.Wrench  unit ""     frame W  with `compound`, per other body b of the
+//                                                        compound: its weight (compensation)
+//                                                        and release wrench, to physics.ode's
+//                                                        `<b>_wrench`
 // Parameters:
 //   scene          default ""          unit ""           range -
 //       the physics scene file physics.ode reads (required): the object's mass, inertia and gravity
@@ -43,12 +47,15 @@
 //   c_R_N_m_s_rad  default 0.015       unit "N m s/rad"  range [0, inf)
 //       rotational damping
 //   gravity_compensation  default false  unit ""  range {false, true}
-//       while held, add the weight's feed-forward F = −M g, τ = −M r × g (impedance.h), so a
-//       held object at rest does not sag by M g/k_T (the paper has no compensation)
+//       while held, add the weight's feed-forward F = −m g (with `compound`, each body's −m_i g
+//       on its own wrench output), so a held object at rest does not sag by M g/k_T (the
+//       paper has no compensation)
 //   compound       default false       unit ""           range {false, true}
 //       the mass and inertia are those of the held body and every dynamic body jointed to it
 //       (compound.h: a handle and a board count together; joints to static geometry, kinematic
-//       bodies or the world are not followed); false: the held body alone
+//       bodies or the world are not followed); false: the held body alone. Each other body b
+//       of the compound gets an output `<b>_wrench` (its own weight and release wrench), to be
+//       connected to physics.ode's `<b>_wrench`
 //   velocity_window  default 0 s       unit ""           range [0 s, inf)
 //       0: the hand's velocity is the v_m_s and w_rad_s inputs; > 0: the least-squares slopes
 //       of the wrist pose over the activations of the last velocity_window (at least 2 poses;
@@ -71,7 +78,7 @@
 //                  implicit  impedance.h's backward-Euler form (J = R I Rᵀ the world inertia)
 //                Without gravity_compensation a held object at rest sags by m g/k_T below
 //                its place, exactly so in both forms (a fixed point of ODE's step); with it
-//                the wrench gains −M g, −M r × g and the implicit form is solved without
+//                every body's wrench gains its −m_i g and the implicit form is solved without
 //                gravity, so the place itself is the fixed point. A hand
 //                accelerating at a adds m a/k_T and, in the explicit form, ODE's
 //                end-of-step velocity update another −(c_T h/2k_T) a
@@ -80,8 +87,11 @@
 //                (v ← v + h (F/m + g)) leaves the object with the hand's velocity at its COM,
 //                v_h = v_wrist + ω × (p_O − p_wrist), ω_h = ω:
 //                  F = m (v_h − v_O)/h − m g,  τ = J (ω_h − ω_O)/h
-//                (with `compound`, impedance.h's form with the compound's M, J about p_O and
-//                r) so that a released object flies off with the hand's motion. Contacts during
+//                (with `compound`, the same per body i on its own output, with its m_i, J_i
+//                and the rigid motions at its centre of mass c_i = p_O + R_O d_i: the hand's
+//                v_wrist + ω × (c_i − p_wrist) for the object's v_O + ω_O × (c_i − p_O), so no
+//                joint has to pass an impulse on) so that a released object flies off with the
+//                hand's motion. Contacts during
 //                that step add their impulses to it, and ODE's gyroscopic term makes ω exact
 //                only to O(h |ω|²). `target` carries (p_O, q_O, v_h, ω_h).
 //   not held     zero wrench.
@@ -90,16 +100,19 @@
 // h² k_R/I_min + 2 h c_R/I_min < 4 (I_min the smallest principal moment); the error gives the
 // largest stable stiffness.
 // With `compound`, m is M and I the compound's inertia about the held body's centre of mass
-// (compound.h) in the stability rule, the implicit form and the release; the translational and
-// rotational springs are solved apart (their coupling through r is left out).
+// (compound.h) in the stability rule and the implicit form; the translational and rotational
+// springs are solved apart (their coupling through the offset of the compound's centre of mass
+// is left out).
 // Declared state `memory` (the kernel commits and saves it): held, X_PO, and the releases for
 // report(); with velocity_window > 0 also `wrist_poses`, the window's wrist poses.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "components/devices/types.h"
+#include "components/grasp/compound.h"
 #include "components/grasp/impedance.h"
 #include "components/grasp/types.h"
 #include "components/kernel/component.h"
@@ -117,15 +130,14 @@ class Coupling final : public Component {
   std::vector<std::string> report() const override;
 
  private:
-  Vec3 r_W(const Quat& q) const;  // r_m_ in W for the body's orientation q
   Duration step_;
   Gains gains_;
   bool implicit_;
   bool gravity_compensation_;
   double mass_kg_;
-  Mat3 I_kg_m2_;       // about the COM, body frame (the compound's about it, with `compound`)
-  Vec3 r_m_{};         // the compound's centre of mass from the body's, body frame (0: alone)
-  size_t window_ = 0;  // poses in the velocity window (0: the inputs' velocities)
+  Mat3 I_kg_m2_;  // about the COM, body frame (the compound's about it, with `compound`)
+  std::vector<CompoundPart> parts_;  // the held body, and with `compound` those jointed to it
+  size_t window_ = 0;                // poses in the velocity window (0: the inputs' velocities)
   Vec3 gravity_m_s2_;
   Input<ObjectGrasp> grasp_;
   Input<physics::BodyState> object_;
@@ -134,6 +146,7 @@ class Coupling final : public Component {
   Output<physics::Wrench> wrench_;
   Output<physics::BodyState> target_;
   Output<std::array<double, 2>> error_;
+  std::vector<std::unique_ptr<Output<physics::Wrench>>> part_wrenches_;  // parts 1.. (compound)
   struct Release {
     static constexpr std::string_view type_name = "tactus.grasp.Release";
     int64_t t_ns = 0;

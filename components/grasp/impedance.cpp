@@ -75,24 +75,13 @@ physics::Wrench implicit_wrench(const Gains& g, const Deviation& e, double mass_
 
 physics::Wrench release_wrench(const physics::BodyState& object, const Vec3& v_m_s,
                                const Vec3& w_rad_s, double mass_kg, const Mat3& J_W_kg_m2,
-                               const Vec3& gravity_m_s2, double h_s, const Vec3& r_W_m) {
+                               const Vec3& gravity_m_s2, double h_s) {
   physics::Wrench w;
   for (int i = 0; i < 3; ++i)
     w.f_N[i] = mass_kg * (v_m_s[i] - object.v_m_s[i]) / h_s - mass_kg * gravity_m_s2[i];
-  const Eigen::Vector3d dw = to_eigen(w_rad_s) - to_eigen(object.w_rad_s);
-  w.tau_N_m = to_vec3(Eigen::Vector3d(mat(J_W_kg_m2) * dw / h_s));
-  if (r_W_m == Vec3{0, 0, 0}) return w;  // the single body: the terms in r vanish
-  const Eigen::Vector3d r = to_eigen(r_W_m);
-  const Eigen::Vector3d dv = to_eigen(v_m_s) - to_eigen(object.v_m_s);
-  w.f_N = to_vec3(Eigen::Vector3d(to_eigen(w.f_N) - mass_kg * r.cross(dw) / h_s));
   w.tau_N_m = to_vec3(
-      Eigen::Vector3d(to_eigen(w.tau_N_m) + mass_kg * r.cross(dv / h_s - to_eigen(gravity_m_s2))));
+      Eigen::Vector3d(mat(J_W_kg_m2) * (to_eigen(w_rad_s) - to_eigen(object.w_rad_s)) / h_s));
   return w;
-}
-
-physics::Wrench weight_compensation(double mass_kg, const Vec3& r_W_m, const Vec3& gravity_m_s2) {
-  const Eigen::Vector3d G = mass_kg * to_eigen(gravity_m_s2);
-  return {to_vec3(Eigen::Vector3d(-G)), to_vec3(Eigen::Vector3d(-to_eigen(r_W_m).cross(G)))};
 }
 
 double stability_number(double k, double c, double m, double h_s) {

@@ -74,17 +74,9 @@ physics::Wrench implicit_wrench(const Gains& g, const Deviation& e, double mass_
 // The wrench that gives a body with velocities (v_O, ω_O) the velocities (v, ω) after one
 // semi-implicit Euler step of h under gravity g: F = m (v − v_O)/h − m g, τ = J (ω − ω_O)/h.
 // Exact for v; for ω up to ODE's gyroscopic term, i.e. to O(h |ω|²).
-// For a compound (compound.h) whose centre of mass is r = c − p_O from the body's, with
-// J the compound's inertia about p_O, the momenta about p_O are L = M (v − r × ω) and
-// H = M r × v + J ω, so that (Δv = v − v_O, Δω = ω − ω_O)
-//   F = M (Δv − r × Δω)/h − M g,   τ = (M r × Δv + J Δω)/h − M r × g
-// (r = 0 is the single body; the velocity-product terms are left out, an O(h) error).
 physics::Wrench release_wrench(const physics::BodyState& object, const Vec3& v_m_s,
                                const Vec3& w_rad_s, double mass_kg, const Mat3& J_W_kg_m2,
-                               const Vec3& gravity_m_s2, double h_s, const Vec3& r_W_m = {});
-
-// The feed-forward that carries a (compound) body's weight: F = −M g, τ = −M r × g.
-physics::Wrench weight_compensation(double mass_kg, const Vec3& r_W_m, const Vec3& gravity_m_s2);
+                               const Vec3& gravity_m_s2, double h_s);
 
 // h² k/m + 2 h c/m for stiffness k, damping c, mass (or moment of inertia) m and step h: the
 // explicit form is stable iff it is below 4.

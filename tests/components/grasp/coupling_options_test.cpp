@@ -9,6 +9,7 @@
 #include <string>
 
 #include "components/grasp/hand_velocity.h"
+#include "components/kernel/value.h"
 #include "tests/support/device_support.h"
 
 namespace tactus::test {
@@ -58,6 +59,9 @@ std::string schedule(const std::string& object, const std::string& params,
          "]\n"
          "connections:\n  - world." +
          object + " -> couple.object\n  - couple.wrench -> world." + object + "_wrench\n" +
+         (params.find("compound: true") != std::string::npos
+              ? "  - couple.board_wrench -> world.board_wrench\n"
+              : "") +
          timeline;
 }
 
@@ -119,33 +123,39 @@ TEST(CouplingOptions, TheCompoundsWeightIsCarried) {
   EXPECT_GT(own[1], 0.1);
 }
 
-// Released at 400 ms from a hand moving at v = (0.3, 0, 0.2) m/s without turning: one step
-// later the handle and the board move with the hand's velocity within 5 % of its speed, and
-// turn at less than 5 % of it over the board's 12 cm (measured 3.3 %: ODE's QuickStep passes
-// the handle's impulse to the welded board only approximately). The handle's own mass (no
-// compound) leaves the tray far slower: more than 10 % off.
+// Released at 400 ms from a hand moving at v = (0.3, 0, 0.2) m/s, without turning and turning
+// at ω = (0, 0, 1.5) rad/s about the wrist, the tray held level (gravity_compensation): one
+// step later the handle and the board move with the hand's rigid motion at their own centres
+// of mass within 1 % of their speed, and turn with ω to within 1 % of the speed over the
+// board's 12 cm (measured 3.2e-5 and 4.7e-4: each body gets its own release wrench). Without
+// the compensation the tray hangs 0.7 rad turned and swings at 3.5 rad/s when released: within
+// 2 % (measured 1.1 %: the weld gives a little under that swing). Through the weld (the
+// compound's wrench on the handle alone, the first version) it was 3.7 % off, 1.6 % with 1000
+// QuickStep iterations. The handle's own mass (no compound) leaves the tray more than 10 % off.
 TEST(CouplingOptions, AReleasedCompoundLeavesWithTheHandsVelocity) {
-  const auto release = [](const std::string& params) {
-    return run_trace(
-        schedule("handle", params + ", integration: implicit", "0.3, 0, 0.2", "0, 0, 0",
-                 "timeline:\n  - {at: 400 ms, set: couple.grasp, value: [0, 0, 0, 0, 0]}\n"),
-        "tray_release.trace");
-  };
-  const Eigen::Vector3d v(0.3, 0, 0.2), w(0, 0, 0), p_wrist(1, -0.05, 0.6);
-  const auto worst = [&](const TraceData& d) {
-    double gap = 0;
-    for (const char* body : {"world.handle", "world.board"}) {
-      const Series& s = d.ports.at(body);
-      const size_t r = 80;  // 400 ms
-      const BodyState at = s.at<BodyState>(r), after = s.at<BodyState>(r + 1);
-      const Eigen::Vector3d v_h = v + w.cross(to_eigen(at.p_m) - p_wrist);
-      gap = std::max(gap, (to_eigen(after.v_m_s) - v_h).norm() / v_h.norm());
-      gap = std::max(gap, to_eigen(after.w_rad_s).norm() * 0.12 / v_h.norm());
-    }
-    return gap;
-  };
-  EXPECT_LT(worst(release(", compound: true")), 0.05);
-  EXPECT_GT(worst(release("")), 0.1);
+  const Eigen::Vector3d v(0.3, 0, 0.2), p_wrist(1, -0.05, 0.6);
+  for (const Eigen::Vector3d& w : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1.5)}) {
+    const auto worst = [&](const std::string& params) {
+      const TraceData d = run_trace(
+          schedule("handle", params + ", integration: implicit", "0.3, 0, 0.2",
+                   "0, 0, " + format_number(w[2]),
+                   "timeline:\n  - {at: 400 ms, set: couple.grasp, value: [0, 0, 0, 0, 0]}\n"),
+          "tray_release.trace");
+      double gap = 0;
+      for (const char* body : {"world.handle", "world.board"}) {
+        const Series& s = d.ports.at(body);
+        const size_t r = 80;  // 400 ms
+        const BodyState at = s.at<BodyState>(r), after = s.at<BodyState>(r + 1);
+        const Eigen::Vector3d v_h = v + w.cross(to_eigen(at.p_m) - p_wrist);
+        gap = std::max(gap, (to_eigen(after.v_m_s) - v_h).norm() / v_h.norm());
+        gap = std::max(gap, (to_eigen(after.w_rad_s) - w).norm() * 0.12 / v_h.norm());
+      }
+      return gap;
+    };
+    EXPECT_LT(worst(", compound: true, gravity_compensation: true"), 0.01) << w.transpose();
+    EXPECT_LT(worst(", compound: true"), 0.02) << w.transpose();
+    EXPECT_GT(worst(""), 0.1) << w.transpose();
+  }
 }
 
 // The least-squares slope is exact for a constant twist (to 1e-12).
