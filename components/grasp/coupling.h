@@ -60,7 +60,8 @@
 //       0: the hand's velocity is the v_m_s and w_rad_s inputs; > 0: the least-squares slopes
 //       of the wrist pose over the activations of the last velocity_window (at least 2 poses;
 //       hand_velocity.h), for the target's velocity and the release; the estimate lags by
-//       half the window (its noise reduction at the FASTRAK's noise is not measured yet)
+//       half the window. At the FASTRAK's specification noise 100 ms (recommended) divides
+//       the noise of a release's velocity by 7, to 0.018 m/s RMS (docs/grasp.md)
 // The defaults suit the paper's hand-sized objects, a 0.2 kg cube of 6 cm (principal moment
 // I = m s²/6 = 1.2e-4 kg m²): both springs get ω₀ = √(k/m) = √(k_R/I) = 70.7 rad/s (11 Hz)
 // and ζ = c/(2√(k m)) = 0.88, a little below critical: an offset settles within

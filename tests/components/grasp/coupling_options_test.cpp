@@ -1,6 +1,6 @@
 // grasp.coupling's options (coupling.h): gravity_compensation (no sag), compound (a handle
 // welded to a board: the compound's mass and inertia in the rule, the hold and the release)
-// and velocity_window (the least-squares hand velocity against the FASTRAK's noise).
+// (velocity_window: velocity_window_test.cpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "components/grasp/hand_velocity.h"
+#include "components/geometry/spatial.h"
 #include "components/kernel/value.h"
 #include "tests/support/device_support.h"
 
@@ -156,20 +156,6 @@ TEST(CouplingOptions, AReleasedCompoundLeavesWithTheHandsVelocity) {
     EXPECT_LT(worst(", compound: true"), 0.02) << w.transpose();
     EXPECT_GT(worst(""), 0.1) << w.transpose();
   }
-}
-
-// The least-squares slope is exact for a constant twist (to 1e-12).
-TEST(CouplingOptions, TheLeastSquaresVelocityIsExactForAConstantTwist) {
-  const Eigen::Vector3d v(0.2, -0.1, 0.3), w(0.5, -1, 1.5);
-  std::vector<devices::Pose> poses;
-  const double h = 0.005;
-  for (int k = 0; k < 11; ++k) {
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(w.norm() * k * h, w.normalized()));
-    poses.push_back({to_vec3(Eigen::Vector3d(v * k * h)), {q.w(), q.x(), q.y(), q.z()}});
-  }
-  const grasp::HandVelocity got = grasp::least_squares_velocity(poses, h);
-  EXPECT_LT((to_eigen(got.v_m_s) - v).norm(), 1e-12);
-  EXPECT_LT((to_eigen(got.w_rad_s) - w).norm(), 1e-12);
 }
 
 }  // namespace
