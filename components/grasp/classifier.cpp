@@ -26,11 +26,6 @@ double distance2(const Vec3& a, const std::array<double, 3>& b) {
 
 }  // namespace
 
-bool opposing(int32_t regions) {
-  constexpr int32_t kFingers = 0b011110, kThumbOrPalm = 0b100001;
-  return (regions & kFingers) != 0 && (regions & kThumbOrPalm) != 0;
-}
-
 double max_radius_m(const physics::Body& b) {
   const physics::Shape& s = b.shape;
   switch (s.kind) {
@@ -127,10 +122,9 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
                                       "release when the mean finger flexion falls this far "
                                       "below the flexion at the grasp",
                                       above(0));
-  contact_rule_ =
-      cfg.choice("release_rule", {"closure", "contact"}, "closure",
-                 "what keeps a held object held: force closure, or opposing "
-                 "contacts (or the palm's nearness) that noise does not break") == "contact";
+  contact_rule_ = cfg.choice("release_rule", {"closure", "contact"}, "closure",
+                             "what keeps a held object held: force closure, or any hand contact "
+                             "(or the palm's nearness), which noise does not break") == "contact";
   hold_distance_m_ = cfg.number("hold_distance_m", 0.0, "m",
                                 "release_rule contact: an object whose centre of mass is this "
                                 "close to the palm input's origin is kept (0: unused)",
@@ -201,7 +195,7 @@ void Classifier::evaluate(Context&) {
     }
     bool kept = g.force_closure;
     if (contact_rule_ && !kept) {
-      kept = opposing(g.regions);
+      kept = g.regions != 0;
       if (!kept && hold_distance_m_ > 0) {
         const Vec3& p = palm_.get().p_m;
         kept = distance2(p, o.state->get().p_m) <= hold_distance_m_ * hold_distance_m_;

@@ -27,12 +27,16 @@
 //                  opened (1 if the hand opened, 0 if the object was not kept)}.
 // Kept, by release_rule:
 //   closure   the activation is force closed (the paper's rule, the default);
-//   contact   force closed, or the hand touches the object with two opposing regions (one of
-//             index .. little, and the thumb or the palm), or, with hold_distance_m > 0, the
-//             object's centre of mass is within hold_distance_m of the `palm` input's origin.
-//             Noise that makes single contacts flicker or closure come and go does not
-//             release; the hand opening or the object leaving it (no opposing contact and
-//             farther than hold_distance_m, for release_steps activations) does.
+//   contact   force closed, or any hand region touches the object, or, with
+//             hold_distance_m > 0, the object's centre of mass is within hold_distance_m of
+//             the `palm` input's origin. Noise that makes contacts flicker or closure come and
+//             go does not release; the hand opening (open_release_rad) or the object leaving
+//             it (no hand contact at all and farther than hold_distance_m, for release_steps
+//             activations) does. Why any contact, not an opposing pair: with hold coupling the
+//             object follows the palm, so the hand cannot lose it by slipping; a user who
+//             squeezes only to the first buzz touches it by 0.5-2 mm, the devices' noise, and
+//             the finger opposing the thumb is lost for up to 100 ms while the hand stays
+//             closed (docs/grasp.md).
 // hold, what a held object is:
 //   coupling  while an object is held, every pair (object, hand body) is on `collisions_off`:
 //             from the next step on the hand no longer pushes it (grasp.coupling carries it,
@@ -105,10 +109,6 @@ std::vector<GraspContact> hand_contacts(const physics::ContactList& contacts, in
                                         const physics::Scene& scene,
                                         const std::vector<char>& hand_body, double merge_distance_m,
                                         int32_t* regions);
-
-// Whether `regions` (bit r per touching region) holds two opposing regions: one of index ..
-// little, and the thumb or the palm.
-bool opposing(int32_t regions);
 
 // r of a body: the largest distance from its centre of mass to its surface (see above).
 double max_radius_m(const physics::Body& body);

@@ -27,11 +27,12 @@ System cube_table(int seed, const std::vector<std::string>& sets) {
 
 // What the classifier did while the user held the cube: up to the end of task 3 (`wait 1 s`:
 // the user's first event of a task >= 3, each task's event coming at its end; the whole run
-// if the user never got there), how often it grasped and
-// whether it released the cube.
+// if the user never got there), how often it grasped and whether it released the cube; and
+// over the whole run, its grasps and releases.
 struct Hold {
   int grasps = 0;
   bool early = false;
+  int all_grasps = 0, all_releases = 0;
 };
 
 Hold hold_of(const RunResult& r) {
@@ -42,7 +43,10 @@ Hold hold_of(const RunResult& r) {
         held_until_s = std::min(held_until_s, e.t.to_seconds());
   Hold h;
   for (const Event& e : r.events) {
-    if (e.source != "grasp" || e.t.to_seconds() >= held_until_s) continue;
+    if (e.source != "grasp") continue;
+    h.all_grasps += e.type == "grasp";
+    h.all_releases += e.type == "release";
+    if (e.t.to_seconds() >= held_until_s) continue;
     h.grasps += e.type == "grasp";
     h.early = h.early || e.type == "release";
   }
@@ -51,22 +55,27 @@ Hold hold_of(const RunResult& r) {
 
 // Over 20 users (seeds 1..20), how often the classifier lets go of a held cube (or grasps
 // it twice) while the user lifts and holds it, with the contact rule and with the paper's
-// closure rule at the same release_steps 5. Measured: contact 2 of 20 (seeds 7 and 8, not
-// analysed yet), closure 8 of 20; at least 13 users grasp (measured 13).
+// closure rule at the same release_steps 5. Measured: contact 0 of 20 (the first version, an
+// opposing pair of regions, 2: users 7 and 8, docs/grasp.md), closure 8 of 20; 13 users grasp,
+// each once, and are released once (after the hold: at the placing).
 TEST(HoldRule, SpecificationNoiseFlipsAHeldGraspLessWithTheContactRule) {
   int grasped = 0, contact_flips = 0, closure_flips = 0;
   for (int seed = 1; seed <= 20; ++seed) {
     System a = cube_table(seed, {"grasp.release_rule=contact"});
     const Hold h = hold_of(run_system(a));
     contact_flips += h.early || h.grasps > 1;
+    if (h.grasps > 0) {  // one grasp, one release: at the placing
+      EXPECT_EQ(h.all_grasps, 1) << seed;
+      EXPECT_EQ(h.all_releases, 1) << seed;
+    }
     grasped += h.grasps > 0;
     System b = cube_table(seed, {});
     const Hold c = hold_of(run_system(b));
     closure_flips += c.early || c.grasps > 1;
   }
   EXPECT_GE(grasped, 13);
-  EXPECT_LE(contact_flips, 2);
-  EXPECT_GE(closure_flips, contact_flips + 3);
+  EXPECT_EQ(contact_flips, 0);
+  EXPECT_GE(closure_flips, 5);
 }
 
 // hold: friction reports the grasp but puts no pair on collisions_off; hold: coupling (the
