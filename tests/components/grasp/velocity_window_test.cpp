@@ -80,6 +80,24 @@ TEST(VelocityWindow, TheLeastSquaresSlopeQuietsTheTrackersNoise) {
   }
 }
 
+std::string window_error(const std::string& value) {
+  return spec_error(
+      "run: {duration: 1 s}\ninstances:\n  - name: couple\n    impl: grasp.coupling\n"
+      "    params: {object: cube, velocity_window: " +
+      value + ", scene: " + source_path("schedules/users/scenes/cube_table.yaml") + "}\n");
+}
+
+// "    params: {object: cube, velocity_window: " is 44 characters: the value is at column 45.
+// A duration has a unit and is not negative.
+TEST(VelocityWindow, BadWindowsNameTheirPlace) {
+  for (const char* bad : {"-10 ms", "fast", "50"})
+    EXPECT_EQ(
+        window_error(bad),
+        std::string("test.yaml:5:45: instance 'couple', parameter 'velocity_window': "
+                    "expected a duration such as '10 s', '5 ms', '250 us' or '100 ns', got '") +
+            bad + "'");
+}
+
 // The least-squares slope is exact for a constant twist (to 1e-12).
 TEST(VelocityWindow, TheLeastSquaresVelocityIsExactForAConstantTwist) {
   const Eigen::Vector3d v(0.2, -0.1, 0.3), w(0.5, -1, 1.5);
