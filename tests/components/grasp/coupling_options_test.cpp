@@ -106,9 +106,9 @@ TEST(CouplingOptions, TheStabilityRuleUsesTheCompoundsMassAndInertia) {
 }
 
 // With compound and gravity_compensation the tray hangs at its place (to 1e-6 m and 1e-4
-// rad, measured 8.6e-6 rad: the weld's softness is all that is left); compensating the handle's
-// weight alone leaves the board's: the tray sags and turns away (measured 4 mm and 0.7 rad; bounds
-// 1 mm, 0.1 rad).
+// rad, measured 0 and 0: each body's weight is carried on its own wrench, the weld carries
+// nothing; through the weld it was 8.6e-6 rad); compensating the handle's weight alone leaves
+// the board's: the tray sags and turns away (measured 4 mm and 0.7 rad; bounds 1 mm, 0.1 rad).
 TEST(CouplingOptions, TheCompoundsWeightIsCarried) {
   const auto hang = [](const std::string& params) {
     const TraceData d = run_trace(schedule("handle", params), "tray.trace");
