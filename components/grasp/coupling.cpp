@@ -1,5 +1,7 @@
 #include "components/grasp/coupling.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "components/grasp/compound.h"
+#include "components/grasp/hand_velocity.h"
 #include "components/kernel/suggest.h"
 #include "components/kernel/value.h"
 #include "components/physics/ode_world.h"
@@ -117,13 +121,32 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
       cfg.choice("integration", {"explicit", "implicit"}, "explicit",
                  "explicit (equation 7) or implicit (backward Euler, any gains)") == "implicit";
   gains_ = gains_of(cfg);
+  gravity_compensation_ =
+      cfg.flag("gravity_compensation", false,
+               "while held, add the weight's feed-forward -M g (no sag of M g/k_T)");
+  const bool compound =
+      cfg.flag("compound", false,
+               "count the dynamic bodies jointed to the held one in its mass and inertia");
+  const Duration window = cfg.duration(
+      "velocity_window", Duration::millis(0),
+      "0: the v_m_s, w_rad_s inputs; else least-squares slopes of the wrist pose over this window",
+      at_least(0));
   if (file.empty()) cfg.fail("scene", "required: the scene file physics.ode reads");
   if (object.empty()) cfg.fail("object", "required: the name of the body this instance holds");
   const physics::Scene scene = physics::load_scene(file, loaders);
   const physics::Body& body = find_object(cfg, scene, object);
-  const physics::MassInertia mi = physics::mass_inertia(body);
+  const int index = static_cast<int>(&body - scene.bodies.data());
+  const CompoundInertia mi = compound_inertia(scene, index, compound);
   mass_kg_ = mi.mass_kg;
   I_kg_m2_ = mi.I_kg_m2;
+  parts_ = mi.parts;
+  for (size_t i = 1; i < parts_.size(); ++i) {
+    const std::string& name = scene.bodies[static_cast<size_t>(parts_[i].body)].name;
+    part_wrenches_.push_back(std::make_unique<Output<physics::Wrench>>(
+        this, PortSpec{name + "_wrench", "", "W",
+                       "compound: " + name + "'s own weight and release wrench (to physics.ode's " +
+                           name + "_wrench)"}));
+  }
   gravity_m_s2_ = scene.gravity_m_s2;
   if (!implicit_) {
     const Gains& g = gains_;
@@ -139,6 +162,11 @@ Coupling::Coupling(Config& cfg, const physics::SceneLoaders& loaders)
         step_);
   }
   set_fixed_step(step_, "step");
+  if (window.ns > 0) {
+    window_ = std::max<size_t>(2, static_cast<size_t>(window.ns / step_.ns) + 1);
+    wrist_poses_ = std::make_unique<State<WristPoses>>(
+        this, "wrist_poses", "the wrist poses of the velocity window, oldest first");
+  }
 }
 
 void Coupling::evaluate(Context&) {
@@ -146,14 +174,22 @@ void Coupling::evaluate(Context&) {
   const physics::BodyState& O = object_.get();
   const devices::Pose& X_WP = palm_.get();
   const Vec3& p_wrist = wrist_.get().p_m;
-  const Vec3& v_wrist = v_m_s_.get();
-  const Vec3& w = w_rad_s_.get();
+  HandVelocity hand{v_m_s_.get(), w_rad_s_.get()};
+  if (wrist_poses_) {
+    std::vector<devices::Pose>& poses = wrist_poses_->next().poses;
+    poses = wrist_poses_->get().poses;
+    if (poses.size() == window_) poses.erase(poses.begin());
+    poses.push_back(wrist_.get());
+    if (poses.size() >= 2) hand = least_squares_velocity(poses, step_.to_seconds());
+  }
+  const Vec3& v_wrist = hand.v_m_s;
+  const Vec3& w = hand.w_rad_s;
   const Memory& was = memory_.get();
   Memory& next = memory_.next();
   next.held = held;
   if (held && !was.held) next.X_PO = relative(X_WP, {O.p_m, O.q});
   const double h = step_.to_seconds();
-  physics::Wrench F;
+  std::vector<physics::Wrench> F(parts_.size());  // per part, the held body's first
   physics::BodyState T = O;
   std::array<double, 2> error{0, 0};
   if (held) {
@@ -163,17 +199,31 @@ void Coupling::evaluate(Context&) {
     T.v_m_s = point_velocity(v_wrist, w, p_wrist, T.p_m);
     T.w_rad_s = w;
     const Deviation e = deviation(T, O);
-    F = implicit_
-            ? implicit_wrench(gains_, e, mass_kg_, world_inertia(I_kg_m2_, O.q), gravity_m_s2_, h)
-            : explicit_wrench(gains_, e);
+    // With the weights carried by the feed-forward, the implicit step sees no gravity.
+    const Vec3 g = gravity_compensation_ ? Vec3{0, 0, 0} : gravity_m_s2_;
+    F[0] = implicit_ ? implicit_wrench(gains_, e, mass_kg_, world_inertia(I_kg_m2_, O.q), g, h)
+                     : explicit_wrench(gains_, e);
+    if (gravity_compensation_)  // each part's weight at its own centre of mass
+      for (size_t i = 0; i < parts_.size(); ++i)
+        for (int k = 0; k < 3; ++k) F[i].f_N[k] -= parts_[i].mass_kg * gravity_m_s2_[k];
     error = {norm(e.d_m), norm(e.theta_rad)};
   } else if (was.held) {
     T.v_m_s = point_velocity(v_wrist, w, p_wrist, O.p_m);
     T.w_rad_s = w;
-    F = release_wrench(O, T.v_m_s, T.w_rad_s, mass_kg_, world_inertia(I_kg_m2_, O.q), gravity_m_s2_,
-                       h);
+    // Each part lands on the hand's rigid motion at its own centre of mass: no joint has to
+    // pass an impulse on (ODE's QuickStep would only approximately).
+    const Eigen::Quaterniond q = to_eigen(O.q).normalized();
+    for (size_t i = 0; i < parts_.size(); ++i) {
+      const Eigen::Vector3d r = q * to_eigen(parts_[i].d_m);
+      physics::BodyState P = O;
+      P.p_m = to_vec3(Eigen::Vector3d(to_eigen(O.p_m) + r));
+      P.v_m_s = to_vec3(Eigen::Vector3d(to_eigen(O.v_m_s) + to_eigen(O.w_rad_s).cross(r)));
+      F[i] = release_wrench(P, point_velocity(v_wrist, w, p_wrist, P.p_m), w, parts_[i].mass_kg,
+                            world_inertia(parts_[i].I_kg_m2, O.q), gravity_m_s2_, h);
+    }
   }
-  wrench_.set(F);
+  wrench_.set(F[0]);
+  for (size_t i = 1; i < parts_.size(); ++i) part_wrenches_[i - 1]->set(F[i]);
   target_.set(T);
   error_.set(error);
 }
