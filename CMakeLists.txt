@@ -37,6 +37,8 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # One include root for the whole tree: includes name a file by its path from here
 # ("components/kernel/port.h", "models/devices/glove_model.h", "hw/serial.h").
 include_directories(${PROJECT_SOURCE_DIR})
+# The static libraries also link into the Python module (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(components)
 add_subdirectory(models)
@@ -52,6 +54,22 @@ if(TACTUS_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# `import tactus` (python/, docs/python.md): on by default when pybind11 and Debian's Python 3
+# (/usr/bin/python3, not a pyenv or virtualenv python first on PATH) are found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  option(TACTUS_PYTHON "Build the Python module" ON)
+else()
+  option(TACTUS_PYTHON "Build the Python module" OFF)
+endif()
+if(TACTUS_PYTHON)
+  add_subdirectory(python)
 endif()
 
 option(TACTUS_FUZZ "Build the libFuzzer targets of the record parsers (clang)" OFF)

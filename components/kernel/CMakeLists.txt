@@ -1,5 +1,6 @@
 add_library(tactus_kernel STATIC
   checkpoint.cpp component.cpp config.cpp elaborate.cpp executor.cpp expect.cpp file_roles.cpp
-  input_file.cpp output_file.cpp overrides.cpp port.cpp records.cpp register.cpp registry.cpp
-  replay.cpp rng.cpp schedule.cpp suggest.cpp time.cpp trace.cpp value.cpp yaml_util.cpp)
+  external.cpp input_file.cpp output_file.cpp overrides.cpp port.cpp records.cpp register.cpp
+  registry.cpp
+  replay.cpp rng.cpp schedule.cpp schema.cpp suggest.cpp time.cpp trace.cpp value.cpp yaml_util.cpp)
 target_link_libraries(tactus_kernel PUBLIC yaml-cpp PkgConfig::XXHASH)

@@ -45,9 +45,15 @@ inline std::string escape_controls(const std::string& s) {
 
 struct SpecError : std::runtime_error {
   SpecError(const SourceLoc& where, const std::string& what)
-      : std::runtime_error(escape_controls(where.file.empty() ? what : where.str() + ": " + what)) {
-  }
-  explicit SpecError(const std::string& what) : std::runtime_error(escape_controls(what)) {}
+      : std::runtime_error(escape_controls(where.file.empty() ? what : where.str() + ": " + what)),
+        where(where),
+        message(escape_controls(what)) {}
+  explicit SpecError(const std::string& what)
+      : std::runtime_error(escape_controls(what)), message(escape_controls(what)) {}
+  // The place and the message apart (what() is "file:line:column: message"), for callers that
+  // show them separately (the Python module's ScheduleError).
+  SourceLoc where;
+  std::string message;
 };
 
 struct RunError : std::runtime_error {

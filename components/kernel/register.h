@@ -4,7 +4,7 @@
 
 namespace tactus {
 
-// Registers the kernel's own implementation (replay) and the scalar value types.
+// Registers the kernel's own implementations (external, replay) and the scalar value types.
 void register_kernel(Registry& reg);
 
 }  // namespace tactus

@@ -58,6 +58,11 @@ struct RunEnd {
 // measures if it is complete; the exit code: kOk, or kFailed if an expectation failed.
 int report_run(const System& sys, const Executor& ex, const RunEnd& end,
                const std::vector<ExpectResult>& results, bool quiet);
+// The summary `tactus run --summary FILE.json` writes (docs/schedules.md, "Output files"), as
+// one line of JSON: `complete` if the run reached its duration, `signal` the one that stopped
+// it (0: none), `results` its expectations (empty unless complete).
+std::string summary_json(const System& sys, const Executor& ex, double wall_s, int64_t overruns,
+                         const std::vector<ExpectResult>& results, bool complete, int signal);
 // A digest as 16 hex digits.
 std::string hex(uint64_t v);
 // `--until TEXT` ("" = the end) as a time within a run of duration `end`; SpecError if not.

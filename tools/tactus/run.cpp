@@ -127,11 +127,9 @@ int report_run(const System& sys, const Executor& ex, const RunEnd& end,
   return all_passed ? kOk : kFailed;
 }
 
-namespace {
-
-void write_summary(OutputFile& out, const System& sys, Executor& ex, const Pacer& pacer,
-                   const std::vector<ExpectResult>& results, bool complete, int signal) {
-  const double sim_s = ex.reached().to_seconds(), wall_s = pacer.wall_s();
+std::string summary_json(const System& sys, const Executor& ex, double wall_s, int64_t overruns,
+                         const std::vector<ExpectResult>& results, bool complete, int signal) {
+  const double sim_s = ex.reached().to_seconds();
   Json j;
   j.begin_object();
   j.key("schedule").value(sys.schedule.file);
@@ -148,7 +146,7 @@ void write_summary(OutputFile& out, const System& sys, Executor& ex, const Pacer
   j.key("instants").value(ex.instants());
   j.key("wall_time_s").value(wall_s);
   j.key("realtime_factor").value(wall_s > 0 ? sim_s / wall_s : 0.0);
-  j.key("overruns").value(pacer.overruns());
+  j.key("overruns").value(overruns);
   j.key("instances").begin_array();
   for (size_t i = 0; i < sys.instances.size(); ++i) {
     const Instance& in = sys.instances[i];
@@ -195,11 +193,8 @@ void write_summary(OutputFile& out, const System& sys, Executor& ex, const Pacer
     }
   j.end_array();
   j.end_object();
-  out.append(j.str() + "\n");
-  out.close();
+  return j.str();
 }
-
-}  // namespace
 
 int run(const RunArgs& a) {
   // From here a signal stops the run at the next instant, with every file whole.
@@ -275,7 +270,11 @@ int run(const RunArgs& a) {
   if (checkpoint) write_checkpoint(*checkpoint, ex.checkpoint());
   std::vector<ExpectResult> results;
   if (complete) results = ex.expectations();
-  if (summary) write_summary(*summary, sys, ex, pacer, results, complete, signal);
+  if (summary) {
+    summary->append(
+        summary_json(sys, ex, pacer.wall_s(), pacer.overruns(), results, complete, signal) + "\n");
+    summary->close();
+  }
 
   if (a.profile) profiler.print(sys, ex, pacer.wall_s());
   const int code = report_run(
