@@ -45,4 +45,10 @@ if(TACTUS_TESTS)
     set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
                          "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  add_test(NAME python.example_analyse_throw
+           COMMAND ${Python3_EXECUTABLE} examples/analyse_throw.py
+                   ${PROJECT_BINARY_DIR}/python/example-out
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.example_analyse_throw PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -23,6 +23,7 @@ add_executable(tactus_tests
   components/kernel/records_test.cpp
   components/kernel/trace_test.cpp
   components/kernel/checkpoint_test.cpp
+  components/kernel/external_test.cpp
   components/kernel/measure_test.cpp
   components/kernel/file_roles_test.cpp
   components/kernel/overrides_test.cpp

@@ -35,8 +35,6 @@ External::External(Config& cfg) : Component(cfg) {
       if (!t)
         throw SpecError(loc_of(cfg.file(), type_node),
                         what + ": unknown type '" + type + "'; `tactus list` shows the types");
-      if (find_output(name))
-        throw SpecError(loc_of(cfg.file(), kv.first), what + " is declared twice");
       outs_.push_back(std::make_unique<ErasedOutput>(this, std::move(spec), *t));
       held_.push_back(std::make_unique<ErasedValue>(*t));
     }

@@ -96,7 +96,6 @@ double read_scalar(const std::string& t, ByteReader& r) {
   throw DecodeError("unknown scalar type '" + t + "' in schema");
 }
 
-
 void write_scalar(const std::string& t, double v, ByteWriter& w) {
   if (t == "f64") return w.f64(v);
   if (t == "f32") return w.le(std::bit_cast<uint32_t>(static_cast<float>(v)));

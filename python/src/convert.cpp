@@ -17,9 +17,7 @@ std::string dtype_of(const std::string& scalar) {
   return std::string("<") + kind + std::to_string(bits / 8);
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 size_t scalar_size(const std::string& scalar) {
   if (scalar == "bool") return 1;
@@ -80,8 +78,7 @@ void from_python(const SchemaNode& n, py::handle obj, const std::string& path, B
       return;
     }
     case SchemaNode::kText:
-      if (!py::isinstance<py::str>(obj))
-        throw py::type_error(where(path) + ": expected a str");
+      if (!py::isinstance<py::str>(obj)) throw py::type_error(where(path) + ": expected a str");
       w.str(obj.cast<std::string>());
       return;
     case SchemaNode::kArray:
@@ -104,12 +101,11 @@ void from_python(const SchemaNode& n, py::handle obj, const std::string& path, B
     }
     case SchemaNode::kStruct: {
       if (!py::isinstance<py::dict>(obj))
-        throw py::type_error(where(path) + ": expected a dict with the fields " +
-                             [&] {
-                               std::string s;
-                               for (const auto& f : n.fields) s += (s.empty() ? "" : ", ") + f.first;
-                               return s;
-                             }());
+        throw py::type_error(where(path) + ": expected a dict with the fields " + [&] {
+          std::string s;
+          for (const auto& f : n.fields) s += (s.empty() ? "" : ", ") + f.first;
+          return s;
+        }());
       const py::dict d = py::reinterpret_borrow<py::dict>(obj);
       for (const auto& [key, value] : d) {
         const std::string k = py::str(key);

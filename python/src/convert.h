@@ -20,7 +20,6 @@ size_t scalar_size(const std::string& scalar);
 pybind11::object to_python(const SchemaNode& n, ByteReader& r);
 // `obj` written as laid out by `n`; ValueError or TypeError naming `path` (the field, "" for
 // the whole value) and what was expected.
-void from_python(const SchemaNode& n, pybind11::handle obj, const std::string& path,
-                 ByteWriter& w);
+void from_python(const SchemaNode& n, pybind11::handle obj, const std::string& path, ByteWriter& w);
 
 }  // namespace tactus::python

@@ -62,8 +62,9 @@ class Run {
     const auto dot = name.find('.');
     const int i = dot == std::string::npos ? -1 : sys_->find(name.substr(0, dot));
     const OutputBase* o =
-        i < 0 ? nullptr
-              : sys_->instances[static_cast<size_t>(i)].component->find_output(name.substr(dot + 1));
+        i < 0
+            ? nullptr
+            : sys_->instances[static_cast<size_t>(i)].component->find_output(name.substr(dot + 1));
     if (!o)
       throw SpecError("port: no output '" + name + "' in " + sys_->schedule.file +
                       " (give INSTANCE.PORT; `tactus list IMPL` shows an instance's ports)");
@@ -86,10 +87,10 @@ class Run {
         // Say which port the value was for, keeping the exception's type.
         const std::string what = err.what();
         if (err.matches(PyExc_TypeError))
-          throw py::type_error("external '" + instance + "', port '" + port + "': " +
-                               py::str(err.value()).cast<std::string>());
-        throw py::value_error("external '" + instance + "', port '" + port + "': " +
-                              py::str(err.value()).cast<std::string>());
+          throw py::type_error("external '" + instance + "', port '" + port +
+                               "': " + py::str(err.value()).cast<std::string>());
+        throw py::value_error("external '" + instance + "', port '" + port +
+                              "': " + py::str(err.value()).cast<std::string>());
       }
     }
     e.set(port, b);  // SpecError naming the port if there is none
@@ -177,8 +178,8 @@ PYBIND11_MODULE(_tactus, m) {
   });
 
   py::class_<Run>(m, "Run")
-      .def(py::init(&tactus::python::make_run), py::arg("file"), py::arg("sets"),
-           py::arg("impls"), py::arg("journals"), py::arg("seed"), py::arg("trace"))
+      .def(py::init(&tactus::python::make_run), py::arg("file"), py::arg("sets"), py::arg("impls"),
+           py::arg("journals"), py::arg("seed"), py::arg("trace"))
       .def("run_until", &Run::run_until, py::arg("t_ns"))
       .def_property_readonly("time_ns", &Run::time_ns)
       .def_property_readonly("end_ns", &Run::end_ns)

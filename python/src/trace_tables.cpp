@@ -47,9 +47,14 @@ void plan(const SchemaNode& n, const std::string& port, const std::string& path,
     case SchemaNode::kText: {
       Table& t = tables[table];
       t.columns.push_back({path.empty() ? "value" : path,
-                           n.kind == SchemaNode::kText ? "" : n.scalar, {}, py::list()});
-      ops.push_back({n.kind == SchemaNode::kText ? Op::kText : Op::kScalar, n.scalar, table,
-                     t.columns.size() - 1, {}});
+                           n.kind == SchemaNode::kText ? "" : n.scalar,
+                           {},
+                           py::list()});
+      ops.push_back({n.kind == SchemaNode::kText ? Op::kText : Op::kScalar,
+                     n.scalar,
+                     table,
+                     t.columns.size() - 1,
+                     {}});
       return;
     }
     case SchemaNode::kArray:
@@ -141,9 +146,9 @@ py::dict read_trace_tables(const std::string& path) {
       if (i != pp.fixed || pp.fixed_kept) pp.tables.push_back(i);
     py::list names;
     for (size_t i : pp.tables) names.append(tables[i].name);
-    ports[py::str(p.name)] = py::dict(py::arg("type") = p.type, py::arg("schema") = p.schema,
-                                      py::arg("unit") = p.unit, py::arg("frame") = p.frame,
-                                      py::arg("tables") = names);
+    ports[py::str(p.name)] =
+        py::dict(py::arg("type") = p.type, py::arg("schema") = p.schema, py::arg("unit") = p.unit,
+                 py::arg("frame") = p.frame, py::arg("tables") = names);
     plans.push_back(std::move(pp));
   }
   TraceInstant in;
