@@ -21,15 +21,18 @@ External::External(Config& cfg) : Component(cfg) {
     for (const auto& kv : *ports) {
       const std::string name = yaml_text(cfg.file(), kv.first, "a port name");
       const std::string what = "instance '" + cfg.instance() + "', port '" + name + "'";
-      YAML::Node type_node = kv.second;
       PortSpec spec{name, "", "", "set by the program that runs the schedule"};
-      if (kv.second.IsMap()) {
+      const bool full = kv.second.IsMap();
+      if (full) {
         yaml_check_keys(cfg.file(), kv.second, what, {"type", "unit", "frame", "doc"});
-        type_node = yaml_need(cfg.file(), kv.second, what, "type", "its value type, e.g. f64");
-        if (kv.second["unit"]) spec.unit = yaml_text(cfg.file(), kv.second["unit"], what);
-        if (kv.second["frame"]) spec.frame = yaml_text(cfg.file(), kv.second["frame"], what);
-        if (kv.second["doc"]) spec.doc = yaml_text(cfg.file(), kv.second["doc"], what);
+        for (auto [key, field] :
+             {std::pair{"unit", &spec.unit}, {"frame", &spec.frame}, {"doc", &spec.doc}})
+          if (kv.second[key]) *field = yaml_text(cfg.file(), kv.second[key], what + " " + key);
       }
+      // Built, not assigned: assigning a YAML::Node would write into the schedule's tree.
+      const YAML::Node type_node =
+          full ? yaml_need(cfg.file(), kv.second, what, "type", "its value type, e.g. f64")
+               : kv.second;
       const std::string type = yaml_text(cfg.file(), type_node, what + " type");
       const TypeInfo* t = cfg.registry().find_type(type);
       if (!t)

@@ -2,8 +2,6 @@
 
 #include <cstring>
 
-#include <pybind11/numpy.h>
-
 namespace py = pybind11;
 
 namespace tactus::python {
@@ -18,6 +16,11 @@ std::string dtype_of(const std::string& scalar) {
 }
 
 namespace {}  // namespace
+
+py::array scalar_array(const std::string& scalar, size_t n) {
+  return py::array(py::dtype(dtype_of(scalar)),
+                   py::array::ShapeContainer{static_cast<py::ssize_t>(n)});
+}
 
 size_t scalar_size(const std::string& scalar) {
   if (scalar == "bool") return 1;
@@ -50,18 +53,18 @@ py::object to_python(const SchemaNode& n, ByteReader& r) {
       if (n.element->kind == SchemaNode::kScalar) {
         // The canonical encoding is little endian, as numpy's "<" dtypes.
         const size_t size = scalar_size(n.element->scalar);
-        py::array a(py::dtype(dtype_of(n.element->scalar)), {static_cast<py::ssize_t>(count)});
+        py::array a = scalar_array(n.element->scalar, count);
         if (count > 0) std::memcpy(a.mutable_data(), r.bytes(count * size), count * size);
-        return std::move(a);
+        return py::object(std::move(a));
       }
       py::list l;
       for (size_t i = 0; i < count; ++i) l.append(to_python(*n.element, r));
-      return std::move(l);
+      return py::object(std::move(l));
     }
     case SchemaNode::kStruct: {
       py::dict d;
       for (const auto& [name, child] : n.fields) d[py::str(name)] = to_python(*child, r);
-      return std::move(d);
+      return py::object(std::move(d));
     }
   }
   return py::none();

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include "components/kernel/bytes.h"
@@ -14,6 +15,8 @@ namespace tactus::python {
 
 // numpy's dtype string for a schema scalar ("f64" -> "<f8", "bool" -> "?").
 std::string dtype_of(const std::string& scalar);
+// A 1-D numpy array of `n` elements of the schema scalar `scalar`, uninitialised.
+pybind11::array scalar_array(const std::string& scalar, size_t n);
 // The byte size of one schema scalar.
 size_t scalar_size(const std::string& scalar);
 // Bytes read from `r` as laid out by `n`; DecodeError if they are not one such value.

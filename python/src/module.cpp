@@ -81,16 +81,13 @@ class Run {
     Bytes b;
     if (o) {
       ByteWriter w(b);
+      const std::string where = "external '" + instance + "', port '" + port + "': ";
       try {
         from_python(*parse_schema(o->type().schema), value, "", w);
-      } catch (py::error_already_set& err) {
-        // Say which port the value was for, keeping the exception's type.
-        const std::string what = err.what();
-        if (err.matches(PyExc_TypeError))
-          throw py::type_error("external '" + instance + "', port '" + port +
-                               "': " + py::str(err.value()).cast<std::string>());
-        throw py::value_error("external '" + instance + "', port '" + port +
-                              "': " + py::str(err.value()).cast<std::string>());
+      } catch (const py::type_error& err) {  // say which port the value was for
+        throw py::type_error(where + err.what());
+      } catch (const py::value_error& err) {
+        throw py::value_error(where + err.what());
       }
     }
     e.set(port, b);  // SpecError naming the port if there is none

@@ -9,6 +9,7 @@
 #include "components/kernel/schema.h"
 #include "components/kernel/trace.h"
 #include "python/src/convert.h"
+#include "tools/tactus/commands.h"
 
 namespace py = pybind11;
 
@@ -105,15 +106,15 @@ template <class T>
 py::array vector_array(const std::vector<T>& v) {
   py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
   if (!v.empty()) std::memcpy(a.mutable_data(), v.data(), v.size() * sizeof(T));
-  return std::move(a);
+  return a;
 }
 
 py::object column_array(const Column& c) {
   if (c.scalar.empty()) return py::module_::import("numpy").attr("array")(c.text, "object");
   const size_t size = scalar_size(c.scalar);
-  py::array a(py::dtype(dtype_of(c.scalar)), {static_cast<py::ssize_t>(c.data.size() / size)});
+  py::array a = scalar_array(c.scalar, c.data.size() / size);
   if (!c.data.empty()) std::memcpy(a.mutable_data(), c.data.data(), c.data.size());
-  return std::move(a);
+  return py::object(std::move(a));
 }
 
 struct PortPlan {
@@ -181,10 +182,7 @@ py::dict read_trace_tables(const std::string& path) {
                   py::arg("overrides") = h.overrides);
   py::object footer = py::none();
   if (reader.footer()) {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx",
-                  static_cast<unsigned long long>(reader.footer()->digest));
-    footer = py::dict(py::arg("digest") = std::string(buf),
+    footer = py::dict(py::arg("digest") = cli::hex(reader.footer()->digest),
                       py::arg("instants") = reader.footer()->instants);
   }
   py::dict result;
