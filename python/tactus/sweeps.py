@@ -43,6 +43,10 @@ def sweep(sweep_file, out_dir, jobs=None, resume=False, timeout=None, quiet=True
     return load_results(out_dir)
 
 
+# The columns that are text whatever they hold (a digest may be all digits).
+_TEXT = ("group", "status", "reason", "digest", "command")
+
+
 def _column(values):
     """A numpy column: int64 if every field is an integer, float64 if a number (empty: NaN),
     else str."""
@@ -64,10 +68,9 @@ def load_results(directory, as_pandas=None):
         try:
             import pandas as pd
 
-            text = ["group", "status", "reason", "digest", "command"]
-            table = pd.read_csv(path, dtype={c: str for c in text}, keep_default_na=False,
+            table = pd.read_csv(path, dtype={c: str for c in _TEXT}, keep_default_na=False,
                                 na_values=[""])
-            for c in text:
+            for c in _TEXT:
                 if c in table:
                     table[c] = table[c].fillna("")
             return table
@@ -77,8 +80,8 @@ def load_results(directory, as_pandas=None):
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     header, body = rows[0], rows[1:]
-    cols = [(name, _column([r[i] for r in body])) for i, name in enumerate(header)]
-    cols = [(n, c.astype(str) if n in ("digest", "group") else c) for n, c in cols]
+    cols = [(name, np.array([r[i] for r in body], dtype=object) if name in _TEXT
+             else _column([r[i] for r in body])) for i, name in enumerate(header)]
     table = np.empty(len(body), dtype=[(n, c.dtype) for n, c in cols])
     for n, c in cols:
         table[n] = c

@@ -21,7 +21,8 @@ def test_schedule_error_carries_file_line_column_and_message(tmp_path):
         tactus.load(str(path))
     err = e.value
     assert (err.file, err.line, err.column) == (str(path), 5, 11)
-    assert err.message == "instance 'sine': unknown implementation 'signal.sin'; did you mean 'signal.sine'?"
+    assert err.message == ("instance 'sine': unknown implementation 'signal.sin'; did you mean "
+                           "'signal.sine'? (`tactus list` shows all)")
     assert str(err) == f"{path}:5:11: {err.message}"
     code, _, stderr = cli("run", str(path))
     assert code == 2 and str(err) in stderr

@@ -22,8 +22,8 @@ def control(gain, target=1.0, step_s=0.1):
 
 def test_the_controller_drives_the_plant_deterministically():
     ys, r = control(gain=2.0)
-    # Integrator (y' = u) under u = 2 (1 - y) held for 0.1 s: y rises towards 1 without
-    # overshoot; the Euler-like steps make it exact to compute here.
+    # The integrator under u = 2 (1 - y), held for 0.1 s at a time: y rises towards 1 without
+    # overshoot.
     assert ys[0] == 0.0
     assert 0.9 < ys[-1] < 1.0
     assert all(a < b for a, b in zip(ys, ys[1:]))
@@ -43,11 +43,14 @@ def test_the_value_holds_from_the_next_activation():
     sys.run_until_ns(500_000_001)  # the activation at 0.5 s
     assert sys.port("ctrl.u") == 3.0
     sys.set_input("ctrl", "gains", np.array([1.0, 2.0, 3.0]))
+    sys.set_input("ctrl", "target", {"p_m": (0.1, 0.2, 0.3), "q": [1, 0, 0, 0]})
     sys.run_until(0.52)
     g = sys.port("ctrl.gains")
     assert isinstance(g, np.ndarray) and g.dtype == np.float64 and g.tolist() == [1.0, 2.0, 3.0]
-    # The integral of 3 V over the activations from 0.5 s on, each 10 ms.
-    assert sys.port("plant.y") == pytest.approx(3.0 * 0.01 * 2, abs=1e-12)
+    target = sys.port("ctrl.target")
+    assert target["p_m"].tolist() == [0.1, 0.2, 0.3] and target["q"].tolist() == [1, 0, 0, 0]
+    # y_k = y_(k-1) + u_(k-1) dt (components/signal/filters.h): at 0.51 s, one 10 ms step of 3 V.
+    assert sys.port("plant.y") == pytest.approx(3.0 * 0.01, abs=1e-12)
 
 
 def test_struct_ports_are_dicts():
@@ -75,8 +78,11 @@ def test_setting_a_non_external_instance_is_refused():
         sys.set_input("ctrl", "v", 1.0)
     assert str(e.value) == "external 'ctrl' has no port 'v'; did you mean 'u'?"
     with pytest.raises(ValueError) as e:
-        sys.set_input("ctrl", "gains", [1.0, 2.0])
-    assert str(e.value) == "external 'ctrl', port 'gains': the value: expected 3 elements, got 2"
+        sys.set_input("ctrl", "target", {"p_m": [1.0, 2.0], "q": [1.0, 0.0, 0.0, 0.0]})
+    assert str(e.value) == "external 'ctrl', port 'target': 'p_m': expected 3 elements, got 2"
+    with pytest.raises(ValueError) as e:
+        sys.set_input("ctrl", "target", {"p_m": [1.0, 2.0, 3.0]})
+    assert str(e.value) == "external 'ctrl', port 'target': 'q': missing"
     with pytest.raises(TypeError) as e:
         sys.set_input("ctrl", "u", "fast")
     assert str(e.value) == "external 'ctrl', port 'u': the value: expected a number (f64), got str"

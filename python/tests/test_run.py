@@ -40,7 +40,7 @@ def test_failed_expectation_is_a_result_not_an_exception():
     assert not r.passed
     [e] = r.expectations
     assert (e.name, e.kind, e.passed) == ("the filter attenuates by 3 dB", "range", False)
-    assert e.where == "examples/minimal.yaml:17:5"
+    assert e.where == "examples/minimal.yaml:16:5"
 
 
 def test_seed_equals_seed_flag():

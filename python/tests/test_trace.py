@@ -5,13 +5,12 @@ import pytest
 
 import tactus
 
-SHORT = {"run.duration": "1.2 s"}  # the first ball is grasped at about 1 s
 
 
 @pytest.fixture(scope="module")
 def throw(tmp_path_factory):
     path = tmp_path_factory.mktemp("trace") / "throw.trace"
-    result = tactus.run("schedules/paper/throw.yaml", overrides=SHORT, trace=str(path))
+    result = tactus.run("schedules/paper/throw.yaml", trace=str(path))
     return result, tactus.read_trace(str(path))
 
 
@@ -33,7 +32,7 @@ def test_a_list_port_is_long_with_every_element(throw):
     # Independently: step a second run to just after each activation of world and add up
     # the lengths of the lists it committed.
     times = np.unique(trace["world.contacts"]["time_ns"])
-    sys = tactus.load("schedules/paper/throw.yaml", overrides=SHORT)
+    sys = tactus.load("schedules/paper/throw.yaml")
     total, deepest = 0, 0.0
     for t in np.unique(trace["world.ball1"]["time_ns"]):  # every activation of world
         sys.run_until_ns(int(t) + 1)

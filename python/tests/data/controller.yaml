@@ -7,7 +7,7 @@ instances:
     impl: external
     rate: 100 Hz
     params:
-      ports: {u: {type: f64, unit: V}, gains: f64[3]}
+      ports: {u: {type: f64, unit: V}, gains: "[f64]", target: devices.Pose}
   - name: plant
     impl: filter.integrator
     rate: 100 Hz

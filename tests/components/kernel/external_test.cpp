@@ -20,7 +20,7 @@ instances:
     impl: external
     rate: 10 Hz
     params:
-      ports: {u: {type: f64, unit: V}, g: f64[2]}
+      ports: {u: {type: f64, unit: V}, g: devices.Pose}
   - name: plant
     impl: filter.integrator
     rate: 10 Hz
@@ -81,9 +81,10 @@ TEST(External, RefusesWrongUse) {
   EXPECT_EQ(error("ctl", "u", f64_bytes(1)),
             "no instance named 'ctl' in test.yaml; did you mean 'ctrl'?");
   EXPECT_EQ(error("ctrl", "w", f64_bytes(1)), "external 'ctrl' has no port 'w'; did you mean 'u'?");
-  EXPECT_EQ(error("ctrl", "g", f64_bytes(1)),
-            "external 'ctrl', port 'g': not a value of type f64[2]: truncated data: needed 8 more "
-            "bytes, 0 left");
+  EXPECT_EQ(
+      error("ctrl", "g", f64_bytes(1)),
+      "external 'ctrl', port 'g': not a value of type devices.Pose: truncated data: needed 8 more "
+      "bytes, 0 left");
   Bytes twice = f64_bytes(1);
   twice.append(twice.data(), twice.size());
   EXPECT_EQ(error("ctrl", "u", twice),
