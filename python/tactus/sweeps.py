@@ -39,7 +39,8 @@ def sweep(sweep_file, out_dir, jobs=None, resume=False, timeout=None, quiet=True
     if done.returncode == 2:
         raise ScheduleError((done.stderr or "").strip() or "tactus sweep: bad input")
     if done.returncode not in (0, 1):
-        raise RunError(f"{' '.join(cmd)} exited with {done.returncode}: {(done.stderr or '').strip()}")
+        why = (done.stderr or "").strip()
+        raise RunError(f"{' '.join(cmd)} exited with {done.returncode}: {why}")
     return load_results(out_dir)
 
 

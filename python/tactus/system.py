@@ -56,7 +56,8 @@ class Event:
         self.values = entry
 
     def __repr__(self):
-        return f"Event(t={self.t!r}, type={self.type!r}, source={self.source!r}, values={self.values!r})"
+        return (f"Event(t={self.t!r}, type={self.type!r}, source={self.source!r}, "
+                f"values={self.values!r})")
 
 
 class Expectation:

@@ -9,8 +9,8 @@ from helpers import cli_digest
 
 def test_throw_digest_equals_the_command_line():
     # The check, as a user types it.
-    done = subprocess.run([sys.executable, "-c", "import tactus; r = tactus.run('schedules/paper/throw.yaml'); print(r.digest)"],
-                          capture_output=True, text=True, check=True)
+    code = "import tactus; r = tactus.run('schedules/paper/throw.yaml'); print(r.digest)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == cli_digest("schedules/paper/throw.yaml")
 
 
