@@ -12,9 +12,13 @@ from .errors import RunError, ScheduleError
 
 
 def tactus_command():
-    """The tactus executable a sweep runs: $TACTUS_BIN, else the build's bin/tactus-bin, else
-    tactus-bin or tactus on PATH."""
-    for candidate in (os.environ.get("TACTUS_BIN"), os.path.join(_tactus.bin_dir, "tactus-bin")):
+    """The tactus executable a sweep runs: $TACTUS_BIN, else PREFIX/bin/tactus-bin beside an
+    installed package (PREFIX/lib/python3.X/dist-packages/tactus), else the build tree's
+    bin/tactus-bin, else tactus-bin or tactus on PATH."""
+    installed = os.path.join(os.path.dirname(os.path.abspath(__file__)), *[".."] * 4, "bin",
+                             "tactus-bin")
+    for candidate in (os.environ.get("TACTUS_BIN"), installed,
+                      os.path.join(_tactus.bin_dir, "tactus-bin")):
         if candidate and os.access(candidate, os.X_OK):
             return candidate
     for name in ("tactus-bin", "tactus"):
