@@ -102,8 +102,8 @@ TEST(External, RefusesWrongDeclarations) {
       with_ports("{u: f65}"),
       "test.yaml:8:18: instance 'c', port 'u': unknown type 'f65'; `tactus list` shows the types");
   EXPECT_EQ(with_ports("{u: {type: f64, units: V}}"),
-            "test.yaml:8:23: instance 'c', port 'u': unknown key 'units' (expected one of: type, "
-            "unit, frame, doc)");
+            "test.yaml:8:30: unknown key 'units' in instance 'c', port 'u'; expected one of: "
+            "type, unit, frame, doc");
   EXPECT_EQ(with_ports("[u]"),
             "test.yaml:8:14: instance 'c', parameter 'ports': expected a map of port name to type, "
             "got a list");
