@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "components/kernel/error.h"
+#include "components/kernel/schema.h"
 #include "components/kernel/value.h"
 
 namespace tactus::cli {

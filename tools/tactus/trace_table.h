@@ -1,4 +1,4 @@
-// A trace read whole into tables, laid out by each port's schema (value.h, SchemaNode): the
+// A trace read whole into tables, laid out by each port's schema (schema.h, SchemaNode): the
 // numbers outside any list are the port's fixed leaves, one row per sample; each list (a
 // port that is a list, or a list field of a struct) is a long table, one row per element.
 // `tactus trace export` (CSV, HDF5) and `tactus plot` read traces through it (docs/traces.md).
