@@ -65,7 +65,10 @@ instances:
   - name: grasp
     impl: grasp.classifier
     rate: 200 Hz
-    params: {scene: scenes/grasp.yaml}
+    # release_steps 10 (default 5): the held ball's closure flickers for a few steps while the
+    # hand holds still before the throw, which released and regrasped it at 3 of seeds 1-6
+    # (issue 19's defaults and the old ones alike); 10 steps (50 ms) bridge it at all six.
+    params: {scene: scenes/grasp.yaml, release_steps: 10}
   - name: couple_cube
     impl: grasp.coupling
     params: {scene: scenes/grasp.yaml, object: cube}
@@ -126,5 +129,7 @@ expect:
   - {name: the thrown cube flies forward, port: world.cube, field: "v_m_s[0]", during: [2.65 s, 2.85 s], min: 0.5}
   - {name: the cube lands well ahead of its post, port: world.cube, field: "p_m[0]", during: [3.4 s, 7.49 s], min: 0.6}
   - {name: the coupling lifts the ball with the hand, port: world.ball, field: "p_m[2]", during: [5.7 s, 6.0 s], min: 0.55, max: 0.59}
-  - {name: the thrown ball flies forward and bounces on, port: world.ball, field: "p_m[0]", during: [7.3 s, 7.49 s], min: 1.0}
+  # Issue 19's default apex bounce: the ball's bounces keep e²h instead of gaining ODE's
+  # push-out height, and it ends 0.64-2.3 m out over seeds 1-6 (was min 1.0).
+  - {name: the thrown ball flies forward and bounces on, port: world.ball, field: "p_m[0]", during: [7.3 s, 7.49 s], min: 0.6}
   - {name: the index vibrates while it holds the cube, port: haptics.amplitude, field: "[1]", during: [1.3 s, 2.3 s], min: 0.1}

@@ -37,6 +37,12 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   params_.erp =
       cfg.number("erp", params_.erp, "1", "world error reduction parameter", between(0, 1));
   params_.cfm = cfg.number("cfm", params_.cfm, "1", "world constraint force mixing", at_least(0));
+  params_.solver = cfg.choice("solver", {"quickstep", "dantzig"},
+                              params_.solver == WorldParams::kDantzig ? "dantzig" : "quickstep",
+                              "ODE's iterative dWorldQuickStep or its exact dWorldStep "
+                              "(docs/scenes.md, \"Solver\")") == "dantzig"
+                       ? WorldParams::kDantzig
+                       : WorldParams::kQuickStep;
   params_.iterations = static_cast<int>(cfg.integer("iterations", params_.iterations, "",
                                                     "QuickStep iterations per step", at_least(1)));
   params_.sor =
@@ -59,6 +65,10 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   params_.ccd = cfg.flag("ccd", params_.ccd,
                          "a body whose speed x step exceeds its smallest radius does not pass "
                          "into an obstacle within a step (swept sphere)");
+  params_.keep_angular_momentum =
+      cfg.flag("keep_angular_momentum", params_.keep_angular_momentum,
+               "a body with no joint, contact or input torque keeps its angular momentum exactly "
+               "over a step (docs/scenes.md, \"Rotation\")");
   max_speed_m_s_ =
       cfg.number("max_speed_m_s", 100.0, "m/s", "a faster body stops the run", above(0));
   energy_jump_J_ =
@@ -182,7 +192,7 @@ void ContactSolver::drive_hand(Context& ctx, size_t h) {
 
 void ContactSolver::check(Context& ctx, double energy_before_J) {
   const Time t = ctx.now() + step_;
-  const double h = step_.to_seconds();
+  const double h = step_.to_seconds() / substeps_;  // the inner step: what one step travels
   for (size_t i = 0; i < states_.size(); ++i) {
     if (!wrenches_[i]) continue;  // kinematic
     const BodyState s = world_->state(i);

@@ -4,12 +4,12 @@
 // another). The outputs show the state at the activation's time; update() takes one step to
 // the next activation, so no output depends on an input within an instant (no feedthrough).
 //
-// Events: "tunnelling_risk" {body, speed_m_s} when speed × step exceeds a body's smallest
-// radius (once, until it slows down again); with `ccd` (the default), which keeps the centre
-// from passing into obstacles, speed_m_s is |w| × (largest - smallest radius), how fast a
-// turning body's reach changes: what the sweep leaves at risk (a spinning plate, not a ball).
-// A non-finite state, a speed above max_speed_m_s or a kinetic-energy rise above
-// energy_jump_J in one step stops the run, naming body and time.
+// Events: "tunnelling_risk" {body, speed_m_s} when speed × inner step (step / substeps)
+// exceeds a body's smallest radius (once, until it slows down again); with `ccd` (the default),
+// which keeps the centre from passing into obstacles, speed_m_s is |w| × (largest - smallest
+// radius), how fast a turning body's reach changes: what the sweep leaves at risk (a spinning
+// plate, not a ball). A non-finite state, a speed above max_speed_m_s or a kinetic-energy rise
+// above energy_jump_J in one step stops the run, naming body and time.
 // Ports:
 //   in  collisions_off  physics.BodyPairs    unit ""  frame -  body pairs (scene indices) that do
 //                                                              not push each other in the next step
@@ -46,6 +46,8 @@
 //       world error reduction parameter
 //   cfm               default 1e-10    unit "1"    range [0, inf)
 //       world constraint force mixing
+//   solver            default quickstep  unit ""   range -
+//       ODE's iterative dWorldQuickStep or its exact dWorldStep (docs/scenes.md, "Solver")
 //   iterations        default 20       unit ""     range [1, inf)
 //       QuickStep iterations per step
 //   sor               default 1.3      unit "1"    range (0, 2)
@@ -63,6 +65,9 @@
 //   ccd               default true     unit ""     range -
 //       a body whose speed x step exceeds its smallest radius does not pass into an obstacle
 //       within a step (swept sphere)
+//   keep_angular_momentum  default false  unit ""  range -
+//       a body with no joint, contact or input torque keeps its angular momentum exactly
+//       over a step (docs/scenes.md, "Rotation")
 //   max_speed_m_s     default 100      unit "m/s"  range (0, inf)
 //       a faster body stops the run
 //   energy_jump_J     default 1000     unit "J"    range (0, inf)

@@ -322,7 +322,12 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
     dJointAttach(j, b1, b2);
   }
   dRandSetSeed(seed);
-  dWorldQuickStep(world_, h);
+  if (params_.keep_angular_momentum) spin_.before(bodies_);
+  if (params_.solver == WorldParams::kDantzig)
+    dWorldStep(world_, h);
+  else
+    dWorldQuickStep(world_, h);
+  if (params_.keep_angular_momentum) spin_.after();
   if (params_.ccd) ccd_.restore();
   dJointGroupEmpty(contact_group_);
   if (inner > 0) merge_deepest(contacts_, inner_contacts_);

@@ -18,13 +18,16 @@
 #include "components/physics/ccd.h"
 #include "components/physics/contact_model.h"
 #include "components/physics/scene.h"
+#include "components/physics/spin.h"
 #include "components/physics/types.h"
 
 namespace tactus::physics {
 
 struct WorldParams {
-  double erp = 0.2;              // ODE default: the paper gives none
-  double cfm = 1e-10;            // ODE default in double precision
+  double erp = 0.2;    // ODE default: the paper gives none
+  double cfm = 1e-10;  // ODE default in double precision
+  // dWorldQuickStep (iterative, `iterations` sweeps) or dWorldStep (ODE's exact Dantzig LCP).
+  enum Solver { kQuickStep, kDantzig } solver = kQuickStep;
   int iterations = 20;           // QuickStep iterations
   double sor = 1.3;              // QuickStep over-relaxation
   double surface_layer_m = 0.0;  // penetration allowed before contacts push apart (ODE: 0)
@@ -37,6 +40,8 @@ struct WorldParams {
   // Continuous collision for fast bodies (ccd.h): a body whose speed × step exceeds its
   // smallest radius does not pass into an obstacle within a step.
   bool ccd = true;
+  // A body with no joint, contact or input torque keeps its angular momentum (spin.h).
+  bool keep_angular_momentum = false;
 };
 
 // A body's mass and its inertia about its centre of mass in the body frame (row-major), as the
@@ -106,6 +111,7 @@ class OdeWorld {
   std::vector<std::vector<dTriIndex>> mesh_indices_;
   std::vector<double> min_radius_, mass_, max_radius_;
   ccd::SweptSpheres ccd_;
+  SpinKeeper spin_;
   std::vector<char> may_sleep_;  // per ODE body
   struct Stillness {
     int32_t steps = 0;    // steps since the window started

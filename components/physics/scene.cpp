@@ -603,7 +603,7 @@ Material Scene::combine(int m1, int m2) const {
   c.soft_erp = 0.5 * (a.soft_erp + b.soft_erp);
   c.soft_cfm = 0.5 * (a.soft_cfm + b.soft_cfm);
   c.max_contacts = std::min(a.max_contacts, b.max_contacts);
-  c.apex_bounce = a.apex_bounce || b.apex_bounce;
+  c.apex_bounce = a.apex_bounce && b.apex_bounce;
   combine_softness(a, b, c);
   return c;
 }

@@ -56,11 +56,11 @@ struct Material {
   enum Softness { kErpCfm, kSpring, kFrequency } softness = kErpCfm;
   double stiffness_N_m = 0, damping_N_s_m = 0;                 // kSpring
   double contact_frequency_Hz = 0, contact_damping_ratio = 0;  // kFrequency
-  // `bounce_model: apex`: an impact (approach faster than bounce_threshold_m_s) of a body on
-  // static geometry or another dynamic body sets the rebound from the depth and the approach
-  // velocity so that the apex is e² times the fall (apex_rebound_velocity); contacts with a
-  // kinematic body keep ODE's bounce.
-  bool apex_bounce = false;
+  // `bounce_model: apex` (the default): an impact (approach faster than bounce_threshold_m_s)
+  // of a body on static geometry or another dynamic body sets the rebound from the depth and
+  // the approach velocity so that the apex is e² times the fall (apex_rebound_velocity);
+  // contacts with a kinematic body keep ODE's bounce. `ode`: ODE's bounce everywhere.
+  bool apex_bounce = true;
 };
 
 struct Body {
@@ -130,7 +130,7 @@ struct Scene {
   std::vector<AxialSpring> springs;
   std::vector<std::array<int, 2>> no_collide;  // body index pairs that never collide
   // The contact parameters for two materials: a pair override, else the mean of mu, the larger
-  // restitution, the smaller threshold and max_contacts, the apex bounce if either has it, and
+  // restitution, the smaller threshold and max_contacts, the apex bounce if both have it, and
   // for the softness the means of two materials of the same form (soft_erp/soft_cfm,
   // stiffness/damping or frequency/ratio); of two forms, the physical one against ODE's and
   // the frequency against a stiffness.

@@ -64,11 +64,11 @@ inline Run run_scene(const std::string& scene, const std::string& duration, cons
   return out;
 }
 
-// A running-bond wall of 10 rows, 20 × 10 × 10 cm bricks with half bricks closing the odd
-// rows (55 boxes), on the ground.
-inline std::string wall_scene() {
+// A running-bond wall of `rows` rows, 20 × 10 × 10 cm bricks with half bricks closing the odd
+// rows (10 rows: 55 boxes), on the ground.
+inline std::string wall_scene(int rows = 10) {
   std::string s = "static:\n  - {name: ground, shape: plane, normal: [0, 0, 1]}\nbodies:\n";
-  for (int r = 0; r < 10; ++r) {
+  for (int r = 0; r < rows; ++r) {
     std::vector<std::pair<double, double>> pieces;  // centre x, width
     if (r % 2 == 0) {
       for (int c = 0; c < 5; ++c) pieces.push_back({0.2 * c, 0.2});

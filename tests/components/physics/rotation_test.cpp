@@ -2,11 +2,14 @@
 // with no torque the angular momentum L = R I Rᵀ ω is constant in W, and the box flips over
 // (the intermediate axis is unstable). Box 0.1 × 0.2 × 0.3 m, 1 kg, ω = (0.05, 5, 0.05) rad/s
 // about its axes (y is the intermediate one), 3 s at the 5 ms exchange step.
-// Measured (docs/performance.md, "Physics accuracy (issue 19)"): the largest relative error of
-// |L| over 3 s is 1.09 % with substeps 1, 0.57 % with 2, 0.29 % with 4, 0.15 % with 8.
+// Measured (docs/performance.md, "Physics accuracy (issue 19)"): with ODE's update alone (the
+// default) the largest relative error of |L| over 3 s is 1.09 % with substeps 1, 0.57 % with
+// 2, 0.29 % with 4, 0.15 % with 8; with keep_angular_momentum (components/physics/spin.h) L
+// is kept to rounding at 1 substep.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <ode/ode.h>
@@ -55,14 +58,15 @@ struct Tumble {
   double lowest_R_yy = 1;      // the body's y axis against W's: < 0 once it has flipped
 };
 
-Tumble tumble(int substeps) {
-  const auto run = test::run_scene(R"(
+Tumble tumble(int substeps, const std::string& params = "") {
+  const auto run =
+      test::run_scene(R"(
 gravity_m_s2: [0, 0, 0]
 bodies:
   - {name: box, shape: box, size_m: [0.1, 0.2, 0.3], mass_kg: 1, p_m: [0, 0, 1],
      w_rad_s: [0.05, 5, 0.05]}
 )",
-                                   "3 s", "box", "", ", substeps: " + std::to_string(substeps));
+                      "3 s", "box", "", ", substeps: " + std::to_string(substeps) + params);
   EXPECT_EQ(run.states.size(), 600u);
   BodyState start;
   start.p_m = {0, 0, 1};
@@ -79,17 +83,21 @@ bodies:
   return out;
 }
 
-TEST(Rotation, FourSubstepsKeepTheAngularMomentumOfATumblingBoxWithinHalfAPercent) {
-  const Tumble r = tumble(4);
-  EXPECT_LT(r.lowest_R_yy, -0.9);  // it flipped: the test exercises the gyroscopic term
-  EXPECT_LT(r.worst_magnitude, 0.005);
-  EXPECT_LT(r.worst_vector, 0.005);
+TEST(Rotation, KeepAngularMomentumKeepsItForATumblingBoxAtTheExchangeStep) {
+  const Tumble r = tumble(1, ", keep_angular_momentum: true");
+  EXPECT_LT(r.lowest_R_yy, -0.9);  // it flipped: ω follows L through the orientation
+  EXPECT_LT(r.worst_magnitude, 1e-9);
+  EXPECT_LT(r.worst_vector, 1e-9);
 }
 
-TEST(Rotation, OneAndTwoSubstepsDoNot) {
-  // Pins the measurement the docs report (1.09 % and 0.57 %), within 0.05 points.
+TEST(Rotation, OdesUpdateAloneNeedsFourSubsteps) {
+  // Pins the measurement the docs report (1.09 %, 0.57 %, 0.29 %), within 0.05 points.
   EXPECT_NEAR(tumble(1).worst_magnitude, 0.0109, 0.0005);
   EXPECT_NEAR(tumble(2).worst_magnitude, 0.0057, 0.0005);
+  const Tumble four = tumble(4);
+  EXPECT_LT(four.lowest_R_yy, -0.9);
+  EXPECT_LT(four.worst_magnitude, 0.005);
+  EXPECT_LT(four.worst_vector, 0.005);
 }
 
 TEST(Rotation, WithoutOdesGyroscopicTermTheMagnitudeHoldsButTheBoxNeverFlips) {

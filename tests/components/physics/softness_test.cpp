@@ -38,7 +38,9 @@ TEST(Softness, ErpCfmAndSpringDamperRoundTrip) {
 // The steady depth of a ball resting on the ground, after 2 s.
 double resting_depth_m(double mass_kg, const std::string& material) {
   const physics::Scene scene = physics::parse_scene(
-      "materials:\n  - {name: m, " + material +
+      // ODE's bounce: under `apex` a ball sinking into a soft spring faster than
+      // bounce_threshold_m_s would count as an impact and stop at the surface (docs/scenes.md).
+      "materials:\n  - {name: m, bounce_model: ode, " + material +
           "}\nstatic:\n  - {name: ground, shape: plane, normal: [0, 0, 1], material: m}\n"
           "bodies:\n  - {name: ball, shape: sphere, radius_m: 0.05, mass_kg: " +
           std::to_string(mass_kg) + ", material: m, p_m: [0, 0, 0.05]}\n",
@@ -77,7 +79,7 @@ double predicted_restitution(double e, double m, double cfm, double u) {
 
 TEST(Softness, RestitutionDependsOnMassThroughTheCfmAndNotWithAFrequency) {
   const double e = 0.8, drop = 1.0;
-  const std::string ode = "restitution: 0.8, bounce_threshold_m_s: 0.01, ";
+  const std::string ode = "restitution: 0.8, bounce_threshold_m_s: 0.01, bounce_model: ode, ";
   for (const std::string form :
        {"soft_erp: 0.2, soft_cfm: 1e-5", "stiffness_N_m: 2e5, damping_N_s_m: 2000",
         "contact_frequency_Hz: 200, contact_damping_ratio: 1"}) {
@@ -93,10 +95,10 @@ TEST(Softness, RestitutionDependsOnMassThroughTheCfmAndNotWithAFrequency) {
       EXPECT_NEAR(d.restitution, predicted_restitution(e, m, cfm, d.v_in_m_s), 1e-6) << form;
     EXPECT_LT(heavy.restitution, light.restitution - 0.005) << form;
   }
-  // The apex model's impact row is rigid: no mass dependence in any form.
+  // The default bounce_model apex: its impact row is rigid, no mass dependence in any form.
   for (const std::string form :
        {"soft_erp: 0.2, soft_cfm: 1e-5", "stiffness_N_m: 2e5, damping_N_s_m: 2000"}) {
-    const std::string apex = ode + "bounce_model: apex, " + form;
+    const std::string apex = "restitution: 0.8, bounce_threshold_m_s: 0.01, " + form;
     EXPECT_NEAR(drop_ball(drop, 0.3, apex).apex_m, drop_ball(drop, 3.0, apex).apex_m, 1e-6);
   }
 }

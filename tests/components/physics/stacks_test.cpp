@@ -3,6 +3,8 @@
 // Closed form: it stays put. Measured table: docs/performance.md, "Physics accuracy (issue 19)".
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -39,6 +41,45 @@ double worst_over_seeds_m(int boxes, const std::string& params, const std::strin
   for (int seed = 1; seed <= 3; ++seed)
     worst = std::max(worst, top_drift_m(boxes, params, material, seed));
   return worst;
+}
+
+// The largest displacement of any brick of a 4-row running-bond wall (22 bricks,
+// test::wall_scene) from where it started, over 10 s with sleeping off.
+double wall_drift_m(const std::string& params, int seed = 1) {
+  System sys = test::scene_system(test::wall_scene(4), "10 s, seed: " + std::to_string(seed),
+                                  ", sleep_steps: 0" + params);
+  const std::string trace = test::temp_path("wall.trace");
+  test::run_system(sys, trace);
+  TraceReader r(trace);
+  std::map<uint32_t, physics::BodyState> start;
+  double worst = 0;
+  TraceInstant in;
+  while (r.next(in))
+    for (const auto& [p, bytes] : in.values) {
+      if (r.header().ports[p].type != "physics.BodyState") continue;
+      ByteReader br(bytes);
+      physics::BodyState s;
+      decode(br, s);
+      const auto& s0 = start.try_emplace(p, s).first->second;
+      worst = std::max(
+          worst, std::hypot(s.p_m[0] - s0.p_m[0], s.p_m[1] - s0.p_m[1], s.p_m[2] - s0.p_m[2]));
+    }
+  EXPECT_EQ(start.size(), 22u);
+  return worst;
+}
+
+TEST(Stacks, ABrickWallStandsWithinAMillimetreAtFourSubstepsOfAHundredIterations) {
+  // Seed 1 (0.14 mm; seeds 1-3 measured in docs/performance.md): 30 s of the test's time.
+  const double d = wall_drift_m(", iterations: 100, substeps: 4");
+  std::printf("  wall, 4 substeps x 100 iterations: %.3f mm\n", 1e3 * d);
+  EXPECT_LT(d, 1e-3);
+}
+
+TEST(Stacks, TheDefaultsLetTheWallCreepBeyondAMillimetre) {
+  // Measured, not wished (docs/performance.md): QuickStep's 20 iterations at 5 ms.
+  const double d = wall_drift_m("");
+  std::printf("  wall, defaults: %.3f mm\n", 1e3 * d);
+  EXPECT_GT(d, 1e-3);
 }
 
 TEST(Stacks, FourSubstepsOfAHundredIterationsHoldTowersOfFiveAndTenWithinAMillimetre) {

@@ -212,5 +212,17 @@ TEST(Tunnelling, WithCcdTheRiskEventNamesASpinningThinBody) {
   EXPECT_EQ(r.events[0].t.ns, 0);
 }
 
+TEST(Tunnelling, UnderSubstepsTheRiskIsJudgedOverTheInnerStep) {
+  // The same plate at 4 substeps: 6.9 mm / 4 = 1.7 mm of reach per inner step, under its 2 mm
+  // half-thickness, so no event; at 3 substeps 2.3 mm, one event.
+  const std::string plate =
+      "bodies:\n  - {name: plate, shape: box, size_m: [0.1, 0.1, 0.004], mass_kg: 0.05, "
+      "w_rad_s: [20, 0, 0]}\ngravity_m_s2: [0, 0, 0]\n";
+  System four = test::scene_system(plate, "0.1 s", ", substeps: 4");
+  EXPECT_TRUE(test::run_system(four).events.empty());
+  System three = test::scene_system(plate, "0.1 s", ", substeps: 3");
+  EXPECT_EQ(test::run_system(three).events.size(), 1u);
+}
+
 }  // namespace
 }  // namespace tactus
