@@ -46,7 +46,7 @@
 //       world error reduction parameter
 //   cfm               default 1e-10    unit "1"    range [0, inf)
 //       world constraint force mixing
-//   solver            default quickstep  unit ""   range -
+//   solver            default "quickstep"  unit ""  range -
 //       ODE's iterative dWorldQuickStep or its exact dWorldStep (docs/scenes.md, "Solver")
 //   iterations        default 20       unit ""     range [1, inf)
 //       QuickStep iterations per step

@@ -234,7 +234,8 @@ void OdeWorld::set_surface(dContact& ct, size_t index, double h) const {
   // it would fight a grasp's squeeze, so its contacts keep ODE's bounce.
   const dBodyID b[2] = {dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2)};
   const bool kinematic = (b[0] && dBodyIsKinematic(b[0])) || (b[1] && dBodyIsKinematic(b[1]));
-  if (!m.apex_bounce || kinematic) {
+  // Without restitution there is no rebound to shape: the contact stays soft (ODE's).
+  if (!m.apex_bounce || kinematic || m.restitution <= 0) {
     if (m.restitution > 0) {
       ct.surface.mode |= dContactBounce;
       ct.surface.bounce = m.restitution;

@@ -59,7 +59,8 @@ struct Material {
   // `bounce_model: apex` (the default): an impact (approach faster than bounce_threshold_m_s)
   // of a body on static geometry or another dynamic body sets the rebound from the depth and
   // the approach velocity so that the apex is e² times the fall (apex_rebound_velocity);
-  // contacts with a kinematic body keep ODE's bounce. `ode`: ODE's bounce everywhere.
+  // contacts with a kinematic body, and pairs without restitution, keep ODE's contact. `ode`:
+  // ODE's bounce everywhere.
   bool apex_bounce = true;
 };
 

@@ -181,12 +181,9 @@ expect:
   - {name: ball3 stays held while carried back, port: grasp.ball3, field: held, during: [6.9 s, 7.4 s], min: 1, max: 1}
   # The fingers close 0.15 rad past the fitted posture, so the index presses more than 0.5 mm
   # into the held ball: amplitude 200/m x depth >= 0.1.
-  # min 0.05 (was 0.1): the index's depth in a held ball, which sets the amplitude, moves with
-  # small changes of the trajectory; with issue 19's default apex bounce its lowest value on
-  # ball 2 is 0.067 (with keep_angular_momentum also on, the index lost ball 3 altogether).
-  - {name: the index vibrates while it holds ball1, port: haptics.amplitude, field: "[1]", during: [1.5 s, 2.0 s], min: 0.05}
-  - {name: the index vibrates while it holds ball2, port: haptics.amplitude, field: "[1]", during: [4.2 s, 4.7 s], min: 0.05}
-  - {name: the index vibrates while it holds ball3, port: haptics.amplitude, field: "[1]", during: [6.9 s, 7.4 s], min: 0.05}
+  - {name: the index vibrates while it holds ball1, port: haptics.amplitude, field: "[1]", during: [1.5 s, 2.0 s], min: 0.1}
+  - {name: the index vibrates while it holds ball2, port: haptics.amplitude, field: "[1]", during: [4.2 s, 4.7 s], min: 0.1}
+  - {name: the index vibrates while it holds ball3, port: haptics.amplitude, field: "[1]", during: [6.9 s, 7.4 s], min: 0.1}
   # The release: the open-hand rule fires when the mean finger flexion, 1.08 rad at the end of
   # the squeeze, has fallen 0.2 rad below its value at the grasp (up to 0.15 rad less), i.e.
   # at s(tau) = 0.19 .. 0.32 of the opening stroke: tau = 0.35 .. 0.42, 0.10 .. 0.13 s into

@@ -16,7 +16,11 @@
 materials:
   - {name: skin, mu: 1.0}
   - {name: wood, mu: 0.5}
-  - {name: rubber, mu: 0.8, restitution: 0.5, bounce_threshold_m_s: 0.2}
+  # ODE's bounce, not issue 19's default apex: the schedule's per-ball "index vibrates while it
+  # holds" expectations hang on which fingers touch each held ball, which any change of the
+  # balls' bounces reshuffles (with apex the index missed ball 3, or ball 2 at seeds 1 and 2;
+  # with ODE's bounce it misses one at seeds 1 and 4 too). Kept as the paper ran it.
+  - {name: rubber, mu: 0.8, restitution: 0.5, bounce_threshold_m_s: 0.2, bounce_model: ode}
 static:
   - {name: ground, shape: plane, normal: [0, 0, 1], material: wood}
   - {name: post1, shape: cylinder, radius_m: 0.02, length_m: 0.3945, p_m: [0.45, -0.18, 0.19725], material: wood}

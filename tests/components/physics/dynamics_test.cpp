@@ -197,9 +197,7 @@ TEST(Wall, FiftyFiveBoxesStandTenSecondsWithUnderAMillimetreOfDrift) {
 
 TEST(Wall, SleepingBricksWakeWhenHit) {
   // The same wall, asleep by then, hit at 1.47 s by a 5 kg ball lobbed from 7 m: the brick it
-  // strikes (row 5) must be knocked out of place: more than 2 cm, the solver's report's
-  // "moved" (4.8 cm with the default apex bounce, whose e = 0 impact stops the ball at the
-  // brick's surface instead of sinking into it; 5 cm and more with ODE's bounce).
+  // strikes (row 5) must be knocked out of place.
   const auto run =
       run_scene(wall_scene() + R"(  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 5,
      p_m: [-7, 0, 0.8], v_m_s: [4.7, 0, 7]}
@@ -207,7 +205,7 @@ TEST(Wall, SleepingBricksWakeWhenHit) {
                 "3 s", "b5_2");
   const BodyState& a = run.states.front().second;
   const BodyState& b = run.states.back().second;
-  EXPECT_GT(std::fabs(b.p_m[0] - a.p_m[0]) + std::fabs(b.p_m[2] - a.p_m[2]), 0.02);
+  EXPECT_GT(std::fabs(b.p_m[0] - a.p_m[0]) + std::fabs(b.p_m[2] - a.p_m[2]), 0.05);
 }
 
 TEST(Joints, AHingedPendulumSwingsWithItsPhysicalPeriod) {

@@ -38,7 +38,7 @@ TEST(Softness, ErpCfmAndSpringDamperRoundTrip) {
 // The steady depth of a ball resting on the ground, after 2 s.
 double resting_depth_m(double mass_kg, const std::string& material) {
   const physics::Scene scene = physics::parse_scene(
-      // ODE's bounce: under `apex` a ball sinking into a soft spring faster than
+      // ODE's bounce: under `apex` with restitution a ball sinking into a soft spring faster than
       // bounce_threshold_m_s would count as an impact and stop at the surface (docs/scenes.md).
       "materials:\n  - {name: m, bounce_model: ode, " + material +
           "}\nstatic:\n  - {name: ground, shape: plane, normal: [0, 0, 1], material: m}\n"
