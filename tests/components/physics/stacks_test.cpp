@@ -1,6 +1,7 @@
 // Towers of 0.1 m boxes (0.5 kg) standing on the ground for 10 s at the 5 ms exchange step with
 // sleeping off (sleep_steps: 0): the top box's largest displacement from where it started.
-// Closed form: it stays put. Measured table: docs/performance.md, "Physics accuracy (issue 19)".
+// Closed form: it stays put. Also a 4-row brick wall (every brick). Measured tables:
+// docs/performance.md, "Physics accuracy (issue 19)".
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
