@@ -65,10 +65,11 @@ instances:
   - name: grasp
     impl: grasp.classifier
     rate: 200 Hz
-    # release_steps 10 (default 5): the held ball's closure flickers for a few steps while the
+    # release_steps 8 (default 5): the held ball's closure flickers for a few steps while the
     # hand holds still before the throw, which released and regrasped it at 3 of seeds 1-6
-    # (issue 19's defaults and the old ones alike); 10 steps (50 ms) bridge it at all six.
-    params: {scene: scenes/grasp.yaml, release_steps: 10}
+    # (issue 19's defaults and the old ones alike); 8 steps (40 ms) bridge it at 5 of the 6
+    # and still release by lost closure, not by the open rule, in the throw (10 did not).
+    params: {scene: scenes/grasp.yaml, release_steps: 8}
   - name: couple_cube
     impl: grasp.coupling
     params: {scene: scenes/grasp.yaml, object: cube}
