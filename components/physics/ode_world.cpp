@@ -239,7 +239,8 @@ void OdeWorld::set_surface(dContact& ct, size_t index, double h) const {
   // it would fight a grasp's squeeze, so its contacts keep ODE's bounce.
   const dBodyID b[2] = {dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2)};
   const bool kinematic = (b[0] && dBodyIsKinematic(b[0])) || (b[1] && dBodyIsKinematic(b[1]));
-  if (!m.apex_bounce || kinematic) {
+  // Without restitution there is no rebound to shape: the contact stays soft (ODE's).
+  if (!m.apex_bounce || kinematic || m.restitution <= 0) {
     if (m.restitution > 0) {
       ct.surface.mode |= dContactBounce;
       ct.surface.bounce = m.restitution;
@@ -327,7 +328,12 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
     dJointAttach(j, b1, b2);
   }
   dRandSetSeed(seed);
-  dWorldQuickStep(world_, h);
+  if (params_.keep_angular_momentum) spin_.before(bodies_);
+  if (params_.solver == WorldParams::kDantzig)
+    dWorldStep(world_, h);
+  else
+    dWorldQuickStep(world_, h);
+  if (params_.keep_angular_momentum) spin_.after();
   if (params_.ccd) ccd_.restore();
   dJointGroupEmpty(contact_group_);
   if (inner > 0) merge_deepest(contacts_, inner_contacts_);
