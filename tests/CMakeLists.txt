@@ -160,6 +160,17 @@ foreach(schedule cube_table ball bunny tray_carry throw lift)
            glove:glove tracker:tracker touch:haptic)
   set_tests_properties(variants_users_${schedule} PROPERTIES ENVIRONMENT OUTCOME_FREE=1)
 endforeach()
+# Their twins with the simulation-controlled hand (issue 18, schedules/users/*_sim.yaml), and one
+# of them in the three device variants (the replay of a dynamic hand gives the adapter run's digest).
+foreach(schedule cube_table ball bunny tray_carry throw lift)
+  add_test(NAME schedule_users_${schedule}_sim
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/users/user_schedule_test.sh
+           $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/users/${schedule}_sim.yaml)
+endforeach()
+add_test(NAME variants_users_cube_table_sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variants_test.sh
+         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/users/cube_table_sim.yaml
+         glove:glove tracker:tracker touch:haptic)
+set_tests_properties(variants_users_cube_table_sim PROPERTIES ENVIRONMENT OUTCOME_FREE=1)
 # A user with nothing in reach says so through an event; the schedule fails an expectation
 # (exit 1), it does not crash.
 add_test(NAME users_out_of_reach

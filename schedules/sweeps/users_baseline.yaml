@@ -1,5 +1,5 @@
 # The population baseline of issue 17: users 1-1000 of the default population (docs/users.md)
-# each try the five tasks of schedules/users/, one group per task. A row's reason is the user's
+# each try the six tasks of schedules/users/ (lift added in issue 18), one group per task. A row's reason is the user's
 # own failure outcome (each user schedule lists them first among its expectations); the event
 # columns count what the classifier did. docs/experiments.md records the figure:
 #   tactus sweep schedules/sweeps/users_baseline.yaml -o DIR
@@ -15,6 +15,7 @@ axes:
       - {name: bunny, schedule: ../users/bunny.yaml}
       - {name: tray_carry, schedule: ../users/tray_carry.yaml}
       - {name: throw, schedule: ../users/throw.yaml}
+      - {name: lift, schedule: ../users/lift.yaml}
 metrics:
   expectations: true
   events:
