@@ -15,22 +15,13 @@ def _yaml_text(value):
     return json.dumps(value)
 
 
-def _overrides(overrides):
-    if overrides is None:
-        return []
-    if isinstance(overrides, dict):
-        return [f"{path}={_yaml_text(v)}" for path, v in overrides.items()]
-    if isinstance(overrides, str):
-        return [overrides]
-    return list(overrides)
-
-
-def _pairs(mapping):
-    """``{"glove": "glove.replay"}`` or ``["glove=glove.replay"]`` as "INSTANCE=VALUE" strings."""
+def _pairs(mapping, text=str):
+    """``{"glove": "glove.replay"}`` or ``["glove=glove.replay"]`` as "KEY=VALUE" strings; ``text``
+    writes a dict's values (the overrides' values are YAML)."""
     if mapping is None:
         return []
     if isinstance(mapping, dict):
-        return [f"{k}={v}" for k, v in mapping.items()]
+        return [f"{k}={text(v)}" for k, v in mapping.items()]
     if isinstance(mapping, str):
         return [mapping]
     return list(mapping)
@@ -166,7 +157,7 @@ def load(path, overrides=None, impl=None, seed=None, trace=None, journal=None):
     file to write (``--trace``); ``journal`` ``{"INSTANCE": FILE}`` as ``--journal``.
     Raises ScheduleError with the file, line and column of the problem.
     """
-    native = _tactus.Run(str(path), _overrides(overrides), _pairs(impl), _pairs(journal),
+    native = _tactus.Run(str(path), _pairs(overrides, _yaml_text), _pairs(impl), _pairs(journal),
                          seed, "" if trace is None else str(trace))
     return System(native)
 

@@ -17,6 +17,12 @@ run_tactus() {
 rc() { cat "$1.rc"; }
 has() { grep -q -- "$2" "$1"; }
 digest_of() { sed -n 's/^digest \([0-9a-f]\{16\}\)$/\1/p' "$1.out"; }
+# trace_throw: runs schedules/paper/throw.yaml into $tmp/t.trace and its summary $tmp/t.json.
+trace_throw() {
+  run_tactus "$tmp/run" run "$src/schedules/paper/throw.yaml" --trace "$tmp/t.trace" \
+    --summary "$tmp/t.json" --quiet --no-progress
+  check "throw runs" test "$(rc "$tmp/run")" = 0
+}
 # wait_for COND...: polls until COND holds (at most 60 s); false if it never does.
 wait_for() {
   local i

@@ -8,9 +8,7 @@ src="$2"
 # shellcheck source=tests/cli/lib.sh
 source "$(dirname "$0")/lib.sh"
 
-run_tactus "$tmp/run" run "$src/schedules/paper/throw.yaml" --trace "$tmp/t.trace" \
-  --summary "$tmp/t.json" --quiet --no-progress
-check "throw runs" test "$(rc "$tmp/run")" = 0
+trace_throw
 
 run_tactus "$tmp/p" plot "$tmp/t.trace" --ports haptics.amplitude,hand.wrist[p_m[2]] \
   --events "$tmp/t.json" --from 1 --to 5 -o "$tmp/fig.png"

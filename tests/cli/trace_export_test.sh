@@ -8,9 +8,7 @@ src="$2"
 # shellcheck source=tests/cli/lib.sh
 source "$(dirname "$0")/lib.sh"
 
-run_tactus "$tmp/run" run "$src/schedules/paper/throw.yaml" --trace "$tmp/t.trace" \
-  --summary "$tmp/t.json" --quiet --no-progress
-check "throw runs" test "$(rc "$tmp/run")" = 0
+trace_throw
 
 # Long: one row per contact; the row count is the sum of the list lengths in the wide CSV.
 run_tactus "$tmp/long" trace export "$tmp/t.trace" --csv --layout long --ports world.contacts

@@ -22,7 +22,9 @@ for f in bin/tactus lib/cmake/tactus/tactusConfig.cmake lib/cmake/tactus/tactusC
   check "installed: $f" test -f "$prefix/$f"
 done
 check "the golden digests are not installed" test ! -e "$prefix/share/tactus/schedules/golden"
-check "no shared library is installed" test -z "$(find "$prefix" -name '*.so*')"
+# The one shared object is the Python module (python/, docs/python.md); the libraries are static.
+check "no shared library is installed" \
+  test -z "$(find "$prefix" -name '*.so*' -not -path '*/dist-packages/tactus/*')"
 
 # The tree's digests, then the installed binary's.
 run_tactus "$tmp/tree" run "$src/$schedule" --quiet

@@ -39,14 +39,17 @@ TEST(SimHandRun, ACheckpointResumesToTheSameDigests) {
 TEST(SimHandRun, ElaborationRefusesUnstableGainsSayingTheFix) {
   const std::string scene = temp_path("scene.yaml");
   std::ofstream(scene) << "hands:\n  - {name: hand}\n";
-  EXPECT_EQ(spec_error("run: {duration: 1 s}\ninstances:\n  - {name: world, impl: physics.ode, "
-                       "params: {scene: " +
-                       scene + ", hand_mode: simulated, hand_frequency_Hz: 300}}\n"),
-            "test.yaml:3:192: instance 'world', parameter 'hand_frequency_Hz': hand_frequency_Hz "
-            "300 is unstable at the inner step h = 5 ms (step / substeps): 2 pi f h = "
-            "9.42477796076938 must stay below 2 zeta + 2 sqrt(zeta^2 + 1) = 8.47213595499958 "
-            "(hand_damping_ratio 2); lower hand_frequency_Hz below 269.6764631569517, or set "
-            "substeps to 2 or more");
+  const std::string line = "  - {name: world, impl: physics.ode, params: {scene: " + scene +
+                           ", hand_mode: simulated, hand_frequency_Hz: 300}}";
+  // The column is the value's, after the scene's path (which depends on TMPDIR).
+  const std::string column = std::to_string(line.find("300}}") + 1);
+  EXPECT_EQ(spec_error("run: {duration: 1 s}\ninstances:\n" + line + "\n"),
+            "test.yaml:3:" + column +
+                ": instance 'world', parameter 'hand_frequency_Hz': hand_frequency_Hz "
+                "300 is unstable at the inner step h = 5 ms (step / substeps): 2 pi f h = "
+                "9.42477796076938 must stay below 2 zeta + 2 sqrt(zeta^2 + 1) = 8.47213595499958 "
+                "(hand_damping_ratio 2); lower hand_frequency_Hz below 269.6764631569517, or set "
+                "substeps to 2 or more");
 }
 
 }  // namespace
