@@ -52,9 +52,6 @@ add_subdirectory(tools/tactus)
 add_subdirectory(tools/sweep)
 add_subdirectory(examples)
 
-# share/tactus/, the CMake package config and the .deb (cmake/TactusPackage.cmake).
-include(cmake/TactusPackage.cmake)
-
 option(TACTUS_TESTS "Build the test suite" ON)
 if(TACTUS_TESTS)
   find_package(GTest REQUIRED)
@@ -88,3 +85,7 @@ if(TACTUS_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(tests/bench)
 endif()
+
+# share/tactus/, the CMake package config and the .deb (cmake/TactusPackage.cmake); last, so that
+# the .deb's Depends know whether the Python module is built.
+include(cmake/TactusPackage.cmake)

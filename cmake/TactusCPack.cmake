@@ -13,11 +13,16 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 # Depends: the shared libraries the binary links, as dpkg-shlibdeps finds them, and those the
 # renderer opens with dlopen (OSMesa for --frames and --video, EGL for --backend egl), which
-# dpkg-shlibdeps cannot see.
+# dpkg-shlibdeps cannot see; and, for the Python module it installs (python/, built for
+# Debian 12's python3 3.11), python3 of that minor version and numpy.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, libegl1")
+if(TARGET _tactus)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
+         ", python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}.99), python3-numpy")
+endif()
 # Suggests: ffmpeg (--video), gnuplot-nox (sweep report plots), and the -dev packages the
 # CMake package config finds (libraries linked into a program built against tactus).
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-    "ffmpeg, gnuplot-nox, cmake, pkg-config, libyaml-cpp-dev, libxxhash-dev, libeigen3-dev, libassimp-dev, libode-dev, libsimbody-dev, libqhull-dev, libcoin-dev, libsundials-dev, libpng-dev, libglfw3-dev")
+    "python3-pandas, ffmpeg, gnuplot-nox, cmake, pkg-config, libyaml-cpp-dev, libxxhash-dev, libeigen3-dev, libassimp-dev, libode-dev, libsimbody-dev, libqhull-dev, libcoin-dev, libsundials-dev, libpng-dev, libglfw3-dev")
 include(CPack)

@@ -21,18 +21,24 @@ add_custom_target(tactus_python_files ALL DEPENDS ${tactus_py_outputs})
 add_dependencies(_tactus tactus_python_files)
 
 # Installed where Debian's python3 looks: /usr/lib/python3/dist-packages for the prefix /usr,
-# else PREFIX/lib/python3.X/dist-packages (/usr/local/lib/python3.11/dist-packages).
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
-  set(tactus_py_default lib/python3/dist-packages)
-else()
-  set(tactus_py_default lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
-endif()
-set(TACTUS_PYTHON_INSTALL_DIR ${tactus_py_default} CACHE STRING
-    "Where `cmake --install` puts the tactus Python package, under the prefix")
-install(TARGETS _tactus LIBRARY DESTINATION ${TACTUS_PYTHON_INSTALL_DIR}/tactus)
+# else PREFIX/lib/python3.X/dist-packages (/usr/local/lib/python3.11/dist-packages). The prefix
+# is the one of the install, not of the configure: cpack installs into a staging dir ending in
+# /usr.
+# TACTUS_PYTHON_INSTALL_DIR (under the prefix) overrides the choice.
+set(TACTUS_PYTHON_INSTALL_DIR "" CACHE STRING
+    "Where `cmake --install` puts the tactus Python package, under the prefix (default: see above)")
 list(TRANSFORM tactus_py_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/tactus/ OUTPUT_VARIABLE
      tactus_py_sources)
-install(FILES ${tactus_py_sources} DESTINATION ${TACTUS_PYTHON_INSTALL_DIR}/tactus)
+install(CODE "
+  set(dir \"${TACTUS_PYTHON_INSTALL_DIR}\")
+  if(dir STREQUAL \"\" AND CMAKE_INSTALL_PREFIX MATCHES \"/usr$\")  # cpack: STAGING/usr
+    set(dir lib/python3/dist-packages)
+  elseif(dir STREQUAL \"\")
+    set(dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+  endif()
+  file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/\${dir}/tactus\" TYPE FILE
+       FILES \"$<TARGET_FILE:_tactus>\" ${tactus_py_sources})
+" COMPONENT tactus)
 
 # The tests: one CTest test per file, run by Debian's python3 with pytest, from the project root.
 if(TACTUS_TESTS)

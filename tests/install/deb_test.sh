@@ -37,6 +37,11 @@ for f in /usr/bin/tactus /usr/share/tactus/$schedule /usr/share/tactus/models/as
   check "the package holds $f" grep -qx -- "$f" "$tmp/files"
 done
 check "the package holds no golden digests" test -z "$(grep /golden "$tmp/files")"
+# With the Python module in it (/usr/lib/python3/dist-packages/tactus), numpy is a Depends.
+if grep -q '^/usr/lib/python3/dist-packages/tactus/' "$tmp/files"; then
+  check "Depends names python3-numpy (the Python module)" grep -qx -- python3-numpy "$tmp/depends"
+  check "Depends names python3 (the Python module)" grep -qx -- python3 "$tmp/depends"
+fi
 check "the package holds no tests" test -z "$(grep -E 'tactus-tests|/tests/' "$tmp/files")"
 
 if command -v apt-get >/dev/null; then
@@ -51,4 +56,12 @@ run_tactus "$tmp/unpacked" run "$tmp/root/usr/share/tactus/$schedule" --quiet
 check "the unpacked tactus passes the README's schedule" test "$(rc "$tmp/unpacked")" = 0
 check "the unpacked tactus gives the tree's digest" \
   test "$(digest_of "$tmp/unpacked")" = "$(digest_of "$tmp/tree")"
+# The Python module, where Debian's python3 finds it under /usr, gives the same digest.
+py="$tmp/root/usr/lib/python3/dist-packages"
+if [ -d "$py/tactus" ]; then
+  PYTHONPATH="$py" /usr/bin/python3 -c "import tactus; print('digest', tactus.run('$tmp/root/usr/share/tactus/$schedule').digest)" \
+    >"$tmp/py.out" 2>"$tmp/py.err"
+  check "the unpacked Python module gives the tree's digest" \
+    test "$(digest_of "$tmp/py")" = "$(digest_of "$tmp/tree")"
+fi
 finish
