@@ -47,6 +47,10 @@ void validate_contact(const GraspContact& c, const std::string& field) {
                                              "; expected a friction coefficient from 0 "
                                              "(frictionless) to " +
                                              format_number(kMaxMu));
+  if (!std::isfinite(c.torsion_m) || c.torsion_m < 0)
+    throw GraspInputError(field + ".torsion_m", "got " + format_number(c.torsion_m) +
+                                                    "; expected a torsional friction length of "
+                                                    "0 (hard finger) or more, in m");
   if (c.t1) {
     const char* tangent = "the first friction edge's direction, not parallel to the normal";
     check_finite(*c.t1, field + ".tangent", tangent);
@@ -131,6 +135,13 @@ std::vector<Wrench> edge_wrenches(const std::vector<GraspContact>& contacts,
       const Vector3d tau = lambda * d.cross(f);
       w.push_back({f.x(), f.y(), f.z(), tau.x(), tau.y(), tau.z()});
     }
+    // A soft finger also resists turning about its normal: the normal force with a torque of
+    // ± torsion_m per newton about n (the linearised limit surface's two torsion vertices).
+    if (c.torsion_m > 0)
+      for (const double sign : {1.0, -1.0}) {
+        const Vector3d tau = lambda * (d.cross(n) + sign * c.torsion_m * n);
+        w.push_back({n.x(), n.y(), n.z(), tau.x(), tau.y(), tau.z()});
+      }
   }
   return w;
 }

@@ -30,6 +30,11 @@
 // r = GraspObject::max_radius_m, the largest distance from the centre of mass to a vertex of
 // the object (object_from_mesh computes both). The grasp wrench space (L1: total normal
 // force at most 1) is conv(W), the convex hull of all N = contacts · k edge wrenches, in R⁶.
+// Soft fingers (GraspContact::torsion_m = γ > 0; Murray, Li & Sastry 1994, §5.2): the contact
+// also transmits a torque about n up to γ times its normal force; it adds the two wrenches
+// [ n ; λ (d × n ± γ n) ] (the limit surface linearised at its torsion vertices, an inner
+// approximation), so N = contacts · k + 2 · (soft contacts). Two opposed soft fingers can be
+// force closed; two hard ones never are (the object turns about the line between them).
 //
 // Force closure ⇔ the origin lies strictly inside conv(W) ⇔ W spans R⁶ (rank 6) and some
 // strictly positive combination Σ λ_i w_i is 0. force_closure() decides it exactly, cheaply
@@ -97,6 +102,8 @@ struct GraspContact {
   Vec3 n{};                // unit normal, pointing into the object (the finger's push)
   double mu = 0;           // Coulomb friction coefficient, ≥ 0
   std::optional<Vec3> t1;  // the pyramid's first edge direction; absent: the default rule
+  double torsion_m = 0;    // soft finger: the largest torque about n per newton of normal force
+                           // (m, ≥ 0); 0: a hard finger (no torsional friction)
 };
 
 struct GraspObject {
@@ -144,8 +151,8 @@ void validate(const std::vector<GraspContact>& contacts, const GraspObject& obje
 // default rule above. c must be valid.
 Vec3 first_tangent(const GraspContact& c);
 
-// All N = contacts.size() · edges wrenches, contact by contact, edge j = 0..edges−1 within
-// each. Validates first (GraspInputError).
+// All N wrenches, contact by contact: edge j = 0..edges−1 within each, then a soft contact's
+// two torsion wrenches (+γ, −γ). Validates first (GraspInputError).
 std::vector<Wrench> edge_wrenches(const std::vector<GraspContact>& contacts,
                                   const GraspObject& object, int edges);
 
@@ -169,7 +176,7 @@ struct GraspQuality {
   double epsilon = 0;  // 0 if not force closed
   double volume = 0;   // 6-D volume of conv(W); 0 if rank < 6 or not computed
   int rank = 0;        // of the 6×N wrench matrix
-  int wrenches = 0;    // N = contacts · edges
+  int wrenches = 0;    // N = contacts · edges (+ 2 per soft contact)
 };
 
 // Everything at once: edge_wrenches (validating), force_closure, epsilon, and, if

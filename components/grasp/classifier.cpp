@@ -49,7 +49,7 @@ double max_radius_m(const physics::Body& b) {
 std::vector<GraspContact> hand_contacts(const physics::ContactList& list, int object,
                                         const physics::Scene& scene,
                                         const std::vector<char>& hand_body, double merge_distance_m,
-                                        int32_t* regions) {
+                                        int32_t* regions, double torsion_m) {
   struct Group {
     int region;
     std::array<double, 3> first;
@@ -94,6 +94,7 @@ std::vector<GraspContact> hand_contacts(const physics::ContactList& list, int ob
     GraspContact gc;
     for (int k = 0; k < 3; ++k) gc.p_m[k] = g.p_sum[k] / g.count, gc.n[k] = g.n_sum[k] / len;
     gc.mu = std::min(g.mu, kMaxMu);  // a scene may give more; the pyramid is then about a plane
+    gc.torsion_m = torsion_m;
     out.push_back(gc);
   }
   return out;
@@ -106,6 +107,10 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
                                           between(kMinEdges, kMaxEdges)))),
       merge_m_(cfg.number("merge_distance_m", 0.01, "m",
                           "contacts of one region closer than this count as one", at_least(0))),
+      torsion_m_(cfg.number("torsional_friction_m", 0, "m",
+                            "soft fingers: the torque about a contact's normal it resists per "
+                            "newton of normal force (0: hard fingers, the paper's)",
+                            at_least(0))),
       contacts_(this, {"contacts", "", "W", "the contact solver's contacts"}),
       joints_(this, {"joints_rad", "rad", "", "the hand's joint angles (for the open rule)"}),
       palm_(this,
@@ -185,7 +190,7 @@ void Classifier::evaluate(Context&) {
     const Object& o = objects_[i];
     ObjectGrasp g;
     const std::vector<GraspContact> contacts =
-        hand_contacts(list, o.body, scene_, hand_body_, merge_m_, &g.regions);
+        hand_contacts(list, o.body, scene_, hand_body_, merge_m_, &g.regions, torsion_m_);
     g.contacts = static_cast<int32_t>(contacts.size());
     if (!contacts.empty()) {
       const GraspObject object{o.state->get().p_m, o.radius_m};

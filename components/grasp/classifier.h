@@ -76,6 +76,9 @@
 //       edges of each linearised friction cone
 //   merge_distance_m  default 0.01  unit "m"    range [0, inf)
 //       contacts of one region closer than this count as one
+//   torsional_friction_m default 0  unit "m"    range [0, inf)
+//       soft fingers: the torque about a contact's normal it resists per newton of normal
+//       force (0: hard fingers, the paper's)
 //   grasp_steps       default 3     unit ""     range [1, inf)
 //       consecutive force-closed activations that grasp
 //   release_steps     default 5     unit ""     range [1, inf)
@@ -105,10 +108,11 @@ namespace tactus::grasp {
 
 // The point contacts of the hand on scene body `object` (merging as above) and the regions
 // that touch it (bit r for region r). `hand_body[i]` is true for the scene's hand bodies.
+// Every contact gets `torsion_m` (GraspContact::torsion_m: 0 hard fingers, > 0 soft ones).
 std::vector<GraspContact> hand_contacts(const physics::ContactList& contacts, int object,
                                         const physics::Scene& scene,
                                         const std::vector<char>& hand_body, double merge_distance_m,
-                                        int32_t* regions);
+                                        int32_t* regions, double torsion_m = 0);
 
 // r of a body: the largest distance from its centre of mass to its surface (see above).
 double max_radius_m(const physics::Body& body);
@@ -150,6 +154,7 @@ class Classifier final : public Component {
   std::vector<char> hand_body_;
   int edges_;
   double merge_m_;
+  double torsion_m_;  // torsional_friction_m
   GraspRule rule_;
   bool contact_rule_;  // release_rule: contact
   double hold_distance_m_;

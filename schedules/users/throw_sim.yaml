@@ -5,6 +5,8 @@
 #   grasp: release_rule contact (docs/grasp.md: any hand contact keeps a held object); hold
 #     friction: no collisions_off pairs, so the simulated fingers stay on the surface of what the
 #     coupling holds (with `coupling` they sink into it: 12 mm deep on average, 48 mm at worst)
+#     torsional_friction_m 0.003 m: soft fingertips (docs/grasp.md): γ = (2/3) μ a for skin
+#     (μ 1) over a 5 mm contact radius, so two opposed digits can close a grasp
 #   couple: velocity_window 100 ms (the tracker's noise quietened 7x), gravity_compensation
 #   haptics: source stretch — vibration follows how far the tracked hand is pushed in
 #   camera: draws the simulated hand, the tracked one as a ghost
@@ -56,7 +58,7 @@ instances:
     impl: grasp.classifier
     rate: 200 Hz
     params: {scene: scenes/throw.yaml, release_steps: 20, release_rule: contact,
-             hold: friction}
+             hold: friction, torsional_friction_m: 0.003}
   - name: couple_ball
     impl: grasp.coupling
     params: {scene: scenes/throw.yaml, object: ball, velocity_window: 100 ms,

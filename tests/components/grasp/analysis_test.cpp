@@ -253,6 +253,31 @@ TEST(GraspClosure, TwoAntipodalFrictionalContactsAreRankFiveAndNotClosed) {
   EXPECT_FALSE(full_hull(w).force_closure);
 }
 
+TEST(GraspClosure, TwoAntipodalSoftFingersAreClosedWithFrictionAndTorsion) {
+  // Soft fingers (torsion_m = γ): the two torsion wrenches of a contact at p = (1, 0, 0) with
+  // n = (−1, 0, 0) on the unit sphere are [n ; ±γ n] (d × n = 0), after its 8 pyramid edges.
+  // They resist the turn about the line between the fingers that two hard fingers cannot, so
+  // with friction the pair is force closed; without friction nothing resists a sideways push.
+  constexpr double kGamma = 0.01;
+  std::vector<GraspContact> c{on_sphere(kPi / 2, 0, 0.8), on_sphere(kPi / 2, kPi, 0.8)};
+  for (GraspContact& g : c) g.torsion_m = kGamma;
+  const std::vector<Wrench> w = edge_wrenches(c, kUnitSphere, 8);
+  ASSERT_EQ(w.size(), 20u);
+  const Wrench plus{-1, 0, 0, -kGamma, 0, 0}, minus{-1, 0, 0, kGamma, 0, 0};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(w[8][k], plus[k], 1e-12) << k;
+    EXPECT_NEAR(w[9][k], minus[k], 1e-12) << k;
+  }
+  EXPECT_EQ(wrench_rank(w), 6);
+  EXPECT_TRUE(force_closure(w));
+  EXPECT_GT(epsilon(w), 0);
+  for (GraspContact& g : c) g.mu = 0;
+  EXPECT_FALSE(force_closure(edge_wrenches(c, kUnitSphere, 8)));
+  // A negative torsion is bad input, named.
+  c[1].torsion_m = -1;
+  EXPECT_THROW(edge_wrenches(c, kUnitSphere, 8), GraspInputError);
+}
+
 TEST(GraspClosure, ThreeEquatorialContactsCloseWithFrictionOnly) {
   const GraspQuality with = analyse(equatorial_three(0.5), kUnitSphere, 8);
   EXPECT_TRUE(with.force_closure);
