@@ -41,7 +41,9 @@ install(CODE "
 " COMPONENT tactus)
 
 # The tests: one CTest test per file, run by Debian's python3 with pytest, from the project root.
-if(TACTUS_TESTS)
+# Not in the sanitizer profile: an instrumented module needs the sanitizers' run time loaded
+# before python3 starts (it crashes otherwise).
+if(TACTUS_TESTS AND NOT TACTUS_SANITIZE)
   file(GLOB tactus_py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(t ${tactus_py_tests})
     get_filename_component(name ${t} NAME_WE)
