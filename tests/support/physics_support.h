@@ -86,4 +86,19 @@ inline std::string wall_scene(int rows = 10) {
   return s;
 }
 
+// The wall, a 5 kg ball thrown at it and a lift (a platform on a vertical slider held by a
+// preloaded spring), with `extra` body lines added after the platform: a scene whose contacts,
+// joint, spring and sleeping all cross a checkpoint taken mid-run.
+inline std::string wall_ball_lift_scene(const std::string& extra = "") {
+  return wall_scene() +
+         "  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 5, p_m: [-2, 0, 0.3], "
+         "v_m_s: [8, 0, 1]}\n"
+         "  - {name: platform, shape: box, size_m: [0.5, 0.5, 0.05], mass_kg: 2, "
+         "p_m: [3, 0, 0.5]}\n" +
+         extra +
+         "joints:\n  - {name: lift, type: slider, bodies: [platform, world], axis: [0, 0, 1]}\n"
+         "springs:\n  - {body: platform, axis: [0, 0, 1], counterbalance_kg: 2, k_N_m: 500, "
+         "x0_m: 0.5, c_N_s_m: 20}\n";
+}
+
 }  // namespace tactus::test

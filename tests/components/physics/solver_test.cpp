@@ -155,17 +155,10 @@ TEST(Scenes, BadInputNamesThePlace) {
 TEST(Determinism, PhysicsCheckpointAtHalfTimeRestoresTheSameFinalDigest) {
   // The wall, a thrown ball and a lift (slider joint and spring); by the cut at 1 s some
   // bricks sleep, so contacts, the joint, the spring and the sleep state all cross it.
-  const std::string scene_file = write(
-      "scene.yaml",
-      wall_scene() +
-          R"(  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 5, p_m: [-2, 0, 0.3], v_m_s: [8, 0, 1]}
-  - {name: platform, shape: box, size_m: [0.5, 0.5, 0.05], mass_kg: 2, p_m: [3, 0, 0.5]}
-  - {name: cube, shape: box, size_m: [0.1, 0.1, 0.1], mass_kg: 1, p_m: [3, 0, 0.6]}
-joints:
-  - {name: lift, type: slider, bodies: [platform, world], axis: [0, 0, 1]}
-springs:
-  - {body: platform, axis: [0, 0, 1], counterbalance_kg: 2, k_N_m: 500, x0_m: 0.5, c_N_s_m: 20}
-)");
+  const std::string scene_file =
+      write("scene.yaml",
+            test::wall_ball_lift_scene("  - {name: cube, shape: box, size_m: [0.1, 0.1, 0.1], "
+                                       "mass_kg: 1, p_m: [3, 0, 0.6]}\n"));
   const std::string yaml =
       "run: {duration: 2 s, seed: 4}\ninstances:\n  - {name: world, impl: "
       "physics.ode, params: {scene: " +

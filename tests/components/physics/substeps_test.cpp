@@ -95,16 +95,7 @@ TEST(Substeps, ContactsKeepPerPairTheInnerStepWithTheDeepestContact) {
 
 TEST(Substeps, ACheckpointResumesToTheSameDigest) {
   // The wall, a thrown ball and the spring-loaded lift at three substeps, cut at 1 s.
-  const std::string scene_file = test::write(
-      "scene.yaml",
-      test::wall_scene() +
-          R"(  - {name: ball, shape: sphere, radius_m: 0.1, mass_kg: 5, p_m: [-2, 0, 0.3], v_m_s: [8, 0, 1]}
-  - {name: platform, shape: box, size_m: [0.5, 0.5, 0.05], mass_kg: 2, p_m: [3, 0, 0.5]}
-joints:
-  - {name: lift, type: slider, bodies: [platform, world], axis: [0, 0, 1]}
-springs:
-  - {body: platform, axis: [0, 0, 1], counterbalance_kg: 2, k_N_m: 500, x0_m: 0.5, c_N_s_m: 20}
-)");
+  const std::string scene_file = test::write("scene.yaml", test::wall_ball_lift_scene());
   const std::string yaml =
       "run: {duration: 2 s, seed: 4}\ninstances:\n  - {name: world, impl: "
       "physics.ode, params: {scene: " +
