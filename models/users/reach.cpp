@@ -130,7 +130,7 @@ GraspTarget grasp_target(const GripGeometry& grip, const ObjectShape& shape, con
   GraspTarget g;
   g.width_m = shape.extent_m(X_WO.q, R * grip.opposition_H(0.5));
   g.s_mga = grip.s_for_aperture(max_aperture_m(g.width_m));
-  g.s_pre = grip.s_for_aperture(g.width_m + margin_m);
+  g.s_pre = std::max(g.s_mga, grip.s_for_aperture(g.width_m + margin_m));
   const Eigen::Vector3d c = to_eigen(X_WO.p_m);
   Eigen::Vector3d p = c - R * grip.centre_H(g.s_pre);
   // Along the palm normal: the palm's face against the object's surface facing it.

@@ -102,9 +102,9 @@ struct GraspTarget {
 // horizontal reach direction r_W, snapped to the object's faces (the opposition axis at the
 // middle of the path), turned by the user's wrist error (roll, pitch, yaw in H); the width w is
 // the object's extent along the opposition axis; s_mga opens to max_aperture_m(w), s_pre to
-// w + margin_m; the grip centre at s_pre goes to the object's centre, then along the palm
-// normal the palm's face goes onto the object's surface if `palm_contact` (power grasps) or if
-// it would be inside it.
+// w + margin_m but never wider than the MGA (the hand closes from there on); the grip centre at
+// s_pre goes to the object's centre, then along the palm normal the palm's face goes onto the
+// object's surface if `palm_contact` (power grasps) or if it would be inside it.
 GraspTarget grasp_target(const GripGeometry& grip, const ObjectShape& shape, const Pose& X_WO,
                          Approach approach, const Eigen::Vector3d& r_W, bool left,
                          bool palm_contact, const Vec3& wrist_error_rad, double margin_m);

@@ -262,7 +262,7 @@ void TaskUser::begin(Context& ctx, Memory& m) {
       m.roll_path.clear();
       m.grip_task = m.task;
       m.s_mga = g.s_mga;
-      m.s_pre = std::max(g.s_mga, g.s_pre);
+      m.s_pre = g.s_pre;
       m.s.fill(g.s_mga);
       m.mode = {};
       const int64_t total = m.wrist_next.end_ns() - t;

@@ -114,7 +114,11 @@ TEST(Reach, TheOpenGripClearsTheObjectAtTheEndOfTheReach) {
     const GripGeometry grip(hand::HandDimensions{}, type);
     const GraspTarget g =
         grasp_target(grip, shape, X_WO, Approach::kAbove, {1, 0, 0}, false, false, {0, 0, 0}, 0.01);
-    EXPECT_NEAR(grip.aperture_m(g.s_pre), g.width_m + 0.01, 1e-9) << name;
+    // w + margin, but never wider than the MGA the hand closes from.
+    EXPECT_NEAR(grip.aperture_m(g.s_pre), std::min(g.width_m + 0.01, max_aperture_m(g.width_m)),
+                1e-9)
+        << name;
+    EXPECT_GE(g.s_pre, g.s_mga) << name;
     EXPECT_GE(g.s_pre, 0);
     hand::HandModel model;
     const devices::JointAngles q =
