@@ -90,7 +90,8 @@ add_executable(tactus_grasp_tests
   components/grasp/coupling_test.cpp components/grasp/grasp_schedule_test.cpp
   components/grasp/limits_test.cpp components/grasp/hold_rule_test.cpp
   components/grasp/classifier_options_test.cpp
-  components/grasp/coupling_options_test.cpp components/grasp/velocity_window_test.cpp)
+  components/grasp/coupling_options_test.cpp components/grasp/velocity_window_test.cpp
+  components/grasp/contact_patch_test.cpp)
 target_link_libraries(tactus_grasp_tests PRIVATE tactus_test_support tactus_grasp
                       GTest::gtest_main)
 gtest_discover_tests(tactus_grasp_tests DISCOVERY_TIMEOUT 60)

@@ -2,7 +2,7 @@
 # library (contact wrenches, force closure by a small LP, the Ferrari-Canny epsilon by an
 # expanding polytope, the hull volume by qhull_r, reentrant only).
 find_package(Qhull 8.0 REQUIRED CONFIG)
-add_library(tactus_grasp STATIC analysis.cpp classifier.cpp compound.cpp coupling.cpp
+add_library(tactus_grasp STATIC analysis.cpp classifier.cpp compound.cpp contact_patch.cpp coupling.cpp
   hand_velocity.cpp hull.cpp impedance.cpp lp.cpp nearest_facet.cpp register.cpp
   state_machine.cpp)
 target_link_libraries(tactus_grasp PUBLIC tactus_kernel tactus_geometry tactus_physics

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "components/grasp/contact_patch.h"
 #include "components/kernel/suggest.h"
 
 namespace tactus::grasp {
@@ -111,6 +112,10 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
                             "soft fingers: the torque about a contact's normal it resists per "
                             "newton of normal force (0: hard fingers, the paper's)",
                             at_least(0))),
+      patch_m_(cfg.number("patch_radius_m", 0, "m",
+                          "soft fingers: a fingertip on a box's edge or corner pushes on every "
+                          "face within this radius (0: the contact's own normal only)",
+                          at_least(0))),
       contacts_(this, {"contacts", "", "W", "the contact solver's contacts"}),
       joints_(this, {"joints_rad", "rad", "", "the hand's joint angles (for the open rule)"}),
       palm_(this,
@@ -189,9 +194,14 @@ void Classifier::evaluate(Context&) {
   for (size_t i = 0; i < objects_.size(); ++i) {
     const Object& o = objects_[i];
     ObjectGrasp g;
-    const std::vector<GraspContact> contacts =
-        hand_contacts(list, o.body, scene_, hand_body_, merge_m_, &g.regions, torsion_m_);
-    g.contacts = static_cast<int32_t>(contacts.size());
+    std::vector<GraspContact> contacts;
+    for (const GraspContact& c :
+         hand_contacts(list, o.body, scene_, hand_body_, merge_m_, &g.regions, torsion_m_)) {
+      ++g.contacts;
+      for (const GraspContact& p :
+           patch_contacts(c, scene_.bodies[static_cast<size_t>(o.body)], o.state->get(), patch_m_))
+        contacts.push_back(p);
+    }
     if (!contacts.empty()) {
       const GraspObject object{o.state->get().p_m, o.radius_m};
       const std::vector<Wrench> w = edge_wrenches(contacts, object, edges_);

@@ -10,6 +10,8 @@
 //   - the normal points into the object (physics normals point from body2 into body1);
 //   - mu is the scene's friction for the two bodies' materials (physics::Scene::combine),
 //     at most grasp::kMaxMu (analysis.h);
+//   - with patch_radius_m > 0, a point contact on a box's edge or corner gains one contact per
+//     face its soft patch touches (grasp/contact_patch.h);
 //   - the object's centre of mass is its current state's p_m; r, the largest distance from it
 //     to the object's surface: a sphere's radius, half a box's diagonal, r + l/2 for a capsule,
 //     sqrt(r^2 + (l/2)^2) for a cylinder, the farthest vertex of a mesh.
@@ -79,6 +81,9 @@
 //   torsional_friction_m default 0  unit "m"    range [0, inf)
 //       soft fingers: the torque about a contact's normal it resists per newton of normal
 //       force (0: hard fingers, the paper's)
+//   patch_radius_m    default 0     unit "m"    range [0, inf)
+//       soft fingers: a fingertip contact on a box's edge or corner also pushes along the
+//       normal of every face within this radius (grasp/contact_patch.h; 0: hard fingers)
 //   grasp_steps       default 3     unit ""     range [1, inf)
 //       consecutive force-closed activations that grasp
 //   release_steps     default 5     unit ""     range [1, inf)
@@ -155,6 +160,7 @@ class Classifier final : public Component {
   int edges_;
   double merge_m_;
   double torsion_m_;  // torsional_friction_m
+  double patch_m_;    // patch_radius_m
   GraspRule rule_;
   bool contact_rule_;  // release_rule: contact
   double hold_distance_m_;

@@ -7,6 +7,7 @@
 #     coupling holds (with `coupling` they sink into it: 12 mm deep on average, 48 mm at worst)
 #     torsional_friction_m 0.003 m: soft fingertips (docs/grasp.md): γ = (2/3) μ a for skin
 #     (μ 1) over a 5 mm contact radius, so two opposed digits can close a grasp
+#     patch_radius_m 0.005 m: the same 5 mm patch on a box's edge or corner pushes on both faces
 #   couple: velocity_window 100 ms (the tracker's noise quietened 7x), gravity_compensation
 #   haptics: source stretch — vibration follows how far the tracked hand is pushed in
 #   camera: draws the simulated hand, the tracked one as a ghost
@@ -58,7 +59,8 @@ instances:
     impl: grasp.classifier
     rate: 200 Hz
     params: {scene: scenes/throw.yaml, release_steps: 20, release_rule: contact,
-             hold: friction, torsional_friction_m: 0.003}
+             hold: friction, torsional_friction_m: 0.003,
+             patch_radius_m: 0.005}
   - name: couple_ball
     impl: grasp.coupling
     params: {scene: scenes/throw.yaml, object: ball, velocity_window: 100 ms,
