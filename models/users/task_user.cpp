@@ -49,13 +49,31 @@ physics::HandSpec hand_of_scene(Config& cfg, const physics::Scene& scene) {
                        " (hands: " + (list.empty() ? "none" : list) + ")");
 }
 
+// A thrown object has landed once it has fallen this far below where it left the hand and no
+// longer falls; one that has not landed this long after the release timed out.
+constexpr double kFallBeforeLanding_m = 0.05;
+constexpr double kFlightLimit_s = 3;
+
+// Whether p is over `body`'s top: within its support along the body's own x and y axes.
+bool over_body(const physics::Body& body, const Eigen::Vector3d& p) {
+  const ObjectShape shape(body);
+  const Eigen::Quaterniond R = to_eigen(body.pose.q);
+  const Eigen::Vector3d d = p - to_eigen(body.pose.p_m);
+  for (const Eigen::Vector3d axis : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
+    const Eigen::Vector3d u = R * axis;
+    if (d.dot(u) > shape.support_m(body.pose.q, u) || -d.dot(u) > shape.support_m(body.pose.q, -u))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* outcome_name(int32_t outcome) {
-  static constexpr const char* kNames[] = {"success",   "no_contact",  "pushed_away",
-                                           "slipped",   "dropped",     "released_early",
-                                           "timed_out", "out_of_reach"};
-  return outcome >= 0 && outcome <= kOutOfReach ? kNames[outcome] : "not_reached";
+  static constexpr const char* kNames[] = {"success",   "no_contact",   "pushed_away",
+                                           "slipped",   "dropped",      "released_early",
+                                           "timed_out", "out_of_reach", "missed"};
+  return outcome >= 0 && outcome <= kMissed ? kNames[outcome] : "not_reached";
 }
 
 TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
@@ -457,9 +475,27 @@ void TaskUser::update(Context& ctx) {
         if (t >= m.wrist_next.end_ns() + hold_timeout_.ns) finish_task(ctx, m, "throw", kTimedOut);
         return;
       }
-      const Vec3& v = object_of(task.object).state->get().v_m_s;
       ctx.event("release", {{"task", m.task + 1.0}, {"outcome", 0}});
-      return finish_task(ctx, m, "throw", kSuccess, {{"speed_m_s", eig(v).norm()}});
+      m.speed_m_s = eig(object_of(task.object).state->get().v_m_s).norm();
+      m.ref_m = object_of(task.object).state->get().p_m;  // where it left the hand
+      m.t0_ns = t;
+      m.phase = kFlight;
+      return;
+    }
+    case kFlight: {
+      // Landed: below the release point and no longer falling (a bounce or a stop).
+      const physics::BodyState& s = object_of(task.object).state->get();
+      const bool landed = s.v_m_s[2] >= 0 && s.p_m[2] < m.ref_m[2] - kFallBeforeLanding_m;
+      if (!landed) {
+        if (since >= kFlightLimit_s) finish_task(ctx, m, "throw", kTimedOut);
+        return;
+      }
+      const bool hit =
+          task.target >= 0
+              ? over_body(scene_.bodies[static_cast<size_t>(task.target)], eig(s.p_m))
+              : std::hypot(s.p_m[0] - task.point_m[0], s.p_m[1] - task.point_m[1]) <= carry_tol_m_;
+      return finish_task(ctx, m, "throw", hit ? kSuccess : kMissed,
+                         {{"speed_m_s", m.speed_m_s}, {"x_m", s.p_m[0]}, {"y_m", s.p_m[1]}});
     }
     case kRoll: {
       // The object's turn about the roll axis since the roll began (its twist, in (−π, π]).

@@ -16,9 +16,13 @@
 //
 // Tasks run in order, each after the user's reaction time. Events (fields `task`, the task's
 // number from 1, and `outcome`: 0 success, 1 no_contact, 2 pushed_away, 3 slipped, 4 dropped,
-// 5 released_early, 6 timed_out, 7 out_of_reach): reach, close, contact (one per digit at its
-// first felt contact, with `digit` 0..4 and `s` its path value), lift, carry, place, throw
-// (with `speed_m_s`, the object's speed at the release), release, wait, roll (with `angle_rad`,
+// 5 released_early, 6 timed_out, 7 out_of_reach, 8 missed): reach, close, contact (one per digit
+// at its first felt contact, with `digit` 0..4 and `s` its path value), lift, carry, place,
+// throw (when the thrown object first lands — its downward speed stops or turns — with
+// `speed_m_s`, its speed at the release, and `x_m`, `y_m` where it landed: success if over the
+// target body's top face (its support along the body's own x and y axes), or within
+// carry_tolerance_m of a target point horizontally, else missed; timed_out if it has not
+// landed within kFlightLimit of the release), release, wait, roll (with `angle_rad`,
 // the object's turn about the roll axis, roll.h: success if at least half the angle asked,
 // else slipped; dropped if the classifier lets go during it). A failure also emits
 // an event named by its outcome (`no_contact`, ..., `out_of_reach`, with `task`) and ends the
@@ -98,7 +102,8 @@ enum Outcome : int32_t {
   kDropped,
   kReleasedEarly,
   kTimedOut,
-  kOutOfReach
+  kOutOfReach,
+  kMissed
 };
 const char* outcome_name(int32_t outcome);
 
@@ -123,7 +128,8 @@ class TaskUser final : public Component {
     kWait,
     kDone,
     kFailed,
-    kRoll
+    kRoll,
+    kFlight
   };
   enum Mode : int32_t { kPlan, kClosing, kGripping, kHolding, kLimit };
   struct Memory {
@@ -141,6 +147,7 @@ class TaskUser final : public Component {
     int64_t mark_ns = 0;            // throw: when the hand starts to open
     Vec3 ref_m{};                   // the object's position when the task began
     Vec3 goal_m{};                  // where the object should end
+    double speed_m_s = 0;           // a thrown object's speed at the release
     std::vector<int32_t> outcomes;  // per task, -1 not reached
     // Rolls (roll.h): the finished ones' joint change; the current one's path (its samples'
     // joint changes, kHandJoints each, flattened) followed on a minimum-jerk profile over
@@ -158,7 +165,8 @@ class TaskUser final : public Component {
       v("blend_ns", blend_ns), v("grip_task", grip_task), v("s", s), v("s_goal", s_goal);
       v("mode", mode), v("s_mga", s_mga), v("s_pre", s_pre), v("pre_t0_ns", pre_t0_ns);
       v("pre_t1_ns", pre_t1_ns), v("mark_ns", mark_ns), v("ref_m", ref_m), v("goal_m", goal_m);
-      v("outcomes", outcomes), v("roll_base", roll_base), v("roll_path", roll_path);
+      v("speed_m_s", speed_m_s), v("outcomes", outcomes), v("roll_base", roll_base),
+          v("roll_path", roll_path);
       v("roll_t0_ns", roll_t0_ns), v("roll_ns", roll_ns), v("roll_q0", roll_q0);
       v("roll_axis_W", roll_axis_W);
     }

@@ -96,6 +96,7 @@ expect:
   - {name: released_early, event: released_early, source: user, happened: false}
   - {name: timed_out, event: timed_out, source: user, happened: false}
   - {name: out_of_reach, event: out_of_reach, source: user, happened: false}
+  - {name: missed, event: missed, source: user, happened: false}
   - {name: the user did every task, event: done, source: user, count: 1}
   - {name: the classifier grasped the ball, event: grasp, source: grasp, min_count: 1}
   - {name: the ball is off the table at the end, port: world.ball, field: "p_m[2]", during: [5.9 s, 5.99 s], max: 0.38}
