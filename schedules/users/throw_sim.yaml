@@ -8,7 +8,10 @@
 #     torsional_friction_m 0.003 m: soft fingertips (docs/grasp.md): γ = (2/3) μ a for skin
 #     (μ 1) over a 5 mm contact radius, so two opposed digits can close a grasp
 #     patch_radius_m 0.005 m: the same 5 mm patch on a box's edge or corner pushes on both faces
-#   couple: velocity_window 100 ms (the tracker's noise quietened 7x), gravity_compensation
+#   couple: gravity_compensation; no velocity_window (unlike the other _sim schedules): the
+#     100 ms window lags by 50 ms, and released at the stroke's 3-4 m/s the ball left at the
+#     window's 0.9-1.4 m/s and fell on the table; the simulated palm's own velocity carries
+#     0.08 m/s of the tracker's noise, 2 % of the throw (docs/experiments.md)
 #   haptics: source stretch — vibration follows how far the tracked hand is pushed in
 #   camera: draws the simulated hand, the tracked one as a ghost
 #
@@ -63,7 +66,7 @@ instances:
              patch_radius_m: 0.005}
   - name: couple_ball
     impl: grasp.coupling
-    params: {scene: scenes/throw.yaml, object: ball, velocity_window: 100 ms,
+    params: {scene: scenes/throw.yaml, object: ball,
              gravity_compensation: true}
   - name: haptics
     impl: haptics.penetration
