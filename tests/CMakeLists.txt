@@ -116,9 +116,6 @@ add_test(NAME cli_overrides COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/overrid
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_measure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/measure_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
-# Issue 18 item 3: the thumb-index roll in the physical mode (schedules/users/roll_sim.yaml).
-add_test(NAME users_roll_sim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/roll_sim_test.sh
-         $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
 # tactus trace export (CSV wide and long, HDF5 read back by h5py) and tactus plot.
 add_test(NAME cli_trace_export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/trace_export_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})
@@ -166,7 +163,7 @@ foreach(schedule cube_table ball bunny tray_carry throw lift)
 endforeach()
 # Their twins with the simulation-controlled hand (issue 18, schedules/users/*_sim.yaml), and one
 # of them in the three device variants (the replay of a dynamic hand gives the adapter run's digest).
-foreach(schedule cube_table ball bunny tray_carry throw lift)
+foreach(schedule cube_table ball bunny tray_carry throw lift roll)
   add_test(NAME schedule_users_${schedule}_sim
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/users/user_schedule_test.sh
            $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/users/${schedule}_sim.yaml)
