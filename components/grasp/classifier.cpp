@@ -1,6 +1,7 @@
 #include "components/grasp/classifier.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -116,6 +117,10 @@ Classifier::Classifier(Config& cfg, const physics::SceneLoaders& loaders)
                           "soft fingers: a fingertip on a box's edge or corner pushes on every "
                           "face within this radius (0: the contact's own normal only)",
                           at_least(0))),
+      min_regions_(static_cast<int>(
+          cfg.integer("min_regions", 1, "",
+                      "hand regions that must touch an object for its grasp to be force closed",
+                      between(1, static_cast<double>(physics::kRegions.size()))))),
       contacts_(this, {"contacts", "", "W", "the contact solver's contacts"}),
       joints_(this, {"joints_rad", "rad", "", "the hand's joint angles (for the open rule)"}),
       palm_(this,
@@ -202,7 +207,8 @@ void Classifier::evaluate(Context&) {
            patch_contacts(c, scene_.bodies[static_cast<size_t>(o.body)], o.state->get(), patch_m_))
         contacts.push_back(p);
     }
-    if (!contacts.empty()) {
+    const bool enough = std::popcount(static_cast<uint32_t>(g.regions)) >= min_regions_;
+    if (!contacts.empty() && enough) {
       const GraspObject object{o.state->get().p_m, o.radius_m};
       const std::vector<Wrench> w = edge_wrenches(contacts, object, edges_);
       g.force_closure = force_closure(w);

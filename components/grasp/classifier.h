@@ -12,6 +12,11 @@
 //     at most grasp::kMaxMu (analysis.h);
 //   - with patch_radius_m > 0, a point contact on a box's edge or corner gains one contact per
 //     face its soft patch touches (grasp/contact_patch.h);
+//   - a grasp is force closed only if at least min_regions hand regions touch the object. One
+//     region can only push, yet its contacts can pass the closure test: a kinematic finger
+//     sunk into an object touches it from inside, a simulated thumb across a mesh's thin part
+//     (the bunny's ears) touches both sides of it, and a patch's three normals on a corner
+//     with μ ≥ 1 span every force (docs/grasp.md);
 //   - the object's centre of mass is its current state's p_m; r, the largest distance from it
 //     to the object's surface: a sphere's radius, half a box's diagonal, r + l/2 for a capsule,
 //     sqrt(r^2 + (l/2)^2) for a cylinder, the farthest vertex of a mesh.
@@ -84,6 +89,8 @@
 //   patch_radius_m    default 0     unit "m"    range [0, inf)
 //       soft fingers: a fingertip contact on a box's edge or corner also pushes along the
 //       normal of every face within this radius (grasp/contact_patch.h; 0: hard fingers)
+//   min_regions       default 1     unit ""     range [1, 6]
+//       hand regions that must touch an object for its grasp to be force closed (1: the paper)
 //   grasp_steps       default 3     unit ""     range [1, inf)
 //       consecutive force-closed activations that grasp
 //   release_steps     default 5     unit ""     range [1, inf)
@@ -161,6 +168,7 @@ class Classifier final : public Component {
   double merge_m_;
   double torsion_m_;  // torsional_friction_m
   double patch_m_;    // patch_radius_m
+  int min_regions_;
   GraspRule rule_;
   bool contact_rule_;  // release_rule: contact
   double hold_distance_m_;

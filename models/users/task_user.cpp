@@ -103,6 +103,9 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
   carry_tol_m_ = length("carry_tolerance_m", 0.03,
                         "a carried object this close to its goal arrived", above(0));
   stroke_m_ = length("stroke_m", 0.3, "the throwing stroke", above(0));
+  palm_power_ = cfg.choice("palm_contact", {"never", "power"}, "power",
+                           "power: a power grasp puts the palm's face on the object; never: the "
+                           "palm only backs off an object it would be inside") == "power";
   hold_timeout_ = cfg.duration("hold_timeout", Duration::millis(500),
                                "how long a closed hand waits for the classifier to hold", above(0));
   open_time_ = cfg.duration("open_time", Duration::millis(300),
@@ -260,7 +263,8 @@ void TaskUser::begin(Context& ctx, Memory& m) {
       const Pose X_WO{o.state->get().p_m, o.state->get().q};
       const Eigen::Vector3d r = obj - eig(here.p_m);
       const GripGeometry& grip = *grips_[static_cast<size_t>(m.task)];
-      GraspTarget g = grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left, false,
+      GraspTarget g = grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
+                                   palm_power_ && task.grasp.name == "power",
                                    traits_.wrist_error_rad, margin_m_);
       g.X_WH.p_m = to_vec3(eig(g.X_WH.p_m) + eig(traits_.reach_error_m));
       if ((eig(g.X_WH.p_m) - eig(hand_.wrist.p_m)).norm() > reach_m_) {

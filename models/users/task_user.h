@@ -65,6 +65,11 @@
 //                                                                  waits for the classifier
 //   open_time           default 0.3 s      unit ""  range (0,inf) opening the hand (times the
 //                                                                  user's time scale)
+//   palm_contact        default "power" unit ""  range {never, power}  power: a power
+//                                                                  grasp's palm goes onto the
+//                                                                  object's surface (reach.h);
+//                                                                  never: it only backs off one
+//                                                                  it would be inside
 //   pushed_m            default 0.02       unit "m"  range (0,inf) an object moved this far
 //                                                                  by the reach was pushed away
 //   carry_tolerance_m   default 0.03       unit "m"  range (0,inf) a carried object this close
@@ -204,6 +209,7 @@ class TaskUser final : public Component {
   GraspType rest_;                          // the relaxed hand's path before the first grasp
   std::unique_ptr<hand::HandModel> model_;  // for planning rolls (null without a roll line)
   double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_;
+  bool palm_power_;  // palm_contact: power
   Duration hold_timeout_, open_time_;
   Output<Pose> wrist_;
   Output<devices::JointAngles> hand_rad_;

@@ -8,6 +8,7 @@
 #     torsional_friction_m 0.003 m: soft fingertips (docs/grasp.md): γ = (2/3) μ a for skin
 #     (μ 1) over a 5 mm contact radius, so two opposed digits can close a grasp
 #     patch_radius_m 0.005 m: the same 5 mm patch on a box's edge or corner pushes on both faces
+#     min_regions 2: a grasp needs two hand regions on the object (one only pushes)
 #   couple: velocity_window 100 ms (the tracker's noise quietened 7x), gravity_compensation
 #   haptics: source stretch — vibration follows how far the tracked hand is pushed in
 #   camera: draws the simulated hand, the tracked one as a ghost
@@ -61,7 +62,7 @@ instances:
     rate: 200 Hz
     params: {scene: scenes/bunny.yaml, release_steps: 20, release_rule: contact,
              hold: friction, torsional_friction_m: 0.003,
-             patch_radius_m: 0.005}
+             patch_radius_m: 0.005, min_regions: 2}
   - name: couple_bunny
     impl: grasp.coupling
     params: {scene: scenes/bunny.yaml, object: bunny, velocity_window: 100 ms,

@@ -51,7 +51,8 @@ instances:
     impl: grasp.classifier
     rate: 200 Hz
     params: {scene: scenes/roll.yaml, release_steps: 20, release_rule: contact,
-             hold: friction, torsional_friction_m: 0.003}
+             hold: friction, torsional_friction_m: 0.003,
+             patch_radius_m: 0.005, min_regions: 2}
   - name: haptics
     impl: haptics.penetration
     rate: 200 Hz

@@ -8,6 +8,7 @@
 #     torsional_friction_m 0.003 m: soft fingertips (docs/grasp.md): γ = (2/3) μ a for skin
 #     (μ 1) over a 5 mm contact radius, so two opposed digits can close a grasp
 #     patch_radius_m 0.005 m: the same 5 mm patch on a box's edge or corner pushes on both faces
+#     min_regions 2: a grasp needs two hand regions on the object (one only pushes)
 #   couple: gravity_compensation; no velocity_window (unlike the other _sim schedules): the
 #     100 ms window lags by 50 ms, and released at the stroke's 3-4 m/s the ball left at the
 #     window's 0.9-1.4 m/s and fell on the table; the simulated palm's own velocity carries
@@ -63,7 +64,7 @@ instances:
     rate: 200 Hz
     params: {scene: scenes/throw.yaml, release_steps: 20, release_rule: contact,
              hold: friction, torsional_friction_m: 0.003,
-             patch_radius_m: 0.005}
+             patch_radius_m: 0.005, min_regions: 2}
   - name: couple_ball
     impl: grasp.coupling
     params: {scene: scenes/throw.yaml, object: ball,

@@ -47,11 +47,11 @@ TEST(ClassifierOptions, BadValuesNameTheirPlaceAndTheChoices) {
 // contact, release_steps 5.
 class Alone {
  public:
-  explicit Alone(double hold_distance_m) {
+  explicit Alone(double hold_distance_m, const std::string& more = "") {
     const YAML::Node p = YAML::Load("{scene: " + source_path(kScene) +
                                     ", objects: cube, release_rule: contact, release_steps: 5, "
                                     "hold_distance_m: " +
-                                    std::to_string(hold_distance_m) + "}");
+                                    std::to_string(hold_distance_m) + more + "}");
     Config cfg{"g", 0, &p, SourceLoc{"test"}, "", test_registry()};
     c_ = std::make_unique<grasp::Classifier>(cfg, app::scene_loaders());
     cfg.check_all_used("grasp.classifier");
@@ -65,8 +65,9 @@ class Alone {
     cube_index_ = s.find_body("cube");
     hand_body_ = s.hands.at(0).first_body;
   }
-  // The cube squeezed on all six faces, one hand region per face (force closed).
-  void squeeze() {
+  // The cube squeezed on all six faces, one hand region per face (force closed), or all six
+  // by region 0 (as a kinematic finger sunk into it touches it from inside).
+  void squeeze(bool one_region = false) {
     contacts_.contacts.clear();
     const double h = 0.025;
     const double faces[6][3] = {{h, 0, 0},  {-h, 0, 0}, {0, h, 0},
@@ -75,7 +76,7 @@ class Alone {
       physics::Contact c;
       c.body1 = cube_index_;
       c.body2 = hand_body_ + r;
-      c.region = r;
+      c.region = one_region ? 0 : r;
       for (int k = 0; k < 3; ++k) {
         c.p_m[k] = cube_.p_m[k] + faces[r][k];
         c.n[k] = -faces[r][k] / h;  // from the hand into the cube
@@ -129,6 +130,19 @@ TEST(ClassifierOptions, AnObjectNearThePalmStaysHeldWithoutContacts) {
     a.palm_at({0.45, -0.15, 0.485});
     for (int k = 1; k <= 10; ++k) EXPECT_EQ(a.step(), k < 5) << k;
   }
+}
+
+// min_regions: six faces pushed by one region pass the closure test; with min_regions 2 they
+// never grasp, while the same faces pushed by six regions do.
+TEST(ClassifierOptions, MinRegionsKeepsOneRegionFromGrasping) {
+  for (int min_regions : {1, 2})
+    for (bool one_region : {true, false}) {
+      Alone a(0, ", min_regions: " + std::to_string(min_regions));
+      a.squeeze(one_region);
+      bool held = false;
+      for (int k = 0; k < 10; ++k) held = held || a.step();
+      EXPECT_EQ(held, min_regions == 1 || !one_region) << min_regions << " " << one_region;
+    }
 }
 
 }  // namespace

@@ -58,6 +58,17 @@ TEST(ContactPatch, TheThumbOnTheEdgeClosesTheGraspOnlyWithItsPatch) {
   EXPECT_TRUE(closed(patched, at));
 }
 
+TEST(ContactPatch, OneFingertipOnACornerIsNeverClosed) {
+  // Every force the corner's three faces and the contact can push with points into the box's
+  // octant there (their cones' edges all have a positive part along the corner's inward
+  // diagonal): the box can always be pulled away along the outward diagonal.
+  const physics::BodyState at{{0.45, -0.1, 0.425}, {1, 0, 0, 0}, {}, {}};
+  const GraspContact thumb = contact({0.425, -0.075, 0.45}, {1, -1, -1}, 0.5, 0.003);
+  const auto patched = patch_contacts(thumb, cube(0.05), at, 0.005);
+  ASSERT_EQ(patched.size(), 4u);
+  EXPECT_FALSE(closed(patched, at));
+}
+
 TEST(ContactPatch, AFaceContactOrOneBeyondTheRadiusIsUnchanged) {
   const physics::BodyState at{{0, 0, 0}, {1, 0, 0, 0}, {}, {}};
   // The middle of the +x face, and 6 mm from the edge with a 5 mm patch.
