@@ -81,7 +81,7 @@
 //   ccd               default true     unit ""     range -
 //       a body whose speed x step exceeds its smallest radius does not pass into an obstacle
 //       within a step (swept sphere)
-//   keep_angular_momentum  default false  unit ""  range -
+//   keep_angular_momentum  default true   unit ""  range -
 //       a body with no joint, contact or input torque keeps its angular momentum exactly
 //       over a step (docs/scenes.md, "Rotation")
 //   max_speed_m_s     default 100      unit "m/s"  range (0, inf)

@@ -41,7 +41,7 @@ struct WorldParams {
   // smallest radius does not pass into an obstacle within a step.
   bool ccd = true;
   // A body with no joint, contact or input torque keeps its angular momentum (spin.h).
-  bool keep_angular_momentum = false;
+  bool keep_angular_momentum = true;
 };
 
 // A body's mass and its inertia about its centre of mass in the body frame (row-major), as the

@@ -39,6 +39,14 @@ Vec solve(const dMass& m, const Vec& y) {
           (c02 * y[0] + c12 * y[1] + c22 * y[2]) / det};
 }
 
+// I = i 1: then L ∥ ω for every ω, ODE's update already keeps it, and recomputing ω would only
+// change its rounding.
+bool isotropic(const dMass& m) {
+  const dReal* I = m.I;
+  return I[1] == 0 && I[2] == 0 && I[4] == 0 && I[6] == 0 && I[8] == 0 && I[9] == 0 &&
+         I[0] == I[5] && I[5] == I[10];
+}
+
 }  // namespace
 
 void SpinKeeper::before(const std::vector<dBodyID>& bodies) {
@@ -49,6 +57,7 @@ void SpinKeeper::before(const std::vector<dBodyID>& bodies) {
     if (tau[0] != 0 || tau[1] != 0 || tau[2] != 0) continue;
     dMass m;
     dBodyGetMass(b, &m);
+    if (isotropic(m)) continue;
     const dReal* R = dBodyGetRotation(b);
     const dReal* w = dBodyGetAngularVel(b);
     kept_.push_back({b, to_world(R, times(m, to_body(R, {w[0], w[1], w[2]})))});

@@ -5,8 +5,9 @@
 // first-order update of ω (its gyroscopic term included) gains about 1 % of |L| in 3 s for a
 // box tumbling about its intermediate axis at 5 ms; taking ω = I_W'⁻¹ L from the new
 // orientation R' after the step keeps L to rounding. Bodies with a joint or a contact joint,
-// a torque on their input (a held object's coupling), kinematic and sleeping bodies are left
-// to ODE.
+// a torque on their input (a held object's coupling: the wrench changes L), kinematic,
+// sleeping and isotropic bodies (a sphere or a cube: L ∥ ω, nothing to correct) are left to
+// ODE.
 #pragma once
 
 #include <array>

@@ -2,18 +2,21 @@
 // with no torque the angular momentum L = R I Rᵀ ω is constant in W, and the box flips over
 // (the intermediate axis is unstable). Box 0.1 × 0.2 × 0.3 m, 1 kg, ω = (0.05, 5, 0.05) rad/s
 // about its axes (y is the intermediate one), 3 s at the 5 ms exchange step.
-// Measured (docs/performance.md, "Physics accuracy (issue 19)"): with ODE's update alone (the
-// default) the largest relative error of |L| over 3 s is 1.09 % with substeps 1, 0.57 % with
-// 2, 0.29 % with 4, 0.15 % with 8; with keep_angular_momentum (components/physics/spin.h) L
-// is kept to rounding at 1 substep.
+// Measured (docs/performance.md, "Physics accuracy (issue 19)"): with keep_angular_momentum
+// (the default; components/physics/spin.h) L is kept to rounding at 1 substep; with ODE's
+// update alone (keep_angular_momentum: false) the largest relative error of |L| over 3 s is
+// 1.09 % with substeps 1, 0.57 % with 2, 0.29 % with 4, 0.15 % with 8.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
+#include "components/physics/ode_world.h"
+#include "components/physics/scene.h"
 #include "tests/support/physics_support.h"
 
 namespace tactus {
@@ -83,8 +86,9 @@ bodies:
   return out;
 }
 
-TEST(Rotation, KeepAngularMomentumKeepsItForATumblingBoxAtTheExchangeStep) {
-  const Tumble r = tumble(1, ", keep_angular_momentum: true");
+TEST(Rotation, TheDefaultsKeepTheMomentumOfATumblingBoxAtTheExchangeStep) {
+  // Issue 19's goal is |L| within 0.5 % over 3 s; the default keeps it to rounding.
+  const Tumble r = tumble(1);
   EXPECT_LT(r.lowest_R_yy, -0.9);  // it flipped: ω follows L through the orientation
   EXPECT_LT(r.worst_magnitude, 1e-9);
   EXPECT_LT(r.worst_vector, 1e-9);
@@ -92,9 +96,10 @@ TEST(Rotation, KeepAngularMomentumKeepsItForATumblingBoxAtTheExchangeStep) {
 
 TEST(Rotation, OdesUpdateAloneNeedsFourSubsteps) {
   // Pins the measurement the docs report (1.09 %, 0.57 %, 0.29 %), within 0.05 points.
-  EXPECT_NEAR(tumble(1).worst_magnitude, 0.0109, 0.0005);
-  EXPECT_NEAR(tumble(2).worst_magnitude, 0.0057, 0.0005);
-  const Tumble four = tumble(4);
+  const std::string alone = ", keep_angular_momentum: false";
+  EXPECT_NEAR(tumble(1, alone).worst_magnitude, 0.0109, 0.0005);
+  EXPECT_NEAR(tumble(2, alone).worst_magnitude, 0.0057, 0.0005);
+  const Tumble four = tumble(4, alone);
   EXPECT_LT(four.lowest_R_yy, -0.9);
   EXPECT_LT(four.worst_magnitude, 0.005);
   EXPECT_LT(four.worst_vector, 0.005);
@@ -130,6 +135,55 @@ TEST(Rotation, WithoutOdesGyroscopicTermTheMagnitudeHoldsButTheBoxNeverFlips) {
   dWorldDestroy(world);
   EXPECT_LT(worst_magnitude, 1e-9);
   EXPECT_GT(lowest_R_yy, 0.99);
+}
+
+// The final states of every body after 200 steps at 5 ms, with and without the keeper; `torque`
+// is added to body 0 before every step (as a coupling's wrench is).
+std::vector<BodyState> spun(const std::string& bodies, bool keep, std::array<double, 3> torque) {
+  const physics::Scene scene =
+      physics::parse_scene("gravity_m_s2: [0, 0, 0]\nbodies:\n" + bodies, "spin.yaml", {});
+  physics::WorldParams params;
+  params.sleep_steps = 0;
+  params.keep_angular_momentum = keep;
+  physics::OdeWorld world(scene, params);
+  for (int k = 0; k < 200; ++k) {
+    world.add_wrench(0, {{0, 0, 0}, torque});
+    world.step(0.005, 0);
+  }
+  std::vector<BodyState> out;
+  for (size_t i = 0; i < world.body_count(); ++i) out.push_back(world.state(i));
+  return out;
+}
+
+void expect_same_bits(const std::vector<BodyState>& a, const std::vector<BodyState>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].q, b[i].q) << i;
+    EXPECT_EQ(a[i].w_rad_s, b[i].w_rad_s) << i;
+  }
+}
+
+TEST(Rotation, IsotropicBodiesAreLeftToOde) {
+  // L ∥ ω for a cube or a sphere: nothing to correct, so not even the rounding changes (the
+  // paper's balls and the grasp schedule's cube keep their digests).
+  const std::string bodies =
+      "  - {name: cube, shape: box, size_m: [0.05, 0.05, 0.05], mass_kg: 0.2,"
+      " w_rad_s: [3, -7, 11]}\n"
+      "  - {name: ball, shape: sphere, radius_m: 0.04, mass_kg: 0.15, p_m: [1, 0, 0],"
+      " w_rad_s: [-5, 2, 9]}\n";
+  expect_same_bits(spun(bodies, true, {}), spun(bodies, false, {}));
+}
+
+TEST(Rotation, ABodyDrivenByATorqueIsLeftToOde) {
+  // A held object's coupling drives it with a torque: the change of L is the wrench's, so the
+  // keeper must not hold L (nor touch the box when the torque is zero but it spins freely:
+  // there it does hold L, the other test).
+  const std::string box =
+      "  - {name: box, shape: box, size_m: [0.1, 0.2, 0.3], mass_kg: 1, w_rad_s: [0.05, 5, "
+      "0.05]}\n";
+  const auto kept = spun(box, true, {0.01, -0.02, 0.005});
+  expect_same_bits(kept, spun(box, false, {0.01, -0.02, 0.005}));
+  EXPECT_NE(kept[0].w_rad_s, spun(box, true, {})[0].w_rad_s);  // the torque did act
 }
 
 }  // namespace
