@@ -31,6 +31,7 @@ add_executable(tactus_tests
   components/physics/solver_test.cpp
   components/physics/scene_limits_test.cpp
   components/physics/substeps_test.cpp
+  components/physics/anchor_test.cpp
   components/physics/rotation_test.cpp
   components/physics/stacks_test.cpp
   components/physics/tunnelling_test.cpp

@@ -69,6 +69,10 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
       cfg.flag("keep_angular_momentum", params_.keep_angular_momentum,
                "a body with no joint, contact or input torque keeps its angular momentum exactly "
                "over a step (docs/scenes.md, \"Rotation\")");
+  params_.friction_anchor =
+      cfg.flag("friction_anchor", params_.friction_anchor,
+               "a resting contact takes back its slip since it began, within mu x normal force "
+               "(docs/scenes.md, \"Friction anchors\")");
   max_speed_m_s_ =
       cfg.number("max_speed_m_s", 100.0, "m/s", "a faster body stops the run", above(0));
   energy_jump_J_ =

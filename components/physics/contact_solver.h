@@ -84,6 +84,9 @@
 //   keep_angular_momentum  default true   unit ""  range -
 //       a body with no joint, contact or input torque keeps its angular momentum exactly
 //       over a step (docs/scenes.md, "Rotation")
+//   friction_anchor   default false    unit ""     range -
+//       a resting contact takes back its slip since it began, within mu x normal force
+//       (docs/scenes.md, "Friction anchors")
 //   max_speed_m_s     default 100      unit "m/s"  range (0, inf)
 //       a faster body stops the run
 //   energy_jump_J     default 1000     unit "J"    range (0, inf)

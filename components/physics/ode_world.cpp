@@ -290,7 +290,11 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   std::vector<Contact>& found = inner == 0 ? contacts_ : inner_contacts_;
   found.clear();
   const dReal* g = scene_.gravity_m_s2.data();
-  for (const auto& c : raw_) {
+  if (params_.friction_anchor) anchors_.begin_step();
+  bool anchored = false;
+  size_t in_pair = 0;  // the contact's index in its pair's run of raw_
+  for (size_t i = 0; i < raw_.size(); ++i) {
+    const RawContact& c = raw_[i];
     Contact out;
     out.body1 = c.g1;
     out.body2 = c.g2;
@@ -324,9 +328,17 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
     } else {
       ct.surface.mode &= ~dContactFDir1;
     }
+    if (params_.friction_anchor) {
+      if (i == 0 || raw_[i - 1].g1 != c.g1 || raw_[i - 1].g2 != c.g2) {
+        anchored = anchor_pair(i);
+        in_pair = 0;
+      }
+      if (anchored) anchors_.apply(in_pair++, b1, ct, h);
+    }
     dJointID j = dJointCreateContact(world_, contact_group_, &ct);
     dJointAttach(j, b1, b2);
   }
+  if (params_.friction_anchor) anchors_.end_step();
   dRandSetSeed(seed);
   if (params_.keep_angular_momentum) spin_.before(bodies_);
   if (params_.solver == WorldParams::kDantzig)
@@ -338,6 +350,21 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   dJointGroupEmpty(contact_group_);
   if (inner > 0) merge_deepest(contacts_, inner_contacts_);
   if (inner == of - 1) update_sleep();
+}
+
+bool OdeWorld::anchor_pair(size_t first) {
+  // Hands are driven through what they touch (as for the bounce): their contacts keep ODE's
+  // friction; so do kinematic bodies.
+  const RawContact& c = raw_[first];
+  const size_t g1 = static_cast<size_t>(c.g1), g2 = static_cast<size_t>(c.g2);
+  const dBodyID b1 = dGeomGetBody(c.geom.g1), b2 = dGeomGetBody(c.geom.g2);
+  if (hand_body_[g1] || hand_body_[g2] || (b1 && dBodyIsKinematic(b1)) ||
+      (b2 && dBodyIsKinematic(b2)))
+    return false;
+  pair_geoms_.clear();
+  for (size_t k = first; k < raw_.size() && raw_[k].g1 == c.g1 && raw_[k].g2 == c.g2; ++k)
+    pair_geoms_.push_back(raw_[k].geom);
+  return anchors_.touch(c.g1, c.g2, b1, b2, pair_geoms_.data(), pair_geoms_.size());
 }
 
 void OdeWorld::sweep(double h) {
@@ -433,6 +460,7 @@ void OdeWorld::save(ByteWriter& w) const {
     for (double x : still_[i].p) w.f64(x);
     for (double x : still_[i].q) w.f64(x);
   }
+  if (params_.friction_anchor) anchors_.save(w);
 }
 
 void OdeWorld::load(ByteReader& r) {
@@ -461,6 +489,7 @@ void OdeWorld::load(ByteReader& r) {
     for (double& x : still_[i].p) x = r.f64();
     for (double& x : still_[i].q) x = r.f64();
   }
+  if (params_.friction_anchor) anchors_.load(r);
 }
 
 double OdeWorld::kinetic_energy_J() const {

@@ -15,6 +15,7 @@
 #include <ode/ode.h>
 
 #include "components/kernel/bytes.h"
+#include "components/physics/anchor.h"
 #include "components/physics/ccd.h"
 #include "components/physics/contact_model.h"
 #include "components/physics/scene.h"
@@ -42,6 +43,8 @@ struct WorldParams {
   bool ccd = true;
   // A body with no joint, contact or input torque keeps its angular momentum (spin.h).
   bool keep_angular_momentum = true;
+  // Resting contacts take back their slip since they began (anchor.h).
+  bool friction_anchor = false;
 };
 
 // A body's mass and its inertia about its centre of mass in the body frame (row-major), as the
@@ -104,6 +107,8 @@ class OdeWorld {
   void update_sleep();
   void restart_window(size_t i);
   void sweep(double h);  // the continuous collision before a step
+  // Whether the pair whose contacts start at raw_[first] is anchored this step (anchor.h).
+  bool anchor_pair(size_t first);
 
   const Scene& scene_;
   WorldParams params_;
@@ -118,6 +123,7 @@ class OdeWorld {
   std::vector<double> min_radius_, mass_, max_radius_;
   ccd::SweptSpheres ccd_;
   SpinKeeper spin_;
+  FrictionAnchors anchors_;
   std::vector<char> may_sleep_;  // per ODE body
   struct Stillness {
     int32_t steps = 0;    // steps since the window started
@@ -148,7 +154,7 @@ class OdeWorld {
   std::vector<RawContact> raw_;
   std::vector<Contact> contacts_;
   std::vector<Contact> inner_contacts_;  // a later inner step's, before merging
-  std::vector<dContactGeom> scratch_;
+  std::vector<dContactGeom> scratch_, pair_geoms_;
   std::vector<std::array<dReal, 6>> aabb_;
 };
 

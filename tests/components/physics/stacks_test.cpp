@@ -97,5 +97,25 @@ TEST(Stacks, TheDefaultsAndFourSubstepsOfFiftyIterationsDoNot) {
   EXPECT_GT(worst_over_seeds_m(10, ", iterations: 50, substeps: 4"), 1e-3);
 }
 
+TEST(Stacks, FrictionAnchorsHoldTheWallWithinAMillimetreAtOneSubstep) {
+  // Seed 1 (0.67 mm at worst over seeds 1-3; 6.6 mm without anchors, above).
+  const double d = wall_drift_m(", friction_anchor: true");
+  std::printf("  wall, friction anchors: %.3f mm\n", 1e3 * d);
+  EXPECT_LT(d, 1e-3);
+}
+
+TEST(Stacks, FrictionAnchorsAndFourSubstepsHoldTowersOfFiveAndTenWithinAMillimetre) {
+  // 0.08 and 0.45 mm at worst over seeds 1-3, at 5× the plain step's cost (docs/performance.md;
+  // 3 substeps give 0.12 and 0.98 mm).
+  EXPECT_LT(worst_over_seeds_m(5, ", friction_anchor: true, substeps: 4"), 1e-3);
+  EXPECT_LT(worst_over_seeds_m(10, ", friction_anchor: true, substeps: 4"), 1e-3);
+}
+
+TEST(Stacks, FrictionAnchorsAloneDoNotHoldTheTenBoxTower) {
+  // Seed 1: they take back the slips, not the compression of a column whose weight 20
+  // QuickStep iterations do not carry down (10 mm at worst over seeds 1-3, 1.2 mm for 5 boxes).
+  EXPECT_GT(top_drift_m(10, ", friction_anchor: true"), 1e-3);
+}
+
 }  // namespace
 }  // namespace tactus
