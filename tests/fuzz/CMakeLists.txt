@@ -61,6 +61,7 @@ set(physics ${TACTUS_ROOT}/components/physics)
 set(model ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model.cpp)
 set(scene_sources ${physics}/scene.cpp ${physics}/ode_world.cpp ${physics}/ode_world_build.cpp
     ${physics}/substeps.cpp ${physics}/ccd.cpp ${physics}/contact_model.cpp ${physics}/spin.cpp
+    ${physics}/anchor.cpp
     ${model})
 set(scene_libraries fuzz_kernel fuzz_geometry PkgConfig::FUZZ_ODE)
 set(grasp ${TACTUS_ROOT}/components/grasp)

@@ -69,26 +69,35 @@ double wall_drift_m(const std::string& params, int seed = 1) {
   return worst;
 }
 
+// The wall's drift with `params` (seed 1), printed as `label`.
+double printed_wall_drift_m(const std::string& label, const std::string& params) {
+  const double d = wall_drift_m(params);
+  std::printf("  wall, %s: %.3f mm\n", label.c_str(), 1e3 * d);
+  return d;
+}
+
+// Towers of 5 and 10 boxes within 1 mm for seeds 1-3 with `params`.
+void expect_towers_within_a_millimetre(const std::string& params) {
+  EXPECT_LT(worst_over_seeds_m(5, params), 1e-3);
+  EXPECT_LT(worst_over_seeds_m(10, params), 1e-3);
+}
+
 TEST(Stacks, ABrickWallStandsWithinAMillimetreAtFourSubstepsOfAHundredIterations) {
   // Seed 1 (0.14 mm; seeds 1-3 measured in docs/performance.md): 30 s of the test's time.
-  const double d = wall_drift_m(", iterations: 100, substeps: 4");
-  std::printf("  wall, 4 substeps x 100 iterations: %.3f mm\n", 1e3 * d);
-  EXPECT_LT(d, 1e-3);
+  EXPECT_LT(printed_wall_drift_m("4 substeps x 100 iterations", ", iterations: 100, substeps: 4"),
+            1e-3);
 }
 
 TEST(Stacks, TheDefaultsLetTheWallCreepBeyondAMillimetre) {
   // Measured, not wished (docs/performance.md): QuickStep's 20 iterations at 5 ms.
-  const double d = wall_drift_m("");
-  std::printf("  wall, defaults: %.3f mm\n", 1e3 * d);
-  EXPECT_GT(d, 1e-3);
+  EXPECT_GT(printed_wall_drift_m("defaults", ""), 1e-3);
 }
 
 TEST(Stacks, FourSubstepsOfAHundredIterationsHoldTowersOfFiveAndTenWithinAMillimetre) {
   // The cheapest combination measured that holds both towers under 1 mm for seeds 1-3
   // (0.15 mm and 0.84 mm at worst); 8 substeps of 50 iterations cost the same and give 0.34
   // and 0.95 mm.
-  EXPECT_LT(worst_over_seeds_m(5, ", iterations: 100, substeps: 4"), 1e-3);
-  EXPECT_LT(worst_over_seeds_m(10, ", iterations: 100, substeps: 4"), 1e-3);
+  expect_towers_within_a_millimetre(", iterations: 100, substeps: 4");
 }
 
 TEST(Stacks, TheDefaultsAndFourSubstepsOfFiftyIterationsDoNot) {
@@ -99,16 +108,13 @@ TEST(Stacks, TheDefaultsAndFourSubstepsOfFiftyIterationsDoNot) {
 
 TEST(Stacks, FrictionAnchorsHoldTheWallWithinAMillimetreAtOneSubstep) {
   // Seed 1 (0.67 mm at worst over seeds 1-3; 6.6 mm without anchors, above).
-  const double d = wall_drift_m(", friction_anchor: true");
-  std::printf("  wall, friction anchors: %.3f mm\n", 1e3 * d);
-  EXPECT_LT(d, 1e-3);
+  EXPECT_LT(printed_wall_drift_m("friction anchors", ", friction_anchor: true"), 1e-3);
 }
 
 TEST(Stacks, FrictionAnchorsAndFourSubstepsHoldTowersOfFiveAndTenWithinAMillimetre) {
   // 0.08 and 0.45 mm at worst over seeds 1-3, at 5× the plain step's cost (docs/performance.md;
   // 3 substeps give 0.12 and 0.98 mm).
-  EXPECT_LT(worst_over_seeds_m(5, ", friction_anchor: true, substeps: 4"), 1e-3);
-  EXPECT_LT(worst_over_seeds_m(10, ", friction_anchor: true, substeps: 4"), 1e-3);
+  expect_towers_within_a_millimetre(", friction_anchor: true, substeps: 4");
 }
 
 TEST(Stacks, FrictionAnchorsAloneDoNotHoldTheTenBoxTower) {
