@@ -14,8 +14,11 @@
 #   camera: draws the simulated hand, the tracked one as a ghost
 #
 # A virtual user grips a tray (a 5 cm thick board, as schedules/paper/tray.yaml's) with a box
-# on it from the side, lifts it 10 cm, carries it over the far end of the table and puts it
-# down there (issue 17). No rim holds the box: a jerky carry slides it off.
+# on it from above, across its 10 cm width, lifts it 10 cm, carries it over the far end of the
+# table and puts it down there (issue 17). No rim holds the box: a jerky carry slides it off.
+# (Until issue 18's third session the grasp was from the side, on the 5 cm edge: with the tray
+# flat on the table that grip needs fingers under it, through the table, and no user of 1000
+# ever closed it.)
 #
 # Whether the task succeeds depends on the user (user number `seed` of the default population,
 # docs/users.md): the expectations say so (exit 0 or 1) and the user's events give the reason.
@@ -30,7 +33,7 @@ instances:
     params:
       scene: scenes/tray_carry.yaml
       tasks:
-        - grasp tray power side
+        - grasp tray power above
         - lift 10 cm
         - carry to far_end
         - place on table
