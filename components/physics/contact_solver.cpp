@@ -37,12 +37,11 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   params_.erp =
       cfg.number("erp", params_.erp, "1", "world error reduction parameter", between(0, 1));
   params_.cfm = cfg.number("cfm", params_.cfm, "1", "world constraint force mixing", at_least(0));
-  params_.solver = cfg.choice("solver", {"quickstep", "dantzig"},
-                              params_.solver == WorldParams::kDantzig ? "dantzig" : "quickstep",
-                              "ODE's iterative dWorldQuickStep or its exact dWorldStep "
-                              "(docs/scenes.md, \"Solver\")") == "dantzig"
-                       ? WorldParams::kDantzig
-                       : WorldParams::kQuickStep;
+  // `auto` is decided below, once hand_mode is known.
+  const std::string solver =
+      cfg.choice("solver", {"auto", "quickstep", "dantzig"}, "auto",
+                 "ODE's iterative dWorldQuickStep or its exact dWorldStep; auto: quickstep, or "
+                 "dantzig with hand_mode simulated (docs/scenes.md, \"Solver\")");
   params_.iterations = static_cast<int>(cfg.integer("iterations", params_.iterations, "",
                                                     "QuickStep iterations per step", at_least(1)));
   params_.sor =
@@ -79,6 +78,9 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
                                     "simulated: dynamic, jointed, driven toward it "
                                     "(docs/scenes.md, \"Simulated hand\")") == "simulated";
   const SimHandParams sim = simulated_hand_params(cfg);
+  if (simulated) params_.hand_margin_m = sim.contact_margin_m;
+  params_.solver = solver == "dantzig" || (solver == "auto" && simulated) ? WorldParams::kDantzig
+                                                                          : WorldParams::kQuickStep;
   if (file.empty()) cfg.fail("scene", "required: the scene file, e.g. scene: scenes/drop.yaml");
   scene_ = load_scene(file, loaders);
   std::vector<HandArticulation> articulations;
@@ -178,6 +180,11 @@ SimHandParams ContactSolver::simulated_hand_params(Config& cfg) {
   p.finger_max_torque_N_m =
       cfg.number("finger_max_torque_N_m", p.finger_max_torque_N_m, "N m",
                  "simulated hand: each finger joint drive's torque bound", at_least(0));
+  p.contact_margin_m =
+      cfg.number("hand_contact_margin_m", p.contact_margin_m, "m",
+                 "simulated hand: speculative contacts within this distance of its bodies stop a "
+                 "fast finger at the surface (0: none)",
+                 at_least(0));
   std::string param;
   const std::string error = stability_error(p, step_.to_seconds(), substeps_, &param);
   if (!error.empty()) cfg.fail(param, error);

@@ -14,6 +14,18 @@ namespace {
 
 // Below this tangential speed a contact counts as resting for the friction direction.
 constexpr double kSlipSpeed_m_s = 1e-3;
+// How deep a speculative contact lets a hand body arrive (WorldParams::hand_margin_m): a body
+// stopped exactly at the surface would stay a gap of rounding away, touching but never felt.
+constexpr double kTouch_m = 1e-4;
+
+// The shape grown by `margin_m` all round (a box's corners stay square: a little more than
+// the margin there).
+Shape grown(Shape s, double margin_m) {
+  s.radius_m += margin_m;
+  if (s.kind == Shape::kCylinder) s.length_m += 2 * margin_m;
+  for (double& x : s.size_m) x += 2 * margin_m;
+  return s;
+}
 
 double dot(const dReal* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -53,13 +65,17 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
       auto& indices = mesh_indices_.emplace_back();
       mesh = mesh_data_.emplace_back(ode_build::create_trimesh_data(b, mp, vertices_m, indices));
     }
-    geoms_[i] = ode_build::create_geom(space_, b.shape, mesh, i);
+    const bool grow = hand_body_[i] && params.hand_margin_m > 0 && b.shape.kind != Shape::kMesh;
+    geoms_[i] = ode_build::create_geom(
+        space_, grow ? grown(b.shape, params.hand_margin_m) : b.shape, mesh, i);
+    exact_.push_back(grow ? ode_build::create_geom(nullptr, b.shape, mesh, i) : nullptr);
     region_[i] = b.region;
     if (b.is_static) {
       ode_build::place_static_geom(geoms_[i], b);
       continue;
     }
     const ode_build::CreatedBody body = ode_build::create_body(world_, b, mp, geoms_[i]);
+    if (exact_[i]) dGeomSetBody(exact_[i], body.body);
     bodies_.push_back(body.body);
     min_radius_.push_back(body.min_radius_m);
     mass_.push_back(body.mass_kg);
@@ -100,6 +116,8 @@ void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pai
 OdeWorld::~OdeWorld() {
   dJointGroupDestroy(contact_group_);
   dSpaceDestroy(space_);  // destroys its geoms
+  for (const dGeomID g : exact_)
+    if (g) dGeomDestroy(g);
   for (auto d : mesh_data_) dGeomTriMeshDataDestroy(d);
   dWorldDestroy(world_);  // destroys bodies and joints
 }
@@ -177,6 +195,20 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
     return;
   if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   const bool sense_only = (ka && kb) || unpushed_[pair_index];
+  // A grown hand geom (speculative contacts) meets a mesh at its own size: ODE's depths
+  // against triangles do not shrink with the growth (a capsule across an edge goes deeper).
+  const auto kind = [](dGeomID g) { return dGeomGetClass(g); };
+  const bool mesh_pair = kind(a) == dTriMeshClass || kind(b) == dTriMeshClass;
+  const auto exact = [&](int i) { return exact_[static_cast<size_t>(i)]; };
+  double margin_m = 0;
+  if (exact(ia) || exact(ib)) {
+    if (mesh_pair) {
+      if (exact(ia)) a = exact(ia);
+      if (exact(ib)) b = exact(ib);
+    } else {
+      margin_m = params_.hand_margin_m;
+    }
+  }
   const Material& m = pair(ia, ib);
   scratch_.resize(static_cast<size_t>(m.max_contacts));
   const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));
@@ -194,7 +226,10 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
       std::swap(cg.side1, cg.side2);
       for (int d = 0; d < 3; ++d) cg.normal[d] = -cg.normal[d];
     }
-    raw_.push_back({ia, ib, sense_only, cg});
+    if (margin_m > 0) cg.depth -= margin_m;
+    const bool speculative = margin_m > 0 && cg.depth < 0;
+    if (speculative && sense_only) continue;  // pushes nothing and is not felt
+    raw_.push_back({ia, ib, sense_only, cg, speculative});
   }
   std::sort(raw_.begin() + static_cast<std::ptrdiff_t>(first), raw_.end(),
             [](const RawContact& x, const RawContact& y) {
@@ -235,6 +270,11 @@ void OdeWorld::set_surface(dContact& ct, size_t index, double h) const {
   const ErpCfm soft = softness(index, h);
   ct.surface.soft_erp = soft.erp;
   ct.surface.soft_cfm = soft.cfm;
+  if (c.speculative) {  // still apart by -depth: approach at most to kTouch_m deep this step
+    ct.surface.mode |= dContactMotionN;
+    ct.surface.motionN = (c.geom.depth - kTouch_m) / h;
+    return;
+  }
   // A kinematic body (a hand) is driven through what it touches: a rigid impact row against
   // it would fight a grasp's squeeze, so its contacts keep ODE's bounce.
   const dBodyID b[2] = {dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2)};
@@ -269,6 +309,37 @@ void OdeWorld::set_surface(dContact& ct, size_t index, double h) const {
   }
 }
 
+void OdeWorld::make_contact_joint(const RawContact& c, double h) {
+  const dReal* g = scene_.gravity_m_s2.data();
+  dContact ct{};
+  ct.geom = c.geom;
+  set_surface(ct, static_cast<size_t>(&c - raw_.data()), h);
+  // Align the first friction direction with the sliding velocity, or with gravity's pull
+  // along the surface at rest, so that the friction pyramid bounds the actual slide by
+  // mu × normal force (ODE's box-shaped friction would otherwise be up to √2 too strong).
+  const dReal* n = c.geom.normal;
+  const dBodyID b1 = dGeomGetBody(c.geom.g1), b2 = dGeomGetBody(c.geom.g2);
+  dVector3 v1 = {0, 0, 0}, v2 = {0, 0, 0};
+  if (b1) dBodyGetPointVel(b1, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v1);
+  if (b2) dBodyGetPointVel(b2, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v2);
+  double t[3] = {v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]};
+  double tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
+  for (int k = 0; k < 3; ++k) t[k] -= tn * n[k];
+  double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  if (len < kSlipSpeed_m_s) {  // resting: jitter must not turn the pyramid every step
+    tn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+    for (int k = 0; k < 3; ++k) t[k] = g[k] - tn * n[k];
+    len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  }
+  if (len >= 1e-9) {
+    for (int k = 0; k < 3; ++k) ct.fdir1[k] = t[k] / len;
+  } else {
+    ct.surface.mode &= ~dContactFDir1;
+  }
+  dJointID j = dJointCreateContact(world_, contact_group_, &ct);
+  dJointAttach(j, b1, b2);
+}
+
 void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   apply_springs();
   if (params_.ccd) sweep(h);
@@ -289,8 +360,11 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
     }
   std::vector<Contact>& found = inner == 0 ? contacts_ : inner_contacts_;
   found.clear();
-  const dReal* g = scene_.gravity_m_s2.data();
   for (const auto& c : raw_) {
+    if (c.speculative) {
+      make_contact_joint(c, h);
+      continue;
+    }
     Contact out;
     out.body1 = c.g1;
     out.body2 = c.g2;
@@ -298,34 +372,7 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
     for (int k = 0; k < 3; ++k) out.p_m[k] = c.geom.pos[k], out.n[k] = c.geom.normal[k];
     out.depth_m = c.geom.depth;
     found.push_back(out);
-    if (c.sense_only) continue;
-    dContact ct{};
-    ct.geom = c.geom;
-    set_surface(ct, static_cast<size_t>(&c - raw_.data()), h);
-    // Align the first friction direction with the sliding velocity, or with gravity's pull
-    // along the surface at rest, so that the friction pyramid bounds the actual slide by
-    // mu × normal force (ODE's box-shaped friction would otherwise be up to √2 too strong).
-    const dReal* n = c.geom.normal;
-    const dBodyID b1 = dGeomGetBody(c.geom.g1), b2 = dGeomGetBody(c.geom.g2);
-    dVector3 v1 = {0, 0, 0}, v2 = {0, 0, 0};
-    if (b1) dBodyGetPointVel(b1, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v1);
-    if (b2) dBodyGetPointVel(b2, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v2);
-    double t[3] = {v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]};
-    double tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
-    for (int k = 0; k < 3; ++k) t[k] -= tn * n[k];
-    double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    if (len < kSlipSpeed_m_s) {  // resting: jitter must not turn the pyramid every step
-      tn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
-      for (int k = 0; k < 3; ++k) t[k] = g[k] - tn * n[k];
-      len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    }
-    if (len >= 1e-9) {
-      for (int k = 0; k < 3; ++k) ct.fdir1[k] = t[k] / len;
-    } else {
-      ct.surface.mode &= ~dContactFDir1;
-    }
-    dJointID j = dJointCreateContact(world_, contact_group_, &ct);
-    dJointAttach(j, b1, b2);
+    if (!c.sense_only) make_contact_joint(c, h);
   }
   dRandSetSeed(seed);
   if (params_.keep_angular_momentum) spin_.before(bodies_);

@@ -42,6 +42,13 @@ struct WorldParams {
   bool ccd = true;
   // A body with no joint, contact or input torque keeps its angular momentum (spin.h).
   bool keep_angular_momentum = false;
+  // Speculative contacts for the hands' bodies (the simulated hand's `hand_contact_margin_m`;
+  // 0: none, as for a kinematic hand): their geoms collide as if this much larger, every depth
+  // is reduced by it, and a contact still short of touching (a gap g) gets a joint that lets
+  // the pair approach at most (g + 0.1 mm) / h in the step, so that a finger arriving fast
+  // stops 0.1 mm inside the surface (then felt) instead of a step's travel inside it. Such a
+  // contact is not reported. Meshes meet the hand's bodies at their own size, without it.
+  double hand_margin_m = 0;
 };
 
 // A body's mass and its inertia about its centre of mass in the body frame (row-major), as the
@@ -112,6 +119,8 @@ class OdeWorld {
   dJointGroupID contact_group_;
   std::vector<dBodyID> bodies_;  // scene index -> body (non-static only)
   std::vector<dGeomID> geoms_;   // scene index -> geom
+  std::vector<dGeomID> exact_;   // scene index -> a grown hand geom's own size (outside the
+                                 // space; against meshes), else null
   std::vector<dTriMeshDataID> mesh_data_;
   std::vector<std::vector<double>> mesh_vertices_;  // kept alive for ODE
   std::vector<std::vector<dTriIndex>> mesh_indices_;
@@ -142,10 +151,13 @@ class OdeWorld {
   std::vector<dJointID> joints_;
   struct RawContact {
     int g1, g2;
-    bool sense_only;  // no dynamic body: reported, but no contact joint
-    dContactGeom geom;
+    bool sense_only;    // no dynamic body: reported, but no contact joint
+    dContactGeom geom;  // a hand pair's depth without the margin (negative: a gap)
+    bool speculative;   // a hand pair short of touching: a joint, not reported
   };
   std::vector<RawContact> raw_;
+  // The contact joint of c (in raw_) for a step of h.
+  void make_contact_joint(const RawContact& c, double h);
   std::vector<Contact> contacts_;
   std::vector<Contact> inner_contacts_;  // a later inner step's, before merging
   std::vector<dContactGeom> scratch_;

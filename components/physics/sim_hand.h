@@ -62,6 +62,7 @@ struct SimHandParams {
   double max_force_N = 50;           // palm, per axis of W
   double max_torque_N_m = 5;         // palm, per axis of W
   double finger_max_torque_N_m = 1;  // per joint axis
+  double contact_margin_m = 0.004;   // speculative contacts (WorldParams::hand_margin_m)
 };
 
 // The largest w h the stability rule allows at damping ratio zeta: 2 zeta + 2 sqrt(zeta² + 1).

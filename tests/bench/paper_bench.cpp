@@ -1,6 +1,10 @@
 // The real-time factor of each paper experiment (schedules/paper/), headless, simulated devices:
 // one iteration is the whole run (elaboration and initialisation outside the timed part).
 //
+// The simulated hand's cost (docs/performance.md, "Simulated hand cost"): the paper's throw with
+// hand_mode simulated, the virtual user's throw with the simulated hand (users/throw_sim.yaml)
+// and the finger pressed into a block (hand_sim.yaml).
+//
 // Counters: rtf = simulated seconds / wall seconds of the run (issue 8's goal: at least 20 for
 // throw.yaml on the two-core machine); the time column is the wall time of one run.
 #include <benchmark/benchmark.h>
@@ -8,8 +12,10 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "components/kernel/executor.h"
+#include "components/kernel/overrides.h"
 #include "tools/app/registry.h"
 
 namespace tactus {
@@ -20,12 +26,16 @@ const Registry& paper_registry() {
   return reg;
 }
 
-void BM_PaperSchedule(benchmark::State& state, const std::string& name) {
-  const std::string file = std::string(TACTUS_BENCH_DIR) + "/../../schedules/paper/" + name;
+// `file` under schedules/, with `sets` as --set overrides.
+void BM_Schedule(benchmark::State& state, const std::string& file,
+                 const std::vector<std::string>& sets) {
+  const std::string path = std::string(TACTUS_BENCH_DIR) + "/../../schedules/" + file;
+  std::vector<Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(parse_override(s));
   double sim_s = 0, wall_s = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    System sys = elaborate(load_schedule(file), paper_registry());
+    System sys = elaborate(load_schedule(path, overrides), paper_registry());
     Executor ex(sys, {});
     ex.initialize();
     const Time end{sys.schedule.duration.ns};
@@ -37,6 +47,10 @@ void BM_PaperSchedule(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(ex.digest());
   }
   state.counters["rtf"] = wall_s > 0 ? sim_s / wall_s : 0;
+}
+
+void BM_PaperSchedule(benchmark::State& state, const std::string& name) {
+  BM_Schedule(state, "paper/" + name, {});
 }
 
 BENCHMARK_CAPTURE(BM_PaperSchedule, throw, std::string("throw.yaml"))
@@ -52,6 +66,18 @@ BENCHMARK_CAPTURE(BM_PaperSchedule, tray_sharp, std::string("tray_sharp.yaml"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_PaperSchedule, lift, std::string("lift.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK_CAPTURE(BM_Schedule, throw_sim_hand, std::string("paper/throw.yaml"),
+                  std::vector<std::string>{"world.hand_mode=simulated"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Schedule, users_throw_sim, std::string("users/throw_sim.yaml"),
+                  std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Schedule, hand_sim, std::string("hand_sim.yaml"), std::vector<std::string>{})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
