@@ -37,11 +37,12 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
   params_.erp =
       cfg.number("erp", params_.erp, "1", "world error reduction parameter", between(0, 1));
   params_.cfm = cfg.number("cfm", params_.cfm, "1", "world constraint force mixing", at_least(0));
-  // `auto` is decided below, once hand_mode is known.
-  const std::string solver =
-      cfg.choice("solver", {"auto", "quickstep", "dantzig"}, "auto",
-                 "ODE's iterative dWorldQuickStep or its exact dWorldStep; auto: quickstep, or "
-                 "dantzig with hand_mode simulated (docs/scenes.md, \"Solver\")");
+  params_.solver = cfg.choice("solver", {"quickstep", "dantzig"},
+                              params_.solver == WorldParams::kDantzig ? "dantzig" : "quickstep",
+                              "ODE's iterative dWorldQuickStep or its exact dWorldStep "
+                              "(docs/scenes.md, \"Solver\")") == "dantzig"
+                       ? WorldParams::kDantzig
+                       : WorldParams::kQuickStep;
   params_.iterations = static_cast<int>(cfg.integer("iterations", params_.iterations, "",
                                                     "QuickStep iterations per step", at_least(1)));
   params_.sor =
@@ -78,9 +79,10 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
                                     "simulated: dynamic, jointed, driven toward it "
                                     "(docs/scenes.md, \"Simulated hand\")") == "simulated";
   const SimHandParams sim = simulated_hand_params(cfg);
-  if (simulated) params_.hand_margin_m = sim.contact_margin_m;
-  params_.solver = solver == "dantzig" || (solver == "auto" && simulated) ? WorldParams::kDantzig
-                                                                          : WorldParams::kQuickStep;
+  if (simulated) {
+    params_.hand_margin_m = sim.contact_margin_m;
+    params_.exact_hands = sim.exact_solver;
+  }
   if (file.empty()) cfg.fail("scene", "required: the scene file, e.g. scene: scenes/drop.yaml");
   scene_ = load_scene(file, loaders);
   std::vector<HandArticulation> articulations;
@@ -185,6 +187,9 @@ SimHandParams ContactSolver::simulated_hand_params(Config& cfg) {
                  "simulated hand: speculative contacts within this distance of its bodies stop a "
                  "fast finger at the surface (0: none)",
                  at_least(0));
+  p.exact_solver = cfg.choice("hand_solver", {"dantzig", "solver"}, "dantzig",
+                              "simulated hand: ODE's solver for the hand and what it touches: "
+                              "the exact dantzig, or the world's `solver`") == "dantzig";
   std::string param;
   const std::string error = stability_error(p, step_.to_seconds(), substeps_, &param);
   if (!error.empty()) cfg.fail(param, error);

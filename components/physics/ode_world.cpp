@@ -376,7 +376,9 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   }
   dRandSetSeed(seed);
   if (params_.keep_angular_momentum) spin_.before(bodies_);
-  if (params_.solver == WorldParams::kDantzig)
+  if (params_.exact_hands && !scene_.hands.empty())
+    step_hands_exactly(h);
+  else if (params_.solver == WorldParams::kDantzig)
     dWorldStep(world_, h);
   else
     dWorldQuickStep(world_, h);
@@ -385,6 +387,50 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   dJointGroupEmpty(contact_group_);
   if (inner > 0) merge_deepest(contacts_, inner_contacts_);
   if (inner == of - 1) update_sleep();
+}
+
+void OdeWorld::step_hands_exactly(double h) {
+  // The islands of this step: bodies joined by a contact joint, a scene joint or one hand.
+  const size_t nb = bodies_.size();
+  std::vector<size_t>& root = scratch_root_;
+  root.resize(nb);
+  for (size_t i = 0; i < nb; ++i) root[i] = i;
+  const auto find = [&](size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  const auto join = [&](int a, int b) {
+    if (a < 0 || b < 0 || static_cast<size_t>(a) >= nb || static_cast<size_t>(b) >= nb) return;
+    root[find(static_cast<size_t>(a))] = find(static_cast<size_t>(b));
+  };
+  for (const RawContact& c : raw_)
+    if (!c.sense_only) join(c.g1, c.g2);
+  for (const Joint& j : scene_.joints) join(j.body1, j.body2);
+  for (const HandSpec& hs : scene_.hands)
+    for (int k = 1; k < hs.body_count; ++k) join(hs.first_body, hs.first_body + k);
+  std::vector<char>& in_hand = scratch_group_;
+  in_hand.assign(nb, 0);
+  for (size_t i = 0; i < nb; ++i)
+    if (hand_body_[i]) in_hand[find(i)] = 1;
+  // Each pass steps one side: the other side's awake bodies are disabled meanwhile. No joint
+  // crosses the sides, so ODE wakes nothing across.
+  std::vector<char>& paused = scratch_still_;
+  const auto pass = [&](bool hands) {
+    paused.assign(nb, 0);
+    for (size_t i = 0; i < nb; ++i)
+      if (static_cast<bool>(in_hand[find(i)]) != hands && dBodyIsEnabled(bodies_[i])) {
+        paused[i] = 1;
+        dBodyDisable(bodies_[i]);
+      }
+    if (hands || params_.solver == WorldParams::kDantzig)
+      dWorldStep(world_, h);
+    else
+      dWorldQuickStep(world_, h);
+    for (size_t i = 0; i < nb; ++i)
+      if (paused[i]) dBodyEnable(bodies_[i]);
+  };
+  pass(true);
+  pass(false);
 }
 
 void OdeWorld::sweep(double h) {

@@ -49,6 +49,11 @@ struct WorldParams {
   // stops 0.1 mm inside the surface (then felt) instead of a step's travel inside it. Such a
   // contact is not reported. Meshes meet the hand's bodies at their own size, without it.
   double hand_margin_m = 0;
+  // The islands of the hands' bodies (with what they touch or are jointed to in the step) are
+  // solved by ODE's exact dWorldStep, the rest by `solver` (the simulated hand's
+  // `hand_solver: dantzig`): QuickStep's iterations leave a light phalanx between the heavy palm
+  // and an object millimetres deep, and Dantzig throws stacks apart (docs/scenes.md, "Solver").
+  bool exact_hands = false;
 };
 
 // A body's mass and its inertia about its centre of mass in the body frame (row-major), as the
@@ -110,7 +115,8 @@ class OdeWorld {
   void apply_springs();
   void update_sleep();
   void restart_window(size_t i);
-  void sweep(double h);  // the continuous collision before a step
+  void sweep(double h);               // the continuous collision before a step
+  void step_hands_exactly(double h);  // WorldParams::exact_hands
 
   const Scene& scene_;
   WorldParams params_;

@@ -63,6 +63,7 @@ struct SimHandParams {
   double max_torque_N_m = 5;         // palm, per axis of W
   double finger_max_torque_N_m = 1;  // per joint axis
   double contact_margin_m = 0.004;   // speculative contacts (WorldParams::hand_margin_m)
+  bool exact_solver = true;          // WorldParams::exact_hands
 };
 
 // The largest w h the stability rule allows at damping ratio zeta: 2 zeta + 2 sqrt(zeta² + 1).

@@ -38,7 +38,8 @@ struct Rig {
   std::unique_ptr<physics::SimHand> sim;
   hand::HandModel model{hand::HandDimensions{}};
   explicit Rig(const std::string& statics) : Rig(physics::SimHandParams{}, statics) {}
-  Rig(const physics::SimHandParams& p, const std::string& statics) {
+  Rig(const physics::SimHandParams& p, const std::string& statics,
+      const physics::WorldParams& wp = {}) {
     scene = physics::parse_scene(
         "hands:\n  - {name: hand, side: right, length_m: 0.19, breadth_m: 0.085, p_m: [0, 0, "
         "0.5], q: " +
@@ -46,7 +47,7 @@ struct Rig {
         "sim_hand.yaml", app::scene_loaders());
     const physics::HandArticulation a = app::scene_loaders().articulation(scene.hands[0]);
     physics::make_hand_dynamic(scene, scene.hands[0], a, p.hand_mass_kg);
-    world = std::make_unique<physics::OdeWorld>(scene, physics::WorldParams{});
+    world = std::make_unique<physics::OdeWorld>(scene, wp);
     sim = std::make_unique<physics::SimHand>(*world, scene.hands[0], a, p);
   }
   // Palm down, fingers along +x: H's y is W's z, H's -z is W's x.
@@ -176,16 +177,22 @@ double lowest_m(const physics::Scene& scene, size_t b, const BodyState& s) {
   return s.p_m[2] - std::abs(axis[2]) - c.radius_m;
 }
 
+// A table whose top is 5 mm under the flat index, from x = 0.16 m on (the thumb, lower, ends
+// before that).
+constexpr double kTableTop_m = 0.5 - 0.0098 - 0.005;
+std::string table() {
+  return "static:\n  - {name: table, shape: box, size_m: [0.5, 0.5, 0.1], p_m: [0.41, 0, " +
+         std::to_string(kTableTop_m - 0.05) + "]}\n";
+}
+
 // (b) The tracked index flexes at its MCP until its fingertip is 2 cm inside a table just
 // below the flat fingers: the simulated fingertip stops at the surface (contact depth at most
 // 2 mm) while the tracked one goes on, and the index's stretch is 0 before the touch, then
 // rises with the commanded overshoot o (never falling by more than 0.5 mm while o grows) and
 // ends within 25 % of it. No other region touches, so their stretch stays 0.
 TEST(SimHand, AFingerPressedIntoATableStopsAtItsSurfaceAndItsStretchRises) {
-  // 5 mm under the flat index, from x = 0.16 m on (the thumb, lower, ends before that)
-  const double top = 0.5 - 0.0098 - 0.005;
-  Rig rig("static:\n  - {name: table, shape: box, size_m: [0.5, 0.5, 0.1], p_m: [0.41, 0, " +
-          std::to_string(top - 0.05) + "]}\n");
+  const double top = kTableTop_m;
+  Rig rig(table());
   const Pose X = Rig::start();
   const auto overshoot = [&](double mcp) {
     std::array<double, 22> q{};
@@ -228,6 +235,34 @@ TEST(SimHand, AFingerPressedIntoATableStopsAtItsSurfaceAndItsStretchRises) {
       "MCP %.4f rad; deepest %.3f mm, simulated tip lowest %.3f mm under the top, stretch %.3f "
       "mm\n",
       mcp_max, deepest * 1e3, (top - sim_low) * 1e3, last_stretch * 1e3);
+}
+
+// (c) The index slaps onto the table: its MCP flexes 1 rad in 0.1 s (the fingertip arrives at
+// about 1.4 m/s, 7 mm per step). With the simulated hand's contacts (speculative within 4 mm,
+// the hand's islands solved exactly: physics.ode's defaults for hand_mode simulated) the
+// fingertip goes at most 0.25 mm deep (0.1 mm by design); with plain contacts and QuickStep
+// more than 1 mm.
+TEST(SimHand, AFastFingerStopsAtTheSurfaceWithSpeculativeContactsAndExactHandIslands) {
+  physics::WorldParams hand_contacts;
+  hand_contacts.hand_margin_m = physics::SimHandParams{}.contact_margin_m;
+  hand_contacts.exact_hands = true;
+  const auto deepest = [](const physics::WorldParams& wp) {
+    Rig rig(physics::SimHandParams{}, table(), wp);
+    double d = 0;
+    for (int n = 1; n <= 60; ++n) {
+      std::array<double, 22> q{};
+      q[hand::kIndexProximalFlex] = mj(n * kStep_s / 0.1);
+      rig.step(rig.targets(q, Rig::start(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()));
+      d = std::max(d, rig.sim->depth_m(rig.world->contacts()));
+    }
+    return d;
+  };
+  const double with = deepest(hand_contacts), without = deepest({});
+  EXPECT_GT(with, 0);  // it touches, and is felt
+  EXPECT_LE(with, 2.5e-4);
+  EXPECT_GT(without, 1e-3);
+  std::printf("fast index: deepest %.3f mm with the hand's contacts, %.3f mm without\n", with * 1e3,
+              without * 1e3);
 }
 
 }  // namespace
