@@ -378,15 +378,20 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   if (params_.keep_angular_momentum) spin_.before(bodies_);
   if (params_.exact_hands && !scene_.hands.empty())
     step_hands_exactly(h);
-  else if (params_.solver == WorldParams::kDantzig)
-    dWorldStep(world_, h);
   else
-    dWorldQuickStep(world_, h);
+    solve(h, false);
   if (params_.keep_angular_momentum) spin_.after();
   if (params_.ccd) ccd_.restore();
   dJointGroupEmpty(contact_group_);
   if (inner > 0) merge_deepest(contacts_, inner_contacts_);
   if (inner == of - 1) update_sleep();
+}
+
+void OdeWorld::solve(double h, bool exact) {
+  if (exact || params_.solver == WorldParams::kDantzig)
+    dWorldStep(world_, h);
+  else
+    dWorldQuickStep(world_, h);
 }
 
 void OdeWorld::step_hands_exactly(double h) {
@@ -408,10 +413,18 @@ void OdeWorld::step_hands_exactly(double h) {
   for (const Joint& j : scene_.joints) join(j.body1, j.body2);
   for (const HandSpec& hs : scene_.hands)
     for (int k = 1; k < hs.body_count; ++k) join(hs.first_body, hs.first_body + k);
+  // Exact: the islands where a hand body has a contact joint (in free space QuickStep follows
+  // the hand's joints well enough, at a third of the cost).
   std::vector<char>& in_hand = scratch_group_;
   in_hand.assign(nb, 0);
-  for (size_t i = 0; i < nb; ++i)
-    if (hand_body_[i]) in_hand[find(i)] = 1;
+  bool any = false;
+  for (const RawContact& c : raw_)
+    for (const int g : {c.g1, c.g2})
+      if (!c.sense_only && hand_body_[static_cast<size_t>(g)]) {
+        in_hand[find(static_cast<size_t>(g))] = 1;
+        any = true;
+      }
+  if (!any) return solve(h, false);
   // Each pass steps one side: the other side's awake bodies are disabled meanwhile. No joint
   // crosses the sides, so ODE wakes nothing across.
   std::vector<char>& paused = scratch_still_;
@@ -422,10 +435,7 @@ void OdeWorld::step_hands_exactly(double h) {
         paused[i] = 1;
         dBodyDisable(bodies_[i]);
       }
-    if (hands || params_.solver == WorldParams::kDantzig)
-      dWorldStep(world_, h);
-    else
-      dWorldQuickStep(world_, h);
+    solve(h, hands);
     for (size_t i = 0; i < nb; ++i)
       if (paused[i]) dBodyEnable(bodies_[i]);
   };

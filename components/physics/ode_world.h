@@ -49,7 +49,7 @@ struct WorldParams {
   // stops 0.1 mm inside the surface (then felt) instead of a step's travel inside it. Such a
   // contact is not reported. Meshes meet the hand's bodies at their own size, without it.
   double hand_margin_m = 0;
-  // The islands of the hands' bodies (with what they touch or are jointed to in the step) are
+  // The islands where a hand body touches something (with all they touch or are jointed to) are
   // solved by ODE's exact dWorldStep, the rest by `solver` (the simulated hand's
   // `hand_solver: dantzig`): QuickStep's iterations leave a light phalanx between the heavy palm
   // and an object millimetres deep, and Dantzig throws stacks apart (docs/scenes.md, "Solver").
@@ -117,6 +117,7 @@ class OdeWorld {
   void restart_window(size_t i);
   void sweep(double h);               // the continuous collision before a step
   void step_hands_exactly(double h);  // WorldParams::exact_hands
+  void solve(double h, bool exact);   // ODE's step of the awake bodies: exact or `solver`'s
 
   const Scene& scene_;
   WorldParams params_;
