@@ -189,7 +189,8 @@ SimHandParams ContactSolver::simulated_hand_params(Config& cfg) {
                  at_least(0));
   p.exact_solver = cfg.choice("hand_solver", {"dantzig", "solver"}, "dantzig",
                               "simulated hand: ODE's solver for the hand and what it touches: "
-                              "the exact dantzig, or the world's `solver`") == "dantzig";
+                              "the exact dantzig, or the world's `solver` (docs/scenes.md, "
+                              "\"Simulated hand\")") == "dantzig";
   std::string param;
   const std::string error = stability_error(p, step_.to_seconds(), substeps_, &param);
   if (!error.empty()) cfg.fail(param, error);

@@ -105,6 +105,12 @@
 //       simulated hand: the palm drive's torque bound per axis of W
 //   finger_max_torque_N_m  default 1   unit "N m"  range [0, inf)
 //       simulated hand: each finger joint drive's torque bound
+//   hand_contact_margin_m  default 0.004  unit "m"  range [0, inf)
+//       simulated hand: speculative contacts within this distance of its bodies stop a fast
+//       finger at the surface (0: none)
+//   hand_solver       default "dantzig"  unit ""  range {dantzig, solver}
+//       simulated hand: ODE's solver for the hand and what it touches: the exact dantzig, or
+//       the world's `solver` (docs/scenes.md, "Simulated hand", "Interpenetration")
 #pragma once
 
 #include <memory>

@@ -21,7 +21,9 @@
 // bodies: the palm is driven in W. The palm arch is not articulated (the little finger's MCP sits
 // on the palm at the flat arch). Gravity is off on the hand's bodies (the arm carries the hand);
 // they never collide with each other and never sleep; against objects and static geometry they have
-// contact joints.
+// contact joints: speculative within contact_margin_m, and solved by ODE's exact dWorldStep in
+// the islands where they touch (exact_solver; OdeWorld's WorldParams::hand_margin_m and
+// exact_hands say how).
 //
 // DRIVE, per inner step of h = step / substeps, toward the targets interpolated between two
 // exchanges: every driven coordinate x (the palm's position along W's axes, its rotation about
