@@ -415,15 +415,26 @@ void OdeWorld::step_hands_exactly(double h) {
     for (int k = 1; k < hs.body_count; ++k) join(hs.first_body, hs.first_body + k);
   // Exact: the islands where a hand body has a contact joint (in free space QuickStep follows
   // the hand's joints well enough, at a third of the cost).
+  // An island where a hand touches a mesh stays with `solver` (state 2): measured over bunny
+  // pick-ups, the exact solve left ODE's triangle contacts as deep and halved the successes.
   std::vector<char>& in_hand = scratch_group_;
   in_hand.assign(nb, 0);
+  const auto mesh = [&](int g) {
+    return scene_.bodies[static_cast<size_t>(g)].shape.kind == Shape::kMesh;
+  };
+  for (const RawContact& c : raw_) {
+    if (c.sense_only ||
+        !(hand_body_[static_cast<size_t>(c.g1)] || hand_body_[static_cast<size_t>(c.g2)]))
+      continue;
+    const int body = hand_body_[static_cast<size_t>(c.g1)] ? c.g1 : c.g2;
+    char& state = in_hand[find(static_cast<size_t>(body))];
+    state = mesh(c.g1) || mesh(c.g2) ? 2 : std::max<char>(state, 1);
+  }
   bool any = false;
-  for (const RawContact& c : raw_)
-    for (const int g : {c.g1, c.g2})
-      if (!c.sense_only && hand_body_[static_cast<size_t>(g)]) {
-        in_hand[find(static_cast<size_t>(g))] = 1;
-        any = true;
-      }
+  for (size_t i = 0; i < nb; ++i) {
+    if (in_hand[i] == 2) in_hand[i] = 0;
+    any = any || in_hand[i];
+  }
   if (!any) return solve(h, false);
   // Each pass steps one side: the other side's awake bodies are disabled meanwhile. No joint
   // crosses the sides, so ODE wakes nothing across.

@@ -50,7 +50,8 @@ struct WorldParams {
   // contact is not reported. Meshes meet the hand's bodies at their own size, without it.
   double hand_margin_m = 0;
   // The islands where a hand body touches something (with all they touch or are jointed to) are
-  // solved by ODE's exact dWorldStep, the rest by `solver` (the simulated hand's
+  // solved by ODE's exact dWorldStep, unless it touches a mesh there; the rest by `solver` (the
+  // simulated hand's
   // `hand_solver: dantzig`): QuickStep's iterations leave a light phalanx between the heavy palm
   // and an object millimetres deep, and Dantzig throws stacks apart (docs/scenes.md, "Solver").
   bool exact_hands = false;
