@@ -110,7 +110,7 @@
 //       finger at the surface (0: none)
 //   hand_solver       default "dantzig"  unit ""  range {dantzig, solver}
 //       simulated hand: ODE's solver for the hand and what it touches: the exact dantzig, or
-//       the world's `solver` (docs/scenes.md, "Simulated hand", "Interpenetration")
+//       the world's `solver` (docs/scenes.md, "Simulated hand")
 #pragma once
 
 #include <memory>
