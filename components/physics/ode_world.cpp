@@ -414,7 +414,7 @@ void OdeWorld::step_hands_exactly(double h) {
   for (const HandSpec& hs : scene_.hands)
     for (int k = 1; k < hs.body_count; ++k) join(hs.first_body, hs.first_body + k);
   // Exact: the islands where a hand body has a contact joint (in free space QuickStep follows
-  // the hand's joints well enough, at a third of the cost).
+  // the hand's joints well enough, at a fraction of the cost).
   // An island where a hand touches a mesh stays with `solver` (state 2): measured over bunny
   // pick-ups, the exact solve left ODE's triangle contacts as deep and halved the successes.
   std::vector<char>& in_hand = scratch_group_;
