@@ -83,6 +83,10 @@ ContactSolver::ContactSolver(Config& cfg, const SceneLoaders& loaders)
                                     "simulated: dynamic, jointed, driven toward it "
                                     "(docs/scenes.md, \"Simulated hand\")") == "simulated";
   const SimHandParams sim = simulated_hand_params(cfg);
+  if (simulated) {
+    params_.hand_margin_m = sim.contact_margin_m;
+    params_.exact_hands = sim.exact_solver;
+  }
   if (file.empty()) cfg.fail("scene", "required: the scene file, e.g. scene: scenes/drop.yaml");
   scene_ = load_scene(file, loaders);
   std::vector<HandArticulation> articulations;
@@ -182,6 +186,15 @@ SimHandParams ContactSolver::simulated_hand_params(Config& cfg) {
   p.finger_max_torque_N_m =
       cfg.number("finger_max_torque_N_m", p.finger_max_torque_N_m, "N m",
                  "simulated hand: each finger joint drive's torque bound", at_least(0));
+  p.contact_margin_m =
+      cfg.number("hand_contact_margin_m", p.contact_margin_m, "m",
+                 "simulated hand: speculative contacts within this distance of its bodies stop a "
+                 "fast finger at the surface (0: none)",
+                 at_least(0));
+  p.exact_solver = cfg.choice("hand_solver", {"dantzig", "solver"}, "dantzig",
+                              "simulated hand: ODE's solver for the hand and what it touches: "
+                              "the exact dantzig, or the world's `solver` (docs/scenes.md, "
+                              "\"Simulated hand\")") == "dantzig";
   std::string param;
   const std::string error = stability_error(p, step_.to_seconds(), substeps_, &param);
   if (!error.empty()) cfg.fail(param, error);

@@ -14,6 +14,18 @@ namespace {
 
 // Below this tangential speed a contact counts as resting for the friction direction.
 constexpr double kSlipSpeed_m_s = 1e-3;
+// How deep a speculative contact lets a hand body arrive (WorldParams::hand_margin_m): a body
+// stopped exactly at the surface would stay a gap of rounding away, touching but never felt.
+constexpr double kTouch_m = 1e-4;
+
+// The shape grown by `margin_m` all round (a box's corners stay square: a little more than
+// the margin there).
+Shape grown(Shape s, double margin_m) {
+  s.radius_m += margin_m;
+  if (s.kind == Shape::kCylinder) s.length_m += 2 * margin_m;
+  for (double& x : s.size_m) x += 2 * margin_m;
+  return s;
+}
 
 double dot(const dReal* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -53,13 +65,17 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
       auto& indices = mesh_indices_.emplace_back();
       mesh = mesh_data_.emplace_back(ode_build::create_trimesh_data(b, mp, vertices_m, indices));
     }
-    geoms_[i] = ode_build::create_geom(space_, b.shape, mesh, i);
+    const bool grow = hand_body_[i] && params.hand_margin_m > 0 && b.shape.kind != Shape::kMesh;
+    geoms_[i] = ode_build::create_geom(
+        space_, grow ? grown(b.shape, params.hand_margin_m) : b.shape, mesh, i);
+    exact_.push_back(grow ? ode_build::create_geom(nullptr, b.shape, mesh, i) : nullptr);
     region_[i] = b.region;
     if (b.is_static) {
       ode_build::place_static_geom(geoms_[i], b);
       continue;
     }
     const ode_build::CreatedBody body = ode_build::create_body(world_, b, mp, geoms_[i]);
+    if (exact_[i]) dGeomSetBody(exact_[i], body.body);
     bodies_.push_back(body.body);
     min_radius_.push_back(body.min_radius_m);
     mass_.push_back(body.mass_kg);
@@ -100,6 +116,8 @@ void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pai
 OdeWorld::~OdeWorld() {
   dJointGroupDestroy(contact_group_);
   dSpaceDestroy(space_);  // destroys its geoms
+  for (const dGeomID g : exact_)
+    if (g) dGeomDestroy(g);
   for (auto d : mesh_data_) dGeomTriMeshDataDestroy(d);
   dWorldDestroy(world_);  // destroys bodies and joints
 }
@@ -177,6 +195,20 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
     return;
   if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   const bool sense_only = (ka && kb) || unpushed_[pair_index];
+  // A grown hand geom (speculative contacts) meets a mesh at its own size: ODE's depths
+  // against triangles do not shrink with the growth (a capsule across an edge goes deeper).
+  const auto kind = [](dGeomID g) { return dGeomGetClass(g); };
+  const bool mesh_pair = kind(a) == dTriMeshClass || kind(b) == dTriMeshClass;
+  const auto exact = [&](int i) { return exact_[static_cast<size_t>(i)]; };
+  double margin_m = 0;
+  if (exact(ia) || exact(ib)) {
+    if (mesh_pair) {
+      if (exact(ia)) a = exact(ia);
+      if (exact(ib)) b = exact(ib);
+    } else {
+      margin_m = params_.hand_margin_m;
+    }
+  }
   const Material& m = pair(ia, ib);
   scratch_.resize(static_cast<size_t>(m.max_contacts));
   const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));
@@ -194,7 +226,10 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
       std::swap(cg.side1, cg.side2);
       for (int d = 0; d < 3; ++d) cg.normal[d] = -cg.normal[d];
     }
-    raw_.push_back({ia, ib, sense_only, cg});
+    if (margin_m > 0) cg.depth -= margin_m;
+    const bool speculative = margin_m > 0 && cg.depth < 0;
+    if (speculative && sense_only) continue;  // pushes nothing and is not felt
+    raw_.push_back({ia, ib, sense_only, cg, speculative});
   }
   std::sort(raw_.begin() + static_cast<std::ptrdiff_t>(first), raw_.end(),
             [](const RawContact& x, const RawContact& y) {
@@ -235,6 +270,11 @@ void OdeWorld::set_surface(dContact& ct, size_t index, double h) const {
   const ErpCfm soft = softness(index, h);
   ct.surface.soft_erp = soft.erp;
   ct.surface.soft_cfm = soft.cfm;
+  if (c.speculative) {  // still apart by -depth: approach at most to kTouch_m deep this step
+    ct.surface.mode |= dContactMotionN;
+    ct.surface.motionN = (c.geom.depth - kTouch_m) / h;
+    return;
+  }
   // A kinematic body (a hand) is driven through what it touches: a rigid impact row against
   // it would fight a grasp's squeeze, so its contacts keep ODE's bounce.
   const dBodyID b[2] = {dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2)};
@@ -269,6 +309,41 @@ void OdeWorld::set_surface(dContact& ct, size_t index, double h) const {
   }
 }
 
+dContact OdeWorld::contact_of(const RawContact& c, double h) {
+  const dReal* g = scene_.gravity_m_s2.data();
+  dContact ct{};
+  ct.geom = c.geom;
+  set_surface(ct, static_cast<size_t>(&c - raw_.data()), h);
+  // Align the first friction direction with the sliding velocity, or with gravity's pull
+  // along the surface at rest, so that the friction pyramid bounds the actual slide by
+  // mu × normal force (ODE's box-shaped friction would otherwise be up to √2 too strong).
+  const dReal* n = c.geom.normal;
+  const dBodyID b1 = dGeomGetBody(c.geom.g1), b2 = dGeomGetBody(c.geom.g2);
+  dVector3 v1 = {0, 0, 0}, v2 = {0, 0, 0};
+  if (b1) dBodyGetPointVel(b1, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v1);
+  if (b2) dBodyGetPointVel(b2, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v2);
+  double t[3] = {v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]};
+  double tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
+  for (int k = 0; k < 3; ++k) t[k] -= tn * n[k];
+  double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  if (len < kSlipSpeed_m_s) {  // resting: jitter must not turn the pyramid every step
+    tn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+    for (int k = 0; k < 3; ++k) t[k] = g[k] - tn * n[k];
+    len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  }
+  if (len >= 1e-9) {
+    for (int k = 0; k < 3; ++k) ct.fdir1[k] = t[k] / len;
+  } else {
+    ct.surface.mode &= ~dContactFDir1;
+  }
+  return ct;
+}
+
+void OdeWorld::attach(const dContact& ct) {
+  dJointID j = dJointCreateContact(world_, contact_group_, &ct);
+  dJointAttach(j, dGeomGetBody(ct.geom.g1), dGeomGetBody(ct.geom.g2));
+}
+
 void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   apply_springs();
   if (params_.ccd) sweep(h);
@@ -289,62 +364,36 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
     }
   std::vector<Contact>& found = inner == 0 ? contacts_ : inner_contacts_;
   found.clear();
-  const dReal* g = scene_.gravity_m_s2.data();
   if (params_.friction_anchor) anchors_.begin_step();
   bool anchored = false;
   size_t in_pair = 0;  // the contact's index in its pair's run of raw_
   for (size_t i = 0; i < raw_.size(); ++i) {
     const RawContact& c = raw_[i];
-    Contact out;
-    out.body1 = c.g1;
-    out.body2 = c.g2;
-    out.region = std::max(region_[static_cast<size_t>(c.g1)], region_[static_cast<size_t>(c.g2)]);
-    for (int k = 0; k < 3; ++k) out.p_m[k] = c.geom.pos[k], out.n[k] = c.geom.normal[k];
-    out.depth_m = c.geom.depth;
-    found.push_back(out);
+    if (!c.speculative) {  // a speculative contact (still apart) is a joint, not a contact
+      Contact out;
+      out.body1 = c.g1;
+      out.body2 = c.g2;
+      out.region = std::max(region_[static_cast<size_t>(c.g1)], region_[static_cast<size_t>(c.g2)]);
+      for (int k = 0; k < 3; ++k) out.p_m[k] = c.geom.pos[k], out.n[k] = c.geom.normal[k];
+      out.depth_m = c.geom.depth;
+      found.push_back(out);
+    }
     if (c.sense_only) continue;
-    dContact ct{};
-    ct.geom = c.geom;
-    set_surface(ct, static_cast<size_t>(&c - raw_.data()), h);
-    // Align the first friction direction with the sliding velocity, or with gravity's pull
-    // along the surface at rest, so that the friction pyramid bounds the actual slide by
-    // mu × normal force (ODE's box-shaped friction would otherwise be up to √2 too strong).
-    const dReal* n = c.geom.normal;
-    const dBodyID b1 = dGeomGetBody(c.geom.g1), b2 = dGeomGetBody(c.geom.g2);
-    dVector3 v1 = {0, 0, 0}, v2 = {0, 0, 0};
-    if (b1) dBodyGetPointVel(b1, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v1);
-    if (b2) dBodyGetPointVel(b2, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v2);
-    double t[3] = {v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]};
-    double tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
-    for (int k = 0; k < 3; ++k) t[k] -= tn * n[k];
-    double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    if (len < kSlipSpeed_m_s) {  // resting: jitter must not turn the pyramid every step
-      tn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
-      for (int k = 0; k < 3; ++k) t[k] = g[k] - tn * n[k];
-      len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    if (params_.friction_anchor && (i == 0 || raw_[i - 1].g1 != c.g1 || raw_[i - 1].g2 != c.g2)) {
+      anchored = anchor_pair(i);
+      in_pair = 0;
     }
-    if (len >= 1e-9) {
-      for (int k = 0; k < 3; ++k) ct.fdir1[k] = t[k] / len;
-    } else {
-      ct.surface.mode &= ~dContactFDir1;
-    }
-    if (params_.friction_anchor) {
-      if (i == 0 || raw_[i - 1].g1 != c.g1 || raw_[i - 1].g2 != c.g2) {
-        anchored = anchor_pair(i);
-        in_pair = 0;
-      }
-      if (anchored) anchors_.apply(in_pair++, b1, ct, h);
-    }
-    dJointID j = dJointCreateContact(world_, contact_group_, &ct);
-    dJointAttach(j, b1, b2);
+    dContact ct = contact_of(c, h);
+    if (anchored) anchors_.apply(in_pair++, dGeomGetBody(c.geom.g1), ct, h);
+    attach(ct);
   }
   if (params_.friction_anchor) anchors_.end_step();
   dRandSetSeed(seed);
   if (params_.keep_angular_momentum) spin_.before(bodies_);
-  if (params_.solver == WorldParams::kDantzig)
-    dWorldStep(world_, h);
+  if (params_.exact_hands && !scene_.hands.empty())
+    step_hands_exactly(h);
   else
-    dWorldQuickStep(world_, h);
+    solve(h, false);
   if (params_.keep_angular_momentum) spin_.after();
   if (params_.ccd) ccd_.restore();
   dJointGroupEmpty(contact_group_);
@@ -365,6 +414,73 @@ bool OdeWorld::anchor_pair(size_t first) {
   for (size_t k = first; k < raw_.size() && raw_[k].g1 == c.g1 && raw_[k].g2 == c.g2; ++k)
     pair_geoms_.push_back(raw_[k].geom);
   return anchors_.touch(c.g1, c.g2, b1, b2, pair_geoms_.data(), pair_geoms_.size());
+}
+
+void OdeWorld::solve(double h, bool exact) {
+  if (exact || params_.solver == WorldParams::kDantzig)
+    dWorldStep(world_, h);
+  else
+    dWorldQuickStep(world_, h);
+}
+
+void OdeWorld::step_hands_exactly(double h) {
+  // The islands of this step: bodies joined by a contact joint, a scene joint or one hand.
+  const size_t nb = bodies_.size();
+  std::vector<size_t>& root = scratch_root_;
+  root.resize(nb);
+  for (size_t i = 0; i < nb; ++i) root[i] = i;
+  const auto find = [&](size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  const auto join = [&](int a, int b) {
+    if (a < 0 || b < 0 || static_cast<size_t>(a) >= nb || static_cast<size_t>(b) >= nb) return;
+    root[find(static_cast<size_t>(a))] = find(static_cast<size_t>(b));
+  };
+  for (const RawContact& c : raw_)
+    if (!c.sense_only) join(c.g1, c.g2);
+  for (const Joint& j : scene_.joints) join(j.body1, j.body2);
+  for (const HandSpec& hs : scene_.hands)
+    for (int k = 1; k < hs.body_count; ++k) join(hs.first_body, hs.first_body + k);
+  // Exact: the islands where a hand body has a contact joint (in free space QuickStep follows
+  // the hand's joints well enough, at a fraction of the cost).
+  // An island where a hand touches a mesh stays with `solver` (state 2): measured over bunny
+  // pick-ups, the exact solve left ODE's triangle contacts as deep and halved the successes.
+  std::vector<char>& in_hand = scratch_group_;
+  in_hand.assign(nb, 0);
+  const auto mesh = [&](int g) {
+    return scene_.bodies[static_cast<size_t>(g)].shape.kind == Shape::kMesh;
+  };
+  for (const RawContact& c : raw_) {
+    if (c.sense_only ||
+        !(hand_body_[static_cast<size_t>(c.g1)] || hand_body_[static_cast<size_t>(c.g2)]))
+      continue;
+    const int body = hand_body_[static_cast<size_t>(c.g1)] ? c.g1 : c.g2;
+    char& state = in_hand[find(static_cast<size_t>(body))];
+    state = mesh(c.g1) || mesh(c.g2) ? 2 : std::max<char>(state, 1);
+  }
+  bool any = false;
+  for (size_t i = 0; i < nb; ++i) {
+    if (in_hand[i] == 2) in_hand[i] = 0;
+    any = any || in_hand[i];
+  }
+  if (!any) return solve(h, false);
+  // Each pass steps one side: the other side's awake bodies are disabled meanwhile. No joint
+  // crosses the sides, so ODE wakes nothing across.
+  std::vector<char>& paused = scratch_still_;
+  const auto pass = [&](bool hands) {
+    paused.assign(nb, 0);
+    for (size_t i = 0; i < nb; ++i)
+      if (static_cast<bool>(in_hand[find(i)]) != hands && dBodyIsEnabled(bodies_[i])) {
+        paused[i] = 1;
+        dBodyDisable(bodies_[i]);
+      }
+    solve(h, hands);
+    for (size_t i = 0; i < nb; ++i)
+      if (paused[i]) dBodyEnable(bodies_[i]);
+  };
+  pass(true);
+  pass(false);
 }
 
 void OdeWorld::sweep(double h) {

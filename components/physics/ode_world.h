@@ -45,6 +45,19 @@ struct WorldParams {
   bool keep_angular_momentum = true;
   // Resting contacts take back their slip since they began (anchor.h).
   bool friction_anchor = false;
+  // Speculative contacts for the hands' bodies (the simulated hand's `hand_contact_margin_m`;
+  // 0: none, as for a kinematic hand): their geoms collide as if this much larger, every depth
+  // is reduced by it, and a contact still short of touching (a gap g) gets a joint that lets
+  // the pair approach at most (g + 0.1 mm) / h in the step, so that a finger arriving fast
+  // stops 0.1 mm inside the surface (then felt) instead of a step's travel inside it. Such a
+  // contact is not reported. Meshes meet the hand's bodies at their own size, without it.
+  double hand_margin_m = 0;
+  // The islands where a hand body touches something (with all they touch or are jointed to) are
+  // solved by ODE's exact dWorldStep, unless it touches a mesh there; the rest by `solver` (the
+  // simulated hand's
+  // `hand_solver: dantzig`): QuickStep's iterations leave a light phalanx between the heavy palm
+  // and an object millimetres deep, and Dantzig throws stacks apart (docs/scenes.md, "Solver").
+  bool exact_hands = false;
 };
 
 // A body's mass and its inertia about its centre of mass in the body frame (row-major), as the
@@ -106,7 +119,9 @@ class OdeWorld {
   void apply_springs();
   void update_sleep();
   void restart_window(size_t i);
-  void sweep(double h);  // the continuous collision before a step
+  void sweep(double h);               // the continuous collision before a step
+  void step_hands_exactly(double h);  // WorldParams::exact_hands
+  void solve(double h, bool exact);   // ODE's step of the awake bodies: exact or `solver`'s
   // Whether the pair whose contacts start at raw_[first] is anchored this step (anchor.h).
   bool anchor_pair(size_t first);
 
@@ -117,6 +132,8 @@ class OdeWorld {
   dJointGroupID contact_group_;
   std::vector<dBodyID> bodies_;  // scene index -> body (non-static only)
   std::vector<dGeomID> geoms_;   // scene index -> geom
+  std::vector<dGeomID> exact_;   // scene index -> a grown hand geom's own size (outside the
+                                 // space; against meshes), else null
   std::vector<dTriMeshDataID> mesh_data_;
   std::vector<std::vector<double>> mesh_vertices_;  // kept alive for ODE
   std::vector<std::vector<dTriIndex>> mesh_indices_;
@@ -148,10 +165,15 @@ class OdeWorld {
   std::vector<dJointID> joints_;
   struct RawContact {
     int g1, g2;
-    bool sense_only;  // no dynamic body: reported, but no contact joint
-    dContactGeom geom;
+    bool sense_only;    // no dynamic body: reported, but no contact joint
+    dContactGeom geom;  // a hand pair's depth without the margin (negative: a gap)
+    bool speculative;   // a hand pair short of touching: a joint, not reported
   };
   std::vector<RawContact> raw_;
+  // The contact joint of c (in raw_) for a step of h.
+  // The contact joint's parameters for c (its surface, the first friction direction).
+  dContact contact_of(const RawContact& c, double h);
+  void attach(const dContact& ct);  // a contact joint between ct's two bodies
   std::vector<Contact> contacts_;
   std::vector<Contact> inner_contacts_;  // a later inner step's, before merging
   std::vector<dContactGeom> scratch_, pair_geoms_;

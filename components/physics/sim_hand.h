@@ -21,7 +21,9 @@
 // bodies: the palm is driven in W. The palm arch is not articulated (the little finger's MCP sits
 // on the palm at the flat arch). Gravity is off on the hand's bodies (the arm carries the hand);
 // they never collide with each other and never sleep; against objects and static geometry they have
-// contact joints.
+// contact joints: speculative within contact_margin_m, and solved by ODE's exact dWorldStep in
+// the islands where they touch (exact_solver; OdeWorld's WorldParams::hand_margin_m and
+// exact_hands say how).
 //
 // DRIVE, per inner step of h = step / substeps, toward the targets interpolated between two
 // exchanges: every driven coordinate x (the palm's position along W's axes, its rotation about
@@ -62,6 +64,8 @@ struct SimHandParams {
   double max_force_N = 50;           // palm, per axis of W
   double max_torque_N_m = 5;         // palm, per axis of W
   double finger_max_torque_N_m = 1;  // per joint axis
+  double contact_margin_m = 0.004;   // speculative contacts (WorldParams::hand_margin_m)
+  bool exact_solver = true;          // WorldParams::exact_hands
 };
 
 // The largest w h the stability rule allows at damping ratio zeta: 2 zeta + 2 sqrt(zeta² + 1).
