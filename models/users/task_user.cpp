@@ -103,7 +103,7 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
   carry_tol_m_ = length("carry_tolerance_m", 0.03,
                         "a carried object this close to its goal arrived", above(0));
   stroke_m_ = length("stroke_m", 0.3, "the throwing stroke", above(0));
-  palm_power_ = cfg.choice("palm_contact", {"never", "power"}, "power",
+  palm_power_ = cfg.choice("palm_contact", {"never", "power"}, "never",
                            "power: a power grasp puts the palm's face on the object; never: the "
                            "palm only backs off an object it would be inside") == "power";
   hold_timeout_ = cfg.duration("hold_timeout", Duration::millis(500),

@@ -65,7 +65,7 @@
 //                                                                  waits for the classifier
 //   open_time           default 0.3 s      unit ""  range (0,inf) opening the hand (times the
 //                                                                  user's time scale)
-//   palm_contact        default "power" unit ""  range {never, power}  power: a power
+//   palm_contact        default "never" unit ""  range {never, power}  power: a power
 //                                                                  grasp's palm goes onto the
 //                                                                  object's surface (reach.h);
 //                                                                  never: it only backs off one

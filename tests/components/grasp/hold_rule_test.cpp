@@ -18,12 +18,8 @@ namespace tactus::test {
 namespace {
 
 System cube_table(int seed, const std::vector<std::string>& sets) {
-  // The user's power grasp stops short of the cube with its palm (user.task palm_contact
-  // never): the kinematic hand's palm pressed onto it shoves it away, and these tests are about
-  // what the classifier does with a grasp it has.
   std::vector<Override> o{parse_override("run.seed=" + std::to_string(seed)),
-                          parse_override("grasp.release_steps=5"),
-                          parse_override("user.palm_contact=never")};
+                          parse_override("grasp.release_steps=5")};
   for (const std::string& s : sets) o.push_back(parse_override(s));
   return elaborate(load_schedule(source_path("schedules/users/cube_table.yaml"), o),
                    test_registry());
