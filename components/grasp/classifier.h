@@ -14,9 +14,9 @@
 //     face its soft patch touches (grasp/contact_patch.h);
 //   - a grasp is force closed only if at least min_regions hand regions touch the object. One
 //     region can only push, yet its contacts can pass the closure test: a kinematic finger
-//     sunk into an object touches it from inside, a simulated thumb across a mesh's thin part
-//     (the bunny's ears) touches both sides of it, and a patch's three normals on a corner
-//     with μ ≥ 1 span every force (docs/grasp.md);
+//     sunk into an object touches it from inside, the simulated thumb alone passed it on the
+//     bunny, and a patch's three normals on a corner with μ ≥ 1 span every force
+//     (docs/grasp.md);
 //   - the object's centre of mass is its current state's p_m; r, the largest distance from it
 //     to the object's surface: a sphere's radius, half a box's diagonal, r + l/2 for a capsule,
 //     sqrt(r^2 + (l/2)^2) for a cylinder, the farthest vertex of a mesh.
