@@ -4,12 +4,13 @@
 // The contact solver reports one point and one normal per touching pair: a fingertip capsule on
 // a box's edge gets the capsule's normal there, half way between the two faces. A fingertip of
 // skin is soft: pressed onto an edge it flattens into a patch of radius a (about 5 mm, the
-// radius behind the soft fingers' torsion, docs/grasp.md "Conventions") and touches every face within a of the point, pushing on each
-// along that face's normal. patch_contacts turns a contact on a box whose point lies within a
-// of two or three faces (an edge or a corner, each face's rectangle grown by a) into the
-// contact itself plus one contact per such face, at the point projected onto the face, with the
-// face's inward normal and the contact's friction and torsion; every other contact (one face
-// within a, or a shape other than a box) comes back unchanged. a = 0 turns the patch off.
+// radius behind the soft fingers' torsion, docs/grasp.md "Conventions") and touches every face
+// within a of the point, pushing on each along that face's normal. patch_contacts turns a contact
+// on a box whose point lies within a of two or three faces (an edge or a corner, each face's
+// rectangle grown by a) into the contact itself plus one contact per such face, at the point
+// projected onto the face, with the face's inward normal and the contact's friction and torsion;
+// every other contact (one face within a, or a shape other than a box) comes back unchanged. a = 0
+// turns the patch off.
 #pragma once
 
 #include <vector>
