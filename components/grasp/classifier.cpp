@@ -203,9 +203,8 @@ void Classifier::evaluate(Context&) {
     for (const GraspContact& c :
          hand_contacts(list, o.body, scene_, hand_body_, merge_m_, &g.regions, torsion_m_)) {
       ++g.contacts;
-      for (const GraspContact& p :
-           patch_contacts(c, scene_.bodies[static_cast<size_t>(o.body)], o.state->get(), patch_m_))
-        contacts.push_back(p);
+      patch_contacts(c, scene_.bodies[static_cast<size_t>(o.body)], o.state->get(), patch_m_,
+                     contacts);
     }
     const bool enough = std::popcount(static_cast<uint32_t>(g.regions)) >= min_regions_;
     if (!contacts.empty() && enough) {

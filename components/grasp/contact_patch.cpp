@@ -6,16 +6,18 @@
 
 namespace tactus::grasp {
 
-std::vector<GraspContact> patch_contacts(const GraspContact& contact, const physics::Body& body,
-                                         const physics::BodyState& state, double patch_radius_m) {
-  std::vector<GraspContact> out{contact};
-  if (patch_radius_m <= 0 || body.shape.kind != physics::Shape::kBox) return out;
+void patch_contacts(const GraspContact& contact, const physics::Body& body,
+                    const physics::BodyState& state, double patch_radius_m,
+                    std::vector<GraspContact>& out) {
+  out.push_back(contact);
+  if (patch_radius_m <= 0 || body.shape.kind != physics::Shape::kBox) return;
   const Eigen::Quaterniond R_WB = to_eigen(state.q).normalized();
   const Eigen::Vector3d p_B = R_WB.conjugate() * (to_eigen(contact.p_m) - to_eigen(state.p_m));
   Eigen::Vector3d half;
   for (int k = 0; k < 3; ++k) half[k] = 0.5 * body.shape.size_m[static_cast<size_t>(k)];
-  // The faces within the patch: the point within a of the face's plane and of its rectangle.
-  std::vector<GraspContact> faces;
+  // The faces within the patch: the point within a of the face's plane and of its rectangle
+  // (at most three), kept only if there are two or more.
+  const size_t first = out.size();
   for (int axis = 0; axis < 3; ++axis)
     for (double side : {-1.0, 1.0}) {
       if (std::abs(side * p_B[axis] - half[axis]) > patch_radius_m) continue;
@@ -31,10 +33,9 @@ std::vector<GraspContact> patch_contacts(const GraspContact& contact, const phys
       face.p_m = to_vec3(to_eigen(state.p_m) + R_WB * on_B);
       face.n = to_vec3(R_WB * n_B);
       face.t1.reset();
-      faces.push_back(face);
+      out.push_back(face);
     }
-  if (faces.size() >= 2) out.insert(out.end(), faces.begin(), faces.end());
-  return out;
+  if (out.size() - first < 2) out.resize(first);
 }
 
 }  // namespace tactus::grasp

@@ -21,9 +21,11 @@
 
 namespace tactus::grasp {
 
-// `contact` on `body` (its shape about its centre of mass, as physics.ode builds it) in
-// `state`, with a patch of radius patch_radius_m (≥ 0).
-std::vector<GraspContact> patch_contacts(const GraspContact& contact, const physics::Body& body,
-                                         const physics::BodyState& state, double patch_radius_m);
+// Appends to `out` the contacts of `contact` on `body` (its shape about its centre of mass, as
+// physics.ode builds it) in `state`, with a patch of radius patch_radius_m (≥ 0): the contact
+// itself, then its faces, if any.
+void patch_contacts(const GraspContact& contact, const physics::Body& body,
+                    const physics::BodyState& state, double patch_radius_m,
+                    std::vector<GraspContact>& out);
 
 }  // namespace tactus::grasp

@@ -5,7 +5,7 @@ The tracker runs at its specification noise, 0.8 mm RMS per axis (schedules/user
 docs/users.md "Device noise"): a hand that passed it on unchanged would move a held cube by
 sqrt(3) * 0.8 = 1.39 mm RMS. The bound is twice that, 2.77 mm: the cube, coupled to the
 simulated palm (which follows the tracked hand through its drive), may take the noise but not
-amplify it into a visible shake. Measured over users 1-10: 1.3-2.1 mm."""
+amplify it into a visible shake. Measured over users 1-10: 1.2-1.9 mm."""
 
 import math
 

@@ -10,8 +10,8 @@
 #     patch_radius_m 0.005 m: the same 5 mm patch on a box's edge or corner pushes on both faces
 #     min_regions 2: a grasp needs two hand regions on the object (one only pushes)
 #   couple: gravity_compensation; no velocity_window (unlike the other _sim schedules): the
-#     100 ms window lags by 50 ms, and released at the stroke's 3-4 m/s the ball left at the
-#     window's 0.9-1.4 m/s and fell on the table; the simulated palm's own velocity carries
+#     100 ms window lags by 50 ms: released at the stroke's 3-4 m/s, the ball left at the
+#     window's 0.9 m/s (users 10001, 10003) and fell on the table; the palm's own velocity carries
 #     0.08 m/s of the tracker's noise, 2 % of the throw (docs/experiments.md)
 #   haptics: source stretch — vibration follows how far the tracked hand is pushed in
 #   camera: draws the simulated hand, the tracked one as a ghost
