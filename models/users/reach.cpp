@@ -13,13 +13,12 @@ double fitts_duration_s(double a_s, double b_s, double distance_m, double width_
   return a_s + b_s * std::log2(std::max(0.0, distance_m) / w + 1);
 }
 
-double max_aperture_m(double width_m) {
-  return kMgaIntercept_m + kMgaSlope * width_m;
+double max_aperture_m(double width_m, double margin_m) {
+  return std::max(kMgaIntercept_m + kMgaSlope * width_m, width_m + margin_m);
 }
 
 double preshape_s(const GripGeometry& grip, double width_m, double margin_m) {
-  return std::max(grip.s_for_aperture(max_aperture_m(width_m)),
-                  grip.s_for_aperture(width_m + margin_m));
+  return grip.s_for_aperture(width_m + margin_m);
 }
 
 Pose Transport::at(int64_t t_ns) const {
@@ -100,6 +99,21 @@ Eigen::Quaterniond neutral_orientation(Approach approach, const Eigen::Vector3d&
   return Eigen::Quaterniond(R).normalized();
 }
 
+Eigen::Quaterniond level_onto_faces(const Eigen::Vector3d& o_W, const Eigen::Vector3d& face_W,
+                                    const Eigen::Vector3d& n_W, double height_m, double aperture_m,
+                                    double inset_m) {
+  const Eigen::Vector3d o = o_W.normalized(), n = n_W.normalized();
+  const double rise = std::asin(std::min(1.0, std::abs(o.dot(n))));
+  const double room = std::max(0.0, height_m - 2 * inset_m);
+  const double allowed = std::asin(std::min(1.0, aperture_m > 0 ? room / aperture_m : 1.0));
+  Eigen::Vector3d f = face_W - face_W.dot(n) * n;
+  if (rise <= allowed || f.norm() < 1e-9) return Eigen::Quaterniond::Identity();
+  if (f.dot(o) < 0) f = -f;
+  const Eigen::Vector3d axis = o.cross(f);  // turns o toward the face axis f
+  if (axis.norm() < 1e-12) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(rise - allowed, axis.normalized()));
+}
+
 Eigen::Quaterniond snap_to_faces(physics::Shape::Kind kind, const Quat& q_W,
                                  const Eigen::Vector3d& a_W, const Eigen::Vector3d& o_W) {
   if (kind != physics::Shape::kBox) return Eigen::Quaterniond::Identity();
@@ -147,6 +161,10 @@ GraspTarget grasp_target(const GripGeometry& grip, const ObjectShape& shape, con
     const Eigen::Vector3d face = snap_to_faces(shape.kind(), X_WO.q, n, o) * o;
     s_axis = preshape_s(grip, shape.extent_m(X_WO.q, face.normalized()), margin_m);
     turn = turn_onto(n, R0 * grip.opposition_H(s_axis), face);
+    turn =
+        level_onto_faces(turn * R0 * grip.opposition_H(s_axis), face, n, shape.extent_m(X_WO.q, n),
+                         grip.aperture_m(s_axis), ctx.digit_radius_m) *
+        turn;
   }
   const Eigen::Vector3d site =
       mesh ? mesh->centre_W
@@ -157,7 +175,7 @@ GraspTarget grasp_target(const GripGeometry& grip, const ObjectShape& shape, con
       (turn * R0 * quat_from_euler(wrist_error_rad, kRollPitchYaw)).normalized();
   GraspTarget g;
   g.width_m = mesh ? mesh->width_m : shape.extent_m(X_WO.q, R * grip.opposition_H(s_axis));
-  g.s_mga = grip.s_for_aperture(max_aperture_m(g.width_m));
+  g.s_mga = grip.s_for_aperture(max_aperture_m(g.width_m, margin_m));
   g.s_pre = preshape_s(grip, g.width_m, margin_m);
   Eigen::Vector3d p = site - R * grip.centre_H(g.s_pre);
   // Along the palm normal: the palm's face against the object's surface facing it (for a mesh,

@@ -8,7 +8,8 @@
 //              user's time_scale.
 //   Transport  minimum jerk (Flash & Hogan 1985): p = p0 + s(τ)(p1 − p0), the orientation
 //              slerped by s(τ), s = devices::min_jerk, τ = (t − t0)/MT.
-//   Aperture   the maximum grip aperture MGA = a + b·w (w the object's width across the grip),
+//   Aperture   the maximum grip aperture MGA = max(a + b·w, w + margin) (w the object's width
+//              across the grip, margin the user's preshape margin),
 //              a = 20 mm, b = 0.8 (people-and-hands.md §1: the slope measured for blocks is
 //              larger than for cylinders, Verheij, Brenner & Smeets 2012; slope 0.7–0.9,
 //              intercept assumed), reached at kMgaFraction of the reach (Hu et al. 2005;
@@ -41,13 +42,16 @@ namespace tactus::users {
 // MT of Fitts' law in the Shannon form; D ≥ 0, W > 0 (a W ≤ 0 counts as 1 mm).
 double fitts_duration_s(double a_s, double b_s, double distance_m, double width_m);
 
-// The maximum grip aperture for an object `width_m` wide (m).
+// The maximum grip aperture for an object `width_m` wide (m): a + b·w, but at least
+// w + margin_m, the aperture the hand closes from at the end of the reach (the linear law meets
+// w itself at a / (1 − b) = 10 cm, where a hand so opened would arrive touching the object).
 inline constexpr double kMgaIntercept_m = 0.020;
 inline constexpr double kMgaSlope = 0.8;
 inline constexpr double kMgaFraction = 0.67;
-double max_aperture_m(double width_m);
-// The path value at the end of the reach for an object width_m wide: the aperture w + margin_m,
-// but never wider than the MGA (grip.h path values; the hand closes from there on).
+double max_aperture_m(double width_m, double margin_m);
+// The path value at the end of the reach for an object width_m wide: the aperture w + margin_m
+// (grip.h path values; the hand closes from there on; never wider than the MGA, which is at
+// least that wide).
 double preshape_s(const GripGeometry& grip, double width_m, double margin_m);
 
 // A minimum-jerk move of a pose from `from` to `to`, starting at t0_ns and lasting
@@ -102,6 +106,16 @@ Eigen::Quaterniond neutral_orientation(Approach approach, const Eigen::Vector3d&
 Eigen::Quaterniond snap_to_faces(physics::Shape::Kind kind, const Quat& q_W,
                                  const Eigen::Vector3d& a_W, const Eigen::Vector3d& o_W);
 
+// The tilt that lets both digits meet a box's opposed faces: o_W the opposition axis (its
+// horizontal part already along the face axis face_W), n_W the approach (palm normal), the box
+// height_m along it. The digits, aperture_m apart, rise by aperture·|sin θ| across the box; if
+// that is more than the height less inset_m at the top and the bottom (a digit's radius), the
+// hand turns about the horizontal axis o × face by just enough to fit (digits meet surfaces at
+// right angles, Kleinholdermann et al. 2007); else the identity.
+Eigen::Quaterniond level_onto_faces(const Eigen::Vector3d& o_W, const Eigen::Vector3d& face_W,
+                                    const Eigen::Vector3d& n_W, double height_m, double aperture_m,
+                                    double inset_m);
+
 // Where the hand goes to grasp: the wrist pose in W, the object's width across the grip, and
 // the path values of the grip (grip.h) at the maximum aperture and at the end of the reach.
 struct GraspTarget {
@@ -112,10 +126,11 @@ struct GraspTarget {
 // The grasp rule (docs/users.md "Reach"): the neutral hand for the approach along the
 // horizontal reach direction r_W (from the hand toward the object), turned about the approach
 // axis onto the grip site's axis (grip_site.h: a mesh's site from above) or snapped to a box's
-// faces (the opposition axis at the middle of the path), then by the user's wrist error (roll,
+// faces (the opposition axis at the middle of the path) and tilted so that both digits fit on
+// them (level_onto_faces), then by the user's wrist error (roll,
 // pitch, yaw in H); the width w is the site's (a mesh) or the object's extent along the
-// opposition axis; s_mga opens to max_aperture_m(w), s_pre to w + margin_m but never wider
-// than the MGA (the hand closes from there on); the grip centre at s_pre goes to the site
+// opposition axis; s_mga opens to max_aperture_m(w, margin_m), s_pre to w + margin_m (the hand
+// closes from there on); the grip centre at s_pre goes to the site
 // (grip_site.h: a box's clear of ctx.clear_of, a mesh's, else the centre of mass), then along
 // the palm normal the palm's face goes onto the object's surface in the palm's column
 // (column_top_m) if `palm_contact` (power grasps) or if it would be inside it.

@@ -50,17 +50,23 @@ TEST(Reach, TransportIsMinimumJerk) {
 }
 
 TEST(Reach, MaximumApertureGrowsWithTheObjectsWidth) {
-  EXPECT_DOUBLE_EQ(max_aperture_m(0), 0.020);
-  EXPECT_DOUBLE_EQ(max_aperture_m(0.05), 0.020 + 0.8 * 0.05);
-  EXPECT_NEAR(max_aperture_m(0.08) - max_aperture_m(0.03), 0.8 * 0.05, 1e-15);
+  // The linear law a + b·w while it opens wider than w + margin (w up to 5 cm for a 1 cm margin),
+  // then w + margin: it never arrives narrower than the aperture it closes from.
+  EXPECT_DOUBLE_EQ(max_aperture_m(0, 0.01), 0.020);
+  EXPECT_DOUBLE_EQ(max_aperture_m(0.05, 0.01), 0.020 + 0.8 * 0.05);
+  EXPECT_NEAR(max_aperture_m(0.04, 0.01) - max_aperture_m(0.01, 0.01), 0.8 * 0.03, 1e-15);
+  EXPECT_DOUBLE_EQ(max_aperture_m(0.08, 0.01), 0.09);  // the law: 84 mm
+  EXPECT_DOUBLE_EQ(max_aperture_m(0.10, 0.01), 0.11);  // the law: 100 mm, the width itself
+  EXPECT_DOUBLE_EQ(max_aperture_m(0.10, 0.0), 0.10);
   // The grip opens to it: the path value found for an aperture gives that aperture.
   const GripGeometry grip(hand::HandDimensions{}, *find_grasp_type("pinch"));
-  for (const double w : {0.05, 0.06, 0.07, 0.08}) {
-    const double s = grip.s_for_aperture(max_aperture_m(w));
-    EXPECT_NEAR(grip.aperture_m(s), max_aperture_m(w), 1e-9) << w;
+  for (const double w : {0.05, 0.06, 0.07, 0.08, 0.10}) {
+    const double s = grip.s_for_aperture(max_aperture_m(w, 0.01));
+    EXPECT_NEAR(grip.aperture_m(s), max_aperture_m(w, 0.01), 1e-9) << w;
   }
   // Wider objects, wider hands: the path value falls as the width grows.
-  EXPECT_GT(grip.s_for_aperture(max_aperture_m(0.05)), grip.s_for_aperture(max_aperture_m(0.08)));
+  EXPECT_GT(grip.s_for_aperture(max_aperture_m(0.05, 0.01)),
+            grip.s_for_aperture(max_aperture_m(0.08, 0.01)));
   // Wider than the open hand: it opens fully (s = 0); narrower than the path ever gets (the
   // pinch posture's tips meet within 1 mm, below): the end of the path.
   EXPECT_EQ(grip.s_for_aperture(1.0), 0);
@@ -114,6 +120,26 @@ TEST(Reach, ObjectExtentsFollowTheirShapes) {
   EXPECT_DOUBLE_EQ(ObjectShape(ball).support_m({1, 0, 0, 0}, Eigen::Vector3d::UnitZ()), 0.04);
 }
 
+TEST(Reach, ADigitPairRisingAcrossALowBoxIsTiltedJustEnoughToFitOnItsFaces) {
+  // An opposition axis rising 30° along +y across a 5 cm tall box, the palm coming down (−z).
+  const Eigen::Vector3d n(0, 0, -1), face(0, 1, 0);
+  const Eigen::Vector3d o(0, std::cos(M_PI / 6), std::sin(M_PI / 6));
+  // 11 cm apart the digits rise 5.5 cm: above the 3 cm left by a 1 cm inset at the top and the
+  // bottom. Tilted to asin(3 / 11), with the axis still in the plane of o and the face axis.
+  const Eigen::Vector3d t = level_onto_faces(o, face, n, 0.05, 0.11, 0.01) * o;
+  EXPECT_NEAR(std::asin(t.z()), std::asin(0.03 / 0.11), 1e-12);
+  EXPECT_NEAR(t.x(), 0, 1e-12);
+  EXPECT_GT(t.y(), 0);
+  EXPECT_NEAR(t.norm(), 1, 1e-12);
+  // 6 cm apart they rise 3 cm: they fit, no tilt.
+  EXPECT_TRUE(level_onto_faces(o, face, n, 0.05, 0.06, 0.01)
+                  .isApprox(Eigen::Quaterniond::Identity(), 1e-12));
+  // Falling the other way, the tilt is the mirror image; a box lower than two insets: level.
+  const Eigen::Vector3d down(0, std::cos(M_PI / 6), -std::sin(M_PI / 6));
+  EXPECT_NEAR((level_onto_faces(down, face, n, 0.05, 0.11, 0.01) * down).z(), -0.03 / 0.11, 1e-12);
+  EXPECT_NEAR((level_onto_faces(o, -face, n, 0.015, 0.11, 0.01) * o).z(), 0, 1e-12);
+}
+
 TEST(Reach, TheOpenGripClearsTheObjectAtTheEndOfTheReach) {
   // At the end of the reach (s_pre) no digit tip of a pinch or power grip is inside the cube,
   // and the pinch's thumb and index tips lie on either side of its centre.
@@ -124,10 +150,8 @@ TEST(Reach, TheOpenGripClearsTheObjectAtTheEndOfTheReach) {
     const GripGeometry grip(hand::HandDimensions{}, type);
     const GraspTarget g =
         grasp_target(grip, shape, X_WO, Approach::kAbove, {1, 0, 0}, false, false, {0, 0, 0}, 0.01);
-    // w + margin, but never wider than the MGA the hand closes from.
-    EXPECT_NEAR(grip.aperture_m(g.s_pre), std::min(g.width_m + 0.01, max_aperture_m(g.width_m)),
-                1e-9)
-        << name;
+    // w + margin, the aperture the hand closes from.
+    EXPECT_NEAR(grip.aperture_m(g.s_pre), g.width_m + 0.01, 1e-9) << name;
     EXPECT_GE(g.s_pre, g.s_mga) << name;
     EXPECT_GE(g.s_pre, 0);
     hand::HandModel model;
