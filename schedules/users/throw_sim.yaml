@@ -9,12 +9,20 @@
 #     (μ 1) over a 5 mm contact radius, so two opposed digits can close a grasp
 #     patch_radius_m 0.005 m: the same 5 mm patch on a box's edge or corner pushes on both faces
 #     min_regions 2: a grasp needs two hand regions on the object (one only pushes)
-#   couple: gravity_compensation; velocity_window 50 ms, not users/throw.yaml's 100 ms: 50 ms
-#     is the period of the beat of the user's 100 Hz poses seen by the 60 Hz tracker (the
-#     least common multiple of 10 and 16.7 ms), so the window averages it exactly; the longer
-#     window's velocity lags the stroke's acceleration by a W / 2 (4.4 m/s at 88 m/s²), and
-#     the coupling's damping, pulling the ball back by c_T times that, pressed it into the
-#     simulated fingers and pushed the palm (docs/experiments.md, "The throw's plan")
+#   user at 600 Hz, tracker at 120 Hz (docs/users.md, "Throw"; docs/experiments.md, "The throw
+#     (sixth session)"): the FASTRAK with one receiver updates at 120 Hz (tracker_model.h), and
+#     a person's hand moves continuously, so the user's poses come at 600 Hz, a common multiple
+#     of the glove's 100 Hz and the tracker's 120 Hz: each device samples the motion at its own
+#     instants. At 100 Hz seen at 60 Hz the tracked velocity beat between 2.4 and 4.8 m/s in the
+#     stroke's 4 m/s cruise, and the tracked velocity, half a sample older than the tracked
+#     position, made the simulated palm fall behind in the stroke's acceleration and run fast
+#     after it (by half as much at 120 Hz)
+#   couple: gravity_compensation; velocity_window 20 ms, not users/throw.yaml's 100 ms: the
+#     window's velocity lags the stroke's acceleration by a W / 2, and the coupling's damping
+#     pulls the ball back by c_T times that (55 N at 88 m/s² over 50 ms, 22 N over 20 ms, for
+#     the ball's m a of 13 N), into the simulated fingers, turning the palm (3-6 rad/s, whose
+#     rotation the release hands on at the ball's centre); with no beat left to average, 20 ms
+#     (4 tracker samples) averages the tracker's noise as the simulated palm passes it on
 #   haptics: source stretch — vibration follows how far the tracked hand is pushed in
 #   camera: draws the simulated hand, the tracked one as a ghost
 #
@@ -32,7 +40,7 @@ run: {duration: 10 s, seed: 1}
 instances:
   - name: user
     impl: user.task
-    rate: 100 Hz
+    rate: 600 Hz
     params:
       scene: scenes/throw.yaml
       tasks:
@@ -48,7 +56,7 @@ instances:
       glove.replay: {file: recordings/glove.journal}
   - name: tracker
     impl: tracker.sim
-    rate: 60 Hz
+    rate: 120 Hz
     variants:
       tracker.sim: {noise_m: 8e-4, noise_rad: 0.0026}
       tracker.hw.fastrak: {port: emulator}
@@ -70,7 +78,7 @@ instances:
              patch_radius_m: 0.005, min_regions: 2}
   - name: couple_ball
     impl: grasp.coupling
-    params: {scene: scenes/throw.yaml, object: ball, velocity_window: 50 ms,
+    params: {scene: scenes/throw.yaml, object: ball, velocity_window: 20 ms,
              gravity_compensation: true}
   - name: haptics
     impl: haptics.penetration
