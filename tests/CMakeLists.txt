@@ -49,7 +49,8 @@ add_executable(tactus_tests
   models/users/task_user_test.cpp
   models/users/tasks_test.cpp
   models/users/grip_site_test.cpp
-  models/users/throw_test.cpp)
+  models/users/throw_test.cpp
+  models/users/throw_sim_test.cpp)
 target_link_libraries(tactus_tests PRIVATE tactus_test_support tactus_models tactus_users
                       GTest::gtest_main)
 gtest_discover_tests(tactus_tests DISCOVERY_TIMEOUT 60)

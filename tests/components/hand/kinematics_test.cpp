@@ -3,7 +3,9 @@
 // did, and its proxies' velocities against their motion.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -161,34 +163,41 @@ TEST(Kinematics, ProxiesSitInTheirLinkFrames) {
 namespace tactus::test {
 namespace {
 
-// The specified rates of the user schedules: a 60 Hz tracker read by a 200 Hz hand. The wrist
-// moves 0.3 m along x in 1 s on the scripted user's minimum-jerk path (sampled at 600 Hz, so
-// that every tracker sample sees the pose of its own instant). Dated by the 200 Hz activations
-// that first see them, the samples would be 15 or 20 ms apart instead of 16.7 ms: up to 20 %
-// off. Dated by their stamps, the hand's velocity is the path's at the interval's midpoint.
-TEST(Kinematics, VelocityIsDatedByTheTrackerSamples) {
-  const std::string trace = temp_path("hand_rates.trace");
+// The hand's velocity against the path's: the scripted user moves the wrist 0.3 m along x in
+// 1 s on a minimum-jerk path, its poses at user_Hz, seen by the tracker at tracker_Hz (its
+// instance's rate; the FASTRAK updates at 120 Hz with one receiver) and read by the 200 Hz hand.
+// Dated by their stamps, the hand's velocity is the path's at the midpoint of the last two
+// samples when each sample sees the pose of its own instant. The largest error, and how many
+// of the hand's outputs were checked.
+struct VelocityCheck {
+  double worst_m_s = 0;
+  int checked = 0;
+};
+VelocityCheck tracked_velocity(int user_Hz, int tracker_Hz, const std::string& name) {
+  const std::string trace = temp_path(name);
   System sys = make_system(std::string(R"(
 run: {duration: 1 s}
 instances:
   - name: user
     impl: user.scripted
-    rate: 600 Hz
+    rate: )") + std::to_string(user_Hz) +
+                           R"( Hz
     params:
       keyframes:
         - {at: 0 s, wrist: {p_m: [0.30, 0.00, -0.15]}}
         - {at: 1 s, wrist: {p_m: [0.60, 0.00, -0.15]}}
   - {name: glove, impl: glove.sim, rate: 100 Hz, params: {noise_counts: 0}}
-  - {name: tracker, impl: tracker.sim, rate: 60 Hz, params: {noise_m: 0, noise_rad: 0}}
+  - {name: tracker, impl: tracker.sim, rate: )" +
+                           std::to_string(tracker_Hz) +
+                           R"( Hz, params: {noise_m: 0, noise_rad: 0}}
   - {name: hand, impl: hand.kinematics, rate: 200 Hz, params: {sensors: 18}}
-)") + kWiring);
+)" + kWiring);
   run_system(sys, trace);
   const TraceData d = read_trace(trace);
   const Series& v = d.ports.at("hand.v_m_s");
   const Series& s = d.ports.at("tracker.station1");
-  ASSERT_EQ(v.t.size(), 200u);
-  const double peak_m_s = 1.875 * 0.3;  // s'(1/2) = 15/8
-  int checked = 0;
+  EXPECT_EQ(v.t.size(), 200u);
+  VelocityCheck out;
   size_t j = 0;  // the tracker's latest activation at or before the hand's
   for (size_t k = 0; k < v.t.size(); ++k) {
     while (j + 1 < s.t.size() && s.t[j + 1] <= v.t[k]) ++j;
@@ -197,11 +206,33 @@ instances:
     const int64_t b_ns = s.at<devices::TrackerSample>(j).sample_time_ns;
     const double tau = 0.5 * static_cast<double>(a_ns + b_ns) * 1e-9;
     const double truth = 0.3 * 30 * tau * tau * (1 - tau) * (1 - tau);  // 0.3 s'(τ)
-    const double got = v.at<std::array<double, 3>>(k)[0];
-    EXPECT_NEAR(got, truth, 0.01 * peak_m_s) << k;
-    ++checked;
+    out.worst_m_s = std::max(out.worst_m_s, std::abs(v.at<std::array<double, 3>>(k)[0] - truth));
+    ++out.checked;
   }
-  EXPECT_GT(checked, 190);
+  return out;
+}
+
+// Poses at 600 Hz (a common multiple of the glove's 100 Hz and the tracker's rates, so every
+// tracker sample sees the pose of its own instant): within 1 % of the peak speed with the
+// tracker at 60 Hz (the user schedules) and at 120 Hz (throw_sim.yaml). Dated by the 200 Hz
+// activations that first see them, the samples would be 15 or 20 ms apart instead of 16.7 ms:
+// up to 20 % off.
+TEST(Kinematics, VelocityIsDatedByTheTrackerSamples) {
+  const double peak_m_s = 1.875 * 0.3;  // s'(1/2) = 15/8
+  for (const int tracker_Hz : {60, 120}) {
+    const VelocityCheck c =
+        tracked_velocity(600, tracker_Hz, "hand_rates_" + std::to_string(tracker_Hz) + ".trace");
+    EXPECT_LT(c.worst_m_s, 0.01 * peak_m_s) << tracker_Hz;
+    EXPECT_GT(c.checked, 190) << tracker_Hz;
+  }
+}
+
+// Poses at 100 Hz seen at 60 Hz: a sample holds a pose up to 10 ms old, so successive samples
+// cover one or two of the user's steps and the velocity beats (between 2.4 and 4.8 m/s in a
+// 4 m/s stroke: docs/experiments.md, "The throw (sixth session)").
+TEST(Kinematics, PosesAt100HzSeenAt60HzBeat) {
+  const double peak_m_s = 1.875 * 0.3;
+  EXPECT_GT(tracked_velocity(100, 60, "hand_beat.trace").worst_m_s, 0.2 * peak_m_s);
 }
 
 }  // namespace
