@@ -12,7 +12,7 @@ run: {duration: 10 s, seed: 1}
 instances:
   - name: user
     impl: user.task
-    rate: 100 Hz
+    rate: 600 Hz
     params:
       scene: scenes/throw.yaml
       tasks:
@@ -28,7 +28,7 @@ instances:
       glove.replay: {file: recordings/glove.journal}
   - name: tracker
     impl: tracker.sim
-    rate: 60 Hz
+    rate: 120 Hz
     variants:
       tracker.sim: {noise_m: 8e-4, noise_rad: 0.0026}
       tracker.hw.fastrak: {port: emulator}
@@ -48,7 +48,7 @@ instances:
     params: {scene: scenes/throw.yaml, release_steps: 20}
   # velocity_window 100 ms: the release velocity is the hand's over the stroke's cruise, where
   # the window does not lag (docs/users.md, "Throw"), not one tracker sample's (at 4 m/s those
-  # read 1.5-6.3 m/s: the user's 100 Hz poses seen by the 60 Hz tracker, dated at 200 Hz).
+  # read 1.5-6.3 m/s when the user's poses came at 100 Hz and the tracker sampled at 60 Hz).
   - name: couple_ball
     impl: grasp.coupling
     params: {scene: scenes/throw.yaml, object: ball, velocity_window: 100 ms}

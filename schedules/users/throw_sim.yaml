@@ -10,7 +10,7 @@
 #     patch_radius_m 0.005 m: the same 5 mm patch on a box's edge or corner pushes on both faces
 #     min_regions 2: a grasp needs two hand regions on the object (one only pushes)
 #   user at 600 Hz, tracker at 120 Hz (docs/users.md, "Throw"; docs/experiments.md, "The throw
-#     (sixth session)"): the FASTRAK with one receiver updates at 120 Hz (tracker_model.h), and
+#     (fifth session)"): the FASTRAK with one receiver updates at 120 Hz (tracker_model.h), and
 #     a person's hand moves continuously, so the user's poses come at 600 Hz, a common multiple
 #     of the glove's 100 Hz and the tracker's 120 Hz: each device samples the motion at its own
 #     instants. At 100 Hz seen at 60 Hz the tracked velocity beat between 2.4 and 4.8 m/s in the

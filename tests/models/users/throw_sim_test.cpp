@@ -1,6 +1,6 @@
 // schedules/users/throw_sim.yaml for development user 10001, whose ball flew 0.3 m long before
 // the devices ran at their own rates and the coupling's window was 20 ms (docs/experiments.md,
-// "The throw (sixth session; development seeds)"): the release hands the ball the simulated
+// "The throw (fifth session; development seeds)"): the release hands the ball the simulated
 // hand's velocity at its centre, the ball then flies as a ballistic body, and it leaves at
 // about the planned 4 m/s and lands on the target.
 #include <gtest/gtest.h>
