@@ -202,7 +202,7 @@ std::optional<MeshSite> mesh_site(const ObjectShape& mesh, const Pose& X_WO,
         // hand's axis there, turned to head along h (it keeps its rise).
         const auto flat = cut(p, h);
         if (!flat) continue;
-        const double s0 = preshape_s(grip, flat->second.t - flat->first.t, margin_m);
+        const double s0 = preshape_s(grip, flat->second.t - flat->first.t, margin_m, 0);
         const Eigen::Quaterniond turn = turn_onto(up, R0 * grip.opposition_H(s0), h);
         const Eigen::Vector3d o = turn * R0 * grip.opposition_H(s0);
         const Eigen::Vector3d mid = p + 0.5 * (flat->first.t + flat->second.t) * h;
@@ -211,7 +211,7 @@ std::optional<MeshSite> mesh_site(const ObjectShape& mesh, const Pose& X_WO,
         const auto& [lo, hi] = *hits;
         Cell& cell = cells[static_cast<size_t>((iz * nk + k) * nd + id)];
         cell.w = hi.t - lo.t;
-        cell.s_pre = preshape_s(grip, cell.w, margin_m);
+        cell.s_pre = preshape_s(grip, cell.w, margin_m, 0);
         // Fits: the digits close on it, and the hand arrives open wider than it. Antipodal:
         // each contact's normal within the friction cone of the line (the outermost hits
         // enter and leave the mesh, whatever its triangles' winding).

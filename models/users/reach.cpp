@@ -13,12 +13,14 @@ double fitts_duration_s(double a_s, double b_s, double distance_m, double width_
   return a_s + b_s * std::log2(std::max(0.0, distance_m) / w + 1);
 }
 
-double max_aperture_m(double width_m, double margin_m) {
-  return std::max(kMgaIntercept_m + kMgaSlope * width_m, width_m + margin_m);
+double max_aperture_m(double width_m, double floor_margin_m) {
+  return std::max(kMgaIntercept_m + kMgaSlope * width_m, width_m + floor_margin_m);
 }
 
-double preshape_s(const GripGeometry& grip, double width_m, double margin_m) {
-  return grip.s_for_aperture(width_m + margin_m);
+double preshape_s(const GripGeometry& grip, double width_m, double margin_m,
+                  double floor_margin_m) {
+  return std::max(grip.s_for_aperture(max_aperture_m(width_m, floor_margin_m)),
+                  grip.s_for_aperture(width_m + margin_m));
 }
 
 Pose Transport::at(int64_t t_ns) const {
@@ -154,12 +156,12 @@ GraspTarget grasp_target(const GripGeometry& grip, const ObjectShape& shape, con
   Eigen::Quaterniond turn = Eigen::Quaterniond::Identity();
   double s_axis = 0.5;
   if (mesh) {
-    s_axis = preshape_s(grip, mesh->width_m, margin_m);
+    s_axis = preshape_s(grip, mesh->width_m, margin_m, 0);
     turn = turn_onto(n, R0 * grip.opposition_H(s_axis), mesh->axis_W);
   } else if (shape.kind() == physics::Shape::kBox) {
     const Eigen::Vector3d o = R0 * grip.opposition_H(0.5);
     const Eigen::Vector3d face = snap_to_faces(shape.kind(), X_WO.q, n, o) * o;
-    s_axis = preshape_s(grip, shape.extent_m(X_WO.q, face.normalized()), margin_m);
+    s_axis = preshape_s(grip, shape.extent_m(X_WO.q, face.normalized()), margin_m, margin_m);
     turn = turn_onto(n, R0 * grip.opposition_H(s_axis), face);
     turn =
         level_onto_faces(turn * R0 * grip.opposition_H(s_axis), face, n, shape.extent_m(X_WO.q, n),
@@ -175,8 +177,9 @@ GraspTarget grasp_target(const GripGeometry& grip, const ObjectShape& shape, con
       (turn * R0 * quat_from_euler(wrist_error_rad, kRollPitchYaw)).normalized();
   GraspTarget g;
   g.width_m = mesh ? mesh->width_m : shape.extent_m(X_WO.q, R * grip.opposition_H(s_axis));
-  g.s_mga = grip.s_for_aperture(max_aperture_m(g.width_m, margin_m));
-  g.s_pre = preshape_s(grip, g.width_m, margin_m);
+  const double floor_m = shape.kind() == physics::Shape::kBox ? margin_m : 0;  // a block's
+  g.s_mga = grip.s_for_aperture(max_aperture_m(g.width_m, floor_m));
+  g.s_pre = preshape_s(grip, g.width_m, margin_m, floor_m);
   Eigen::Vector3d p = site - R * grip.centre_H(g.s_pre);
   // Along the palm normal: the palm's face against the object's surface facing it (for a mesh,
   // its highest point in the palm's column).

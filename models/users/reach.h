@@ -8,8 +8,8 @@
 //              user's time_scale.
 //   Transport  minimum jerk (Flash & Hogan 1985): p = p0 + s(τ)(p1 − p0), the orientation
 //              slerped by s(τ), s = devices::min_jerk, τ = (t − t0)/MT.
-//   Aperture   the maximum grip aperture MGA = max(a + b·w, w + margin) (w the object's width
-//              across the grip, margin the user's preshape margin),
+//   Aperture   the maximum grip aperture MGA = a + b·w (w the object's width across the
+//              grip), for a box at least w + the user's preshape margin,
 //              a = 20 mm, b = 0.8 (people-and-hands.md §1: the slope measured for blocks is
 //              larger than for cylinders, Verheij, Brenner & Smeets 2012; slope 0.7–0.9,
 //              intercept assumed), reached at kMgaFraction of the reach (Hu et al. 2005;
@@ -43,16 +43,19 @@ namespace tactus::users {
 double fitts_duration_s(double a_s, double b_s, double distance_m, double width_m);
 
 // The maximum grip aperture for an object `width_m` wide (m): a + b·w, but at least
-// w + margin_m, the aperture the hand closes from at the end of the reach (the linear law meets
-// w itself at a / (1 − b) = 10 cm, where a hand so opened would arrive touching the object).
+// w + floor_margin_m. A block's grip passes the user's preshape margin (the aperture it closes
+// from at the end of the reach): the linear law meets w itself at a / (1 − b) = 10 cm, where a
+// hand would arrive with its digits on the block's faces, and the MGA grows more steeply with
+// width for blocks than for round objects (Verheij, Brenner & Smeets 2012); a round object's
+// passes 0 (the law alone).
 inline constexpr double kMgaIntercept_m = 0.020;
 inline constexpr double kMgaSlope = 0.8;
 inline constexpr double kMgaFraction = 0.67;
-double max_aperture_m(double width_m, double margin_m);
-// The path value at the end of the reach for an object width_m wide: the aperture w + margin_m
-// (grip.h path values; the hand closes from there on; never wider than the MGA, which is at
-// least that wide).
-double preshape_s(const GripGeometry& grip, double width_m, double margin_m);
+double max_aperture_m(double width_m, double floor_margin_m);
+// The path value at the end of the reach for an object width_m wide: the aperture w + margin_m,
+// but never wider than max_aperture_m(w, floor_margin_m) (grip.h path values; the hand closes
+// from there on).
+double preshape_s(const GripGeometry& grip, double width_m, double margin_m, double floor_margin_m);
 
 // A minimum-jerk move of a pose from `from` to `to`, starting at t0_ns and lasting
 // duration_ns (a duration ≤ 0 is a jump). Before t0 it is at `from`, after the end at `to`.
@@ -129,8 +132,9 @@ struct GraspTarget {
 // faces (the opposition axis at the middle of the path) and tilted so that both digits fit on
 // them (level_onto_faces), then by the user's wrist error (roll,
 // pitch, yaw in H); the width w is the site's (a mesh) or the object's extent along the
-// opposition axis; s_mga opens to max_aperture_m(w, margin_m), s_pre to w + margin_m (the hand
-// closes from there on); the grip centre at s_pre goes to the site
+// opposition axis; s_mga opens to max_aperture_m(w, a box's margin_m), s_pre to w + margin_m
+// but never wider than the MGA (the hand closes from there on); the grip centre at s_pre goes
+// to the site
 // (grip_site.h: a box's clear of ctx.clear_of, a mesh's, else the centre of mass), then along
 // the palm normal the palm's face goes onto the object's surface in the palm's column
 // (column_top_m) if `palm_contact` (power grasps) or if it would be inside it.

@@ -110,7 +110,7 @@ TEST(GripSite, AMeshIsGrippedAcrossItsNarrowSection) {
   // A dumbbell lying on the table (z = 0): two end blocks 4 cm long, 14 cm wide and 10 cm tall
   // (too wide for the hand) joined by a bar 8 cm long, 6 cm wide and 8 cm tall (the pinch's
   // thumb–index axis rises about 30° across it). Lengthwise it is 16 cm. The only section that fits
-  // a pinch (53 mm to 138 mm open, arriving at w + 1 cm: w ≤ 12.8 cm) with opposed
+  // a pinch (53 mm to 138 mm open, the MGA 20 mm + 0.8 w wider than w: w ≤ 10 cm) with opposed
   // sides is across the bar.
   physics::Body b;
   b.name = "dumbbell";

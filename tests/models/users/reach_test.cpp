@@ -50,23 +50,29 @@ TEST(Reach, TransportIsMinimumJerk) {
 }
 
 TEST(Reach, MaximumApertureGrowsWithTheObjectsWidth) {
-  // The linear law a + b·w while it opens wider than w + margin (w up to 5 cm for a 1 cm margin),
-  // then w + margin: it never arrives narrower than the aperture it closes from.
-  EXPECT_DOUBLE_EQ(max_aperture_m(0, 0.01), 0.020);
-  EXPECT_DOUBLE_EQ(max_aperture_m(0.05, 0.01), 0.020 + 0.8 * 0.05);
-  EXPECT_NEAR(max_aperture_m(0.04, 0.01) - max_aperture_m(0.01, 0.01), 0.8 * 0.03, 1e-15);
+  // The linear law a + b·w; with a floor margin (a block's) never narrower than w + margin, so
+  // from w = 5 cm on for a 1 cm margin.
+  EXPECT_DOUBLE_EQ(max_aperture_m(0, 0), 0.020);
+  EXPECT_DOUBLE_EQ(max_aperture_m(0.05, 0), 0.020 + 0.8 * 0.05);
+  EXPECT_NEAR(max_aperture_m(0.08, 0) - max_aperture_m(0.03, 0), 0.8 * 0.05, 1e-15);
+  EXPECT_DOUBLE_EQ(max_aperture_m(0.10, 0), 0.10);     // the law meets the width at 10 cm
+  EXPECT_DOUBLE_EQ(max_aperture_m(0.05, 0.01), 0.06);  // both 60 mm
   EXPECT_DOUBLE_EQ(max_aperture_m(0.08, 0.01), 0.09);  // the law: 84 mm
-  EXPECT_DOUBLE_EQ(max_aperture_m(0.10, 0.01), 0.11);  // the law: 100 mm, the width itself
-  EXPECT_DOUBLE_EQ(max_aperture_m(0.10, 0.0), 0.10);
+  EXPECT_DOUBLE_EQ(max_aperture_m(0.10, 0.01), 0.11);
+  // The preshape: w + margin, but never wider than the MGA; a block's always w + margin.
+  const GripGeometry power(hand::HandDimensions{}, *find_grasp_type("power"));
+  EXPECT_NEAR(power.aperture_m(preshape_s(power, 0.08, 0.01, 0)), 0.084, 1e-9);
+  EXPECT_NEAR(power.aperture_m(preshape_s(power, 0.08, 0.01, 0.01)), 0.09, 1e-9);
+  EXPECT_NEAR(power.aperture_m(preshape_s(power, 0.10, 0.01, 0.01)), 0.11, 1e-9);
   // The grip opens to it: the path value found for an aperture gives that aperture.
   const GripGeometry grip(hand::HandDimensions{}, *find_grasp_type("pinch"));
   for (const double w : {0.05, 0.06, 0.07, 0.08, 0.10}) {
-    const double s = grip.s_for_aperture(max_aperture_m(w, 0.01));
-    EXPECT_NEAR(grip.aperture_m(s), max_aperture_m(w, 0.01), 1e-9) << w;
+    const double s = grip.s_for_aperture(max_aperture_m(w, 0));
+    EXPECT_NEAR(grip.aperture_m(s), max_aperture_m(w, 0), 1e-9) << w;
   }
   // Wider objects, wider hands: the path value falls as the width grows.
-  EXPECT_GT(grip.s_for_aperture(max_aperture_m(0.05, 0.01)),
-            grip.s_for_aperture(max_aperture_m(0.08, 0.01)));
+  EXPECT_GT(grip.s_for_aperture(max_aperture_m(0.05, 0)),
+            grip.s_for_aperture(max_aperture_m(0.08, 0)));
   // Wider than the open hand: it opens fully (s = 0); narrower than the path ever gets (the
   // pinch posture's tips meet within 1 mm, below): the end of the path.
   EXPECT_EQ(grip.s_for_aperture(1.0), 0);
@@ -150,7 +156,7 @@ TEST(Reach, TheOpenGripClearsTheObjectAtTheEndOfTheReach) {
     const GripGeometry grip(hand::HandDimensions{}, type);
     const GraspTarget g =
         grasp_target(grip, shape, X_WO, Approach::kAbove, {1, 0, 0}, false, false, {0, 0, 0}, 0.01);
-    // w + margin, the aperture the hand closes from.
+    // w + margin, the aperture the hand closes from (a box's MGA is at least that).
     EXPECT_NEAR(grip.aperture_m(g.s_pre), g.width_m + 0.01, 1e-9) << name;
     EXPECT_GE(g.s_pre, g.s_mga) << name;
     EXPECT_GE(g.s_pre, 0);
