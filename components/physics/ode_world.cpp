@@ -98,6 +98,7 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
   may_sleep_ = ode_build::may_sleep(scene, bodies_.size(), params.sleep_steps);
   still_.resize(bodies_.size());
   for (size_t i = 0; i < bodies_.size(); ++i) restart_window(i);
+  quiet_s_.assign(bodies_.size(), kRubbleQuiet_s);  // at the start every body counts as settled
 }
 
 void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pairs) {
@@ -406,7 +407,7 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   of_ = of;
   group_.assign(bodies_.size(), kPlain);
   broad_phase(-1);
-  classify_islands();
+  classify_islands(h);
   std::vector<Contact>& found = inner == 0 ? contacts_ : inner_contacts_;
   found.clear();
   if (anchors_in_use()) anchors_.begin_step();
@@ -457,6 +458,8 @@ bool OdeWorld::anchor_pair(size_t first) {
 }
 
 void OdeWorld::solve(double h, bool exact) {
+  for (const dBodyID b : bodies_)
+    if (dBodyIsEnabled(b)) joint_steps_ += static_cast<uint64_t>(dBodyGetNumJoints(b));
   if (exact || params_.solver == WorldParams::kDantzig)
     dWorldStep(world_, h);
   else
@@ -551,6 +554,8 @@ void OdeWorld::save(ByteWriter& w) const {
     for (double x : still_[i].q) w.f64(x);
   }
   if (anchors_in_use()) anchors_.save(w);
+  if (params_.stack_substeps > 1)
+    for (const double q : quiet_s_) w.f64(q);
 }
 
 void OdeWorld::load(ByteReader& r) {
@@ -580,6 +585,8 @@ void OdeWorld::load(ByteReader& r) {
     for (double& x : still_[i].q) x = r.f64();
   }
   if (anchors_in_use()) anchors_.load(r);
+  if (params_.stack_substeps > 1)
+    for (double& q : quiet_s_) q = r.f64();
 }
 
 double OdeWorld::kinetic_energy_J() const {

@@ -49,8 +49,10 @@ struct WorldParams {
   // Stacks: an awake island where a free dynamic body rests on another, with no hand,
   // kinematic or jointed body in it, takes n inner steps per exchange with friction anchors on
   // its contacts, n = ceil(levels / 3) between 2 and stack_substeps (levels: how many bodies
-  // high it stands; each of step()'s `of` steps takes ceil(n / of)); the rest of the world one
-  // step (docs/scenes.md, "Stacks"). 1: stacks are stepped like the rest, without anchors.
+  // high it stands; each of step()'s `of` steps takes ceil(n / of)); rubble (a stack with a
+  // body that moved faster than 0.25 m/s in the last 2 s) one step with anchors; the rest of
+  // the world one step (docs/scenes.md, "Stacks"). 1: stacks are stepped like the rest,
+  // without anchors.
   int stack_substeps = 4;
   // Speculative contacts for the hands' bodies (the simulated hand's `hand_contact_margin_m`;
   // 0: none, as for a kinematic hand): their geoms collide as if this much larger, every depth
@@ -98,6 +100,10 @@ class OdeWorld {
   dBodyID ode_body(size_t i) const { return bodies_[i]; }
   void keep_awake(size_t i) { may_sleep_[i] = 0; }
   int region(size_t i) const { return region_[i]; }
+  // The solver's work so far, a deterministic measure of cost: over every ODE step taken
+  // (inner steps included), the joints of its awake bodies summed (a contact between two
+  // bodies counts twice). Counted from construction; not part of a checkpoint.
+  uint64_t joint_steps() const { return joint_steps_; }
   // Bodies whose approach the continuous collision cut in the last (inner) step.
   size_t swept() const { return ccd_.cut_count(); }
 
@@ -131,7 +137,10 @@ class OdeWorld {
   // dWorldStep), a stack (WorldParams::stack_substeps).
   // A stack's group is kStack + its inner steps in this step.
   enum Group : int { kPlain = 0, kHands = 1, kStack = 2 };
-  void classify_islands();
+  // Rubble (classify_islands): a stack with a body faster than kRubbleSpeed_m_s within the
+  // last kRubbleQuiet_s.
+  static constexpr double kRubbleSpeed_m_s = 0.25, kRubbleQuiet_s = 2.0;
+  void classify_islands(double h);
   // ODE's steps of the awake bodies, group by group (the others paused meanwhile).
   void solve_groups(double h, unsigned long seed);
   void step_stacks(double h, unsigned long seed, int group);  // a stack group's inner steps
@@ -182,6 +191,8 @@ class OdeWorld {
   std::vector<int> root_group_, level_, near_top_;  // classify_islands' work space
   std::vector<size_t> scratch_near_root_;
   std::vector<std::pair<int, int>> near_;          // body pairs whose bounding boxes overlap (step)
+  std::vector<double> quiet_s_;  // per ODE body: time since it was faster than kRubbleSpeed_m_s
+  uint64_t joint_steps_ = 0;     // joint_steps()
   int of_ = 1;                                     // step()'s `of`: the steps of this exchange
   std::vector<std::array<dReal, 6>> held_wrench_;  // step_stacks: the inputs, for inner steps
   std::vector<char> excluded_;                     // no_collide, [g1 * n + g2], both orders

@@ -10,7 +10,7 @@
 
 namespace tactus::physics {
 
-void OdeWorld::classify_islands() {
+void OdeWorld::classify_islands(double h) {
   // The islands of this step: bodies joined by a contact joint, a scene joint or one hand.
   const size_t nb = bodies_.size();
   Islands is(scratch_root_, nb);
@@ -23,7 +23,7 @@ void OdeWorld::classify_islands() {
   group.assign(nb, kPlain);
   if (params_.stack_substeps > 1) {
     // A stack: an awake island where a free dynamic body rests on another, nothing driven.
-    enum : char { kTouching = 1, kDriven = 2, kAwake = 4 };
+    enum : char { kTouching = 1, kDriven = 2, kAwake = 4, kRubble = 8 };
     std::vector<char>& flags = scratch_still_;
     flags.assign(nb, 0);
     const auto free_body = [&](int g) {
@@ -33,6 +33,19 @@ void OdeWorld::classify_islands() {
     for (size_t i = 0; i < nb; ++i)
       flags[is.find(i)] |= static_cast<char>((free_body(static_cast<int>(i)) ? 0 : kDriven) |
                                              (dBodyIsEnabled(bodies_[i]) ? kAwake : 0));
+    // Rubble: a free body that moved faster than kRubbleSpeed_m_s (its centre's speed plus
+    // |w| x its largest radius) within the last kRubbleQuiet_s makes its island rubble, a
+    // collapse or a hit that substeps would not protect from drift: one step with anchors.
+    for (size_t i = 0; i < nb; ++i) {
+      if (!free_body(static_cast<int>(i))) continue;
+      const dReal* v = dBodyGetLinearVel(bodies_[i]);
+      const dReal* w = dBodyGetAngularVel(bodies_[i]);
+      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+                           max_radius_[i] * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+      double& quiet = quiet_s_[i];
+      quiet = speed > kRubbleSpeed_m_s ? 0 : std::min(quiet + h, kRubbleQuiet_s);
+      if (quiet < kRubbleQuiet_s) flags[is.find(i)] |= kRubble;
+    }
     // Resting: the bodies' points at the contact move apart slower than an anchor's sliding
     // speed (an impact between two free bodies is no stack: its bounce is one step's).
     const auto resting = [](const dContactGeom& g) {
@@ -80,7 +93,9 @@ void OdeWorld::classify_islands() {
       if (t >= 0) t = level[i] == 0 ? -1 : std::max(t, level[i]);
     }
     for (size_t i = 0; i < nb; ++i)
-      if (flags[i] == (kTouching | kAwake)) {
+      if (flags[i] == (kTouching | kAwake | kRubble)) {
+        group[i] = kStack + 1;
+      } else if (flags[i] == (kTouching | kAwake)) {
         const int levels = std::max(top[near.find(i)], 0);
         group[i] = kStack + (stack_inner_steps(levels) + of_ - 1) / of_;
       }
