@@ -34,6 +34,7 @@ add_executable(tactus_tests
   components/physics/anchor_test.cpp
   components/physics/rotation_test.cpp
   components/physics/stacks_test.cpp
+  components/physics/stacks_rubble_test.cpp
   components/physics/tunnelling_test.cpp
   components/physics/rolling_test.cpp
   components/physics/bounce_test.cpp

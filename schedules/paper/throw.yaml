@@ -83,13 +83,12 @@ instances:
     params: {sensors: 18, length_m: 0.19, breadth_m: 0.085, hand: right}
   - name: world
     impl: physics.ode
-    # Without issue 19's stack rule (stack_substeps 1): the wall sleeps standing until hit
-    # either way, but with the rule the woken wall is a stack stepped 3 times per exchange
-    # until it sleeps again, which takes this run from 26x to about 15x real time (CPU), below
-    # the 20x goal; it passes at its seed both ways (seeds 1-30: 13 passes without, 10 with;
-    # noise; after the lead's merge of issue 18's fourth session the rule fails this seed's
-    # "index vibrates while it holds ball2"). docs/performance.md, "Stacks at the defaults".
-    # Kept as the paper ran it.
+    # Without issue 19's stack rule (stack_substeps 1), as the paper ran it. Its cost is small
+    # now (the woken wall is rubble: 22x real time in CPU with the rule, 25x without), but at
+    # this seed the rule fails "the index vibrates while it holds ball2", a check that fails on
+    # half the seeds either way (seeds 1-20: 10 pass without the rule, 4 with; the ball stops
+    # millimetres further back or forward in the grasp and the index's depth chatters by
+    # +-2 mm per sample). docs/performance.md, "Rubble".
     params: {scene: scenes/throw.yaml, stack_substeps: 1}
   - name: grasp
     impl: grasp.classifier
