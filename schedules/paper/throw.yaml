@@ -86,7 +86,7 @@ instances:
     # Without issue 19's stack rule (stack_substeps 1), as the paper ran it. Its cost is small
     # now (the woken wall is rubble: 22x real time in CPU with the rule, 25x without), but at
     # this seed the rule fails "the index vibrates while it holds ball2", a check that fails on
-    # half the seeds either way (seeds 1-20: 10 pass without the rule, 4 with; the ball stops
+    # many seeds either way (seeds 1-20: 10 pass without the rule, 4 with; the ball stops
     # millimetres further back or forward in the grasp and the index's depth chatters by
     # +-2 mm per sample). docs/performance.md, "Rubble".
     params: {scene: scenes/throw.yaml, stack_substeps: 1}
