@@ -468,8 +468,8 @@ void OdeWorld::solve(double h, bool exact) {
 
 void OdeWorld::sweep(double h) {
   // A body pushes the geoms that collide() would give it contact joints with. A simulated
-  // (dynamic) hand's bodies are not swept: their speculative contacts stop them at a surface, and a cut
-  // given back after the step bypasses their joints and drives, so that a phalanx pressed
+  // (dynamic) hand's bodies are not swept: their speculative contacts stop them at a surface, and a
+  // cut given back after the step bypasses their joints and drives, so that a phalanx pressed
   // against a held object gained speed step after step (a thumb at 100 m/s in 0.15 s).
   const auto pushes = [this](size_t i, size_t j) {
     const size_t k = i * geoms_.size() + j;

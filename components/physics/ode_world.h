@@ -135,7 +135,7 @@ class OdeWorld {
   void sweep(double h);  // the continuous collision before a step
   // Each body's island group this step (group_): plain, a hand's (exact_hands: solved by
   // dWorldStep), a stack (WorldParams::stack_substeps).
-  // A stack's group is kStack + its inner steps in this step.
+  // A stack's group is kStack + its inner steps in this step; rubble's is kStack + 1.
   enum Group : int { kPlain = 0, kHands = 1, kStack = 2 };
   // Rubble (classify_islands): a stack with a body faster than kRubbleSpeed_m_s within the
   // last kRubbleQuiet_s.
@@ -190,13 +190,13 @@ class OdeWorld {
   std::vector<int> group_;       // per ODE body: its island's group this step (classify_islands)
   std::vector<int> root_group_, level_, near_top_;  // classify_islands' work space
   std::vector<size_t> scratch_near_root_;
-  std::vector<std::pair<int, int>> near_;          // body pairs whose bounding boxes overlap (step)
+  std::vector<std::pair<int, int>> near_;  // body pairs whose bounding boxes overlap (step)
   std::vector<double> quiet_s_;  // per ODE body: time since it was faster than kRubbleSpeed_m_s
   uint64_t joint_steps_ = 0;     // joint_steps()
-  int of_ = 1;                                     // step()'s `of`: the steps of this exchange
-  std::vector<std::array<dReal, 6>> held_wrench_;  // step_stacks: the inputs, for inner steps
-  std::vector<char> excluded_;                     // no_collide, [g1 * n + g2], both orders
-  std::vector<char> unpushed_;                     // set_disabled_pairs, likewise
+  int of_ = 1;                   // step()'s `of`: the steps of this exchange
+  std::vector<std::array<dReal, 6>> held_wrench_;      // step_stacks: the inputs, for inner steps
+  std::vector<char> excluded_;                         // no_collide, [g1 * n + g2], both orders
+  std::vector<char> unpushed_;                         // set_disabled_pairs, likewise
   std::vector<std::array<int32_t, 2>> runtime_pairs_;  // the last set_disabled_pairs list
   std::vector<Material> pair_;  // combined contact parameters, [material1 * M + material2]
   const Material& pair(int g1, int g2) const;

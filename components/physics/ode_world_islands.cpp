@@ -1,5 +1,5 @@
 // OdeWorld's islands (ode_world.h): which group each island of a step belongs to (plain, a
-// hand's, a stack of n inner steps) and the passes that step each group.
+// hand's, a stack of n inner steps, rubble) and the passes that step each group.
 #include <algorithm>
 #include <cmath>
 #include <utility>
