@@ -4,7 +4,7 @@ add_library(tactus_users STATIC population.cpp)
 target_link_libraries(tactus_users PUBLIC tactus_kernel)
 
 # The task-driven user (user.task): reach, grip, task lines, the component and its registration.
-target_sources(tactus_users PRIVATE reach.cpp grip.cpp grip_site.cpp roll.cpp throw.cpp tasks.cpp
+target_sources(tactus_users PRIVATE reach.cpp grip.cpp grip_site.cpp pinch.cpp roll.cpp throw.cpp tasks.cpp
                                     task_user.cpp
                                     register.cpp)
 target_link_libraries(tactus_users PUBLIC tactus_hand tactus_grasp tactus_physics

@@ -9,6 +9,7 @@
 #include "components/grasp/state_machine.h"
 #include "models/devices/postures.h"
 #include "models/devices/virtual_user.h"
+#include "models/users/pinch.h"
 #include "models/users/throw.h"
 
 namespace tactus::users {
@@ -371,9 +372,13 @@ void TaskUser::begin(Context& ctx, Memory& m) {
         site.clear_of.push_back(
             {&n.shape, n.state ? Pose{n.state->get().p_m, n.state->get().q} : body(b).pose});
       }
-      GraspTarget g = grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
-                                   palm_power_ && task.grasp.name == "power", e.wrist_error_rad,
-                                   margin_m_, site);
+      // A pinch of a box opposes the tips across two side faces (pinch.h: the roll's grip).
+      GraspTarget g = task.grasp.name == "pinch" && o.shape.kind() == physics::Shape::kBox
+                          ? pinch_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
+                                         e.wrist_error_rad, margin_m_, site.digit_radius_m)
+                          : grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
+                                         palm_power_ && task.grasp.name == "power",
+                                         e.wrist_error_rad, margin_m_, site);
       g.X_WH.p_m = to_vec3(eig(g.X_WH.p_m) + eig(e.reach_error_m));
       if ((eig(g.X_WH.p_m) - eig(hand_.wrist.p_m)).norm() > reach_m_) {
         finish_task(ctx, m, "reach", kOutOfReach);
