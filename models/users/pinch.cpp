@@ -2,14 +2,77 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 
 namespace tactus::users {
+namespace {
+
+// Digit f's pad in H, the hand at its current state: one radius back from the fingertip toward
+// the centre of the digit's capsule nearest the tip (its distal one); and that radius.
+std::pair<Eigen::Vector3d, double> pad(const hand::HandModel& model, int f) {
+  const Eigen::Vector3d tip = to_eigen(model.fingertip(f));
+  double best = std::numeric_limits<double>::infinity(), r = 0;
+  Eigen::Vector3d centre = tip;
+  for (size_t i = 0; i < model.proxies().size(); ++i) {
+    const hand::HandModel::Proxy& p = model.proxies()[i];
+    if (p.shape != hand::HandModel::Proxy::kCapsule || p.region != f) continue;
+    const Eigen::Vector3d c = to_eigen(model.proxy_pose(static_cast<int>(i)).p_m);
+    if ((c - tip).norm() < best) best = (c - tip).norm(), centre = c, r = p.size[0];
+  }
+  return {tip + r * (centre - tip).normalized(), r};
+}
+
+}  // namespace
+
+PinchPads::PinchPads(const hand::HandDimensions& dims) {
+  hand::HandModel model(dims);
+  const GraspType pinch = *find_grasp_type("pinch");
+  for (int k = 0; k < GripGeometry::kSamples; ++k) {
+    const double s = static_cast<double>(k) / (GripGeometry::kSamples - 1);
+    model.set_state(model_angles(model, path_posture(pinch, {s, s, s, s, s})));
+    const auto [thumb, r_thumb] = pad(model, 0);
+    const auto [index, r_index] = pad(model, 1);
+    gap_.push_back((index - thumb).norm() - r_thumb - r_index);
+    centre_.push_back(0.5 * (thumb + index));
+    axis_.push_back((index - thumb).normalized());
+  }
+}
+
+namespace {
+template <class T>
+T sampled(const std::vector<T>& v, double s) {
+  const double x = std::clamp(s, 0.0, 1.0) * (static_cast<double>(v.size()) - 1);
+  const size_t i = std::min(static_cast<size_t>(x), v.size() - 2);
+  return T(v[i] + (x - static_cast<double>(i)) * (v[i + 1] - v[i]));
+}
+}  // namespace
+
+double PinchPads::gap_m(double s) const {
+  return sampled(gap_, s);
+}
+
+double PinchPads::s_for_gap(double g) const {
+  for (size_t k = 0; k + 1 < gap_.size(); ++k) {
+    const double a0 = gap_[k], a1 = gap_[k + 1], n = static_cast<double>(gap_.size() - 1);
+    if (a0 <= g) return static_cast<double>(k) / n;
+    if (a1 <= g) return (static_cast<double>(k) + (a0 - g) / (a0 - a1)) / n;
+  }
+  return 1;
+}
+
+Eigen::Vector3d PinchPads::centre_H(double s) const {
+  return sampled(centre_, s);
+}
+
+Eigen::Vector3d PinchPads::axis_H(double s) const {
+  return sampled(axis_, s).normalized();
+}
 
 Eigen::Vector3d pinch_face_axis(const Quat& q_W, const Eigen::Vector3d& o_W) {
   const Eigen::Matrix3d R = to_eigen(q_W).toRotationMatrix();
-  // The box's axis most nearly vertical is left out: the tips cannot meet under or over it.
+  // The box's axis most nearly vertical is left out: the pads cannot meet under or over it.
   int vertical = 0;
   for (int k = 1; k < 3; ++k)
     if (std::abs(R(2, k)) > std::abs(R(2, vertical))) vertical = k;
@@ -28,24 +91,20 @@ Eigen::Vector3d pinch_face_axis(const Quat& q_W, const Eigen::Vector3d& o_W) {
   return best;
 }
 
-GraspTarget pinch_target(const GripGeometry& grip, const ObjectShape& shape, const Pose& X_WO,
-                         Approach approach, const Eigen::Vector3d& r_W, bool left,
-                         const Vec3& wrist_error_rad, double margin_m, double digit_radius_m) {
+GraspTarget pinch_target(const PinchPads& pads, const GripGeometry& grip, const ObjectShape& shape,
+                         const Pose& X_WO, Approach approach, const Eigen::Vector3d& r_W, bool left,
+                         const Vec3& wrist_error_rad, double margin_m) {
   const Eigen::Quaterniond R0 = neutral_orientation(approach, r_W, left);
-  // u from the axis at the middle of the path; then s* from the width along u.
-  const Eigen::Vector3d u = pinch_face_axis(X_WO.q, R0 * grip.opposition_H(0.5));
+  const Eigen::Vector3d u = pinch_face_axis(X_WO.q, R0 * pads.axis_H(0.5));
   GraspTarget g;
   g.width_m = shape.extent_m(X_WO.q, u);
-  const double s_star = grip.s_for_aperture(g.width_m);
-  const Eigen::Quaterniond turn =
-      Eigen::Quaterniond::FromTwoVectors(R0 * grip.opposition_H(s_star), u);
+  const double s_star = pads.s_for_gap(g.width_m);
+  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(R0 * pads.axis_H(s_star), u);
   const Eigen::Quaterniond R =
       (turn * R0 * quat_from_euler(wrist_error_rad, kRollPitchYaw)).normalized();
-  const double clear_m = g.width_m + 2 * digit_radius_m + margin_m;
-  g.s_pre = grip.s_for_aperture(clear_m);
-  g.s_mga = grip.s_for_aperture(std::max(clear_m, max_aperture_m(g.width_m)));
-  const Eigen::Vector3d p = to_eigen(X_WO.p_m) - R * grip.centre_H(s_star);
-  g.X_WH = {to_vec3(p), to_quat(R)};
+  g.s_pre = pads.s_for_gap(g.width_m + 2 * margin_m);
+  g.s_mga = std::min(g.s_pre, grip.s_for_aperture(max_aperture_m(g.width_m)));
+  g.X_WH = {to_vec3(to_eigen(X_WO.p_m) - R * pads.centre_H(s_star)), to_quat(R)};
   return g;
 }
 

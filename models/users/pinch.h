@@ -1,37 +1,59 @@
 // Where the hand goes to pinch a box for the thumb–index roll (user.task's `grasp OBJ pinch`
-// of a box, roll.h): the fingertips oppose across two opposite side faces. docs/users.md
-// "Roll" gives the rule.
+// of a box, roll.h): the pads of thumb and index oppose across two opposite side faces, at their
+// centres. docs/users.md "Roll" gives the rule.
 //
-//   s*   the path value (grip.h) at which the tips are w apart, w the box's extent along u;
-//   u    the box's face axis, of the two most nearly horizontal ones, nearest (by |cos|) the
-//        horizontal part of the neutral hand's opposition axis o(s*) (reach.h: neutral for the
-//        approach), signed as o;
-//   R    the least turn of the neutral hand that brings o(s*) onto u (for a pinch from above
-//        a pitch of the hand about the horizontal across u and a yaw: the closing axis becomes
-//        horizontal, along a face normal), then the user's wrist error (roll, pitch, yaw in H);
-//   p    the tips' midpoint at s* on the box's centre: the tips meet the two faces' centres when
-//        both digits reach s*, whichever arrives first (each stops where it feels, user.task);
-//   the width is w; the tips come down clear of the box's top: s_pre opens them to
-//   w + 2 r + margin_m (r the digits' radius, digit_radius_m), s_mga to that or to
-//   max_aperture_m(w) if wider (reach.h's rule caps the preshape at the MGA: here each tip
-//   would come down 5 mm outside a face, onto the box's top edge).
+//   pads  the centres of the rounded ends of the thumb's and the index's distal capsules (one
+//         radius back from each fingertip along its bone: the part of the digit that presses)
+//         along the `pinch` path (grip.h, all digits at s); their gap at s is the distance
+//         between the two centres less the two radii (the pads' surfaces along their axis);
+//   u     the box's face axis, of the two most nearly horizontal ones, nearest (by |cos|) the
+//         horizontal part of the neutral hand's pad axis at the middle of the path (reach.h:
+//         the neutral hand for the approach), signed as it (thumb pad to index pad);
+//   s*    the path value at which the gap is w, the box's extent along u;
+//   R     the least turn of the neutral hand that brings the pad axis at s* onto u (from above
+//         a pitch of about 40° and a yaw: the closing axis becomes horizontal, along a face
+//         normal), then the user's wrist error (roll, pitch, yaw in H);
+//   p     the pads' midpoint at s* on the box's centre: the pads meet the two faces' centres
+//         when both digits reach s*, whichever arrives first (each stops where it feels).
+// The width is w; the pads come down clear of the box's top: s_pre opens them to a gap of
+// w + 2 margin_m, s_mga to that or to max_aperture_m(w) if wider (reach.h's rule caps the
+// preshape at the MGA: here the pads would come down onto the box's top edge).
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "components/geometry/spatial.h"
+#include "components/hand/hand_model.h"
 #include "models/users/grip.h"
 #include "models/users/reach.h"
 
 namespace tactus::users {
 
-// The face axis u (unit, in W) of a box at orientation q_W for an opposition axis o_W: of the
-// box's two axes most nearly horizontal, the one nearest ±o's horizontal part, signed as o.
+// The thumb and index pads along the pinch path, sampled at GripGeometry::kSamples values of s.
+class PinchPads {
+ public:
+  explicit PinchPads(const hand::HandDimensions& dims);
+  double gap_m(double s) const;
+  // The least s whose gap is at most gap_m (0 if the open hand's is; 1 if none is).
+  double s_for_gap(double gap_m) const;
+  Eigen::Vector3d centre_H(double s) const;  // the pads' midpoint
+  Eigen::Vector3d axis_H(double s) const;    // unit, thumb pad to index pad
+
+ private:
+  std::vector<double> gap_;
+  std::vector<Eigen::Vector3d> centre_, axis_;
+};
+
+// The face axis u (unit, in W) of a box at orientation q_W for a pad axis o_W: of the box's two
+// axes most nearly horizontal, the one nearest ±o's horizontal part, signed as o.
 Eigen::Vector3d pinch_face_axis(const Quat& q_W, const Eigen::Vector3d& o_W);
 
-// The pinch placement above, for a box (shape.kind() == kBox).
-GraspTarget pinch_target(const GripGeometry& grip, const ObjectShape& shape, const Pose& X_WO,
-                         Approach approach, const Eigen::Vector3d& r_W, bool left,
-                         const Vec3& wrist_error_rad, double margin_m, double digit_radius_m);
+// The pinch placement above, for a box (shape.kind() == kBox); grip is the `pinch` path's
+// geometry (for the MGA).
+GraspTarget pinch_target(const PinchPads& pads, const GripGeometry& grip, const ObjectShape& shape,
+                         const Pose& X_WO, Approach approach, const Eigen::Vector3d& r_W, bool left,
+                         const Vec3& wrist_error_rad, double margin_m);
 
 }  // namespace tactus::users

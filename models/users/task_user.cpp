@@ -372,19 +372,28 @@ void TaskUser::begin(Context& ctx, Memory& m) {
         site.clear_of.push_back(
             {&n.shape, n.state ? Pose{n.state->get().p_m, n.state->get().q} : body(b).pose});
       }
-      // A pinch of a box opposes the tips across two side faces (pinch.h: the roll's grip).
-      GraspTarget g = task.grasp.name == "pinch" && o.shape.kind() == physics::Shape::kBox
-                          ? pinch_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
-                                         e.wrist_error_rad, margin_m_, site.digit_radius_m)
-                          : grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
-                                         palm_power_ && task.grasp.name == "power",
-                                         e.wrist_error_rad, margin_m_, site);
+      // A pinch of a box opposes the pads across two side faces (pinch.h: the roll's grip).
+      const bool pinch = task.grasp.name == "pinch" && o.shape.kind() == physics::Shape::kBox;
+      GraspTarget g =
+          pinch
+              ? pinch_target(PinchPads({hand_.length_m, hand_.breadth_m,
+                                        hand_.left ? devices::Hand::kLeft : devices::Hand::kRight}),
+                             grip, o.shape, X_WO, task.approach, r, hand_.left, e.wrist_error_rad,
+                             margin_m_)
+              : grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
+                             palm_power_ && task.grasp.name == "power", e.wrist_error_rad,
+                             margin_m_, site);
       g.X_WH.p_m = to_vec3(eig(g.X_WH.p_m) + eig(e.reach_error_m));
       if ((eig(g.X_WH.p_m) - eig(hand_.wrist.p_m)).norm() > reach_m_) {
         finish_task(ctx, m, "reach", kOutOfReach);
         return;
       }
-      const Eigen::Vector3d n = to_eigen(g.X_WH.q) * Eigen::Vector3d(0, -1, 0);
+      // The approach: along the palm normal, but a pinch comes straight down from above (its
+      // hand is pitched: along the palm normal the thumb would come down onto the box's top).
+      const Eigen::Vector3d n =
+          pinch && task.approach == Approach::kAbove
+              ? Eigen::Vector3d(0, 0, -1)
+              : Eigen::Vector3d(to_eigen(g.X_WH.q) * Eigen::Vector3d(0, -1, 0));
       Pose pre = g.X_WH;
       pre.p_m = to_vec3(eig(g.X_WH.p_m) - approach_m_ * n);
       move(m, t, pre, o.shape.extent_m(X_WO.q, Eigen::Vector3d(r.x(), r.y(), 0).normalized()));
