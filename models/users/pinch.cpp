@@ -9,19 +9,31 @@
 namespace tactus::users {
 namespace {
 
-// Digit f's pad in H, the hand at its current state: one radius back from the fingertip toward
-// the centre of the digit's capsule nearest the tip (its distal one); and that radius.
-std::pair<Eigen::Vector3d, double> pad(const hand::HandModel& model, int f) {
+struct Capsule {
+  Eigen::Vector3d a, b;  // the segment's ends in H
+  double r = 0;
+};
+
+// Digit f's distal capsule in H (of its capsules, the one whose centre is nearest its fingertip),
+// the hand at its current state.
+Capsule distal(const hand::HandModel& model, int f) {
   const Eigen::Vector3d tip = to_eigen(model.fingertip(f));
-  double best = std::numeric_limits<double>::infinity(), r = 0;
-  Eigen::Vector3d centre = tip;
+  double best = std::numeric_limits<double>::infinity();
+  Capsule out;
   for (size_t i = 0; i < model.proxies().size(); ++i) {
     const hand::HandModel::Proxy& p = model.proxies()[i];
     if (p.shape != hand::HandModel::Proxy::kCapsule || p.region != f) continue;
-    const Eigen::Vector3d c = to_eigen(model.proxy_pose(static_cast<int>(i)).p_m);
-    if ((c - tip).norm() < best) best = (c - tip).norm(), centre = c, r = p.size[0];
+    const devices::Pose& X = model.proxy_pose(static_cast<int>(i));
+    const Eigen::Vector3d c = to_eigen(X.p_m), z = to_eigen(X.q) * Eigen::Vector3d::UnitZ();
+    if ((c - tip).norm() < best)
+      best = (c - tip).norm(), out = {c - p.size[1] * z, c + p.size[1] * z, p.size[0]};
   }
-  return {tip + r * (centre - tip).normalized(), r};
+  return out;
+}
+
+// The segment end of c that reaches furthest along d.
+Eigen::Vector3d end_toward(const Capsule& c, const Eigen::Vector3d& d) {
+  return c.a.dot(d) >= c.b.dot(d) ? c.a : c.b;
 }
 
 }  // namespace
@@ -32,10 +44,13 @@ PinchPads::PinchPads(const hand::HandDimensions& dims) {
   for (int k = 0; k < GripGeometry::kSamples; ++k) {
     const double s = static_cast<double>(k) / (GripGeometry::kSamples - 1);
     model.set_state(model_angles(model, path_posture(pinch, {s, s, s, s, s})));
-    const auto [thumb, r_thumb] = pad(model, 0);
-    const auto [index, r_index] = pad(model, 1);
-    gap_.push_back((index - thumb).norm() - r_thumb - r_index);
-    centre_.push_back(0.5 * (thumb + index));
+    // The pads: each distal capsule's segment end that reaches furthest toward the other digit
+    // (its surface there is what touches an object between them).
+    const Capsule t = distal(model, 0), i = distal(model, 1);
+    const Eigen::Vector3d d = (0.5 * (i.a + i.b) - 0.5 * (t.a + t.b)).normalized();
+    const Eigen::Vector3d thumb = end_toward(t, d), index = end_toward(i, -d);
+    gap_.push_back((index - thumb).norm() - t.r - i.r);
+    centre_.push_back(0.5 * (thumb + t.r * d + index - i.r * d));
     axis_.push_back((index - thumb).normalized());
   }
 }

@@ -2,10 +2,11 @@
 // of a box, roll.h): the pads of thumb and index oppose across two opposite side faces, at their
 // centres. docs/users.md "Roll" gives the rule.
 //
-//   pads  the centres of the rounded ends of the thumb's and the index's distal capsules (one
-//         radius back from each fingertip along its bone: the part of the digit that presses)
-//         along the `pinch` path (grip.h, all digits at s); their gap at s is the distance
-//         between the two centres less the two radii (the pads' surfaces along their axis);
+//   pads  of the thumb's and the index's distal capsules, the segment end that reaches furthest
+//         toward the other digit (the part that presses: with the hand pitched the distal bones
+//         point down and apart, so it is often the proximal end), along the `pinch` path
+//         (grip.h, all digits at s); the pad axis runs from the thumb's to the index's, the
+//         gap is their distance less the two radii, the centre the middle of their surfaces;
 //   u     the box's face axis, of the two most nearly horizontal ones, nearest (by |cos|) the
 //         horizontal part of the neutral hand's pad axis at the middle of the path (reach.h:
 //         the neutral hand for the approach), signed as it (thumb pad to index pad);
