@@ -46,6 +46,7 @@ add_executable(tactus_tests
   models/users/reach_test.cpp
   models/users/roll_test.cpp
   models/users/roll_pinch_test.cpp
+  models/users/roll_place_test.cpp
   models/users/task_user_test.cpp
   models/users/tasks_test.cpp
   models/users/grip_site_test.cpp
