@@ -26,9 +26,11 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "components/devices/types.h"
 #include "components/hand/hand_model.h"
@@ -52,8 +54,15 @@ struct RollPlan {
 std::array<Eigen::Vector3d, 2> thumb_index_tips_H(hand::HandModel& model,
                                                   const devices::JointAngles& q);
 
+// The object's extent across the grip (along o) when turned by `turn_H` (a rotation in H) from
+// where it is at the start.
+using WidthAt = std::function<double(const Eigen::Quaterniond& turn_H)>;
+
 // The plan for rolling an object `width_m` wide across the grip by `angle_rad` from posture q.
+// With width_at, each tip also moves out along o (the thumb along −o) by half of the object's
+// growth across the grip at the turn reached so far (a box turned by 45° is √2 as wide: tips a
+// fixed distance apart jam it); without, the tips keep their distance (a cylinder about a).
 RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double width_m,
-                   double angle_rad, double speed_rad_s);
+                   double angle_rad, double speed_rad_s, const WidthAt& width_at = {});
 
 }  // namespace tactus::users

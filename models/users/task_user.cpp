@@ -504,7 +504,15 @@ void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
   const Eigen::Quaterniond R_WH = to_eigen(wrist_W(m, t).q);
   const auto [thumb, index] = thumb_index_tips_H(*model_, q);
   const double width = o.shape.extent_m(o.state->get().q, R_WH * (index - thumb).normalized());
-  const RollPlan plan = plan_roll(*model_, q, width, task.angle_rad, traits_.close_speed_rad_s);
+  // The object's width across the grip as it turns (roll.h): its extent along o, turned in W.
+  const Quat q_O = o.state->get().q;
+  const Eigen::Vector3d o_W = R_WH * (index - thumb).normalized();
+  const WidthAt width_at = [&](const Eigen::Quaterniond& turn_H) {
+    return o.shape.extent_m(to_quat(R_WH * turn_H * R_WH.conjugate() * to_eigen(q_O)), o_W);
+  };
+  const RollPlan plan =
+      plan_roll(*model_, q, width, task.angle_rad, traits_.close_speed_rad_s, width_at);
+  std::fprintf(stderr, "DBG plan angle %.3f idx %.4f th %.4f n %zu dur %.3f width %.4f\n", plan.angle_rad, plan.index_m, plan.thumb_m, plan.path.size(), plan.duration_s, width);
   m.roll_path.clear();
   for (const devices::JointAngles& p : plan.path)
     m.roll_path.insert(m.roll_path.end(), p.begin(), p.end());
