@@ -512,7 +512,6 @@ void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
   };
   const RollPlan plan =
       plan_roll(*model_, q, width, task.angle_rad, traits_.close_speed_rad_s, width_at);
-  std::fprintf(stderr, "DBG plan angle %.3f idx %.4f th %.4f n %zu dur %.3f width %.4f\n", plan.angle_rad, plan.index_m, plan.thumb_m, plan.path.size(), plan.duration_s, width);
   m.roll_path.clear();
   for (const devices::JointAngles& p : plan.path)
     m.roll_path.insert(m.roll_path.end(), p.begin(), p.end());
