@@ -38,20 +38,26 @@ Eigen::Vector3d end_toward(const Capsule& c, const Eigen::Vector3d& d) {
 
 }  // namespace
 
+Pads pads_H(hand::HandModel& model, const devices::JointAngles& q) {
+  model.set_state(model_angles(model, q));
+  // Each distal capsule's segment end that reaches furthest toward the other digit (its surface
+  // there is what touches an object between them).
+  const Capsule t = distal(model, 0), i = distal(model, 1);
+  const Eigen::Vector3d d = (0.5 * (i.a + i.b) - 0.5 * (t.a + t.b)).normalized();
+  const Eigen::Vector3d thumb = end_toward(t, d), index = end_toward(i, -d);
+  return {thumb + t.r * d, index - i.r * d, (index - thumb).normalized(),
+          (index - thumb).norm() - t.r - i.r};
+}
+
 PinchPads::PinchPads(const hand::HandDimensions& dims) {
   hand::HandModel model(dims);
   const GraspType pinch = *find_grasp_type("pinch");
   for (int k = 0; k < GripGeometry::kSamples; ++k) {
     const double s = static_cast<double>(k) / (GripGeometry::kSamples - 1);
-    model.set_state(model_angles(model, path_posture(pinch, {s, s, s, s, s})));
-    // The pads: each distal capsule's segment end that reaches furthest toward the other digit
-    // (its surface there is what touches an object between them).
-    const Capsule t = distal(model, 0), i = distal(model, 1);
-    const Eigen::Vector3d d = (0.5 * (i.a + i.b) - 0.5 * (t.a + t.b)).normalized();
-    const Eigen::Vector3d thumb = end_toward(t, d), index = end_toward(i, -d);
-    gap_.push_back((index - thumb).norm() - t.r - i.r);
-    centre_.push_back(0.5 * (thumb + t.r * d + index - i.r * d));
-    axis_.push_back((index - thumb).normalized());
+    const Pads p = pads_H(model, path_posture(pinch, {s, s, s, s, s}));
+    gap_.push_back(p.gap_m);
+    centre_.push_back(0.5 * (p.thumb + p.index));
+    axis_.push_back(p.axis);
   }
 }
 

@@ -32,6 +32,14 @@
 
 namespace tactus::users {
 
+// The thumb's and the index's pads in H with the hand at q (glove order): their surfaces along
+// the pad axis (thumb pad to index pad, unit) and the gap between them.
+struct Pads {
+  Eigen::Vector3d thumb, index, axis;
+  double gap_m = 0;
+};
+Pads pads_H(hand::HandModel& model, const devices::JointAngles& q);
+
 // The thumb and index pads along the pinch path, sampled at GripGeometry::kSamples values of s.
 class PinchPads {
  public:

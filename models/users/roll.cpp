@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <span>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include "models/users/grip.h"
@@ -59,15 +57,13 @@ bool within_limits(const hand::HandModel& model, const devices::JointAngles& q,
   return true;
 }
 
-// Digit's tip from its place at q along the unit u by `travel_m` in `samples` equal steps, and
-// out along the unit `away` by out_m(travel so far) if out_m is given (its joints only): the joint
-// change at each step from q, [0] zero; it ends early at a step past a joint limit or one whose tip
-// misses its goal by more than a quarter of the step.
+// Digit's tip from its place at q along the unit u by `travel_m` in `samples` equal steps (its
+// joints only): the joint change at each step from q, [0] zero; it ends early at a step past a
+// joint limit or one whose tip misses its goal by more than a quarter of the step.
 std::vector<devices::JointAngles> digit_line(hand::HandModel& model, const devices::JointAngles& q,
                                              int digit, std::span<const int> joints,
-                                             const Eigen::Vector3d& u, double travel_m, int samples,
-                                             const Eigen::Vector3d& away,
-                                             const std::function<double(double)>& out_m) {
+                                             const Eigen::Vector3d& u, double travel_m,
+                                             int samples) {
   std::vector<devices::JointAngles> out(1);
   if (!(travel_m > 0)) {
     out.resize(static_cast<size_t>(samples) + 1);
@@ -77,8 +73,7 @@ std::vector<devices::JointAngles> digit_line(hand::HandModel& model, const devic
   const double step = travel_m / samples;
   devices::JointAngles at = q;
   for (int k = 1; k <= samples; ++k) {
-    const double along = k * step;
-    const Eigen::Vector3d goal = tip0 + along * u + (out_m ? out_m(along) : 0.0) * away;
+    const Eigen::Vector3d goal = tip0 + k * step * u;
     for (int iteration = 0; iteration < kIterations; ++iteration)
       step_toward(model, at, digit, joints, goal);
     if ((tip_H(model, at, digit) - goal).norm() > 0.25 * step || !within_limits(model, at, q))
@@ -98,7 +93,7 @@ std::array<Eigen::Vector3d, 2> thumb_index_tips_H(hand::HandModel& model,
 }
 
 RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double width_m,
-                   double angle_rad, double speed_rad_s, const WidthAt& width_at) {
+                   double angle_rad, double speed_rad_s) {
   RollPlan plan;
   const auto [thumb0, index0] = thumb_index_tips_H(model, q);
   plan.opposition_H = (index0 - thumb0).normalized();
@@ -110,39 +105,17 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   plan.tangent_H = normal.cross(o).normalized();
   if (plan.tangent_H.z() < 0) plan.tangent_H = -plan.tangent_H;
   plan.axis_H = o.cross(plan.tangent_H);
-  const double total = std::abs(angle_rad) * width_m;  // s_index + s_thumb
-  const double sense = angle_rad < 0 ? -1.0 : 1.0;
-  const Eigen::Vector3d u = sense * plan.tangent_H;  // the index's way
-  // Each tip also moves out along o by half of the object's growth across the grip, at the turn
-  // its travel and its share give (the object turned by (travel / share) θ about a).
-  const auto opening = [&](double share_m) -> std::function<double(double)> {
-    if (!width_at || !(share_m > 0) || !(width_m > 0)) return {};
-    return [&, share_m](double along_m) {
-      const double theta = sense * (along_m / share_m) * total / width_m;
-      return 0.5 * (width_at(Eigen::Quaterniond(Eigen::AngleAxisd(theta, plan.axis_H))) - width_m);
-    };
-  };
-  // The index tip stays in its plane: it opens along o's part in that plane, far enough to
-  // open by the asked amount along o.
-  const Eigen::Vector3d in_plane = (o - o.dot(normal) * normal).normalized();
-  const auto line = [&](int digit, std::span<const int> joints, const Eigen::Vector3d& dir,
-                        double travel_m, double share_m, int samples) {
-    const std::function<double(double)> out = opening(share_m);
-    if (digit != 1) return digit_line(model, q, digit, joints, dir, travel_m, samples, -o, out);
-    const double scale = 1 / std::max(0.1, in_plane.dot(o));
-    return digit_line(
-        model, q, digit, joints, dir, travel_m, samples, in_plane,
-        out ? std::function<double(double)>([=](double a) { return scale * out(a); }) : out);
-  };
+  const double total = std::abs(angle_rad) * width_m;                       // s_index + s_thumb
+  const Eigen::Vector3d u = (angle_rad < 0 ? -1.0 : 1.0) * plan.tangent_H;  // the index's way
   const auto reach = [&](int digit, std::span<const int> joints, const Eigen::Vector3d& dir) {
-    const size_t n = line(digit, joints, dir, total, total, 2 * RollPlan::kSamples).size();
+    const size_t n = digit_line(model, q, digit, joints, dir, total, 2 * RollPlan::kSamples).size();
     return total * static_cast<double>(n - 1) / (2 * RollPlan::kSamples);
   };
   const double reach_index = reach(1, kIndexJoints, u), reach_thumb = reach(0, kThumbJoints, -u);
   const double s_index = std::min(reach_index, std::max(0.5 * total, total - reach_thumb));
   const double s_thumb = std::min(reach_thumb, total - s_index);
-  const auto index = line(1, kIndexJoints, u, s_index, s_index, RollPlan::kSamples);
-  const auto thumb = line(0, kThumbJoints, -u, s_thumb, s_thumb, RollPlan::kSamples);
+  const auto index = digit_line(model, q, 1, kIndexJoints, u, s_index, RollPlan::kSamples);
+  const auto thumb = digit_line(model, q, 0, kThumbJoints, -u, s_thumb, RollPlan::kSamples);
   const size_t n = std::min(index.size(), thumb.size());
   std::array<double, devices::kHandJoints> travel{};
   for (size_t k = 0; k < n; ++k) {
@@ -158,6 +131,15 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   plan.thumb_m = s_thumb * reached;
   plan.angle_rad =
       width_m > 0 ? std::copysign((plan.index_m + plan.thumb_m) / width_m, angle_rad) : 0;
+  // Opening: each tip 0.5 mm out along o (the index in its plane: it cannot leave it).
+  const Eigen::Vector3d in_plane = (o - o.dot(normal) * normal).normalized();
+  const double index_out = 0.5e-3 / std::max(0.1, in_plane.dot(o));
+  const auto open_index = digit_line(model, q, 1, kIndexJoints, in_plane, index_out, 1);
+  const auto open_thumb = digit_line(model, q, 0, kThumbJoints, -o, 0.5e-3, 1);
+  for (int j = 0; j < devices::kHandJoints; ++j)
+    plan.open_per_m[j] = ((open_index.size() > 1 ? open_index[1][j] : 0) +
+                          (open_thumb.size() > 1 ? open_thumb[1][j] : 0)) /
+                         1e-3;
   const double most = *std::max_element(travel.begin(), travel.end());
   plan.duration_s = speed_rad_s > 0 ? most / speed_rad_s : 0;
   return plan;

@@ -26,11 +26,9 @@
 #pragma once
 
 #include <array>
-#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "components/devices/types.h"
 #include "components/hand/hand_model.h"
@@ -48,21 +46,19 @@ struct RollPlan {
   double index_m = 0, thumb_m = 0;  // each tip's planned travel (s_i along ±t, s_t the other way)
   double angle_rad = 0;             // the planned angle (θ, or the part reached; signed as θ)
   double duration_s = 0;
+  // The joint change (glove order) per metre that opens the tips apart along o at q (the index
+  // along o's part in its plane, so far that the tips' distance along o grows by one metre: each
+  // tip half), linearised from a 1 mm step: user.task scales it by how much wider the object has
+  // become across the grip as it turns (the tips follow it, keeping their squeeze).
+  devices::JointAngles open_per_m{};
 };
 
 // The thumb tip and the index tip in H with the hand at q (glove order).
 std::array<Eigen::Vector3d, 2> thumb_index_tips_H(hand::HandModel& model,
                                                   const devices::JointAngles& q);
 
-// The object's extent across the grip (along o) when turned by `turn_H` (a rotation in H) from
-// where it is at the start.
-using WidthAt = std::function<double(const Eigen::Quaterniond& turn_H)>;
-
 // The plan for rolling an object `width_m` wide across the grip by `angle_rad` from posture q.
-// With width_at, each tip also moves out along o (the thumb along −o) by half of the object's
-// growth across the grip at the turn reached so far (a box turned by 45° is √2 as wide: tips a
-// fixed distance apart jam it); without, the tips keep their distance (a cylinder about a).
 RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double width_m,
-                   double angle_rad, double speed_rad_s, const WidthAt& width_at = {});
+                   double angle_rad, double speed_rad_s);
 
 }  // namespace tactus::users

@@ -215,8 +215,10 @@ devices::JointAngles TaskUser::hand_of(const Memory& m, int64_t t) const {
   devices::JointAngles target = path_posture(type, m.s);
   if (!m.roll_path.empty()) {
     const devices::JointAngles roll = roll_offset(m, t);
-    for (int j = 0; j < devices::kHandJoints; ++j)
-      if (roll[j] != 0) target[j] += roll[j];
+    for (int j = 0; j < devices::kHandJoints; ++j) {
+      const double r = roll[j] + m.roll_open_m * m.roll_open_per_m[j];
+      if (r != 0) target[j] += r;
+    }
   }
   double b = t >= m.blend_t0_ns ? 1 : 0;
   if (m.blend_ns > 0 && t >= m.blend_t0_ns)
@@ -500,18 +502,19 @@ devices::JointAngles TaskUser::roll_offset(const Memory& m, int64_t t) const {
 void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
   const Object& o = object_of(task.object);
   const devices::JointAngles q = hand_of(m, t);
-  if (!m.roll_path.empty()) m.roll_base = roll_offset(m, INT64_MAX);
+  if (!m.roll_path.empty()) {  // an earlier roll's offset and opening stay in the base
+    m.roll_base = roll_offset(m, INT64_MAX);
+    for (int j = 0; j < devices::kHandJoints; ++j)
+      m.roll_base[j] += m.roll_open_m * m.roll_open_per_m[j];
+  }
   const Eigen::Quaterniond R_WH = to_eigen(wrist_W(m, t).q);
-  const auto [thumb, index] = thumb_index_tips_H(*model_, q);
-  const double width = o.shape.extent_m(o.state->get().q, R_WH * (index - thumb).normalized());
-  // The object's width across the grip as it turns (roll.h): its extent along o, turned in W.
-  const Quat q_O = o.state->get().q;
-  const Eigen::Vector3d o_W = R_WH * (index - thumb).normalized();
-  const WidthAt width_at = [&](const Eigen::Quaterniond& turn_H) {
-    return o.shape.extent_m(to_quat(R_WH * turn_H * R_WH.conjugate() * to_eigen(q_O)), o_W);
-  };
+  // The object's width across the pads (pinch.h): its extent along the pad axis in W.
+  m.roll_pads_W = to_vec3(R_WH * pads_H(*model_, q).axis);
+  m.roll_width_m = o.shape.extent_m(o.state->get().q, eig(m.roll_pads_W));
   const RollPlan plan =
-      plan_roll(*model_, q, width, task.angle_rad, traits_.close_speed_rad_s, width_at);
+      plan_roll(*model_, q, m.roll_width_m, task.angle_rad, traits_.close_speed_rad_s);
+  m.roll_open_m = 0;
+  m.roll_open_per_m = plan.open_per_m;
   m.roll_path.clear();
   for (const devices::JointAngles& p : plan.path)
     m.roll_path.insert(m.roll_path.end(), p.begin(), p.end());
@@ -691,6 +694,13 @@ void TaskUser::update(Context& ctx) {
       if (turned > kPi) turned -= 2 * kPi;
       if (turned <= -kPi) turned += 2 * kPi;
       if (!held(m)) return finish_task(ctx, m, "roll", kDropped, {{"angle_rad", turned}});
+      // The tips open by how much wider the object has become across the pads (roll.h), so
+      // that they keep their squeeze as it turns.
+      {
+        const physics::BodyState& s = object_of(task.object).state->get();
+        m.roll_open_m = std::max(
+            0.0, object_of(task.object).shape.extent_m(s.q, eig(m.roll_pads_W)) - m.roll_width_m);
+      }
       if (t < m.roll_t0_ns + m.roll_ns) return;
       const bool enough =
           turned * std::copysign(1.0, task.angle_rad) >= 0.5 * std::abs(task.angle_rad);

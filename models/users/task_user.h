@@ -181,6 +181,11 @@ class TaskUser final : public Component {
     int64_t roll_t0_ns = 0, roll_ns = 0;
     Quat roll_q0{};
     Vec3 roll_axis_W{};
+    // The roll's opening (roll.h, open_per_m): the object's width across the pads at the roll's
+    // start, the pad axis in W, the joint change per metre of opening and the opening now.
+    double roll_width_m = 0, roll_open_m = 0;
+    Vec3 roll_pads_W{};
+    devices::JointAngles roll_open_per_m{};
     int32_t attempt = 0;   // the current task's regrasps so far
     int32_t regrasps = 0;  // the run's regrasps so far (numbers their reach errors)
     // Throws (throw.h): from stroke_t0_ns on (< 0: no stroke) the wrist is stroke_from moved
@@ -200,6 +205,8 @@ class TaskUser final : public Component {
           v("roll_path", roll_path);
       v("roll_t0_ns", roll_t0_ns), v("roll_ns", roll_ns), v("roll_q0", roll_q0);
       v("roll_axis_W", roll_axis_W), v("attempt", attempt), v("regrasps", regrasps);
+      v("roll_width_m", roll_width_m), v("roll_open_m", roll_open_m), v("roll_pads_W", roll_pads_W);
+      v("roll_open_per_m", roll_open_per_m);
       v("stroke_t0_ns", stroke_t0_ns), v("open_end_ns", open_end_ns);
       v("stroke_from", stroke_from), v("stroke_u", stroke_u);
       v("stroke_accel_m", stroke_accel_m), v("stroke_speed_m_s", stroke_speed_m_s);

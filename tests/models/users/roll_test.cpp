@@ -6,8 +6,6 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Geometry>
-
 #include <gtest/gtest.h>
 
 #include "models/users/grip.h"
@@ -127,32 +125,22 @@ TEST(Roll, ARollBeyondTheDigitsReachIsPlannedAsFarAsTheyGoWithinTheLimits) {
     }
 }
 
-// A box turned by θ about a is w (|cos θ| + |sin θ|) across the grip: with its width as it
-// turns the tips open along o by half of that growth each, at every sample; without it they keep
-// their distance along o (within the index's 0.25-step tolerance of its line).
-TEST(Roll, WithTheObjectsWidthAsItTurnsTheTipsOpenByItsGrowth) {
-  const devices::JointAngles q = pinched();
-  constexpr double w = 0.01;
-  const WidthAt box = [](const Eigen::Quaterniond& turn) {
-    const double theta = Eigen::AngleAxisd(turn).angle();
-    return w * (std::abs(std::cos(theta)) + std::abs(std::sin(theta)));
-  };
-  const RollPlan p = plan_roll(model(), q, w, kQuarter / 2, 3, box);
-  ASSERT_EQ(p.path.size(), RollPlan::kSamples + 1u);
-  const auto separation = [&](const devices::JointAngles& d) {
-    const auto [thumb, index] = thumb_index_tips_H(model(), at(q, d));
-    return (index - thumb).dot(p.opposition_H);
-  };
-  const double s0 = separation(p.path.front());
-  for (size_t k = 1; k < p.path.size(); ++k) {
-    const double theta = p.angle_rad * static_cast<double>(k) / RollPlan::kSamples;
-    const double grown = w * (std::cos(theta) + std::sin(theta)) - w;
-    EXPECT_NEAR(separation(p.path[k]) - s0, grown, 3e-4) << "sample " << k;
-  }
-  EXPECT_GT(separation(p.path.back()) - s0, 0.003);  // 45°: (√2 − 1) w = 4.1 mm
-  const RollPlan fixed = plan_roll(model(), q, w, kQuarter / 2, 3);
-  const auto [thumb, index] = thumb_index_tips_H(model(), at(q, fixed.path.back()));
-  EXPECT_NEAR((index - thumb).dot(fixed.opposition_H) - s0, 0, 3e-4);
+// The opening (open_per_m): 4 mm of it moves the tips 4 mm further apart along o (each about
+// half), and hardly along the tangent; only the thumb's and the index's joints.
+TEST(Roll, TheOpeningMovesTheTipsApartAlongTheOppositionAxis) {
+  const devices::JointAngles q = path_posture(*find_grasp_type("pinch"), {0.6, 0.6, 1, 1, 1});
+  const RollPlan p = plan_roll(model(), q, 0.05, kQuarter, 3);
+  devices::JointAngles d{};
+  for (int j = 0; j < devices::kHandJoints; ++j) d[j] = 0.004 * p.open_per_m[j];
+  for (int j = 7; j < devices::kHandJoints; ++j) EXPECT_EQ(d[j], 0) << "joint " << j;
+  const auto [thumb0, index0] = thumb_index_tips_H(model(), q);
+  const auto [thumb, index] = thumb_index_tips_H(model(), at(q, d));
+  const Eigen::Vector3d& o = p.opposition_H;
+  EXPECT_NEAR((index - thumb).dot(o) - (index0 - thumb0).dot(o), 0.004, 4e-4);
+  EXPECT_NEAR((index - index0).dot(o), 0.002, 4e-4);
+  EXPECT_NEAR((thumb - thumb0).dot(o), -0.002, 4e-4);
+  EXPECT_NEAR((index - index0).dot(p.tangent_H), 0, 4e-4);
+  EXPECT_NEAR((thumb - thumb0).dot(p.tangent_H), 0, 4e-4);
 }
 
 }  // namespace
