@@ -8,10 +8,11 @@
 #     soft fingertips torsional_friction_m 0.003 m, docs/grasp.md)
 #   the scene: scenes/roll.yaml, a 10 g foam cube (mu 1.0); skin's spin_resistance_m 0.003 gives
 #     the physics the same torsional friction as the classifier assumes
-# Measured (docs/experiments.md, "Dextrous roll (issue 18 item 3)"): no user of the default
-# population does it yet (0 of users 10001-10100, development seeds: the pinch from above puts
-# the index on the cube's top and the thumb on its side, docs/users.md Roll); the expectations
-# below are the goal, and a sweep's table counts the first that fails per user
+# The pinch of a box is placed for the roll (models/users/pinch.h, docs/users.md Roll: the pads
+# across two side faces at their centres). Measured (docs/experiments.md, "Dextrous roll (issue
+# 18 item 3)"): no user of the default population does it yet (0 of users 10001-10100,
+# development seeds: 95 lift the cube, but the roll turns it less than 45 deg or drops it); the
+# expectations below are the goal, and a sweep's table counts the first that fails per user
 # (schedules/sweeps/users_roll.yaml).
 tactus: 1
 run: {duration: 8 s, seed: 1}

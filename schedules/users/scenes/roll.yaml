@@ -7,8 +7,7 @@
 # 5 mm contact patch (docs/grasp.md), the classifier's torsional_friction_m in roll_sim.yaml: a
 # two-finger pinch has nothing else against the cube pivoting about the line through its two
 # contacts (tests/models/users/roll_pinch_test.cpp). Users 10001-10100 (development seeds): 0 of
-# 100 with it or without it; the pinch from above loses the cube for another reason
-# (docs/users.md "Roll").
+# 100 (docs/users.md "Roll", docs/experiments.md "Dextrous roll").
 materials:
   - {name: skin, mu: 1.0, spin_resistance_m: 0.003}
   - {name: wood, mu: 0.5}
