@@ -12,7 +12,7 @@
 //         the neutral hand for the approach), signed as it (thumb pad to index pad);
 //   s*    the path value at which the gap is w, the box's extent along u;
 //   R     the least turn of the neutral hand that brings the pad axis at s* onto u (from above
-//         a pitch of about 40° and a yaw: the closing axis becomes horizontal, along a face
+//         a pitch of about 35° and a yaw: the closing axis becomes horizontal, along a face
 //         normal), then the user's wrist error (roll, pitch, yaw in H);
 //   p     the pads' midpoint at s* on the box's centre: the pads meet the two faces' centres
 //         when both digits reach s*, whichever arrives first (each stops where it feels).

@@ -177,9 +177,9 @@ TEST(TaskUser, ARollMovesOnlyTheThumbAndIndexTipsOppositeWaysWithinTheLimits) {
     EXPECT_GE(i, index_last - 1e-9);
     thumb_last = t, index_last = i;
   }
-  // The thumb opens along the opposition axis as well (roll.h: the box grows across the grip as
-  // it turns), which leaves it about 2 mm along the tangent here.
-  EXPECT_LT(thumb_last, -0.001);
+  // From the closing posture of the pinch placement (pinch.h: the pads at a 5 cm box's faces)
+  // the thumb extends little along the tangent: 4.4 mm here.
+  EXPECT_LT(thumb_last, -0.003);
   EXPECT_GT(index_last, 0.005);
 }
 
