@@ -131,6 +131,15 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   plan.thumb_m = s_thumb * reached;
   plan.angle_rad =
       width_m > 0 ? std::copysign((plan.index_m + plan.thumb_m) / width_m, angle_rad) : 0;
+  // Opening: each tip 0.5 mm out along o (the index in its plane: it cannot leave it).
+  const Eigen::Vector3d in_plane = (o - o.dot(normal) * normal).normalized();
+  const double index_out = 0.5e-3 / std::max(0.1, in_plane.dot(o));
+  const auto open_index = digit_line(model, q, 1, kIndexJoints, in_plane, index_out, 1);
+  const auto open_thumb = digit_line(model, q, 0, kThumbJoints, -o, 0.5e-3, 1);
+  for (int j = 0; j < devices::kHandJoints; ++j)
+    plan.open_per_m[j] = ((open_index.size() > 1 ? open_index[1][j] : 0) +
+                          (open_thumb.size() > 1 ? open_thumb[1][j] : 0)) /
+                         1e-3;
   const double most = *std::max_element(travel.begin(), travel.end());
   plan.duration_s = speed_rad_s > 0 ? most / speed_rad_s : 0;
   return plan;

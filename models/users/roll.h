@@ -46,6 +46,11 @@ struct RollPlan {
   double index_m = 0, thumb_m = 0;  // each tip's planned travel (s_i along ±t, s_t the other way)
   double angle_rad = 0;             // the planned angle (θ, or the part reached; signed as θ)
   double duration_s = 0;
+  // The joint change (glove order) per metre that opens the tips apart along o at q (the index
+  // along o's part in its plane, so far that the tips' distance along o grows by one metre: each
+  // tip half), linearised from a 1 mm step: user.task scales it by how much wider the object has
+  // become across the grip as it turns (the tips follow it, keeping their squeeze).
+  devices::JointAngles open_per_m{};
 };
 
 // The thumb tip and the index tip in H with the hand at q (glove order).

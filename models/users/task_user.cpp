@@ -9,6 +9,7 @@
 #include "components/grasp/state_machine.h"
 #include "models/devices/postures.h"
 #include "models/devices/virtual_user.h"
+#include "models/users/pinch.h"
 #include "models/users/throw.h"
 
 namespace tactus::users {
@@ -214,8 +215,10 @@ devices::JointAngles TaskUser::hand_of(const Memory& m, int64_t t) const {
   devices::JointAngles target = path_posture(type, m.s);
   if (!m.roll_path.empty()) {
     const devices::JointAngles roll = roll_offset(m, t);
-    for (int j = 0; j < devices::kHandJoints; ++j)
-      if (roll[j] != 0) target[j] += roll[j];
+    for (int j = 0; j < devices::kHandJoints; ++j) {
+      const double r = roll[j] + m.roll_open_m * m.roll_open_per_m[j];
+      if (r != 0) target[j] += r;
+    }
   }
   double b = t >= m.blend_t0_ns ? 1 : 0;
   if (m.blend_ns > 0 && t >= m.blend_t0_ns)
@@ -371,15 +374,28 @@ void TaskUser::begin(Context& ctx, Memory& m) {
         site.clear_of.push_back(
             {&n.shape, n.state ? Pose{n.state->get().p_m, n.state->get().q} : body(b).pose});
       }
-      GraspTarget g = grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
-                                   palm_power_ && task.grasp.name == "power", e.wrist_error_rad,
-                                   margin_m_, site);
+      // A pinch of a box opposes the pads across two side faces (pinch.h: the roll's grip).
+      const bool pinch = task.grasp.name == "pinch" && o.shape.kind() == physics::Shape::kBox;
+      GraspTarget g =
+          pinch
+              ? pinch_target(PinchPads({hand_.length_m, hand_.breadth_m,
+                                        hand_.left ? devices::Hand::kLeft : devices::Hand::kRight}),
+                             grip, o.shape, X_WO, task.approach, r, hand_.left, e.wrist_error_rad,
+                             margin_m_)
+              : grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
+                             palm_power_ && task.grasp.name == "power", e.wrist_error_rad,
+                             margin_m_, site);
       g.X_WH.p_m = to_vec3(eig(g.X_WH.p_m) + eig(e.reach_error_m));
       if ((eig(g.X_WH.p_m) - eig(hand_.wrist.p_m)).norm() > reach_m_) {
         finish_task(ctx, m, "reach", kOutOfReach);
         return;
       }
-      const Eigen::Vector3d n = to_eigen(g.X_WH.q) * Eigen::Vector3d(0, -1, 0);
+      // The approach: along the palm normal, but a pinch comes straight down from above (its
+      // hand is pitched: along the palm normal the thumb would come down onto the box's top).
+      const Eigen::Vector3d n =
+          pinch && task.approach == Approach::kAbove
+              ? Eigen::Vector3d(0, 0, -1)
+              : Eigen::Vector3d(to_eigen(g.X_WH.q) * Eigen::Vector3d(0, -1, 0));
       Pose pre = g.X_WH;
       pre.p_m = to_vec3(eig(g.X_WH.p_m) - approach_m_ * n);
       move(m, t, pre, o.shape.extent_m(X_WO.q, Eigen::Vector3d(r.x(), r.y(), 0).normalized()));
@@ -486,11 +502,19 @@ devices::JointAngles TaskUser::roll_offset(const Memory& m, int64_t t) const {
 void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
   const Object& o = object_of(task.object);
   const devices::JointAngles q = hand_of(m, t);
-  if (!m.roll_path.empty()) m.roll_base = roll_offset(m, INT64_MAX);
+  if (!m.roll_path.empty()) {  // an earlier roll's offset and opening stay in the base
+    m.roll_base = roll_offset(m, INT64_MAX);
+    for (int j = 0; j < devices::kHandJoints; ++j)
+      m.roll_base[j] += m.roll_open_m * m.roll_open_per_m[j];
+  }
   const Eigen::Quaterniond R_WH = to_eigen(wrist_W(m, t).q);
-  const auto [thumb, index] = thumb_index_tips_H(*model_, q);
-  const double width = o.shape.extent_m(o.state->get().q, R_WH * (index - thumb).normalized());
-  const RollPlan plan = plan_roll(*model_, q, width, task.angle_rad, traits_.close_speed_rad_s);
+  // The object's width across the pads (pinch.h): its extent along the pad axis in W.
+  m.roll_pads_W = to_vec3(R_WH * pads_H(*model_, q).axis);
+  m.roll_width_m = o.shape.extent_m(o.state->get().q, eig(m.roll_pads_W));
+  const RollPlan plan =
+      plan_roll(*model_, q, m.roll_width_m, task.angle_rad, traits_.close_speed_rad_s);
+  m.roll_open_m = 0;
+  m.roll_open_per_m = plan.open_per_m;
   m.roll_path.clear();
   for (const devices::JointAngles& p : plan.path)
     m.roll_path.insert(m.roll_path.end(), p.begin(), p.end());
@@ -670,6 +694,13 @@ void TaskUser::update(Context& ctx) {
       if (turned > kPi) turned -= 2 * kPi;
       if (turned <= -kPi) turned += 2 * kPi;
       if (!held(m)) return finish_task(ctx, m, "roll", kDropped, {{"angle_rad", turned}});
+      // The tips open by how much wider the object has become across the pads (roll.h), so
+      // that they keep their squeeze as it turns.
+      {
+        const physics::BodyState& s = object_of(task.object).state->get();
+        m.roll_open_m = std::max(
+            0.0, object_of(task.object).shape.extent_m(s.q, eig(m.roll_pads_W)) - m.roll_width_m);
+      }
       if (t < m.roll_t0_ns + m.roll_ns) return;
       const bool enough =
           turned * std::copysign(1.0, task.angle_rad) >= 0.5 * std::abs(task.angle_rad);

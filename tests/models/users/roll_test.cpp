@@ -125,5 +125,23 @@ TEST(Roll, ARollBeyondTheDigitsReachIsPlannedAsFarAsTheyGoWithinTheLimits) {
     }
 }
 
+// The opening (open_per_m): 4 mm of it moves the tips 4 mm further apart along o (each about
+// half), and hardly along the tangent; only the thumb's and the index's joints.
+TEST(Roll, TheOpeningMovesTheTipsApartAlongTheOppositionAxis) {
+  const devices::JointAngles q = path_posture(*find_grasp_type("pinch"), {0.6, 0.6, 1, 1, 1});
+  const RollPlan p = plan_roll(model(), q, 0.05, kQuarter, 3);
+  devices::JointAngles d{};
+  for (int j = 0; j < devices::kHandJoints; ++j) d[j] = 0.004 * p.open_per_m[j];
+  for (int j = 7; j < devices::kHandJoints; ++j) EXPECT_EQ(d[j], 0) << "joint " << j;
+  const auto [thumb0, index0] = thumb_index_tips_H(model(), q);
+  const auto [thumb, index] = thumb_index_tips_H(model(), at(q, d));
+  const Eigen::Vector3d& o = p.opposition_H;
+  EXPECT_NEAR((index - thumb).dot(o) - (index0 - thumb0).dot(o), 0.004, 4e-4);
+  EXPECT_NEAR((index - index0).dot(o), 0.002, 4e-4);
+  EXPECT_NEAR((thumb - thumb0).dot(o), -0.002, 4e-4);
+  EXPECT_NEAR((index - index0).dot(p.tangent_H), 0, 4e-4);
+  EXPECT_NEAR((thumb - thumb0).dot(p.tangent_H), 0, 4e-4);
+}
+
 }  // namespace
 }  // namespace tactus::users

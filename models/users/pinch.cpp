@@ -1,0 +1,132 @@
+#include "models/users/pinch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+namespace tactus::users {
+namespace {
+
+struct Capsule {
+  Eigen::Vector3d a, b;  // the segment's ends in H
+  double r = 0;
+};
+
+// Digit f's distal capsule in H (of its capsules, the one whose centre is nearest its fingertip),
+// the hand at its current state.
+Capsule distal(const hand::HandModel& model, int f) {
+  const Eigen::Vector3d tip = to_eigen(model.fingertip(f));
+  double best = std::numeric_limits<double>::infinity();
+  Capsule out;
+  for (size_t i = 0; i < model.proxies().size(); ++i) {
+    const hand::HandModel::Proxy& p = model.proxies()[i];
+    if (p.shape != hand::HandModel::Proxy::kCapsule || p.region != f) continue;
+    const devices::Pose& X = model.proxy_pose(static_cast<int>(i));
+    const Eigen::Vector3d c = to_eigen(X.p_m), z = to_eigen(X.q) * Eigen::Vector3d::UnitZ();
+    if ((c - tip).norm() < best)
+      best = (c - tip).norm(), out = {c - p.size[1] * z, c + p.size[1] * z, p.size[0]};
+  }
+  return out;
+}
+
+// The segment end of c that reaches furthest along d.
+Eigen::Vector3d end_toward(const Capsule& c, const Eigen::Vector3d& d) {
+  return c.a.dot(d) >= c.b.dot(d) ? c.a : c.b;
+}
+
+}  // namespace
+
+Pads pads_H(hand::HandModel& model, const devices::JointAngles& q) {
+  model.set_state(model_angles(model, q));
+  // Each distal capsule's segment end that reaches furthest toward the other digit (its surface
+  // there is what touches an object between them).
+  const Capsule t = distal(model, 0), i = distal(model, 1);
+  const Eigen::Vector3d d = (0.5 * (i.a + i.b) - 0.5 * (t.a + t.b)).normalized();
+  const Eigen::Vector3d thumb = end_toward(t, d), index = end_toward(i, -d);
+  return {thumb + t.r * d, index - i.r * d, (index - thumb).normalized(),
+          (index - thumb).norm() - t.r - i.r};
+}
+
+PinchPads::PinchPads(const hand::HandDimensions& dims) {
+  hand::HandModel model(dims);
+  const GraspType pinch = *find_grasp_type("pinch");
+  for (int k = 0; k < GripGeometry::kSamples; ++k) {
+    const double s = static_cast<double>(k) / (GripGeometry::kSamples - 1);
+    const Pads p = pads_H(model, path_posture(pinch, {s, s, s, s, s}));
+    gap_.push_back(p.gap_m);
+    centre_.push_back(0.5 * (p.thumb + p.index));
+    axis_.push_back(p.axis);
+  }
+}
+
+namespace {
+template <class T>
+T sampled(const std::vector<T>& v, double s) {
+  const double x = std::clamp(s, 0.0, 1.0) * (static_cast<double>(v.size()) - 1);
+  const size_t i = std::min(static_cast<size_t>(x), v.size() - 2);
+  return T(v[i] + (x - static_cast<double>(i)) * (v[i + 1] - v[i]));
+}
+}  // namespace
+
+double PinchPads::gap_m(double s) const {
+  return sampled(gap_, s);
+}
+
+double PinchPads::s_for_gap(double g) const {
+  for (size_t k = 0; k + 1 < gap_.size(); ++k) {
+    const double a0 = gap_[k], a1 = gap_[k + 1], n = static_cast<double>(gap_.size() - 1);
+    if (a0 <= g) return static_cast<double>(k) / n;
+    if (a1 <= g) return (static_cast<double>(k) + (a0 - g) / (a0 - a1)) / n;
+  }
+  return 1;
+}
+
+Eigen::Vector3d PinchPads::centre_H(double s) const {
+  return sampled(centre_, s);
+}
+
+Eigen::Vector3d PinchPads::axis_H(double s) const {
+  return sampled(axis_, s).normalized();
+}
+
+Eigen::Vector3d pinch_face_axis(const Quat& q_W, const Eigen::Vector3d& o_W) {
+  const Eigen::Matrix3d R = to_eigen(q_W).toRotationMatrix();
+  // The box's axis most nearly vertical is left out: the pads cannot meet under or over it.
+  int vertical = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(R(2, k)) > std::abs(R(2, vertical))) vertical = k;
+  const Eigen::Vector3d o(o_W.x(), o_W.y(), 0);
+  Eigen::Vector3d best = Eigen::Vector3d::UnitX();
+  double best_cos = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (k == vertical) continue;
+    const Eigen::Vector3d u = R.col(k);
+    const double c = std::abs(u.dot(o));
+    if (c > best_cos) {
+      best_cos = c;
+      best = u.dot(o_W) < 0 ? Eigen::Vector3d(-u) : u;
+    }
+  }
+  return best;
+}
+
+GraspTarget pinch_target(const PinchPads& pads, const GripGeometry& grip, const ObjectShape& shape,
+                         const Pose& X_WO, Approach approach, const Eigen::Vector3d& r_W, bool left,
+                         const Vec3& wrist_error_rad, double margin_m) {
+  const Eigen::Quaterniond R0 = neutral_orientation(approach, r_W, left);
+  const Eigen::Vector3d u = pinch_face_axis(X_WO.q, R0 * pads.axis_H(0.5));
+  GraspTarget g;
+  g.width_m = shape.extent_m(X_WO.q, u);
+  const double s_star = pads.s_for_gap(g.width_m);
+  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(R0 * pads.axis_H(s_star), u);
+  const Eigen::Quaterniond R =
+      (turn * R0 * quat_from_euler(wrist_error_rad, kRollPitchYaw)).normalized();
+  g.s_pre = pads.s_for_gap(g.width_m + 2 * margin_m);
+  g.s_mga = std::min(g.s_pre, grip.s_for_aperture(max_aperture_m(g.width_m)));
+  g.X_WH = {to_vec3(to_eigen(X_WO.p_m) - R * pads.centre_H(s_star)), to_quat(R)};
+  return g;
+}
+
+}  // namespace tactus::users
