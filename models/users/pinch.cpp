@@ -124,7 +124,7 @@ GraspTarget pinch_target(const PinchPads& pads, const GripGeometry& grip, const 
   const Eigen::Quaterniond R =
       (turn * R0 * quat_from_euler(wrist_error_rad, kRollPitchYaw)).normalized();
   g.s_pre = pads.s_for_gap(g.width_m + 2 * margin_m);
-  g.s_mga = std::min(g.s_pre, grip.s_for_aperture(max_aperture_m(g.width_m)));
+  g.s_mga = std::min(g.s_pre, grip.s_for_aperture(max_aperture_m(g.width_m, margin_m)));
   g.X_WH = {to_vec3(to_eigen(X_WO.p_m) - R * pads.centre_H(s_star)), to_quat(R)};
   return g;
 }
