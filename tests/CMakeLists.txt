@@ -39,6 +39,7 @@ add_executable(tactus_tests
   components/physics/bounce_test.cpp
   components/physics/softness_test.cpp
   components/physics/sim_hand_test.cpp
+  components/physics/mesh_hand_test.cpp
   components/physics/sim_hand_run_test.cpp
   components/kernel/input_file_test.cpp
   components/signal/signal_test.cpp

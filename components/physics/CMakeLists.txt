@@ -1,6 +1,6 @@
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 add_library(tactus_physics STATIC anchor.cpp ccd.cpp contact_model.cpp contact_solver.cpp ode_world.cpp
-            ode_world_build.cpp ode_world_islands.cpp register.cpp scene.cpp sim_hand.cpp sim_hand_ports.cpp
+            mesh_hand_contact.cpp ode_world_build.cpp ode_world_islands.cpp register.cpp scene.cpp sim_hand.cpp sim_hand_ports.cpp
             spin.cpp substeps.cpp)
 target_link_libraries(tactus_physics PUBLIC tactus_kernel tactus_geometry PkgConfig::ODE)
 

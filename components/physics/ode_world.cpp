@@ -8,6 +8,7 @@
 
 #include "components/physics/contact_model.h"
 #include "components/physics/islands.h"
+#include "components/physics/mesh_hand_contact.h"
 #include "components/physics/ode_world_build.h"
 #include "components/physics/substeps.h"
 
@@ -22,6 +23,8 @@ constexpr double kTouch_m = 1e-4;
 // Bodies whose bounding boxes come this close are neighbours in a stack's height
 // (classify_islands).
 constexpr double kNear_m = 1e-3;
+// How many contacts a hand-mesh pair asks ODE for before keeping the pair's max_contacts.
+constexpr int kMeshCandidates = 64;
 
 // The shape grown by `margin_m` all round (a box's corners stay square: a little more than
 // the margin there).
@@ -206,23 +209,23 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
     return;
   if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   const bool sense_only = (ka && kb) || unpushed_[pair_index];
-  // A grown hand geom (speculative contacts) meets a mesh at its own size: ODE's depths
-  // against triangles do not shrink with the growth (a capsule across an edge goes deeper).
-  const auto kind = [](dGeomID g) { return dGeomGetClass(g); };
-  const bool mesh_pair = kind(a) == dTriMeshClass || kind(b) == dTriMeshClass;
-  const auto exact = [&](int i) { return exact_[static_cast<size_t>(i)]; };
-  double margin_m = 0;
-  if (exact(ia) || exact(ib)) {
-    if (mesh_pair) {
-      if (exact(ia)) a = exact(ia);
-      if (exact(ib)) b = exact(ib);
-    } else {
-      margin_m = params_.hand_margin_m;
-    }
-  }
+  const dGeomID exact_a = exact_[static_cast<size_t>(ia)],
+                exact_b = exact_[static_cast<size_t>(ib)];
+  const double margin_m = exact_a || exact_b ? params_.hand_margin_m : 0.0;
+  // A grown hand geom against a mesh: ODE's depth less the growth is the hand's own on faces
+  // and edges, but a triangle the capsule crosses can give a depth far beyond the overlap (a
+  // 12.6 mm contact beside 0.8 mm ones, traced on the bunny), which kicks the object, and an
+  // internal edge of a flat part a tilted axis. Each contact's depth is at most the exact
+  // geom's overlap with its triangle along the normal or the face normal (mesh_hand_contact.h),
+  // the contact taking the axis of the least.
+  const bool mesh_a = dGeomGetClass(a) == dTriMeshClass, mesh_b = dGeomGetClass(b) == dTriMeshClass;
+  const dGeomID hand_exact = mesh_b ? exact_a : mesh_a ? exact_b : nullptr;
   const Material& m = pair(ia, ib);
-  scratch_.resize(static_cast<size_t>(m.max_contacts));
-  const int n = dCollide(a, b, m.max_contacts, scratch_.data(), sizeof(dContactGeom));
+  // ODE's trimesh colliders stop at the buffer's size, in the order they meet triangles: a
+  // grown geom meets many, so a hand-mesh pair asks for kMeshCandidates and keeps the deepest.
+  const int wanted = hand_exact ? std::max(m.max_contacts, kMeshCandidates) : m.max_contacts;
+  scratch_.resize(static_cast<size_t>(wanted));
+  const int n = dCollide(a, b, wanted, scratch_.data(), sizeof(dContactGeom));
   // Pairs arrive in canonical order (lower scene index first); within a pair, order the few
   // contacts by position, then depth.
   const size_t first = raw_.size();
@@ -238,16 +241,34 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
       for (int d = 0; d < 3; ++d) cg.normal[d] = -cg.normal[d];
     }
     if (margin_m > 0) cg.depth -= margin_m;
+    if (hand_exact) {
+      dVector3 u;  // from the mesh toward the hand: the normal points from b into a
+      const double sign = mesh_b ? 1.0 : -1.0;
+      for (int d = 0; d < 3; ++d) u[d] = sign * cg.normal[d];
+      const AxisOverlap o =
+          least_overlap(hand_exact, mesh_b ? cg.g2 : cg.g1, mesh_b ? cg.side2 : cg.side1, u);
+      if (o.overlap_m < cg.depth) {  // NaN (no triangle): ODE's depth and normal
+        cg.depth = o.overlap_m;
+        for (int d = 0; d < 3; ++d) cg.normal[d] = sign * o.u[d];
+      }
+    }
     const bool speculative = margin_m > 0 && cg.depth < 0;
     if (speculative && sense_only) continue;  // pushes nothing and is not felt
     raw_.push_back({ia, ib, sense_only, cg, speculative});
   }
-  std::sort(raw_.begin() + static_cast<std::ptrdiff_t>(first), raw_.end(),
-            [](const RawContact& x, const RawContact& y) {
-              for (int k = 0; k < 3; ++k)
-                if (x.geom.pos[k] != y.geom.pos[k]) return x.geom.pos[k] < y.geom.pos[k];
-              return x.geom.depth < y.geom.depth;
-            });
+  const auto by_position = [](const RawContact& x, const RawContact& y) {
+    for (int k = 0; k < 3; ++k)
+      if (x.geom.pos[k] != y.geom.pos[k]) return x.geom.pos[k] < y.geom.pos[k];
+    return x.geom.depth < y.geom.depth;
+  };
+  const auto pair_begin = raw_.begin() + static_cast<std::ptrdiff_t>(first);
+  if (raw_.end() - pair_begin > m.max_contacts) {  // only the deepest max_contacts
+    std::sort(pair_begin, raw_.end(), [&](const RawContact& x, const RawContact& y) {
+      return x.geom.depth != y.geom.depth ? x.geom.depth > y.geom.depth : by_position(x, y);
+    });
+    raw_.erase(pair_begin + m.max_contacts, raw_.end());
+  }
+  std::sort(raw_.begin() + static_cast<std::ptrdiff_t>(first), raw_.end(), by_position);
   // ODE wakes bodies that touch awake dynamic bodies; a kinematic one must be done here.
   if (n > 0 && !sense_only && ba && bb && (dBodyIsKinematic(ba) || dBodyIsKinematic(bb))) {
     dBodyEnable(dBodyIsKinematic(ba) ? bb : ba);
