@@ -19,10 +19,16 @@ double triangle_overlap_m(dGeomID hand, dGeomID mesh, int triangle, const dReal*
 // axis (unit, from the mesh toward the hand). Either bounds the penetration from above (and a
 // gap along either bounds the distance from below), so the smaller is the tighter; the face
 // normal is the one on the flat parts of a mesh, where ODE's capsule collider gives an
-// internal edge's axis, tilted, with the depth along it. overlap_m NaN: as above.
+// internal edge's axis, tilted, with the depth along it. For a capsule or sphere, overlap_m is
+// further bounded by its radius less its core's distance from the triangle (exact: minus the
+// distance when apart), the axis kept. overlap_m NaN: as above.
+// behind: the hand's core (a capsule's axis, a sphere's or box's centre) lies wholly behind
+// the triangle's plane: the far side of a part thinner than the growth (a bunny's ear), or a
+// hand already through the surface; either way the triangle does not push the hand out.
 struct AxisOverlap {
   double overlap_m;
   dVector3 u;
+  bool behind = false;
 };
 AxisOverlap least_overlap(dGeomID hand, dGeomID mesh, int triangle, const dReal* u);
 

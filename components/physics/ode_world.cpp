@@ -217,7 +217,8 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
   // 12.6 mm contact beside 0.8 mm ones, traced on the bunny), which kicks the object, and an
   // internal edge of a flat part a tilted axis. Each contact's depth is at most the exact
   // geom's overlap with its triangle along the normal or the face normal (mesh_hand_contact.h),
-  // the contact taking the axis of the least.
+  // the contact taking the axis of the least; a triangle the hand's core lies behind (the far
+  // side of a thin part: a 12.4 mm contact on a held bunny) is left out.
   const bool mesh_a = dGeomGetClass(a) == dTriMeshClass, mesh_b = dGeomGetClass(b) == dTriMeshClass;
   const dGeomID hand_exact = mesh_b ? exact_a : mesh_a ? exact_b : nullptr;
   const Material& m = pair(ia, ib);
@@ -247,6 +248,7 @@ void OdeWorld::collide(dGeomID a, dGeomID b) {
       for (int d = 0; d < 3; ++d) u[d] = sign * cg.normal[d];
       const AxisOverlap o =
           least_overlap(hand_exact, mesh_b ? cg.g2 : cg.g1, mesh_b ? cg.side2 : cg.side1, u);
+      if (o.behind) continue;
       if (o.overlap_m < cg.depth) {  // NaN (no triangle): ODE's depth and normal
         cg.depth = o.overlap_m;
         for (int d = 0; d < 3; ++d) cg.normal[d] = sign * o.u[d];

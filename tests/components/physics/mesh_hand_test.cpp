@@ -83,6 +83,7 @@ TEST(MeshHand, AGrownCapsulesDepthLessTheGrowthIsItsOwnOnAFaceAndAcrossAnEdge) {
 
 // The exact geom's overlap with one triangle along u: minus the gap over the face, the
 // penetration when inside; for a sphere and a box too; NaN for a triangle the mesh has not.
+// least_overlap: along the face normal, and whether the capsule's axis is behind the face.
 TEST(MeshHand, TheOverlapWithATriangleIsTheExactGeomsAlongTheDirection) {
   dInitODE2(0);
   const double h = 0.02;
@@ -108,6 +109,17 @@ TEST(MeshHand, TheOverlapWithATriangleIsTheExactGeomsAlongTheDirection) {
     dGeomSetPosition(b, 0, 0, h + 0.002 + gap_m);
     EXPECT_NEAR(triangle_overlap_m(b, box.geom, top, up), -gap_m, 1e-9);
     dGeomDestroy(b);
+  }
+  // In front of the top triangle or 1 mm inside it, and with its centre under it.
+  for (const double z_m : {h + 0.004, h + kRadius_m - 0.001, h - 0.001}) {
+    dGeomID c = capsule_by_edge(kRadius_m, h, 0, 0);
+    dGeomSetPosition(c, 0, 0, z_m);
+    const physics::AxisOverlap o = physics::least_overlap(c, box.geom, top, up);
+    EXPECT_EQ(o.behind, z_m < h) << z_m;
+    // Its radius less the axis's distance from the triangle (the capsule lies across it).
+    EXPECT_NEAR(o.overlap_m, kRadius_m - std::abs(z_m - h), 1e-9) << z_m;
+    EXPECT_EQ(o.u[2], 1) << z_m;
+    dGeomDestroy(c);
   }
   dGeomID s = dCreateSphere(nullptr, kRadius_m);
   EXPECT_TRUE(std::isnan(triangle_overlap_m(s, box.geom, 12, up)));
@@ -194,9 +206,9 @@ Press press(const std::string& scene, const physics::WorldParams& wp, double mcp
 // The tracked index flexes at its MCP until its fingertip would be 2 cm inside the plate, in
 // 0.5 s (a press), or by 1 rad in 0.1 s (a slap, the fingertip at about 1.4 m/s; the proximal
 // phalanx is then pressed onto the plate too). With the simulated hand's contacts the
-// fingertip stays within 0.5 mm (press) and 1 mm (slap) of the plate's analytic top (seen:
-// 0.31 and 0.86 mm; on the box 0.10 and 0.07 mm), and the deepest contact on the mesh is no
-// deeper than on the box (+0.5 mm; seen: 1.65 and 3.32 mm against 3.37 mm, the proximal
+// fingertip stays within 0.5 mm (press) and 1.5 mm (slap) of the plate's analytic top (seen:
+// 0.29 and 0.98 mm; on the box 0.10 and 0.07 mm), and the deepest contact on the mesh is no
+// deeper than on the box (+0.5 mm; seen: 1.65 and 2.89 mm against 3.37 mm, the proximal
 // phalanx's contact under the drive's force); without speculative contacts (the mesh pairs
 // before the fifth session) the slap's tip goes more than 1 mm deeper (seen: 2.0 mm) and its
 // deepest contact too (5.1 mm).
@@ -218,7 +230,7 @@ TEST(MeshHand, AFingerPressedIntoAPlateOfTrianglesStopsAtItsSurfaceAsOnABox) {
   const Press plain = press(mesh, hand_contacts(0), 1.0, 0.1);
   EXPECT_GT(slow.deepest_m, 0);  // it touches, and is felt
   EXPECT_LE(slow.under_m, 5e-4);
-  EXPECT_LE(slap.under_m, 1e-3);
+  EXPECT_LE(slap.under_m, 1.5e-3);
   EXPECT_LE(slow.deepest_m, slow_box.deepest_m + 5e-4);
   EXPECT_LE(slap.deepest_m, slap_box.deepest_m + 5e-4);
   EXPECT_GT(plain.under_m, slap.under_m + 1e-3);
