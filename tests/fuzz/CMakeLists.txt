@@ -60,7 +60,7 @@ set(schedule_libraries fuzz_kernel)
 set(physics ${TACTUS_ROOT}/components/physics)
 set(model ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model.cpp)
 set(scene_sources ${physics}/scene.cpp ${physics}/ode_world.cpp ${physics}/ode_world_build.cpp
-    ${physics}/ode_world_islands.cpp
+    ${physics}/ode_world_islands.cpp ${physics}/mesh_hand_contact.cpp
     ${physics}/substeps.cpp ${physics}/ccd.cpp ${physics}/contact_model.cpp ${physics}/spin.cpp
     ${physics}/anchor.cpp
     ${model})
