@@ -26,15 +26,6 @@ GraspType all_digits(std::string name, const devices::JointAngles& end) {
   return t;
 }
 
-// Linear interpolation in samples of s = 0, 1/(n-1), ..., 1.
-template <class T>
-T sample(const std::vector<T>& v, double s) {
-  const double x = std::clamp(s, 0.0, 1.0) * (static_cast<double>(v.size()) - 1);
-  const size_t i = std::min(static_cast<size_t>(x), v.size() - 2);
-  const double f = x - static_cast<double>(i);
-  return T(v[i] + f * (v[i + 1] - v[i]));
-}
-
 }  // namespace
 
 std::optional<GraspType> find_grasp_type(std::string_view name) {
@@ -102,24 +93,29 @@ GripGeometry::GripGeometry(const hand::HandDimensions& dims, const GraspType& ty
 }
 
 double GripGeometry::aperture_m(double s) const {
-  return sample(aperture_, s);
+  return sample_path(aperture_, s);
 }
 
-double GripGeometry::s_for_aperture(double a) const {
-  for (int k = 0; k + 1 < kSamples; ++k) {
-    const double a0 = aperture_[k], a1 = aperture_[k + 1];
-    if (a0 <= a) return static_cast<double>(k) / (kSamples - 1);
-    if (a1 <= a) return (k + (a0 - a) / (a0 - a1)) / (kSamples - 1);
+double least_s_at_most(const std::vector<double>& v, double value) {
+  const double n = static_cast<double>(v.size() - 1);
+  for (size_t k = 0; k + 1 < v.size(); ++k) {
+    const double a0 = v[k], a1 = v[k + 1];
+    if (a0 <= value) return static_cast<double>(k) / n;
+    if (a1 <= value) return (static_cast<double>(k) + (a0 - value) / (a0 - a1)) / n;
   }
   return 1;
 }
 
+double GripGeometry::s_for_aperture(double a) const {
+  return least_s_at_most(aperture_, a);
+}
+
 Eigen::Vector3d GripGeometry::centre_H(double s) const {
-  return sample(centre_, s);
+  return sample_path(centre_, s);
 }
 
 Eigen::Vector3d GripGeometry::opposition_H(double s) const {
-  return sample(opposition_, s).normalized();
+  return sample_path(opposition_, s).normalized();
 }
 
 }  // namespace tactus::users

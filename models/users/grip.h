@@ -26,6 +26,7 @@
 // gives 1). The `pinch` path closes tip to tip (postures.h).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -65,6 +66,17 @@ devices::JointAngles path_posture(const GraspType& type, const std::array<double
 
 // How far s moves for `rad` of the digit's fastest joint: rad / max_j |end_j − open_j|.
 double path_step(const GraspType& type, int digit, double rad);
+
+// Linear interpolation in path samples v at s = 0, 1/(n−1), ..., 1 (n ≥ 2; s clamped to [0, 1]).
+template <class T>
+T sample_path(const std::vector<T>& v, double s) {
+  const double x = std::clamp(s, 0.0, 1.0) * (static_cast<double>(v.size()) - 1);
+  const size_t i = std::min(static_cast<size_t>(x), v.size() - 2);
+  return T(v[i] + (x - static_cast<double>(i)) * (v[i + 1] - v[i]));
+}
+// The least s at which samples v (as sample_path reads them) are at most `value`: 0 if v[0]
+// is, 1 if none is.
+double least_s_at_most(const std::vector<double>& v, double value);
 
 // The hand geometry along a grasp type's path, sampled at kSamples values of s (in H).
 class GripGeometry {

@@ -61,34 +61,20 @@ PinchPads::PinchPads(const hand::HandDimensions& dims) {
   }
 }
 
-namespace {
-template <class T>
-T sampled(const std::vector<T>& v, double s) {
-  const double x = std::clamp(s, 0.0, 1.0) * (static_cast<double>(v.size()) - 1);
-  const size_t i = std::min(static_cast<size_t>(x), v.size() - 2);
-  return T(v[i] + (x - static_cast<double>(i)) * (v[i + 1] - v[i]));
-}
-}  // namespace
-
 double PinchPads::gap_m(double s) const {
-  return sampled(gap_, s);
+  return sample_path(gap_, s);
 }
 
 double PinchPads::s_for_gap(double g) const {
-  for (size_t k = 0; k + 1 < gap_.size(); ++k) {
-    const double a0 = gap_[k], a1 = gap_[k + 1], n = static_cast<double>(gap_.size() - 1);
-    if (a0 <= g) return static_cast<double>(k) / n;
-    if (a1 <= g) return (static_cast<double>(k) + (a0 - g) / (a0 - a1)) / n;
-  }
-  return 1;
+  return least_s_at_most(gap_, g);
 }
 
 Eigen::Vector3d PinchPads::centre_H(double s) const {
-  return sampled(centre_, s);
+  return sample_path(centre_, s);
 }
 
 Eigen::Vector3d PinchPads::axis_H(double s) const {
-  return sampled(axis_, s).normalized();
+  return sample_path(axis_, s).normalized();
 }
 
 Eigen::Vector3d pinch_face_axis(const Quat& q_W, const Eigen::Vector3d& o_W) {
