@@ -59,10 +59,11 @@ struct WorldParams {
   // is reduced by it, and a contact still short of touching (a gap g) gets a joint that lets
   // the pair approach at most (g + 0.1 mm) / h in the step, so that a finger arriving fast
   // stops 0.1 mm inside the surface (then felt) instead of a step's travel inside it. Such a
-  // contact is not reported. Meshes meet the hand's bodies at their own size, without it.
+  // contact is not reported. Against meshes each depth is also checked against the exact geom
+  // and the contact's triangle (mesh_hand_contact.h).
   double hand_margin_m = 0;
   // The islands where a hand body touches something (with all they touch or are jointed to) are
-  // solved by ODE's exact dWorldStep, unless it touches a mesh there; the rest by `solver` (the
+  // solved by ODE's exact dWorldStep; the rest by `solver` (the
   // simulated hand's
   // `hand_solver: dantzig`): QuickStep's iterations leave a light phalanx between the heavy palm
   // and an object millimetres deep, and Dantzig throws stacks apart (docs/scenes.md, "Solver").

@@ -102,24 +102,21 @@ void OdeWorld::classify_islands(double h) {
   }
   if (params_.exact_hands && !scene_.hands.empty()) {
     // Exact: the islands where a hand body has a contact joint (in free space QuickStep
-    // follows the hand's joints well enough, at a fraction of the cost). An island where a
-    // hand touches a mesh stays with `solver`: measured over bunny pick-ups, the exact solve
-    // left ODE's triangle contacts as deep and halved the successes.
-    std::vector<char>& state = scratch_still_;
-    state.assign(nb, 0);
-    const auto mesh = [&](int g) {
-      return scene_.bodies[static_cast<size_t>(g)].shape.kind == Shape::kMesh;
-    };
+    // follows the hand's joints well enough, at a fraction of the cost). Meshes too since the
+    // fifth session's mesh contacts (mesh_hand_contact.h): before them the exact solve left
+    // ODE's triangle contacts as deep and halved the bunny's successes; with them it raised
+    // them (docs/experiments.md, "The bunny").
+    std::vector<char>& touched = scratch_still_;
+    touched.assign(nb, 0);
     for (const RawContact& c : raw_) {
       if (c.sense_only ||
           !(hand_body_[static_cast<size_t>(c.g1)] || hand_body_[static_cast<size_t>(c.g2)]))
         continue;
       const int body = hand_body_[static_cast<size_t>(c.g1)] ? c.g1 : c.g2;
-      char& s = state[is.find(static_cast<size_t>(body))];
-      s = mesh(c.g1) || mesh(c.g2) ? 2 : std::max<char>(s, 1);
+      touched[is.find(static_cast<size_t>(body))] = 1;
     }
     for (size_t i = 0; i < nb; ++i)
-      if (state[i] == 1) group[i] = kHands;
+      if (touched[i]) group[i] = kHands;
   }
   for (size_t i = 0; i < nb; ++i) group_[i] = group[is.find(i)];
 }
