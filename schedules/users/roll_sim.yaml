@@ -19,7 +19,7 @@ run: {duration: 8 s, seed: 1}
 instances:
   - name: user
     impl: user.task
-    rate: 100 Hz
+    rate: 600 Hz
     params:
       scene: scenes/roll.yaml
       tasks:
@@ -37,7 +37,7 @@ instances:
       glove.replay: {file: recordings/glove.journal}
   - name: tracker
     impl: tracker.sim
-    rate: 60 Hz
+    rate: 120 Hz
     variants:
       tracker.sim: {noise_m: 8e-4, noise_rad: 0.0026}
       tracker.hw.fastrak: {port: emulator}
