@@ -16,6 +16,7 @@ add_executable(tactus_tests
   components/kernel/rng_test.cpp
   components/kernel/elaborate_test.cpp
   components/kernel/executor_test.cpp
+  components/kernel/expect_test.cpp
   components/kernel/determinism_test.cpp
   components/kernel/schedule_errors_test.cpp
   components/kernel/config_test.cpp

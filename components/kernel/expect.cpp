@@ -75,7 +75,7 @@ void ExpectChecker::after_commit(Time now, const std::vector<char>& due) {
   for (auto& c : checks_) {
     if (c.spec->kind != ExpectSpec::kRange || !sample(c.probe, now, due)) continue;
     const double v = c.probe.last;
-    if (!c.violated && !(v >= c.spec->min && v <= c.spec->max)) {
+    if (!c.spec->of_stat && !c.violated && !(v >= c.spec->min && v <= c.spec->max)) {
       c.violated = true;
       c.violated_at_ns = now.ns;
       c.value = v;
@@ -84,27 +84,26 @@ void ExpectChecker::after_commit(Time now, const std::vector<char>& due) {
   for (auto& m : measures_) sample(m.probe, now, due);
 }
 
+double ExpectChecker::Probe::stat(MeasureSpec::Stat s) const {
+  if (samples == 0) return NAN;
+  switch (s) {
+    case MeasureSpec::kMin:
+      return lo;
+    case MeasureSpec::kMax:
+      return hi;
+    case MeasureSpec::kMean:
+      return sum / static_cast<double>(samples);
+    case MeasureSpec::kFinal:
+      break;
+  }
+  return last;
+}
+
 std::vector<MeasureResult> ExpectChecker::measures() const {
   std::vector<MeasureResult> out;
-  for (const auto& m : measures_) {
-    const Probe& p = m.probe;
-    double v = NAN;
-    if (p.samples > 0) switch (m.spec->stat) {
-        case MeasureSpec::kMin:
-          v = p.lo;
-          break;
-        case MeasureSpec::kMax:
-          v = p.hi;
-          break;
-        case MeasureSpec::kMean:
-          v = p.sum / static_cast<double>(p.samples);
-          break;
-        case MeasureSpec::kFinal:
-          v = p.last;
-          break;
-      }
-    out.push_back({m.spec->name, stat_name(m.spec->stat), v, p.samples, m.spec->loc});
-  }
+  for (const auto& m : measures_)
+    out.push_back({m.spec->name, stat_name(m.spec->stat), m.probe.stat(m.spec->stat),
+                   m.probe.samples, m.spec->loc});
   return out;
 }
 
@@ -127,16 +126,23 @@ std::vector<ExpectResult> ExpectChecker::finish(Time end, const std::vector<Even
         r.kind = "range";
         r.passed = c.probe.samples > 0 && !c.violated && !c.probe.field_missing;
         const std::string bounds = "[" + format_number(e.min) + ", " + format_number(e.max) + "]";
+        const std::string window = "[" + format_time(e.from) + ", " + format_time(e.to) + "]";
+        if (e.of_stat) {
+          const double v = c.probe.stat(e.stat);
+          r.passed = r.passed && v >= e.min && v <= e.max;
+        }
         if (c.probe.samples == 0)
-          r.detail = what + " had no activation in [" + format_time(e.from) + ", " +
-                     format_time(e.to) + "]";
+          r.detail = what + " had no activation in " + window;
+        else if (e.of_stat)
+          r.detail = what + " " + stat_name(e.stat) + " = " + format_number(c.probe.stat(e.stat)) +
+                     " over " + std::to_string(c.probe.samples) + " samples in " + window +
+                     (r.passed ? ", within " : ", outside ") + bounds;
         else if (c.violated)
           r.detail = what + " = " + format_number(c.value) + " at " +
                      format_time(Time{c.violated_at_ns}) + ", outside " + bounds;
         else
           r.detail = what + " stayed in [" + format_number(c.probe.lo) + ", " +
-                     format_number(c.probe.hi) + "] during [" + format_time(e.from) + ", " +
-                     format_time(e.to) + "], within " + bounds;
+                     format_number(c.probe.hi) + "] during " + window + ", within " + bounds;
         break;
       }
       case ExpectSpec::kEvent: {

@@ -2,7 +2,8 @@
 // its end. A schedule with expectations is a test: `tactus run` exits 1 if one fails.
 //
 //  value at t:   the value committed at the last instant at or before t, within ±tol
-//  during [a,b]: every value committed at the port's activations in [a, b] within [min, max]
+//  during [a,b]: every value committed at the port's activations in [a, b] within [min, max];
+//                with `stat` (min, max, mean, final), that statistic of those values
 //  event:        the number of matching events (type, optional source and window) within
 //                [min_count, max_count]
 //
@@ -68,6 +69,8 @@ class ExpectChecker {
     int64_t samples = 0;
     double lo = INFINITY, hi = -INFINITY, sum = 0, last = NAN;
     bool field_missing = false;  // the field was absent from a value read (not a sample)
+    // The statistic of the samples so far; NaN without samples.
+    double stat(MeasureSpec::Stat s) const;
     template <class V>
     void visit(V& v) {
       v("samples", samples);

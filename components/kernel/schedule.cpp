@@ -47,12 +47,7 @@ class Parser {
     m.port = port_ref(need(n, "a measure", "port", "the output to measure, e.g. filter.y"),
                       what + ": port");
     if (const auto v = n["field"]) m.field = yaml_text(f_, v, what + ": field");
-    const auto stat = need(n, "a measure", "stat", "min, max, mean or final");
-    const std::string st = yaml_text(f_, stat, what + ": stat");
-    for (auto k : {MeasureSpec::kMin, MeasureSpec::kMax, MeasureSpec::kMean, MeasureSpec::kFinal})
-      if (st == stat_name(k)) m.stat = k;
-    if (st != stat_name(m.stat))
-      fail(stat, what + ": unknown stat '" + st + "'; expected one of: min, max, mean, final");
+    m.stat = stat(need(n, "a measure", "stat", "min, max, mean or final"), what);
     if (const auto v = n["during"]) {
       window(v, what + ": during", m.from, m.to);
       m.windowed = true;
@@ -61,6 +56,13 @@ class Parser {
   }
 
  private:
+  MeasureSpec::Stat stat(const YAML::Node& v, const std::string& what) const {
+    const std::string st = yaml_text(f_, v, what + ": stat");
+    for (auto k : {MeasureSpec::kMin, MeasureSpec::kMax, MeasureSpec::kMean, MeasureSpec::kFinal})
+      if (st == stat_name(k)) return k;
+    fail(v, what + ": unknown stat '" + st + "'; expected one of: min, max, mean, final");
+  }
+
   [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
     throw SpecError(loc_of(f_, n), what);
   }
@@ -251,8 +253,8 @@ class Parser {
 
   void expect(const YAML::Node& n) {
     keys(n, "an expectation",
-         {"name", "port", "field", "at", "value", "tol", "during", "min", "max", "event", "source",
-          "count", "min_count", "max_count", "happened"});
+         {"name", "port", "field", "at", "value", "tol", "during", "min", "max", "stat", "event",
+          "source", "count", "min_count", "max_count", "happened"});
     ExpectSpec e;
     e.loc = loc_of(f_, n);
     if (const auto v = n["name"]) e.name = yaml_text(f_, v, "expectation name");
@@ -263,7 +265,7 @@ class Parser {
     if (const auto ev = n["event"]) {
       e.kind = ExpectSpec::kEvent;
       e.event = yaml_text(f_, ev, "expectation event");
-      for (const char* k : {"port", "field", "at", "value", "tol", "min", "max"})
+      for (const char* k : {"port", "field", "at", "value", "tol", "min", "max", "stat"})
         if (n[k]) fail(n[k], std::string("'") + k + "' does not apply to an event expectation");
       for (const char* k : {"min_count", "max_count", "happened"})
         if (n["count"] && n[k])
@@ -304,7 +306,8 @@ class Parser {
             f_, need(n, "an expectation", "value", "the expected value at that time"), "value");
         if (const auto t = n["tol"]) e.tol = yaml_number(f_, t, "tol");
         if (e.tol < 0) fail(n["tol"], "tol: must not be negative");
-        if (n["min"] || n["max"]) fail(n, "'min'/'max' go with 'during', not with 'at'");
+        if (n["min"] || n["max"] || n["stat"])
+          fail(n, "'min'/'max'/'stat' go with 'during', not with 'at'");
       } else if (e.windowed) {
         e.kind = ExpectSpec::kRange;
         if (const auto v = n["min"]) e.min = yaml_number(f_, v, "min");
@@ -314,6 +317,10 @@ class Parser {
           fail(n, "'min' (" + n["min"].Scalar() + ") is greater than 'max' (" + n["max"].Scalar() +
                       "); the expectation could never pass");
         if (n["value"] || n["tol"]) fail(n, "'value'/'tol' go with 'at', not with 'during'");
+        if (const auto v = n["stat"]) {
+          e.of_stat = true;
+          e.stat = stat(v, e.name.empty() ? "expectation" : "expectation '" + e.name + "'");
+        }
       } else {
         fail(n, "a port expectation needs 'at' (with value, tol) or 'during' (with min, max)");
       }

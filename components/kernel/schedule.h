@@ -51,23 +51,6 @@ struct StimulusSpec {
   SourceLoc loc;
 };
 
-struct ExpectSpec {
-  enum Kind { kValueAt, kRange, kEvent } kind = kValueAt;
-  std::string name;
-  SourceLoc loc;
-  // kValueAt and kRange
-  PortRef port;
-  std::string field;  // flattened field name; "" for a scalar port
-  Time at{};
-  double value = 0, tol = 0;
-  Time from{}, to{};  // kRange window, and the optional window of kEvent
-  bool windowed = false;
-  double min = -INFINITY, max = INFINITY;
-  // kEvent
-  std::string event, source;
-  int64_t min_count = 1, max_count = INT64_MAX;
-};
-
 // A statistic of one port field over a window, reported at the end of the run (no pass/fail).
 struct MeasureSpec {
   std::string name;
@@ -81,6 +64,27 @@ struct MeasureSpec {
 
 // "min", "max", "mean" or "final".
 const char* stat_name(MeasureSpec::Stat stat);
+
+struct ExpectSpec {
+  enum Kind { kValueAt, kRange, kEvent } kind = kValueAt;
+  std::string name;
+  SourceLoc loc;
+  // kValueAt and kRange
+  PortRef port;
+  std::string field;  // flattened field name; "" for a scalar port
+  Time at{};
+  double value = 0, tol = 0;
+  Time from{}, to{};  // kRange window, and the optional window of kEvent
+  bool windowed = false;
+  double min = -INFINITY, max = INFINITY;
+  // kRange with `stat`: the statistic of the window's samples lies in [min, max], instead of
+  // every sample.
+  bool of_stat = false;
+  MeasureSpec::Stat stat = MeasureSpec::kMean;
+  // kEvent
+  std::string event, source;
+  int64_t min_count = 1, max_count = INT64_MAX;
+};
 
 struct TraceSpec {
   std::string file;            // "" = no trace unless --trace is given

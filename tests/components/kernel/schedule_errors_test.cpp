@@ -161,6 +161,10 @@ const BadCase kCases[] = {
     {"expect_happened_and_max_count.yaml",
      "@:7:48: 'happened' and 'max_count' contradict each other; give 'happened' alone, or the "
      "bounds"},
+    {"expect_stat_unknown.yaml",
+     "@:10:72: expectation 'mostly up': unknown stat 'median'; expected one of: min, max, mean, "
+     "final"},
+    {"expect_stat_with_at.yaml", "@:10:5: 'min'/'max'/'stat' go with 'during', not with 'at'"},
 };
 
 std::string bad_dir() {
