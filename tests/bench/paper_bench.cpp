@@ -71,11 +71,11 @@ BENCHMARK_CAPTURE(BM_PaperSchedule, lift, std::string("lift.yaml"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// The paper schedules with and without the stack rule (stack_substeps 1: stacks stepped like
-// the rest, as before issue 19's third pass; the throw's file has it off, the others take the
-// default 4): the rule's cost is the difference.
-BENCHMARK_CAPTURE(BM_Schedule, throw_stack_rule, std::string("paper/throw.yaml"),
-                  std::vector<std::string>{"world.stack_substeps=4"})
+// The paper schedules without the stack rule (stack_substeps 1: stacks stepped like the rest,
+// as before issue 19's third pass; the files take the default 4): the rule's cost is the
+// difference.
+BENCHMARK_CAPTURE(BM_Schedule, throw_no_stack_rule, std::string("paper/throw.yaml"),
+                  std::vector<std::string>{"world.stack_substeps=1"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Schedule, tray_no_stack_rule, std::string("paper/tray.yaml"),
