@@ -1,3 +1,8 @@
+// OdeWorld (ode_world.h): construction, the bodies' state and inputs, springs, the step and the
+// solver's call. Its parts: ode_world_build.cpp (the ODE objects from the scene),
+// ode_world_collide.cpp (broad phase and near callback), ode_world_contact_joints.cpp (contact
+// surfaces and joints), ode_world_islands.cpp (island groups and their passes),
+// ode_world_sleep.cpp, ode_world_checkpoint.cpp (save and load).
 #include "components/physics/ode_world.h"
 
 #include <algorithm>
@@ -6,25 +11,11 @@
 #include <string>
 #include <utility>
 
-#include "components/physics/contact_model.h"
-#include "components/physics/islands.h"
-#include "components/physics/mesh_hand_contact.h"
 #include "components/physics/ode_world_build.h"
 #include "components/physics/substeps.h"
 
 namespace tactus::physics {
 namespace {
-
-// Below this tangential speed a contact counts as resting for the friction direction.
-constexpr double kSlipSpeed_m_s = 1e-3;
-// How deep a speculative contact lets a hand body arrive (WorldParams::hand_margin_m): a body
-// stopped exactly at the surface would stay a gap of rounding away, touching but never felt.
-constexpr double kTouch_m = 1e-4;
-// Bodies whose bounding boxes come this close are neighbours in a stack's height
-// (classify_islands).
-constexpr double kNear_m = 1e-3;
-// How many contacts a hand-mesh pair asks ODE for before keeping the pair's max_contacts.
-constexpr int kMeshCandidates = 64;
 
 // The shape grown by `margin_m` all round (a box's corners stay square: a little more than
 // the margin there).
@@ -35,11 +26,11 @@ Shape grown(Shape s, double margin_m) {
   return s;
 }
 
-double dot(const dReal* a, const double* b) {
+}  // namespace
+
+double OdeWorld::dot(const dReal* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
-
-}  // namespace
 
 MassInertia mass_inertia(const Body& b) {
   geometry::MassProperties mp;
@@ -186,244 +177,6 @@ void OdeWorld::apply_springs() {
   }
 }
 
-const Material& OdeWorld::pair(int g1, int g2) const {
-  const auto m1 = static_cast<size_t>(scene_.bodies[static_cast<size_t>(g1)].material);
-  const auto m2 = static_cast<size_t>(scene_.bodies[static_cast<size_t>(g2)].material);
-  return pair_[m1 * scene_.materials.size() + m2];
-}
-
-void OdeWorld::collide(dGeomID a, dGeomID b) {
-  const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
-  if (!ba && !bb) return;  // static against static
-  const int ia = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(a)));
-  const int ib = static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(b)));
-  const bool ka = !ba || dBodyIsKinematic(ba), kb = !bb || dBodyIsKinematic(bb);
-  // Nothing dynamic: no force can result. A hand body touching other geometry is still felt:
-  // its contacts are reported without a contact joint; hand bodies among themselves are not.
-  // Pairs switched off at run time are felt the same way: reported, pushing nothing.
-  const size_t pair_index = static_cast<size_t>(ia) * geoms_.size() + static_cast<size_t>(ib);
-  if (excluded_[pair_index]) return;
-  // Bodies of hands never collide with each other, kinematic (below) or simulated.
-  if (hand_body_[static_cast<size_t>(ia)] && hand_body_[static_cast<size_t>(ib)]) return;
-  if (ka && kb &&
-      (region_[static_cast<size_t>(ia)] >= 0) == (region_[static_cast<size_t>(ib)] >= 0))
-    return;
-  if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
-  const bool sense_only = (ka && kb) || unpushed_[pair_index];
-  const dGeomID exact_a = exact_[static_cast<size_t>(ia)],
-                exact_b = exact_[static_cast<size_t>(ib)];
-  const double margin_m = exact_a || exact_b ? params_.hand_margin_m : 0.0;
-  // A grown hand geom against a mesh: ODE's depth less the growth is the hand's own on faces
-  // and edges, but a triangle the capsule crosses can give a depth far beyond the overlap (a
-  // 12.6 mm contact beside 0.8 mm ones, traced on the bunny), which kicks the object, and an
-  // internal edge of a flat part a tilted axis. Each contact's depth is at most the exact
-  // geom's overlap with its triangle along the normal or the face normal (mesh_hand_contact.h),
-  // the contact taking the axis of the least; a triangle the hand's core lies behind (the far
-  // side of a thin part: a 12.4 mm contact on a held bunny) is left out.
-  const bool mesh_a = dGeomGetClass(a) == dTriMeshClass, mesh_b = dGeomGetClass(b) == dTriMeshClass;
-  const dGeomID hand_exact = mesh_b ? exact_a : mesh_a ? exact_b : nullptr;
-  const Material& m = pair(ia, ib);
-  // ODE's trimesh colliders stop at the buffer's size, in the order they meet triangles: a
-  // grown geom meets many, so a hand-mesh pair asks for kMeshCandidates and keeps the deepest.
-  const int wanted = hand_exact ? std::max(m.max_contacts, kMeshCandidates) : m.max_contacts;
-  scratch_.resize(static_cast<size_t>(wanted));
-  const int n = dCollide(a, b, wanted, scratch_.data(), sizeof(dContactGeom));
-  // Pairs arrive in canonical order (lower scene index first); within a pair, order the few
-  // contacts by position, then depth.
-  const size_t first = raw_.size();
-  for (int k = 0; k < n; ++k) {
-    dContactGeom cg = scratch_[static_cast<size_t>(k)];
-    // ODE's cylinder-sphere test gives a NaN normal for a sphere whose centre lies on the
-    // cylinder's axis inside it: a contact without a direction pushes nothing (and NaN in a
-    // contact joint would end the step in ODE's abort), so it is left out.
-    if (!std::isfinite(cg.normal[0] + cg.normal[1] + cg.normal[2] + cg.depth)) continue;
-    if (cg.g1 != a) {  // keep the normal pointing from b into a
-      std::swap(cg.g1, cg.g2);
-      std::swap(cg.side1, cg.side2);
-      for (int d = 0; d < 3; ++d) cg.normal[d] = -cg.normal[d];
-    }
-    if (margin_m > 0) cg.depth -= margin_m;
-    if (hand_exact) {
-      dVector3 u;  // from the mesh toward the hand: the normal points from b into a
-      const double sign = mesh_b ? 1.0 : -1.0;
-      for (int d = 0; d < 3; ++d) u[d] = sign * cg.normal[d];
-      const AxisOverlap o =
-          least_overlap(hand_exact, mesh_b ? cg.g2 : cg.g1, mesh_b ? cg.side2 : cg.side1, u);
-      if (o.behind) continue;
-      if (o.overlap_m < cg.depth) {  // NaN (no triangle): ODE's depth and normal
-        cg.depth = o.overlap_m;
-        for (int d = 0; d < 3; ++d) cg.normal[d] = sign * o.u[d];
-      }
-    }
-    const bool speculative = margin_m > 0 && cg.depth < 0;
-    if (speculative && sense_only) continue;  // pushes nothing and is not felt
-    raw_.push_back({ia, ib, sense_only, cg, speculative});
-  }
-  const auto by_position = [](const RawContact& x, const RawContact& y) {
-    for (int k = 0; k < 3; ++k)
-      if (x.geom.pos[k] != y.geom.pos[k]) return x.geom.pos[k] < y.geom.pos[k];
-    return x.geom.depth < y.geom.depth;
-  };
-  const auto pair_begin = raw_.begin() + static_cast<std::ptrdiff_t>(first);
-  if (raw_.end() - pair_begin > m.max_contacts) {  // only the deepest max_contacts
-    std::sort(pair_begin, raw_.end(), [&](const RawContact& x, const RawContact& y) {
-      return x.geom.depth != y.geom.depth ? x.geom.depth > y.geom.depth : by_position(x, y);
-    });
-    raw_.erase(pair_begin + m.max_contacts, raw_.end());
-  }
-  std::sort(raw_.begin() + static_cast<std::ptrdiff_t>(first), raw_.end(), by_position);
-  // ODE wakes bodies that touch awake dynamic bodies; a kinematic one must be done here.
-  if (n > 0 && !sense_only && ba && bb && (dBodyIsKinematic(ba) || dBodyIsKinematic(bb))) {
-    dBodyEnable(dBodyIsKinematic(ba) ? bb : ba);
-    restart_window(static_cast<size_t>(dBodyIsKinematic(ba) ? ib : ia));
-  }
-}
-
-ErpCfm OdeWorld::softness(size_t index, double h) const {
-  const RawContact& c = raw_[index];
-  const Material& m = pair(c.g1, c.g2);
-  if (m.softness == Material::kErpCfm) return {m.soft_erp, m.soft_cfm};
-  if (m.softness == Material::kSpring) return erp_cfm({m.stiffness_N_m, m.damping_N_s_m}, h);
-  // The pair's reduced mass, shared by its contacts of this step (contiguous in raw_).
-  double inv_mass = 0;
-  for (const int g : {c.g1, c.g2})
-    if (static_cast<size_t>(g) < mass_.size() && mass_[static_cast<size_t>(g)] > 0)
-      inv_mass += 1.0 / mass_[static_cast<size_t>(g)];
-  size_t first = index, last = index + 1;
-  auto same = [&](size_t k) { return raw_[k].g1 == c.g1 && raw_[k].g2 == c.g2; };
-  while (first > 0 && same(first - 1)) --first;
-  while (last < raw_.size() && same(last)) ++last;
-  const double m_kg = 1.0 / (inv_mass * static_cast<double>(last - first));
-  return erp_cfm(spring_from_frequency(m.contact_frequency_Hz, m.contact_damping_ratio, m_kg), h);
-}
-
-void OdeWorld::set_surface(dContact& ct, size_t index, double h) const {
-  const RawContact& c = raw_[index];
-  const Material& m = pair(c.g1, c.g2);
-  ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM | dContactFDir1;
-  ct.surface.mu = m.mu;
-  const ErpCfm soft = softness(index, h);
-  ct.surface.soft_erp = soft.erp;
-  ct.surface.soft_cfm = soft.cfm;
-  if (m.rolling_resistance_m > 0 || m.spin_resistance_m > 0) {  // torques ≤ δ × normal force
-    ct.surface.mode |= dContactRolling | dContactAxisDep;       // AxisDep: mu2, rho2, rhoN
-    ct.surface.mu2 = m.mu;
-    ct.surface.rho = ct.surface.rho2 = m.rolling_resistance_m;
-    ct.surface.rhoN = m.spin_resistance_m;
-  }
-  if (c.speculative) {  // still apart by -depth: approach at most to kTouch_m deep this step
-    ct.surface.mode |= dContactMotionN;
-    ct.surface.motionN = (c.geom.depth - kTouch_m) / h;
-    return;
-  }
-  // A kinematic body (a hand) is driven through what it touches: a rigid impact row against
-  // it would fight a grasp's squeeze, so its contacts keep ODE's bounce.
-  const dBodyID b[2] = {dGeomGetBody(c.geom.g1), dGeomGetBody(c.geom.g2)};
-  const bool kinematic = (b[0] && dBodyIsKinematic(b[0])) || (b[1] && dBodyIsKinematic(b[1]));
-  // Without restitution there is no rebound to shape: the contact stays soft (ODE's).
-  if (!m.apex_bounce || kinematic || m.restitution <= 0) {
-    if (m.restitution > 0) {
-      ct.surface.mode |= dContactBounce;
-      ct.surface.bounce = m.restitution;
-      ct.surface.bounce_vel = m.bounce_threshold_m_s;
-    }
-    return;
-  }
-  // bounce_model apex: the relative normal velocity (positive: separating) and gravity's
-  // relative pull along the normal (on the dynamic bodies: static geometry has none).
-  const dReal* n = c.geom.normal;
-  const dReal* p = c.geom.pos;
-  double v_rel = 0, a_n = 0;
-  for (int side = 0; side < 2; ++side) {
-    if (!b[side]) continue;
-    const double sign = side == 0 ? 1.0 : -1.0;
-    dVector3 v;
-    dBodyGetPointVel(b[side], p[0], p[1], p[2], v);
-    v_rel += sign * dot(n, v);
-    a_n += sign * dot(n, scene_.gravity_m_s2.data());
-  }
-  if (-v_rel > m.bounce_threshold_m_s) {
-    // An impact: a rigid row (the world's CFM) whose target is the apex rebound velocity.
-    ct.surface.mode = (ct.surface.mode & ~dContactSoftCFM) | dContactMotionN;
-    ct.surface.soft_erp = 0;
-    ct.surface.motionN = apex_rebound_velocity(v_rel, c.geom.depth, a_n, m.restitution, h);
-  }
-}
-
-dContact OdeWorld::contact_of(const RawContact& c, double h) {
-  const dReal* g = scene_.gravity_m_s2.data();
-  dContact ct{};
-  ct.geom = c.geom;
-  set_surface(ct, static_cast<size_t>(&c - raw_.data()), h);
-  // Align the first friction direction with the sliding velocity, or with gravity's pull
-  // along the surface at rest, so that the friction pyramid bounds the actual slide by
-  // mu × normal force (ODE's box-shaped friction would otherwise be up to √2 too strong).
-  const dReal* n = c.geom.normal;
-  const dBodyID b1 = dGeomGetBody(c.geom.g1), b2 = dGeomGetBody(c.geom.g2);
-  dVector3 v1 = {0, 0, 0}, v2 = {0, 0, 0};
-  if (b1) dBodyGetPointVel(b1, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v1);
-  if (b2) dBodyGetPointVel(b2, c.geom.pos[0], c.geom.pos[1], c.geom.pos[2], v2);
-  double t[3] = {v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]};
-  double tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
-  for (int k = 0; k < 3; ++k) t[k] -= tn * n[k];
-  double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-  if (len < kSlipSpeed_m_s) {  // resting: jitter must not turn the pyramid every step
-    tn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
-    for (int k = 0; k < 3; ++k) t[k] = g[k] - tn * n[k];
-    len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-  }
-  if (len >= 1e-9) {
-    for (int k = 0; k < 3; ++k) ct.fdir1[k] = t[k] / len;
-  } else {
-    ct.surface.mode &= ~dContactFDir1;
-  }
-  return ct;
-}
-
-void OdeWorld::attach(const dContact& ct) {
-  dJointID j = dJointCreateContact(world_, contact_group_, &ct);
-  dJointAttach(j, dGeomGetBody(ct.geom.g1), dGeomGetBody(ct.geom.g2));
-}
-
-void OdeWorld::broad_phase(int only) {
-  raw_.clear();
-  near_.clear();
-  // Broad phase in scene order, lower index first: ODE's spaces reorder their geoms as they
-  // move, and dCollide(a, b) and dCollide(b, a) can differ in the last bits, so the pair order
-  // must not depend on the space's history (a restored checkpoint moves every body at once).
-  const size_t n = geoms_.size(), nb = bodies_.size();
-  const auto take = [&](size_t i) { return only < 0 || i >= nb || group_[i] == only; };
-  aabb_.resize(n);
-  for (size_t i = 0; i < n; ++i)
-    if (take(i)) dGeomGetAABB(geoms_[i], aabb_[i].data());
-  for (size_t i = 0; i < n; ++i) {
-    if (!take(i)) continue;
-    for (size_t j = i + 1; j < n; ++j) {
-      if (!take(j)) continue;
-      const auto& a = aabb_[i];
-      const auto& b = aabb_[j];
-      const auto apart = [&](double gap_m) {
-        return a[0] > b[1] + gap_m || b[0] > a[1] + gap_m || a[2] > b[3] + gap_m ||
-               b[2] > a[3] + gap_m || a[4] > b[5] + gap_m || b[4] > a[5] + gap_m;
-      };
-      if (apart(kNear_m)) continue;
-      if (j < nb) near_.push_back({static_cast<int>(i), static_cast<int>(j)});
-      if (!apart(0)) collide(geoms_[i], geoms_[j]);
-    }
-  }
-}
-
-void OdeWorld::make_joint(size_t i, double h, bool anchor, bool& anchored, size_t& in_pair) {
-  const RawContact& c = raw_[i];
-  if (i == 0 || raw_[i - 1].g1 != c.g1 || raw_[i - 1].g2 != c.g2) {
-    anchored = anchor && anchor_pair(i);
-    in_pair = 0;
-  }
-  dContact ct = contact_of(c, h);
-  if (anchored) anchors_.apply(in_pair++, dGeomGetBody(c.geom.g1), ct, h);
-  attach(ct);
-}
-
 void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   apply_springs();
   if (params_.ccd) sweep(h);
@@ -465,21 +218,6 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
   if (inner == of - 1) update_sleep();
 }
 
-bool OdeWorld::anchor_pair(size_t first) {
-  // Hands are driven through what they touch (as for the bounce): their contacts keep ODE's
-  // friction; so do kinematic bodies.
-  const RawContact& c = raw_[first];
-  const size_t g1 = static_cast<size_t>(c.g1), g2 = static_cast<size_t>(c.g2);
-  const dBodyID b1 = dGeomGetBody(c.geom.g1), b2 = dGeomGetBody(c.geom.g2);
-  if (hand_body_[g1] || hand_body_[g2] || (b1 && dBodyIsKinematic(b1)) ||
-      (b2 && dBodyIsKinematic(b2)))
-    return false;
-  pair_geoms_.clear();
-  for (size_t k = first; k < raw_.size() && raw_[k].g1 == c.g1 && raw_[k].g2 == c.g2; ++k)
-    pair_geoms_.push_back(raw_[k].geom);
-  return anchors_.touch(c.g1, c.g2, b1, b2, pair_geoms_.data(), pair_geoms_.size());
-}
-
 void OdeWorld::solve(double h, bool exact) {
   for (const dBodyID b : bodies_)
     if (dBodyIsEnabled(b)) joint_steps_ += static_cast<uint64_t>(dBodyGetNumJoints(b));
@@ -502,114 +240,6 @@ void OdeWorld::sweep(double h) {
     return !(other && dAreConnectedExcluding(bodies_[i], other, dJointTypeContact));
   };
   ccd_.limit({bodies_, min_radius_, mass_, geoms_, pushes}, scene_.gravity_m_s2, h);
-}
-
-void OdeWorld::restart_window(size_t i) {
-  const dReal* p = dBodyGetPosition(bodies_[i]);
-  const dReal* q = dBodyGetQuaternion(bodies_[i]);
-  still_[i] = {0, false, {p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
-}
-
-void OdeWorld::update_sleep() {
-  // |q0* q| = cos(angle / 2): the window's rotation stays under sleep_angle_rad.
-  const double cos_half = std::cos(0.5 * params_.sleep_angle_rad);
-  const double d2 = params_.sleep_distance_m * params_.sleep_distance_m;
-  if (params_.sleep_steps <= 0) return;
-  const size_t nb = bodies_.size();
-  std::vector<char>& still = scratch_still_;
-  still.assign(nb, 0);
-  for (size_t i = 0; i < nb; ++i) {
-    const dBodyID b = bodies_[i];
-    if (!may_sleep_[i] || !dBodyIsEnabled(b)) continue;
-    Stillness& s = still_[i];
-    if (s.asleep) {  // woken by ODE: something awake touched it; judge it afresh
-      restart_window(i);
-      continue;
-    }
-    const dReal* p = dBodyGetPosition(b);
-    const dReal* q = dBodyGetQuaternion(b);
-    const double dx = p[0] - s.p[0], dy = p[1] - s.p[1], dz = p[2] - s.p[2];
-    const double dot_q = s.q[0] * q[0] + s.q[1] * q[1] + s.q[2] * q[2] + s.q[3] * q[3];
-    if (dx * dx + dy * dy + dz * dz > d2 || std::fabs(dot_q) < cos_half) {
-      restart_window(i);
-      continue;
-    }
-    if (s.steps < params_.sleep_steps) ++s.steps;
-    still[i] = s.steps >= params_.sleep_steps;
-  }
-  // Bodies touching or joined to each other sleep together or not at all: ODE wakes a whole
-  // touching group as soon as one of its bodies is awake.
-  Islands is(scratch_root_, nb);
-  for (const Contact& c : contacts_) is.join(c.body1, c.body2);
-  for (const Joint& j : scene_.joints) is.join(j.body1, j.body2);
-  std::vector<char>& group_still = scratch_group_;
-  group_still.assign(nb, 1);
-  for (size_t i = 0; i < nb; ++i)
-    if (dBodyIsEnabled(bodies_[i]) && !still[i]) group_still[is.find(i)] = 0;
-  for (size_t i = 0; i < nb; ++i) {
-    if (!still[i] || !group_still[is.find(i)]) continue;
-    dBodySetLinearVel(bodies_[i], 0, 0, 0);
-    dBodySetAngularVel(bodies_[i], 0, 0, 0);
-    dBodyDisable(bodies_[i]);
-    restart_window(i);
-    still_[i].asleep = true;
-  }
-}
-
-size_t OdeWorld::sleeping() const {
-  size_t n = 0;
-  for (const dBodyID b : bodies_) n += !dBodyIsEnabled(b);
-  return n;
-}
-
-void OdeWorld::save(ByteWriter& w) const {
-  for (const dBodyID b : bodies_) {
-    for (const dReal* v : {dBodyGetPosition(b), dBodyGetLinearVel(b), dBodyGetAngularVel(b)})
-      for (int k = 0; k < 3; ++k) w.f64(v[k]);
-    for (int k = 0; k < 4; ++k) w.f64(dBodyGetQuaternion(b)[k]);
-    for (int k = 0; k < 12; ++k) w.f64(dBodyGetRotation(b)[k]);
-  }
-  for (size_t i = 0; i < bodies_.size(); ++i) {
-    w.u8(dBodyIsEnabled(bodies_[i]) ? 1 : 0);
-    w.u32(static_cast<uint32_t>(still_[i].steps));
-    w.u8(still_[i].asleep ? 1 : 0);
-    for (double x : still_[i].p) w.f64(x);
-    for (double x : still_[i].q) w.f64(x);
-  }
-  if (anchors_in_use()) anchors_.save(w);
-  if (params_.stack_substeps > 1)
-    for (const double q : quiet_s_) w.f64(q);
-}
-
-void OdeWorld::load(ByteReader& r) {
-  for (const dBodyID b : bodies_) {
-    double p[3], v[3], w[3], q[4], R[12];
-    for (double* x : {p, v, w})
-      for (int k = 0; k < 3; ++k) x[k] = r.f64();
-    for (double& x : q) x = r.f64();
-    for (double& x : R) x = r.f64();
-    dBodySetPosition(b, p[0], p[1], p[2]);
-    dBodySetQuaternion(b, q);  // marks the body and its geoms as moved
-    // dBodyGetQuaternion/dBodyGetRotation point at the body's own storage; writing the saved
-    // bits back undoes the setter's renormalisation.
-    std::copy(q, q + 4, const_cast<dReal*>(dBodyGetQuaternion(b)));
-    std::copy(R, R + 12, const_cast<dReal*>(dBodyGetRotation(b)));
-    dBodySetLinearVel(b, v[0], v[1], v[2]);
-    dBodySetAngularVel(b, w[0], w[1], w[2]);
-  }
-  for (size_t i = 0; i < bodies_.size(); ++i) {
-    if (r.u8())
-      dBodyEnable(bodies_[i]);
-    else
-      dBodyDisable(bodies_[i]);
-    still_[i].steps = static_cast<int32_t>(r.u32());
-    still_[i].asleep = r.u8() != 0;
-    for (double& x : still_[i].p) x = r.f64();
-    for (double& x : still_[i].q) x = r.f64();
-  }
-  if (anchors_in_use()) anchors_.load(r);
-  if (params_.stack_substeps > 1)
-    for (double& q : quiet_s_) q = r.f64();
 }
 
 double OdeWorld::kinetic_energy_J() const {

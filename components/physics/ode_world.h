@@ -7,6 +7,10 @@
 // hand body (one with a region) with kinematic or static geometry, and of pairs switched off
 // at run time, are reported but make no joint; two hand bodies never collide.
 // QuickStep draws from ODE's process-global generator, so every step seeds it first.
+// The implementation is one file per part: ode_world.cpp (construction, inputs, the step),
+// ode_world_build.cpp, ode_world_collide.cpp (broad phase, near callback, mesh contacts of a
+// hand), ode_world_contact_joints.cpp, ode_world_islands.cpp, ode_world_sleep.cpp,
+// ode_world_checkpoint.cpp.
 #pragma once
 
 #include <cstdint>
@@ -129,11 +133,14 @@ class OdeWorld {
   size_t sleeping() const;
 
  private:
+  // The near callback (ode_world_collide.cpp): a's and b's contacts into raw_; the branch for a
+  // hand against a triangle mesh asks mesh_hand_contact.h for each contact's depth.
   void collide(dGeomID a, dGeomID b);
   void apply_springs();
   void update_sleep();
   void restart_window(size_t i);
-  void sweep(double h);  // the continuous collision before a step
+  void sweep(double h);                                // the continuous collision before a step
+  static double dot(const dReal* a, const double* b);  // a · b of two 3-vectors
   // Each body's island group this step (group_): plain, a hand's (exact_hands: solved by
   // dWorldStep), a stack (WorldParams::stack_substeps).
   // A stack's group is kStack + its inner steps in this step; rubble's is kStack + 1.

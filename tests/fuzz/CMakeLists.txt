@@ -60,7 +60,9 @@ set(schedule_libraries fuzz_kernel)
 set(physics ${TACTUS_ROOT}/components/physics)
 set(model ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_model.cpp)
 set(scene_sources ${physics}/scene.cpp ${physics}/ode_world.cpp ${physics}/ode_world_build.cpp
-    ${physics}/ode_world_islands.cpp ${physics}/mesh_hand_contact.cpp
+    ${physics}/ode_world_checkpoint.cpp ${physics}/ode_world_collide.cpp
+    ${physics}/ode_world_contact_joints.cpp ${physics}/ode_world_islands.cpp
+    ${physics}/ode_world_sleep.cpp ${physics}/mesh_hand_contact.cpp
     ${physics}/substeps.cpp ${physics}/ccd.cpp ${physics}/contact_model.cpp ${physics}/spin.cpp
     ${physics}/anchor.cpp
     ${model})
