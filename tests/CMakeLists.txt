@@ -144,6 +144,10 @@ add_executable(tactus_sweep_tests sweep/sweep_file_test.cpp sweep/sweep_file_err
 target_link_libraries(tactus_sweep_tests PRIVATE tactus_test_support tactus_sweep
                       GTest::gtest_main)
 gtest_discover_tests(tactus_sweep_tests DISCOVERY_TIMEOUT 60)
+# The command line's libraries (tools/tactus/): the trace tables it shares with the Python module.
+add_executable(tactus_cli_tests tactus/trace_table_test.cpp)
+target_link_libraries(tactus_cli_tests PRIVATE tactus_test_support tactus_cli GTest::gtest_main)
+gtest_discover_tests(tactus_cli_tests DISCOVERY_TIMEOUT 60)
 # `tactus sweep` on this machine: rows, results, resume, crashes and timeouts (docs/sweeps.md).
 add_test(NAME sweep_local COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/local_test.sh
          $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR})

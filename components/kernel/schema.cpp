@@ -81,6 +81,14 @@ std::unique_ptr<SchemaNode> parse_schema(std::string_view schema) {
   return SchemaParser(schema).parse();
 }
 
+size_t scalar_size(const std::string& t) {
+  if (t == "bool" || t == "u8" || t == "i8") return 1;
+  if (t == "u16" || t == "i16") return 2;
+  if (t == "f32" || t == "u32" || t == "i32") return 4;
+  if (t == "f64" || t == "u64" || t == "i64") return 8;
+  throw DecodeError("unknown scalar type '" + t + "' in schema");
+}
+
 double read_scalar(const std::string& t, ByteReader& r) {
   if (t == "f64") return r.f64();
   if (t == "f32") return std::bit_cast<float>(r.le<uint32_t>());

@@ -29,6 +29,8 @@ struct SchemaNode {
 
 // The tree of `schema`; DecodeError naming the offset if it is malformed.
 std::unique_ptr<SchemaNode> parse_schema(std::string_view schema);
+// The bytes of one scalar of type `t` in the canonical encoding; DecodeError for an unknown type.
+size_t scalar_size(const std::string& t);
 // Reads one scalar of type `t` ("f64", ...) as a double; DecodeError for an unknown type.
 double read_scalar(const std::string& t, ByteReader& r);
 // Writes `v` as a scalar of type `t` (integers truncated toward zero, as static_cast does).

@@ -22,11 +22,6 @@ py::array scalar_array(const std::string& scalar, size_t n) {
                    py::array::ShapeContainer{static_cast<py::ssize_t>(n)});
 }
 
-size_t scalar_size(const std::string& scalar) {
-  if (scalar == "bool") return 1;
-  return static_cast<size_t>(std::stoi(scalar.substr(1)) / 8);
-}
-
 namespace {
 
 std::string where(const std::string& path) {

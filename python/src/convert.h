@@ -17,8 +17,6 @@ namespace tactus::python {
 std::string dtype_of(const std::string& scalar);
 // A 1-D numpy array of `n` elements of the schema scalar `scalar`, uninitialised.
 pybind11::array scalar_array(const std::string& scalar, size_t n);
-// The byte size of one schema scalar.
-size_t scalar_size(const std::string& scalar);
 // Bytes read from `r` as laid out by `n`; DecodeError if they are not one such value.
 pybind11::object to_python(const SchemaNode& n, ByteReader& r);
 // `obj` written as laid out by `n`; ValueError or TypeError naming `path` (the field, "" for

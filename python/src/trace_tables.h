@@ -5,6 +5,7 @@
 // then the element's fields. A port that is only a list (or a struct of one list) is that long
 // table; a port with fields besides its lists keeps them in its own table and each list is
 // the table "PORT.FIELD". A list inside a list is refused, naming the port: nothing is cut.
+// The tables are read by the command line's reader (tools/tactus/trace_table.h), typed.
 #pragma once
 
 #include <string>

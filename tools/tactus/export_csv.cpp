@@ -55,7 +55,7 @@ uint32_t longest(const ListTable& l) {
 void write_wide(const TraceTables& t, CsvOut& out) {
   std::string head = "t_s";
   for (const PortTable& p : t.ports) {
-    for (const Leaf& f : p.fixed) head += "," + column(p, f.name);
+    for (const Column& f : p.fixed) head += "," + column(p, f.name);
     for (const ListTable& l : p.lists)
       for (uint32_t i = 0, n = longest(l); i < n; ++i)
         for (size_t k = 0; k < l.leaves.size(); ++k) head += "," + column(p, l.element_name(i, k));
@@ -79,19 +79,15 @@ void write_wide(const TraceTables& t, CsvOut& out) {
             row_of[p][l] += pt.lists[l].length[static_cast<size_t>(held[p])];
         held[p] = static_cast<long>(next[p]++);
       }
-      const size_t width = pt.fixed.size();
-      for (size_t k = 0; k < width; ++k)
-        line += "," + (held[p] < 0
-                           ? std::string()
-                           : format_number(pt.values[static_cast<size_t>(held[p]) * width + k]));
+      for (const Column& c : pt.fixed)
+        line += "," + (held[p] < 0 ? std::string()
+                                   : format_number(c.number(static_cast<size_t>(held[p]))));
       for (size_t l = 0; l < pt.lists.size(); ++l) {
         const ListTable& lt = pt.lists[l];
         const uint32_t n = held[p] < 0 ? 0 : lt.length[static_cast<size_t>(held[p])];
-        const size_t leaves = lt.leaves.size();
         for (uint32_t i = 0, max = longest(lt); i < max; ++i)
-          for (size_t k = 0; k < leaves; ++k)
-            line += "," + (i < n ? format_number(lt.values[(row_of[p][l] + i) * leaves + k])
-                                 : std::string());
+          for (const Column& c : lt.leaves)
+            line += "," + (i < n ? format_number(c.number(row_of[p][l] + i)) : std::string());
       }
     }
     out.line(std::move(line));
@@ -118,7 +114,7 @@ const ListTable& long_list(const TraceTables& t, const std::string& file) {
                     ") holds no list; export it with --layout wide");
   if (p.lists.size() > 1 || !p.fixed.empty()) {
     std::string others;
-    for (const Leaf& f : p.fixed) others += (others.empty() ? "" : ", ") + f.name;
+    for (const Column& f : p.fixed) others += (others.empty() ? "" : ", ") + f.name;
     for (size_t l = 1; l < p.lists.size(); ++l)
       others += (others.empty() ? "" : ", ") + p.lists[l].path;
     throw SpecError("--layout long: port " + p.port->name + " (schema " + p.port->schema +
@@ -131,12 +127,11 @@ const ListTable& long_list(const TraceTables& t, const std::string& file) {
 
 void write_long(const ListTable& l, CsvOut& out) {
   std::string head = "time_ns,index";
-  for (const Leaf& f : l.leaves) head += "," + (f.name.empty() ? std::string("value") : f.name);
+  for (const Column& f : l.leaves) head += "," + (f.name.empty() ? std::string("value") : f.name);
   out.line(std::move(head));
-  const size_t leaves = l.leaves.size();
   for (size_t row = 0; row < l.time_ns.size(); ++row) {
     std::string line = std::to_string(l.time_ns[row]) + "," + std::to_string(l.index[row]);
-    for (size_t k = 0; k < leaves; ++k) line += "," + format_number(l.values[row * leaves + k]);
+    for (const Column& c : l.leaves) line += "," + format_number(c.number(row));
     out.line(std::move(line));
   }
 }

@@ -87,8 +87,8 @@ std::string base_of(const std::string& leaf, std::vector<hsize_t>& index) {
 
 // The leaves of a table as datasets: a run of leaves that differ only in their trailing indices
 // is one dataset of rows x (those indices' ranges).
-void leaves(hid_t at, const std::vector<Leaf>& ls, const std::vector<double>& values, size_t rows,
-            const std::string& where, const std::string& unit, const std::string& frame) {
+void leaves(hid_t at, const std::vector<Column>& ls, size_t rows, const std::string& where,
+            const std::string& unit, const std::string& frame) {
   const size_t width = ls.size();
   for (size_t k = 0; k < width;) {
     std::vector<hsize_t> index;
@@ -103,7 +103,7 @@ void leaves(hid_t at, const std::vector<Leaf>& ls, const std::vector<double>& va
     for (const hsize_t i : last) dims.push_back(i + 1);
     std::vector<double> column(rows * (end - k));
     for (size_t r = 0; r < rows; ++r)
-      for (size_t j = k; j < end; ++j) column[r * (end - k) + (j - k)] = values[r * width + j];
+      for (size_t j = k; j < end; ++j) column[r * (end - k) + (j - k)] = ls[j].number(r);
     dataset(at, base, file_type(ls[k].scalar), dims, H5T_NATIVE_DOUBLE, column.data(), unit, frame);
     k = end;
   }
@@ -124,7 +124,7 @@ void write_port(hid_t file, const PortTable& p) {
   text_attribute(g, "frame", p.port->frame);
   const hsize_t n = p.time_ns.size();
   dataset(g, "time_ns", H5T_STD_I64LE, {n}, H5T_NATIVE_INT64, p.time_ns.data(), "ns", "");
-  leaves(g, p.fixed, p.values, n, "port " + name, p.port->unit, p.port->frame);
+  leaves(g, p.fixed, n, "port " + name, p.port->unit, p.port->frame);
   for (const ListTable& l : p.lists) {
     const std::string lname = l.path.empty() ? "elements" : l.path;
     Handle lg(H5Gcreate2(g, lname.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
@@ -133,8 +133,7 @@ void write_port(hid_t file, const PortTable& p) {
     const hsize_t m = l.time_ns.size();
     dataset(lg, "time_ns", H5T_STD_I64LE, {m}, H5T_NATIVE_INT64, l.time_ns.data(), "ns", "");
     dataset(lg, "index", H5T_STD_U32LE, {m}, H5T_NATIVE_UINT32, l.index.data(), "", "");
-    leaves(lg, l.leaves, l.values, m, "port " + name + ", list " + lname, p.port->unit,
-           p.port->frame);
+    leaves(lg, l.leaves, m, "port " + name + ", list " + lname, p.port->unit, p.port->frame);
   }
 }
 

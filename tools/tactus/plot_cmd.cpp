@@ -32,7 +32,7 @@ Pick parse_pick(const std::string& spec) {
 
 std::string fields_of(const PortTable& p) {
   std::string s;
-  for (const Leaf& f : p.fixed)
+  for (const Column& f : p.fixed)
     s += (s.empty() ? "" : ", ") + (f.name.empty() ? "(the value)" : f.name);
   for (const ListTable& l : p.lists) s += (s.empty() ? "" : ", ") + l.path + "[] (a list)";
   return s;
@@ -104,7 +104,7 @@ int plot(const PlotArgs& a) {
         const double ts = static_cast<double>(p.time_ns[i]) * 1e-9;
         if (ts < from || ts > to) continue;
         s.x.push_back(ts);
-        s.y.push_back(p.values[i * p.fixed.size() + k]);
+        s.y.push_back(p.fixed[k].number(i));
       }
       fig.series.push_back(std::move(s));
     }
