@@ -6,12 +6,15 @@
 
 #include <Eigen/Geometry>
 
+#include "models/users/roll.h"
+
 namespace tactus::users {
 namespace {
 
 struct Capsule {
   Eigen::Vector3d a, b;  // the segment's ends in H
   double r = 0;
+  int proxy = -1;
 };
 
 // Digit f's distal capsule in H (of its capsules, the one whose centre is nearest its fingertip),
@@ -26,7 +29,8 @@ Capsule distal(const hand::HandModel& model, int f) {
     const devices::Pose& X = model.proxy_pose(static_cast<int>(i));
     const Eigen::Vector3d c = to_eigen(X.p_m), z = to_eigen(X.q) * Eigen::Vector3d::UnitZ();
     if ((c - tip).norm() < best)
-      best = (c - tip).norm(), out = {c - p.size[1] * z, c + p.size[1] * z, p.size[0]};
+      best = (c - tip).norm(),
+      out = {c - p.size[1] * z, c + p.size[1] * z, p.size[0], static_cast<int>(i)};
   }
   return out;
 }
@@ -45,8 +49,12 @@ Pads pads_H(hand::HandModel& model, const devices::JointAngles& q) {
   const Capsule t = distal(model, 0), i = distal(model, 1);
   const Eigen::Vector3d d = (0.5 * (i.a + i.b) - 0.5 * (t.a + t.b)).normalized();
   const Eigen::Vector3d thumb = end_toward(t, d), index = end_toward(i, -d);
-  return {thumb + t.r * d, index - i.r * d, (index - thumb).normalized(),
-          (index - thumb).norm() - t.r - i.r};
+  return {thumb + t.r * d,
+          index - i.r * d,
+          (index - thumb).normalized(),
+          (index - thumb).norm() - t.r - i.r,
+          t.proxy,
+          i.proxy};
 }
 
 PinchPads::PinchPads(const hand::HandDimensions& dims) {
@@ -54,10 +62,12 @@ PinchPads::PinchPads(const hand::HandDimensions& dims) {
   const GraspType pinch = *find_grasp_type("pinch");
   for (int k = 0; k < GripGeometry::kSamples; ++k) {
     const double s = static_cast<double>(k) / (GripGeometry::kSamples - 1);
-    const Pads p = pads_H(model, path_posture(pinch, {s, s, s, s, s}));
+    const devices::JointAngles q = path_posture(pinch, {s, s, s, s, s});
+    const Pads p = pads_H(model, q);
     gap_.push_back(p.gap_m);
     centre_.push_back(0.5 * (p.thumb + p.index));
     axis_.push_back(p.axis);
+    roll_axis_.push_back(roll_axes_H(model, q).axis_H);
   }
 }
 
@@ -75,6 +85,10 @@ Eigen::Vector3d PinchPads::centre_H(double s) const {
 
 Eigen::Vector3d PinchPads::axis_H(double s) const {
   return sample_path(axis_, s).normalized();
+}
+
+Eigen::Vector3d PinchPads::roll_axis_H(double s) const {
+  return sample_path(roll_axis_, s).normalized();
 }
 
 Eigen::Vector3d pinch_face_axis(const Quat& q_W, const Eigen::Vector3d& o_W) {
@@ -98,15 +112,43 @@ Eigen::Vector3d pinch_face_axis(const Quat& q_W, const Eigen::Vector3d& o_W) {
   return best;
 }
 
+Eigen::Vector3d pinch_round_axis(const Quat& q_W, const Eigen::Vector3d& o_W) {
+  const Eigen::Vector3d c = to_eigen(q_W) * Eigen::Vector3d::UnitZ();  // the body's own axis
+  Eigen::Vector3d u = c.cross(Eigen::Vector3d::UnitZ());
+  // Standing (its axis within about 1° of the vertical): every horizontal line is across it.
+  if (u.norm() < 0.02) u = Eigen::Vector3d(o_W.x(), o_W.y(), 0);
+  if (u.norm() < 1e-9) u = Eigen::Vector3d::UnitX();
+  u.normalize();
+  return u.dot(o_W) < 0 ? Eigen::Vector3d(-u) : u;
+}
+
+bool pinch_placed(physics::Shape::Kind kind) {
+  return kind == physics::Shape::kBox || kind == physics::Shape::kCylinder ||
+         kind == physics::Shape::kCapsule;
+}
+
 GraspTarget pinch_target(const PinchPads& pads, const GripGeometry& grip, const ObjectShape& shape,
                          const Pose& X_WO, Approach approach, const Eigen::Vector3d& r_W, bool left,
                          const Vec3& wrist_error_rad, double margin_m) {
   const Eigen::Quaterniond R0 = neutral_orientation(approach, r_W, left);
-  const Eigen::Vector3d u = pinch_face_axis(X_WO.q, R0 * pads.axis_H(0.5));
+  const Eigen::Vector3d o = R0 * pads.axis_H(0.5);
+  const Eigen::Vector3d u = shape.kind() == physics::Shape::kBox ? pinch_face_axis(X_WO.q, o)
+                                                                 : pinch_round_axis(X_WO.q, o);
   GraspTarget g;
   g.width_m = shape.extent_m(X_WO.q, u);
   const double s_star = pads.s_for_gap(g.width_m);
-  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(R0 * pads.axis_H(s_star), u);
+  Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(R0 * pads.axis_H(s_star), u);
+  if (shape.kind() != physics::Shape::kBox) {
+    // Then about u, so that the roll's axis lies along the body's own axis c (the index's
+    // flexion plane across it): the least turn of a's part across u onto ±c's.
+    const Eigen::Vector3d c = to_eigen(X_WO.q) * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d a = turn * R0 * pads.roll_axis_H(s_star);
+    const Eigen::Vector3d a_u = a - a.dot(u) * u, c_u = c - c.dot(u) * u;
+    if (a_u.norm() > 1e-9 && c_u.norm() > 1e-9) {
+      const Eigen::Vector3d to = a_u.dot(c_u) < 0 ? Eigen::Vector3d(-c_u) : c_u;
+      turn = Eigen::Quaterniond::FromTwoVectors(a_u, to) * turn;
+    }
+  }
   const Eigen::Quaterniond R =
       (turn * R0 * quat_from_euler(wrist_error_rad, kRollPitchYaw)).normalized();
   g.s_pre = pads.s_for_gap(g.width_m + 2 * margin_m);

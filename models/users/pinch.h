@@ -37,6 +37,7 @@ namespace tactus::users {
 struct Pads {
   Eigen::Vector3d thumb, index, axis;
   double gap_m = 0;
+  int thumb_proxy = -1, index_proxy = -1;  // the distal capsules' proxies (HandModel::proxies)
 };
 Pads pads_H(hand::HandModel& model, const devices::JointAngles& q);
 
@@ -47,20 +48,32 @@ class PinchPads {
   double gap_m(double s) const;
   // The least s whose gap is at most gap_m (0 if the open hand's is; 1 if none is).
   double s_for_gap(double gap_m) const;
-  Eigen::Vector3d centre_H(double s) const;  // the pads' midpoint
-  Eigen::Vector3d axis_H(double s) const;    // unit, thumb pad to index pad
+  Eigen::Vector3d centre_H(double s) const;     // the pads' midpoint
+  Eigen::Vector3d axis_H(double s) const;       // unit, thumb pad to index pad
+  Eigen::Vector3d roll_axis_H(double s) const;  // unit, the roll's a there (roll.h)
 
  private:
   std::vector<double> gap_;
-  std::vector<Eigen::Vector3d> centre_, axis_;
+  std::vector<Eigen::Vector3d> centre_, axis_, roll_axis_;
 };
 
 // The face axis u (unit, in W) of a box at orientation q_W for a pad axis o_W: of the box's two
 // axes most nearly horizontal, the one nearest ±o's horizontal part, signed as o.
 Eigen::Vector3d pinch_face_axis(const Quat& q_W, const Eigen::Vector3d& o_W);
 
-// The pinch placement above, for a box (shape.kind() == kBox); grip is the `pinch` path's
-// geometry (for the MGA).
+// The axis u (unit, in W) across a cylinder's or a capsule's own axis c (its local z) at
+// orientation q_W for a pad axis o_W: the horizontal c × z, signed as o, so that the pads meet
+// the two horizontal points of its section and the roll's axis a = o × t lies along c; for one
+// standing upright (c within about 1° of the vertical) o's horizontal part.
+Eigen::Vector3d pinch_round_axis(const Quat& q_W, const Eigen::Vector3d& o_W);
+
+// Whether a `grasp OBJ pinch` of a body of this kind is placed by pinch_target (a box, a
+// cylinder, a capsule) rather than by the Reach rule.
+bool pinch_placed(physics::Shape::Kind kind);
+
+// The pinch placement above, for a box, a cylinder or a capsule (pinch_placed; u from
+// pinch_face_axis for a box, pinch_round_axis otherwise); grip is the `pinch` path's geometry
+// (for the MGA).
 GraspTarget pinch_target(const PinchPads& pads, const GripGeometry& grip, const ObjectShape& shape,
                          const Pose& X_WO, Approach approach, const Eigen::Vector3d& r_W, bool left,
                          const Vec3& wrist_error_rad, double margin_m);

@@ -8,6 +8,7 @@
 #include <Eigen/SVD>
 
 #include "models/users/grip.h"
+#include "models/users/pinch.h"
 
 namespace tactus::users {
 namespace {
@@ -18,14 +19,33 @@ constexpr double kStep_rad = 1e-6;                         // finite differences
 constexpr double kDamping_m = 0.002;                       // λ of the damped least squares
 constexpr int kIterations = 4;                             // steps per sample
 
-Eigen::Vector3d tip_H(hand::HandModel& model, const devices::JointAngles& q, int digit) {
+// The point a digit's line moves: its fingertip (proxy < 0) or a point fixed in one of its
+// proxies (`local` in the proxy's frame).
+struct Point {
+  int digit = 0, proxy = -1;
+  Eigen::Vector3d local{0, 0, 0};
+};
+
+Eigen::Vector3d tip_H(hand::HandModel& model, const devices::JointAngles& q, const Point& digit) {
   model.set_state(model_angles(model, q));
-  const auto& p = model.fingertip(digit);
+  if (digit.proxy >= 0) {
+    const devices::Pose& X = model.proxy_pose(digit.proxy);
+    return to_eigen(X.p_m) + to_eigen(X.q) * digit.local;
+  }
+  const auto& p = model.fingertip(digit.digit);
   return {p[0], p[1], p[2]};
 }
 
-// The Jacobian of digit's tip in H over `joints` (glove order) at q.
-Eigen::MatrixXd jacobian(hand::HandModel& model, const devices::JointAngles& q, int digit,
+// The point of proxy `proxy` at p_H (in H) with the hand at q.
+Point fixed_point(hand::HandModel& model, const devices::JointAngles& q, int digit, int proxy,
+                  const Eigen::Vector3d& p_H) {
+  model.set_state(model_angles(model, q));
+  const devices::Pose& X = model.proxy_pose(proxy);
+  return {digit, proxy, to_eigen(X.q).conjugate() * (p_H - to_eigen(X.p_m))};
+}
+
+// The Jacobian of digit's point in H over `joints` (glove order) at q.
+Eigen::MatrixXd jacobian(hand::HandModel& model, const devices::JointAngles& q, const Point& digit,
                          std::span<const int> joints) {
   const Eigen::Vector3d p0 = tip_H(model, q, digit);
   Eigen::MatrixXd J(3, static_cast<Eigen::Index>(joints.size()));
@@ -40,7 +60,7 @@ Eigen::MatrixXd jacobian(hand::HandModel& model, const devices::JointAngles& q, 
 // One step of digit's joints (on `joints`, in q) that moves its tip toward `goal` (in H):
 // damped least squares, Jᵀ(J Jᵀ + λ² I)⁻¹(goal − tip), so that a direction the digit cannot
 // move in (the index's three hinges are parallel: its tip moves in a plane) asks nothing.
-void step_toward(hand::HandModel& model, devices::JointAngles& q, int digit,
+void step_toward(hand::HandModel& model, devices::JointAngles& q, const Point& digit,
                  std::span<const int> joints, const Eigen::Vector3d& goal) {
   const Eigen::MatrixXd J = jacobian(model, q, digit, joints);
   const Eigen::Matrix3d A =
@@ -61,7 +81,7 @@ bool within_limits(const hand::HandModel& model, const devices::JointAngles& q,
 // joints only): the joint change at each step from q, [0] zero; it ends early at a step past a
 // joint limit or one whose tip misses its goal by more than a quarter of the step.
 std::vector<devices::JointAngles> digit_line(hand::HandModel& model, const devices::JointAngles& q,
-                                             int digit, std::span<const int> joints,
+                                             const Point& digit, std::span<const int> joints,
                                              const Eigen::Vector3d& u, double travel_m,
                                              int samples) {
   std::vector<devices::JointAngles> out(1);
@@ -89,33 +109,57 @@ std::vector<devices::JointAngles> digit_line(hand::HandModel& model, const devic
 
 std::array<Eigen::Vector3d, 2> thumb_index_tips_H(hand::HandModel& model,
                                                   const devices::JointAngles& q) {
-  return {tip_H(model, q, 0), tip_H(model, q, 1)};
+  return {tip_H(model, q, Point{0}), tip_H(model, q, Point{1})};
+}
+
+RollAxes roll_axes_H(hand::HandModel& model, const devices::JointAngles& q,
+                     const Eigen::Vector3d& across_H) {
+  RollAxes out;
+  const auto [thumb0, index0] = thumb_index_tips_H(model, q);
+  out.opposition_H = across_H.norm() > 0 ? across_H.normalized() : (index0 - thumb0).normalized();
+  // The index's flexion joints move its tip in a plane: the normal n of that plane is the
+  // Jacobian's least left singular vector; t = n × o lies in it, across o, signed proximal.
+  const Eigen::MatrixXd J = jacobian(model, q, Point{1}, kIndexJoints);
+  out.normal_H = J.jacobiSvd(Eigen::ComputeFullU).matrixU().col(2);
+  const Eigen::Vector3d& o = out.opposition_H;
+  out.tangent_H = out.normal_H.cross(o).normalized();
+  if (out.tangent_H.z() < 0) out.tangent_H = -out.tangent_H;
+  out.axis_H = o.cross(out.tangent_H);
+  return out;
 }
 
 RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double width_m,
-                   double angle_rad, double speed_rad_s) {
+                   double angle_rad, double speed_rad_s, const Eigen::Vector3d& across_H) {
   RollPlan plan;
-  const auto [thumb0, index0] = thumb_index_tips_H(model, q);
-  plan.opposition_H = (index0 - thumb0).normalized();
-  // The index's flexion joints move its tip in a plane: the normal n of that plane is the
-  // Jacobian's least left singular vector; t = n × o lies in it, across o, signed proximal.
-  const Eigen::MatrixXd J = jacobian(model, q, 1, kIndexJoints);
-  const Eigen::Vector3d normal = J.jacobiSvd(Eigen::ComputeFullU).matrixU().col(2);
+  const RollAxes axes = roll_axes_H(model, q, across_H);
+  plan.opposition_H = axes.opposition_H;
+  plan.tangent_H = axes.tangent_H;
+  plan.axis_H = axes.axis_H;
   const Eigen::Vector3d& o = plan.opposition_H;
-  plan.tangent_H = normal.cross(o).normalized();
-  if (plan.tangent_H.z() < 0) plan.tangent_H = -plan.tangent_H;
-  plan.axis_H = o.cross(plan.tangent_H);
+  const Eigen::Vector3d& normal = axes.normal_H;
   const double total = std::abs(angle_rad) * width_m;                       // s_index + s_thumb
   const Eigen::Vector3d u = (angle_rad < 0 ? -1.0 : 1.0) * plan.tangent_H;  // the index's way
-  const auto reach = [&](int digit, std::span<const int> joints, const Eigen::Vector3d& dir) {
+  // The points moved: the fingertips, or with across_H the pads (pinch.h), fixed in their
+  // distal phalanges where they are at q.
+  Point thumb_point{0}, index_point{1};
+  if (across_H.norm() > 0) {
+    const Pads pads = pads_H(model, q);
+    thumb_point = fixed_point(model, q, 0, pads.thumb_proxy, pads.thumb);
+    index_point = fixed_point(model, q, 1, pads.index_proxy, pads.index);
+  }
+  const auto reach = [&](const Point& digit, std::span<const int> joints,
+                         const Eigen::Vector3d& dir) {
     const size_t n = digit_line(model, q, digit, joints, dir, total, 2 * RollPlan::kSamples).size();
     return total * static_cast<double>(n - 1) / (2 * RollPlan::kSamples);
   };
-  const double reach_index = reach(1, kIndexJoints, u), reach_thumb = reach(0, kThumbJoints, -u);
+  const double reach_index = reach(index_point, kIndexJoints, u),
+               reach_thumb = reach(thumb_point, kThumbJoints, -u);
   const double s_index = std::min(reach_index, std::max(0.5 * total, total - reach_thumb));
   const double s_thumb = std::min(reach_thumb, total - s_index);
-  const auto index = digit_line(model, q, 1, kIndexJoints, u, s_index, RollPlan::kSamples);
-  const auto thumb = digit_line(model, q, 0, kThumbJoints, -u, s_thumb, RollPlan::kSamples);
+  const auto index =
+      digit_line(model, q, index_point, kIndexJoints, u, s_index, RollPlan::kSamples);
+  const auto thumb =
+      digit_line(model, q, thumb_point, kThumbJoints, -u, s_thumb, RollPlan::kSamples);
   const size_t n = std::min(index.size(), thumb.size());
   std::array<double, devices::kHandJoints> travel{};
   for (size_t k = 0; k < n; ++k) {
@@ -134,8 +178,8 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   // Opening: each tip 0.5 mm out along o (the index in its plane: it cannot leave it).
   const Eigen::Vector3d in_plane = (o - o.dot(normal) * normal).normalized();
   const double index_out = 0.5e-3 / std::max(0.1, in_plane.dot(o));
-  const auto open_index = digit_line(model, q, 1, kIndexJoints, in_plane, index_out, 1);
-  const auto open_thumb = digit_line(model, q, 0, kThumbJoints, -o, 0.5e-3, 1);
+  const auto open_index = digit_line(model, q, index_point, kIndexJoints, in_plane, index_out, 1);
+  const auto open_thumb = digit_line(model, q, thumb_point, kThumbJoints, -o, 0.5e-3, 1);
   for (int j = 0; j < devices::kHandJoints; ++j)
     plan.open_per_m[j] = ((open_index.size() > 1 ? open_index[1][j] : 0) +
                           (open_thumb.size() > 1 ? open_thumb[1][j] : 0)) /

@@ -57,8 +57,20 @@ struct RollPlan {
 std::array<Eigen::Vector3d, 2> thumb_index_tips_H(hand::HandModel& model,
                                                   const devices::JointAngles& q);
 
+// o, t and a above (unit, in H) at posture q, and n, the index's flexion plane's normal; o is
+// across_H (normalised) if that is not zero, else thumb tip to index tip.
+struct RollAxes {
+  Eigen::Vector3d opposition_H, tangent_H, axis_H, normal_H;
+};
+RollAxes roll_axes_H(hand::HandModel& model, const devices::JointAngles& q,
+                     const Eigen::Vector3d& across_H = Eigen::Vector3d::Zero());
+
 // The plan for rolling an object `width_m` wide across the grip by `angle_rad` from posture q.
+// across_H, if not zero, is o: the direction from the thumb's contact to the index's across the
+// object when the user knows it better than the tips say (a cylinder's diameter through the
+// pads, across its axis: the tips of a squeezing hand are inside the object, docs/users.md Roll).
 RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double width_m,
-                   double angle_rad, double speed_rad_s);
+                   double angle_rad, double speed_rad_s,
+                   const Eigen::Vector3d& across_H = Eigen::Vector3d::Zero());
 
 }  // namespace tactus::users

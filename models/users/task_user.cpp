@@ -70,6 +70,10 @@ constexpr double kSettleLimit_s = 2;
 // A placed object is let go with its lowest point at most this far above the surface, and must
 // come to rest on it (as close) within kSettleLimit_s; else it was dropped.
 constexpr double kPlaceGap_m = 0.01;
+// A roll is planned for this many times the angle asked and stopped where the object has turned
+// by it (the tips slip and the simulated fingers lag the tracked ones: the 90° planned from
+// θ·d turned a lying cylinder by about 60°, docs/experiments.md "Dextrous roll").
+constexpr double kRollOn = 2;
 
 // Whether p is over `body`'s top: within its support along the body's own x and y axes.
 bool over_body(const physics::Body& body, const Eigen::Vector3d& p) {
@@ -374,8 +378,9 @@ void TaskUser::begin(Context& ctx, Memory& m) {
         site.clear_of.push_back(
             {&n.shape, n.state ? Pose{n.state->get().p_m, n.state->get().q} : body(b).pose});
       }
-      // A pinch of a box opposes the pads across two side faces (pinch.h: the roll's grip).
-      const bool pinch = task.grasp.name == "pinch" && o.shape.kind() == physics::Shape::kBox;
+      // A pinch of a box opposes the pads across two side faces, of a cylinder or a capsule
+      // across its axis (pinch.h: the roll's grip).
+      const bool pinch = task.grasp.name == "pinch" && pinch_placed(o.shape.kind());
       GraspTarget g =
           pinch
               ? pinch_target(PinchPads({hand_.length_m, hand_.breadth_m,
@@ -508,20 +513,31 @@ void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
       m.roll_base[j] += m.roll_open_m * m.roll_open_per_m[j];
   }
   const Eigen::Quaterniond R_WH = to_eigen(wrist_W(m, t).q);
-  // The object's width across the pads (pinch.h): its extent along the pad axis in W.
-  m.roll_pads_W = to_vec3(R_WH * pads_H(*model_, q).axis);
-  m.roll_width_m = o.shape.extent_m(o.state->get().q, eig(m.roll_pads_W));
-  const RollPlan plan =
-      plan_roll(*model_, q, m.roll_width_m, task.angle_rad, traits_.close_speed_rad_s);
+  // The object's width across the pads (pinch.h): its extent along the pad axis in W; for a
+  // cylinder or a capsule along the pad axis's part across its own axis c, which is then also
+  // the roll's o (roll.h) and the axis its turn is measured about (signed as the roll's a).
+  Eigen::Vector3d pads = R_WH * pads_H(*model_, q).axis, across = Eigen::Vector3d::Zero();
+  const bool round =
+      o.shape.kind() == physics::Shape::kCylinder || o.shape.kind() == physics::Shape::kCapsule;
+  const Eigen::Vector3d c = to_eigen(o.state->get().q) * Eigen::Vector3d::UnitZ();
+  if (round && (pads - pads.dot(c) * c).norm() > 1e-6) {
+    pads = (pads - pads.dot(c) * c).normalized();
+    across = R_WH.conjugate() * pads;
+  }
+  m.roll_pads_W = to_vec3(pads);
+  m.roll_width_m = o.shape.extent_m(o.state->get().q, pads);
+  const RollPlan plan = plan_roll(*model_, q, m.roll_width_m, kRollOn * task.angle_rad,
+                                  traits_.close_speed_rad_s, across);
   m.roll_open_m = 0;
   m.roll_open_per_m = plan.open_per_m;
   m.roll_path.clear();
   for (const devices::JointAngles& p : plan.path)
     m.roll_path.insert(m.roll_path.end(), p.begin(), p.end());
   m.roll_t0_ns = t;
-  m.roll_ns = ns_of(plan.duration_s);
+  m.roll_ns = ns_of(3 * plan.duration_s);
   m.roll_q0 = o.state->get().q;
-  m.roll_axis_W = to_vec3(R_WH * plan.axis_H);
+  const Eigen::Vector3d a = R_WH * plan.axis_H;
+  m.roll_axis_W = to_vec3(!round ? a : c.dot(a) < 0 ? Eigen::Vector3d(-c) : c);
   m.phase = kRoll;
 }
 
@@ -694,16 +710,26 @@ void TaskUser::update(Context& ctx) {
       if (turned > kPi) turned -= 2 * kPi;
       if (turned <= -kPi) turned += 2 * kPi;
       if (!held(m)) return finish_task(ctx, m, "roll", kDropped, {{"angle_rad", turned}});
-      // The tips open by how much wider the object has become across the pads (roll.h), so
-      // that they keep their squeeze as it turns.
+      // The tips open by how much wider the object has become across the pads (roll.h) by its
+      // turn about the roll axis (a tilt of the axis is not the roll's: a lying cylinder tilted
+      // toward the pads is its length across them), so that they keep their squeeze as it turns.
       {
-        const physics::BodyState& s = object_of(task.object).state->get();
+        const Eigen::Quaterniond twist(Eigen::AngleAxisd(turned, eig(m.roll_axis_W)));
         m.roll_open_m = std::max(
-            0.0, object_of(task.object).shape.extent_m(s.q, eig(m.roll_pads_W)) - m.roll_width_m);
+            0.0, object_of(task.object)
+                         .shape.extent_m(to_quat(twist * to_eigen(m.roll_q0)), eig(m.roll_pads_W)) -
+                     m.roll_width_m);
+      }
+      // The user watches the object and stops the digits where it has turned by the angle
+      // asked (the offset so far stays); else at the plan's end (kRollOn times the angle).
+      const double along = turned * std::copysign(1.0, task.angle_rad);
+      if (along >= std::abs(task.angle_rad)) {
+        m.roll_base = roll_offset(m, t);
+        m.roll_path.assign(devices::kHandJoints, 0.0);
+        return finish_task(ctx, m, "roll", kSuccess, {{"angle_rad", turned}});
       }
       if (t < m.roll_t0_ns + m.roll_ns) return;
-      const bool enough =
-          turned * std::copysign(1.0, task.angle_rad) >= 0.5 * std::abs(task.angle_rad);
+      const bool enough = along >= 0.5 * std::abs(task.angle_rad);
       return finish_task(ctx, m, "roll", enough ? kSuccess : kSlipped, {{"angle_rad", turned}});
     }
     case kWait:

@@ -1,7 +1,8 @@
 # Issue 18 item 3's figure: users of the default population (docs/users.md) each try the
 # thumb-index roll of schedules/users/roll_sim.yaml in the physical mode (the simulated hand
-# holding a 10 g foam cube by friction alone, no coupling). Developed on seeds 10001+, measured
-# on 1-200 (docs/experiments.md, "Dextrous roll (issue 18 item 3)"):
+# holding a 10 g capsule, 25 mm across, lying on the table, by friction alone, no coupling).
+# Developed on seeds 10001+, measured on 1-200 (docs/experiments.md, "Dextrous roll (issue 18
+# item 3)"):
 #   tactus sweep schedules/sweeps/users_roll.yaml -o DIR
 #   tactus sweep report DIR
 tactus_sweep: 1
@@ -13,6 +14,6 @@ metrics:
     - {name: grasps, event: grasp, source: grasp}
     - {name: rolls, event: roll, source: user}
   ports:
-    - {name: cube_z_max_m, port: world.cube, field: "p_m[2]", stat: max}
+    - {name: marker_z_max_m, port: world.marker, field: "p_m[2]", stat: max}
     - {name: hand_depth_max_m, port: world.hand_depth_m, stat: max}
   summary: [wall_time_s]

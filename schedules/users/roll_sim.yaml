@@ -1,19 +1,21 @@
 # Issue 18 item 3, dextrous manipulation in the physical mode: a virtual user pinches a light
-# 5 cm cube off a flat table (thumb and index, from above), lifts it 5 cm, holds it, rolls it
-# between thumb and index by finger motion alone (`roll 90 deg`: models/users/roll.h, docs/users.md
-# Roll) and holds it 1 s. The user is user number `seed` of the default population (docs/users.md).
-# What differs from users/cube_table_sim.yaml (whose hand, devices and classifier this is):
-#   no grasp.coupling: nothing pulls the cube; the simulated fingers (physics.ode hand_mode
+# cylinder lying on a flat table (a fat marker, 25 mm across, 10 g: scenes/roll.yaml) across its
+# axis between thumb and index from above, lifts it 5 cm, holds it, rolls it between thumb and
+# index about its own axis by finger motion alone (`roll 90 deg`: models/users/roll.h,
+# docs/users.md Roll) and holds it 1 s. The user is user number `seed` of the default
+# population (docs/users.md). What differs from users/cube_table_sim.yaml (whose hand, devices
+# and classifier this is):
+#   no grasp.coupling: nothing pulls the marker; the simulated fingers (physics.ode hand_mode
 #     simulated) hold it by the friction of their contacts alone (classifier hold: friction,
 #     soft fingertips torsional_friction_m 0.003 m, docs/grasp.md)
-#   the scene: scenes/roll.yaml, a 10 g foam cube (mu 1.0); skin's spin_resistance_m 0.003 gives
-#     the physics the same torsional friction as the classifier assumes
-# The pinch of a box is placed for the roll (models/users/pinch.h, docs/users.md Roll: the pads
-# across two side faces at their centres). Measured (docs/experiments.md, "Dextrous roll (issue
-# 18 item 3)"): no user of the default population does it yet (0 of users 10001-10100,
-# development seeds: 95 lift the cube, but the roll turns it less than 45 deg or drops it); the
-# expectations below are the goal, and a sweep's table counts the first that fails per user
-# (schedules/sweeps/users_roll.yaml).
+#   the scene: skin's spin_resistance_m 0.003 gives the physics the same torsional friction as
+#     the classifier assumes
+# The pinch of a cylinder is placed for the roll (models/users/pinch.h, docs/users.md Roll: the
+# pads on the two horizontal points of its section, the closing axis across its axis), so the
+# roll's axis lies near the cylinder's own and the tips need θ·d between them (39 mm for 90°).
+# Measured: docs/experiments.md, "Dextrous roll (issue 18 item 3)"; a sweep's table counts the
+# first expectation that fails per user (schedules/sweeps/users_roll.yaml). The 5 cm cube the
+# roll was first tried on is users/roll_cube_sim.yaml.
 tactus: 1
 run: {duration: 8 s, seed: 1}
 instances:
@@ -23,7 +25,7 @@ instances:
     params:
       scene: scenes/roll.yaml
       tasks:
-        - grasp cube pinch above
+        - grasp marker pinch above
         - lift 5 cm
         - wait 0.5 s
         - roll 90 deg
@@ -81,7 +83,7 @@ connections:
   - hand.proxies -> world.hand_proxies
   - world.contacts -> grasp.contacts
   - hand.joints_rad -> grasp.joints_rad
-  - world.cube -> grasp.cube_state
+  - world.marker -> grasp.marker_state
   - grasp.collisions_off -> world.collisions_off
   - world.contacts -> haptics.contacts
   - world.hand_stretch_m -> haptics.stretch_m
@@ -91,14 +93,15 @@ connections:
   - hand.links -> camera.hand_ghost_links
   - haptics.amplitude -> touch.amplitude
   - haptics.amplitude -> user.amplitude
-  - world.cube -> user.cube_state
-  - grasp.cube -> user.cube_grasp
-# The cube rests at 0.425 m (the table's top 0.40 plus half its 5 cm) with the identity
-# orientation, so its quaternion's w = cos(turn / 2): |w| <= 0.7071 is a turn of at least 90
-# deg from where it lay, about any axis (the user's `roll` event measures the turn about the roll
-# axis a, and succeeds from half the angle asked). When each task happens depends on the user,
-# so only the end is a fixed window: the user's last task (wait 1 s) ends before it if it
-# succeeds.
+  - world.marker -> user.marker_state
+  - grasp.marker -> user.marker_grasp
+# The marker lies with its axis along y (rpy [-90, 0, 0]: q = (0.7071, -0.7071, 0, 0)); turned
+# by φ about its own axis, q = (0.7071 cos φ/2, -0.7071 cos φ/2, 0.7071 sin φ/2, 0.7071 sin φ/2),
+# so |w| <= 0.5 is a turn of at least 90° about its axis from where it lay (a tilt of the axis by
+# ε moves w by at most about 0.7 sin(ε/2)). The user's `roll` event measures the same turn
+# (its twist about the marker's axis, docs/users.md Roll) and succeeds from half the angle
+# asked. When each task happens depends on the user, so only the end is a fixed window: the
+# user's last task (wait 1 s) ends before it if it succeeds.
 expect:
   # The user's own outcome (docs/users.md, Events and outcomes): at most one of these fails, and
   # as the first failed expectation its name is the row's reason in a sweep's results table.
@@ -109,7 +112,7 @@ expect:
   - {name: timed_out, event: timed_out, source: user, happened: false}
   - {name: out_of_reach, event: out_of_reach, source: user, happened: false}
   - {name: the user did every task, event: done, source: user, count: 1}
-  - {name: the classifier grasped the cube once, event: grasp, source: grasp, count: 1}
+  - {name: the classifier grasped the marker once, event: grasp, source: grasp, count: 1}
   - {name: the classifier never let go, event: release, source: grasp, happened: false}
-  - {name: the cube is turned by at least 90 deg at the end, port: world.cube, field: "q[0]", during: [7.9 s, 7.99 s], min: -0.7071, max: 0.7071}
-  - {name: the cube is still up in the hand at the end, port: world.cube, field: "p_m[2]", during: [7.9 s, 7.99 s], min: 0.445}
+  - {name: the marker is turned by at least 90 deg about its axis at the end, port: world.marker, field: "q[0]", during: [7.9 s, 7.99 s], min: -0.5, max: 0.5}
+  - {name: the marker is still up in the hand at the end, port: world.marker, field: "p_m[2]", during: [7.9 s, 7.99 s], min: 0.4325}
