@@ -50,6 +50,7 @@ add_executable(tactus_tests
   models/users/roll_pinch_test.cpp
   models/users/roll_place_test.cpp
   models/users/pinch_round_test.cpp
+  models/users/roll_round_test.cpp
   models/users/task_user_test.cpp
   models/users/tasks_test.cpp
   models/users/grip_site_test.cpp
@@ -173,7 +174,7 @@ foreach(schedule cube_table ball bunny tray_carry throw lift)
 endforeach()
 # Their twins with the simulation-controlled hand (issue 18, schedules/users/*_sim.yaml), and one
 # of them in the three device variants (the replay of a dynamic hand gives the adapter run's digest).
-foreach(schedule cube_table ball bunny tray_carry throw lift roll)
+foreach(schedule cube_table ball bunny tray_carry throw lift roll roll_cube)
   add_test(NAME schedule_users_${schedule}_sim
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/models/users/user_schedule_test.sh
            $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR} schedules/users/${schedule}_sim.yaml)

@@ -721,16 +721,15 @@ void TaskUser::update(Context& ctx) {
                      m.roll_width_m);
       }
       // The user watches the object and stops the digits where it has turned by the angle
-      // asked (the offset so far stays); else at the plan's end (kRollOn times the angle).
-      const double along = turned * std::copysign(1.0, task.angle_rad);
-      if (along >= std::abs(task.angle_rad)) {
+      // asked (success; the offset so far stays); at the plan's end (kRollOn times the angle)
+      // short of it, the tips slipped.
+      if (turned * std::copysign(1.0, task.angle_rad) >= std::abs(task.angle_rad)) {
         m.roll_base = roll_offset(m, t);
         m.roll_path.assign(devices::kHandJoints, 0.0);
         return finish_task(ctx, m, "roll", kSuccess, {{"angle_rad", turned}});
       }
       if (t < m.roll_t0_ns + m.roll_ns) return;
-      const bool enough = along >= 0.5 * std::abs(task.angle_rad);
-      return finish_task(ctx, m, "roll", enough ? kSuccess : kSlipped, {{"angle_rad", turned}});
+      return finish_task(ctx, m, "roll", kSlipped, {{"angle_rad", turned}});
     }
     case kWait:
       if (task.object >= 0 && !held(m)) return finish_task(ctx, m, "wait", kDropped);

@@ -1,19 +1,20 @@
-# Issue 18 item 3, dextrous manipulation in the physical mode: a virtual user pinches a light
-# 5 cm cube off a flat table (thumb and index, from above), lifts it 5 cm, holds it, rolls it
-# between thumb and index by finger motion alone (`roll 90 deg`: models/users/roll.h, docs/users.md
-# Roll) and holds it 1 s. The user is user number `seed` of the default population (docs/users.md).
-# What differs from users/cube_table_sim.yaml (whose hand, devices and classifier this is):
+# Issue 18 item 3 first tried on a cube (the roll of schedules/users/roll_sim.yaml is now a lying
+# marker's): a virtual user pinches a light 5 cm cube off a flat table (thumb and index, from
+# above), lifts it 5 cm, holds it, rolls it between thumb and index by finger motion alone
+# (`roll 90 deg`: models/users/roll.h, docs/users.md Roll) and holds it 1 s, in the physical
+# mode. Kept for what it teaches: the pinch of a box placed for the roll (models/users/pinch.h:
+# the pads across two side faces at their centres) lifts and holds the cube
+# (tests/models/users/roll_place_test.cpp), and a cube does not roll between two fingertips: a
+# distal phalanx lies flat on a face and the squeeze turns it back, and it must pass over its
+# edges (√2 w across at 45°) to turn 90° (docs/experiments.md, "Dextrous roll (issue 18 item
+# 3)": 0 of users 10001-10100). What differs from users/cube_table_sim.yaml (whose hand,
+# devices and classifier this is):
 #   no grasp.coupling: nothing pulls the cube; the simulated fingers (physics.ode hand_mode
 #     simulated) hold it by the friction of their contacts alone (classifier hold: friction,
 #     soft fingertips torsional_friction_m 0.003 m, docs/grasp.md)
-#   the scene: scenes/roll_cube.yaml, a 10 g foam cube (mu 1.0); skin's spin_resistance_m 0.003 gives
-#     the physics the same torsional friction as the classifier assumes
-# The pinch of a box is placed for the roll (models/users/pinch.h, docs/users.md Roll: the pads
-# across two side faces at their centres). Measured (docs/experiments.md, "Dextrous roll (issue
-# 18 item 3)"): no user of the default population does it yet (0 of users 10001-10100,
-# development seeds: 95 lift the cube, but the roll turns it less than 45 deg or drops it); the
-# expectations below are the goal, and a sweep's table counts the first that fails per user
-# (schedules/sweeps/users_roll.yaml).
+#   the scene: scenes/roll_cube.yaml, a 10 g foam cube (mu 1.0); skin's spin_resistance_m 0.003
+#     gives the physics the same torsional friction as the classifier assumes
+# A sweep of it: schedules/sweeps/users_roll.yaml with `schedule: ../users/roll_cube_sim.yaml`.
 tactus: 1
 run: {duration: 8 s, seed: 1}
 instances:

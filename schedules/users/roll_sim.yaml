@@ -84,6 +84,8 @@ connections:
   - world.contacts -> grasp.contacts
   - hand.joints_rad -> grasp.joints_rad
   - world.marker -> grasp.marker_state
+  - world.end_a -> grasp.end_a_state
+  - world.end_b -> grasp.end_b_state
   - grasp.collisions_off -> world.collisions_off
   - world.contacts -> haptics.contacts
   - world.hand_stretch_m -> haptics.stretch_m
@@ -95,13 +97,13 @@ connections:
   - haptics.amplitude -> user.amplitude
   - world.marker -> user.marker_state
   - grasp.marker -> user.marker_grasp
-# The marker lies with its axis along y (rpy [-90, 0, 0]: q = (0.7071, -0.7071, 0, 0)); turned
-# by φ about its own axis, q = (0.7071 cos φ/2, -0.7071 cos φ/2, 0.7071 sin φ/2, 0.7071 sin φ/2),
-# so |w| <= 0.5 is a turn of at least 90° about its axis from where it lay (a tilt of the axis by
-# ε moves w by at most about 0.7 sin(ε/2)). The user's `roll` event measures the same turn
-# (its twist about the marker's axis, docs/users.md Roll) and succeeds from half the angle
-# asked. When each task happens depends on the user, so only the end is a fixed window: the
-# user's last task (wait 1 s) ends before it if it succeeds.
+# Turned by at least 90°: the user's `roll` event, its twist about the marker's own axis since
+# the roll began (docs/users.md Roll), is success only when it reaches the 90° asked, slipped
+# otherwise. Not the orientation from where the marker lay: the pinch itself turns it by up to
+# 30° about its axis as the first pad touches it. Still held at the end: the classifier never
+# let go and the marker is up (its axis lies at 0.42 m on the table, 0.47 m lifted). When each
+# task happens depends on the user, so only the end is a fixed window: the user's last task
+# (wait 1 s) ends before it if it succeeds.
 expect:
   # The user's own outcome (docs/users.md, Events and outcomes): at most one of these fails, and
   # as the first failed expectation its name is the row's reason in a sweep's results table.
@@ -114,5 +116,4 @@ expect:
   - {name: the user did every task, event: done, source: user, count: 1}
   - {name: the classifier grasped the marker once, event: grasp, source: grasp, count: 1}
   - {name: the classifier never let go, event: release, source: grasp, happened: false}
-  - {name: the marker is turned by at least 90 deg about its axis at the end, port: world.marker, field: "q[0]", during: [7.9 s, 7.99 s], min: -0.5, max: 0.5}
-  - {name: the marker is still up in the hand at the end, port: world.marker, field: "p_m[2]", during: [7.9 s, 7.99 s], min: 0.4325}
+  - {name: the marker is still up in the hand at the end, port: world.marker, field: "p_m[2]", during: [7.9 s, 7.99 s], min: 0.44}

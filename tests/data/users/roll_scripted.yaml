@@ -13,7 +13,12 @@ instances:
     rate: 600 Hz
     params:
       scene: ../../../schedules/users/scenes/roll.yaml
-      population_params: {reach_error_sd_m: 0, wrist_error_sd_rad: 0, time_scale_log_sd: 0, close_speed_sd_rad_s: 0, grip_sd_rad: 0, feel_threshold_sd: 0, tremor_amp_median_m: 1e-6, tremor_amp_log_sd: 0, hand_length_male_sd_m: 0, hand_length_female_sd_m: 0, hand_breadth_male_sd_m: 0, hand_breadth_female_sd_m: 0, reaction_sd_s: 0, female_fraction: 0, left_handed_fraction: 0}
+      population_params: {reach_error_sd_m: 0, wrist_error_sd_rad: 0, time_scale_log_sd: 0,
+                          close_speed_sd_rad_s: 0, grip_sd_rad: 0, feel_threshold_sd: 0,
+                          tremor_amp_median_m: 1e-6, tremor_amp_log_sd: 0,
+                          hand_length_male_sd_m: 0, hand_length_female_sd_m: 0,
+                          hand_breadth_male_sd_m: 0, hand_breadth_female_sd_m: 0,
+                          reaction_sd_s: 0, female_fraction: 0, left_handed_fraction: 0}
       tasks:
         - grasp marker pinch above
         - lift 5 cm
@@ -74,6 +79,8 @@ connections:
   - world.contacts -> grasp.contacts
   - hand.joints_rad -> grasp.joints_rad
   - world.marker -> grasp.marker_state
+  - world.end_a -> grasp.end_a_state
+  - world.end_b -> grasp.end_b_state
   - grasp.collisions_off -> world.collisions_off
   - world.contacts -> haptics.contacts
   - world.hand_stretch_m -> haptics.stretch_m
@@ -85,13 +92,13 @@ connections:
   - haptics.amplitude -> user.amplitude
   - world.marker -> user.marker_state
   - grasp.marker -> user.marker_grasp
-# The marker lies with its axis along y (rpy [-90, 0, 0]: q = (0.7071, -0.7071, 0, 0)); turned
-# by φ about its own axis, q = (0.7071 cos φ/2, -0.7071 cos φ/2, 0.7071 sin φ/2, 0.7071 sin φ/2),
-# so |w| <= 0.5 is a turn of at least 90° about its axis from where it lay (a tilt of the axis by
-# ε moves w by at most about 0.7 sin(ε/2)). The user's `roll` event measures the same turn
-# (its twist about the marker's axis, docs/users.md Roll) and succeeds from half the angle
-# asked. When each task happens depends on the user, so only the end is a fixed window: the
-# user's last task (wait 1 s) ends before it if it succeeds.
+# Turned by at least 90°: the user's `roll` event, its twist about the marker's own axis since
+# the roll began (docs/users.md Roll), is success only when it reaches the 90° asked, slipped
+# otherwise. Not the orientation from where the marker lay: the pinch itself turns it by up to
+# 30° about its axis as the first pad touches it. Still held at the end: the classifier never
+# let go and the marker is up (its axis lies at 0.42 m on the table, 0.47 m lifted). When each
+# task happens depends on the user, so only the end is a fixed window: the user's last task
+# (wait 1 s) ends before it if it succeeds.
 expect:
   # The user's own outcome (docs/users.md, Events and outcomes): at most one of these fails, and
   # as the first failed expectation its name is the row's reason in a sweep's results table.
@@ -104,5 +111,16 @@ expect:
   - {name: the user did every task, event: done, source: user, count: 1}
   - {name: the classifier grasped the marker once, event: grasp, source: grasp, count: 1}
   - {name: the classifier never let go, event: release, source: grasp, happened: false}
-  - {name: the marker is turned by at least 90 deg about its axis at the end, port: world.marker, field: "q[0]", during: [7.9 s, 7.99 s], min: -0.5, max: 0.5}
-  - {name: the marker is still up in the hand at the end, port: world.marker, field: "p_m[2]", during: [7.9 s, 7.99 s], min: 0.4325}
+  - {name: the marker is still up in the hand at the end, port: world.marker, field: "p_m[2]", during: [7.9 s, 7.99 s], min: 0.44}
+# The marker's orientation still in the hand before the roll (the roll begins at 3.37 s; the
+# test checks it begins after this window) and at the end: the test takes the turn between
+# them about the marker's axis.
+measure:
+  - {name: q0_before, port: world.marker, field: "q[0]", stat: final, during: [3.3 s, 3.35 s]}
+  - {name: q1_before, port: world.marker, field: "q[1]", stat: final, during: [3.3 s, 3.35 s]}
+  - {name: q2_before, port: world.marker, field: "q[2]", stat: final, during: [3.3 s, 3.35 s]}
+  - {name: q3_before, port: world.marker, field: "q[3]", stat: final, during: [3.3 s, 3.35 s]}
+  - {name: q0_end, port: world.marker, field: "q[0]", stat: final, during: [7.9 s, 7.99 s]}
+  - {name: q1_end, port: world.marker, field: "q[1]", stat: final, during: [7.9 s, 7.99 s]}
+  - {name: q2_end, port: world.marker, field: "q[2]", stat: final, during: [7.9 s, 7.99 s]}
+  - {name: q3_end, port: world.marker, field: "q[3]", stat: final, during: [7.9 s, 7.99 s]}

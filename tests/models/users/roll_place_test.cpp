@@ -1,7 +1,7 @@
 // The pinch placement for the thumb–index roll (models/users/pinch.h): the pads' axis at the
 // closure lies along a horizontal face normal of the box, their midpoint on its centre, and
 // they come down clear of its top; and with the simulated hand holding by friction alone
-// (schedules/users/roll_sim.yaml) that pinch lifts the 10 g cube and holds it still.
+// (schedules/users/roll_cube_sim.yaml) that pinch lifts the 10 g cube and holds it still.
 #include "models/users/pinch.h"
 
 #include <cmath>
@@ -74,13 +74,13 @@ TEST(PinchTarget, LeavesOutTheVerticalAxis) {
   EXPECT_NEAR(u.x(), 1, 1e-9);
 }
 
-// Users 10001-10006 (development seeds) of roll_sim.yaml: the pinch lifts the cube 5 cm and
+// Users 10001-10006 (development seeds) of roll_cube_sim.yaml: the pinch lifts the cube 5 cm and
 // holds it through the 0.5 s wait by friction alone (before this rule most dropped it during the
 // lift: docs/users.md "Roll"). At least five of the six.
 TEST(PinchTarget, TheSimulatedPinchLiftsAndHoldsTheCube) {
   int held = 0;
   for (uint64_t seed = 10001; seed <= 10006; ++seed) {
-    Schedule s = load_schedule(test::source_path("schedules/users/roll_sim.yaml"));
+    Schedule s = load_schedule(test::source_path("schedules/users/roll_cube_sim.yaml"));
     s.seed = seed;
     System sys = elaborate(s, test::test_registry());
     const test::RunResult r = test::run_system(sys);
