@@ -1,6 +1,7 @@
-// Where the hand goes to pinch a box for the thumb–index roll (user.task's `grasp OBJ pinch`
-// of a box, roll.h): the pads of thumb and index oppose across two opposite side faces, at their
-// centres. docs/users.md "Roll" gives the rule.
+// Where the hand goes to pinch a box, a cylinder or a capsule for the thumb–index roll
+// (user.task's `grasp OBJ pinch`, roll.h): the pads of thumb and index oppose across two
+// opposite side faces at their centres, or across a round body's axis at its centre.
+// docs/users.md "Roll" gives the rule.
 //
 //   pads  of the thumb's and the index's distal capsules, the segment end that reaches furthest
 //         toward the other digit (the part that presses: with the hand pitched the distal bones
@@ -10,10 +11,13 @@
 //   u     the box's face axis, of the two most nearly horizontal ones, nearest (by |cos|) the
 //         horizontal part of the neutral hand's pad axis at the middle of the path (reach.h:
 //         the neutral hand for the approach), signed as it (thumb pad to index pad);
+//         For a cylinder or a capsule u is across its own axis c (pinch_round_axis);
 //   s*    the path value at which the gap is w, the box's extent along u;
 //   R     the least turn of the neutral hand that brings the pad axis at s* onto u (from above
 //         a pitch of about 35° and a yaw: the closing axis becomes horizontal, along a face
-//         normal), then the user's wrist error (roll, pitch, yaw in H);
+//         normal); for a cylinder or a capsule then the least turn about u that brings the
+//         roll's axis a at s* (roll.h) onto ±c, so that the index's tip moves across c; then
+//         the user's wrist error (roll, pitch, yaw in H);
 //   p     the pads' midpoint at s* on the box's centre: the pads meet the two faces' centres
 //         when both digits reach s*, whichever arrives first (each stops where it feels).
 // The width is w; the pads come down clear of the box's top: s_pre opens them to a gap of
