@@ -1,7 +1,8 @@
-# Issue 18 item 3, dextrous manipulation in the physical mode: a virtual user pinches a light
-# cylinder lying on a flat table (a fat marker, 25 mm across, 10 g: scenes/roll.yaml) across its
-# axis between thumb and index from above, lifts it 5 cm, holds it, rolls it between thumb and
-# index about its own axis by finger motion alone (`roll 90 deg`: models/users/roll.h,
+# Issue 18 item 3, dextrous manipulation in the physical mode: a virtual user pinches a spool
+# lying on a flat table (a 15 mm marker welded between two 40 mm balls it lies on, 10 g in all,
+# its axis 20 mm above the table so the fingertips clear it: scenes/roll.yaml) across the
+# marker's axis between thumb and index from above, lifts it 5 cm, holds it, rolls it between
+# thumb and index about its own axis by finger motion alone (`roll 90 deg`: models/users/roll.h,
 # docs/users.md Roll) and holds it 1 s. The user is user number `seed` of the default
 # population (docs/users.md). What differs from users/cube_table_sim.yaml (whose hand, devices
 # and classifier this is):
@@ -10,12 +11,13 @@
 #     soft fingertips torsional_friction_m 0.003 m, docs/grasp.md)
 #   the scene: skin's spin_resistance_m 0.003 gives the physics the same torsional friction as
 #     the classifier assumes
-# The pinch of a cylinder is placed for the roll (models/users/pinch.h, docs/users.md Roll: the
-# pads on the two horizontal points of its section, the closing axis across its axis), so the
-# roll's axis lies near the cylinder's own and the tips need θ·d between them (39 mm for 90°).
-# Measured: docs/experiments.md, "Dextrous roll (issue 18 item 3)"; a sweep's table counts the
-# first expectation that fails per user (schedules/sweeps/users_roll.yaml). The 5 cm cube the
-# roll was first tried on is users/roll_cube_sim.yaml.
+# The pinch of a cylinder or capsule is placed for the roll (models/users/pinch.h, docs/users.md
+# Roll: the pads on the two horizontal points of its section, the closing axis across its
+# axis), so the roll's axis lies near the marker's own and the tips need θ·d between them
+# (24 mm for 90° at 15 mm). The spool's balls and the 15 mm were chosen on development users
+# 10001-10040 (docs/experiments.md, "Dextrous roll (issue 18 item 3)"); a sweep's table counts
+# the first expectation that fails per user (schedules/sweeps/users_roll.yaml). The 5 cm cube
+# the roll was first tried on is users/roll_cube_sim.yaml.
 tactus: 1
 run: {duration: 8 s, seed: 1}
 instances:
