@@ -262,8 +262,8 @@ std::optional<MeshSite> mesh_site(const ObjectShape& mesh, const Pose& X_WO,
     }
     return true;
   };
-  for (const bool need_clear : {true, false})
-    for (int reach = kRobust; reach >= 0; --reach)
+  for (int reach = kRobust; reach >= 0; --reach)
+    for (const bool need_clear : {true, false})
       for (const int i : order) {
         const int id = i % nd, k = (i / nd) % nk, iz = i / (nd * nk);
         bool all = true;
