@@ -89,27 +89,7 @@ GripGeometry::GripGeometry(const hand::HandDimensions& dims, const GraspType& ty
     centre_.push_back(0.5 * (tip[0] + tip[1]));
     const Eigen::Vector3d o = tip[1] - tip[0];
     opposition_.push_back(o.normalized());
-    std::vector<Capsule>& caps = capsules_.emplace_back();
-    for (size_t i = 0; i < model.proxies().size(); ++i) {
-      const hand::HandModel::Proxy& p = model.proxies()[i];
-      if (p.shape != hand::HandModel::Proxy::kCapsule || p.region > 1) continue;
-      const Pose& X = model.proxy_pose(static_cast<int>(i));
-      const Eigen::Vector3d half = to_eigen(X.q) * Eigen::Vector3d(0, 0, p.size[1]);
-      caps.push_back({to_eigen(X.p_m) - half, to_eigen(X.p_m) + half, p.size[0]});
-    }
   }
-}
-
-std::vector<GripGeometry::Capsule> GripGeometry::digit_capsules_H(double s) const {
-  const double x = std::clamp(s, 0.0, 1.0) * (kSamples - 1);
-  const size_t i = std::min(static_cast<size_t>(x), static_cast<size_t>(kSamples - 2));
-  const double f = x - static_cast<double>(i);
-  std::vector<Capsule> out = capsules_[i];
-  for (size_t k = 0; k < out.size(); ++k) {
-    out[k].a += f * (capsules_[i + 1][k].a - out[k].a);
-    out[k].b += f * (capsules_[i + 1][k].b - out[k].b);
-  }
-  return out;
 }
 
 double GripGeometry::aperture_m(double s) const {

@@ -90,17 +90,10 @@ class GripGeometry {
   Eigen::Vector3d opposition_H(double s) const;  // unit
   // The palm's face (the side of the palm box the palm faces with, H's −Y): its centre in H.
   const Eigen::Vector3d& palm_face_H() const { return palm_face_; }
-  // The thumb's and the index's capsules (hand model proxies of regions 0 and 1) at s, in H.
-  struct Capsule {
-    Eigen::Vector3d a, b;  // the ends of its axis
-    double radius_m = 0;
-  };
-  std::vector<Capsule> digit_capsules_H(double s) const;
 
  private:
   std::vector<double> aperture_;
   std::vector<Eigen::Vector3d> centre_, opposition_;
-  std::vector<std::vector<Capsule>> capsules_;  // per sample
   Eigen::Vector3d palm_face_;
 };
 

@@ -46,20 +46,6 @@ std::optional<Hit> cross(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
 
 }  // namespace
 
-double clearance_m(const std::vector<GripGeometry::Capsule>& capsules,
-                   const std::vector<Eigen::Vector3d>& points) {
-  double least = 1e300;
-  for (const GripGeometry::Capsule& c : capsules) {
-    const Eigen::Vector3d ab = c.b - c.a;
-    const double len2 = ab.squaredNorm();
-    for (const Eigen::Vector3d& x : points) {
-      const double t = len2 > 0 ? std::clamp((x - c.a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-      least = std::min(least, (x - c.a - t * ab).norm() - c.radius_m);
-    }
-  }
-  return least;
-}
-
 bool touches(const ObjectShape& o, const Pose& X_WO, const ObjectShape& b, const Pose& X_WB,
              double tol_m) {
   const Eigen::Matrix3d R = to_eigen(X_WO.q).toRotationMatrix();
@@ -250,42 +236,28 @@ std::optional<MeshSite> mesh_site(const ObjectShape& mesh, const Pose& X_WO,
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return cells[static_cast<size_t>(a)].cost < cells[static_cast<size_t>(b)].cost;
   });
-  // The thumb's and index's capsules with the hand at the pre-pose above the cell's grasp,
-  // opened to the MGA and to the preshape: clear of the mesh.
-  auto clear_at_pre_pose = [&](const Cell& cell, const Eigen::Quaterniond& R) {
-    const Eigen::Vector3d wrist = cell.centre - R * grip.centre_H(cell.s_pre) + ctx.approach_m * up;
-    const double s_mga = grip.s_for_aperture(max_aperture_m(cell.w, 0));
-    for (const double s : {s_mga, cell.s_pre}) {
-      std::vector<GripGeometry::Capsule> caps = grip.digit_capsules_H(s);
-      for (GripGeometry::Capsule& k : caps) k.a = wrist + R * k.a, k.b = wrist + R * k.b;
-      if (clearance_m(caps, v) < 0) return false;
-    }
-    return true;
-  };
   for (int reach = kRobust; reach >= 0; --reach)
-    for (const bool need_clear : {true, false})
-      for (const int i : order) {
-        const int id = i % nd, k = (i / nd) % nk, iz = i / (nd * nk);
-        bool all = true;
-        for (int a = -reach; a <= reach && all; ++a)
-          for (int b = -reach; b <= reach && all; ++b)
-            for (int e = -reach; e <= reach && all; ++e) {
-              const Cell* n = at(iz + a, k + b, id + e);
-              all = n && n->ok;
-            }
-        if (!all) continue;
-        const Cell& cell = cells[static_cast<size_t>(i)];
-        const Eigen::Quaterniond R = cell.turn * R0;
-        // The palm's face at the preshape above the mesh in its column.
-        const Eigen::Vector3d palm =
-            cell.centre - R * grip.centre_H(cell.s_pre) + R * grip.palm_face_H();
-        if ((palm - c).z() < column_top_m(mesh, X_WO, palm, up, ctx.palm_half_breadth_m)) continue;
-        // Each digit comes down outside its contact, and stays above the table.
-        if (std::min(cell.c0.z(), cell.c1.z()) < z_lo + r || covered(cell.c0) || covered(cell.c1))
-          continue;
-        if (need_clear && !clear_at_pre_pose(cell, R)) continue;
-        return MeshSite{cell.centre, cell.h, cell.w};
-      }
+    for (const int i : order) {
+      const int id = i % nd, k = (i / nd) % nk, iz = i / (nd * nk);
+      bool all = true;
+      for (int a = -reach; a <= reach && all; ++a)
+        for (int b = -reach; b <= reach && all; ++b)
+          for (int e = -reach; e <= reach && all; ++e) {
+            const Cell* n = at(iz + a, k + b, id + e);
+            all = n && n->ok;
+          }
+      if (!all) continue;
+      const Cell& cell = cells[static_cast<size_t>(i)];
+      const Eigen::Quaterniond R = cell.turn * R0;
+      // The palm's face at the preshape above the mesh in its column.
+      const Eigen::Vector3d palm =
+          cell.centre - R * grip.centre_H(cell.s_pre) + R * grip.palm_face_H();
+      if ((palm - c).z() < column_top_m(mesh, X_WO, palm, up, ctx.palm_half_breadth_m)) continue;
+      // Each digit comes down outside its contact, and stays above the table.
+      if (std::min(cell.c0.z(), cell.c1.z()) < z_lo + r || covered(cell.c0) || covered(cell.c1))
+        continue;
+      return MeshSite{cell.centre, cell.h, cell.w};
+    }
   return std::nullopt;
 }
 

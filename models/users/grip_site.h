@@ -24,12 +24,10 @@
 //           line within kRobust steps of it (±1 cm in height and offset, ±10° in heading: the
 //           default population's reach error is 4 mm per axis, its wrist error 5°) is a site
 //           too, the palm's face at the preshape is above every vertex within half a hand
-//           breadth of it (no backing off), the digits come down outside each contact (a
-//           digit radius out) over nothing of the mesh and above the table, and at the
-//           pre-pose (ctx.approach_m above) the thumb's and index's capsules, opened to the MGA
-//           and to the preshape, are clear of every vertex. No line has such a neighbourhood:
-//           a smaller one (±1 step, then the line alone); none: the same without the pre-pose's
-//           clearance; none: the centre of mass and the hand's own axis, as for other shapes.
+//           breadth of it (no backing off), and the digits come down outside each contact (a
+//           digit radius out) over nothing of the mesh and above the table. No line has such
+//           a neighbourhood: a smaller one (±1 step, then the line alone); none: the centre of
+//           mass and the hand's own axis, as for other shapes.
 //   Other   spheres, cylinders, capsules and side approaches to meshes: the centre of mass.
 #pragma once
 
@@ -52,21 +50,14 @@ struct Neighbour {
 };
 
 // What the site rule knows beyond the object: the bodies the task names, the radius of the
-// widest thumb or index link, half the hand's breadth (the palm's column), the hand–object
-// friction coefficient and how far above the grasp the hand's descent starts (the pre-pose).
+// widest thumb or index link, half the hand's breadth (the palm's column) and the hand–object
+// friction coefficient.
 struct SiteContext {
   std::vector<Neighbour> clear_of;
   double digit_radius_m = 0.01;
   double palm_half_breadth_m = 0.0425;
   double mu = 0.5;
-  double approach_m = 0.05;
 };
-
-// How far the points lie outside the capsules: the least, over points and capsules, of a
-// point's distance from the capsule's axis less its radius (negative: inside one; 1e300 if
-// there are no points or capsules).
-double clearance_m(const std::vector<GripGeometry::Capsule>& capsules,
-                   const std::vector<Eigen::Vector3d>& points);
 
 // Whether body B touches object O: their extents along each of O's axes overlap within tol_m.
 bool touches(const ObjectShape& o, const Pose& X_WO, const ObjectShape& b, const Pose& X_WB,

@@ -368,8 +368,7 @@ void TaskUser::begin(Context& ctx, Memory& m) {
       SiteContext site{{},
                        digit_radius_m(hand_),
                        0.5 * hand_.breadth_m,
-                       scene_.combine(hand_.material, body(task.object).material).mu,
-                       approach_m_};
+                       scene_.combine(hand_.material, body(task.object).material).mu};
       for (const int b : task.clear_of) {
         const Object& n = object_of(b);
         site.clear_of.push_back(

@@ -83,41 +83,6 @@ TEST(GripSite, TouchingIsOverlapAlongTheObjectsAxes) {
   EXPECT_FALSE(touches(a, X_A, b, {{0, 0.2, 0}, kI}, 0.005));
 }
 
-TEST(GripSite, ClearanceIsTheDistanceFromTheCapsulesAxisLessItsRadius) {
-  const std::vector<GripGeometry::Capsule> rod = {{{0, 0, 0}, {0, 0, 0.1}, 0.01}};
-  EXPECT_NEAR(clearance_m(rod, {{0.03, 0, 0.05}}), 0.02, 1e-15);     // beside the axis
-  EXPECT_NEAR(clearance_m(rod, {{0, 0.03, 0.14}}), 0.04, 1e-15);     // 3-4-5 from the end
-  EXPECT_NEAR(clearance_m(rod, {{0.005, 0, 0.02}}), -0.005, 1e-15);  // inside
-  // The least over points and capsules.
-  const std::vector<GripGeometry::Capsule> two = {rod[0], {{0.1, 0, 0}, {0.1, 0, 0}, 0.02}};
-  EXPECT_NEAR(clearance_m(two, {{0.03, 0, 0.05}, {0.07, 0, 0}}), 0.01, 1e-15);
-  EXPECT_EQ(clearance_m(two, {}), 1e300);
-  EXPECT_EQ(clearance_m({}, {{0, 0, 0}}), 1e300);
-}
-
-TEST(GripSite, TheDigitCapsulesEndAtTheThumbAndIndexTips) {
-  // The tips (grip.h: the grip centre less and plus half the aperture along the opposition
-  // axis) are the rounded ends of the thumb's and index's distal capsules, the hand open and
-  // half closed (closed to the fist, the index tip presses into the thumb).
-  const GripGeometry grip(hand::HandDimensions{}, *find_grasp_type("power"));
-  for (const double s : {0.0, 0.375, 0.5}) {
-    const std::vector<GripGeometry::Capsule> caps = grip.digit_capsules_H(s);
-    const Eigen::Vector3d c = grip.centre_H(s), o = grip.opposition_H(s);
-    const double half = 0.5 * grip.aperture_m(s);
-    EXPECT_NEAR(clearance_m(caps, {c - half * o}), 0, 1e-9) << s;
-    EXPECT_NEAR(clearance_m(caps, {c + half * o}), 0, 1e-9) << s;
-  }
-  // Between samples (every 1/40) the ends move linearly.
-  const auto a = grip.digit_capsules_H(0.375), b = grip.digit_capsules_H(0.4),
-             m = grip.digit_capsules_H(0.3875);
-  ASSERT_EQ(a.size(), m.size());
-  ASSERT_FALSE(a.empty());
-  for (size_t k = 0; k < a.size(); ++k) {
-    EXPECT_LT((m[k].b - 0.5 * (a[k].b + b[k].b)).norm(), 1e-12);
-    EXPECT_EQ(m[k].radius_m, a[k].radius_m);
-  }
-}
-
 TEST(GripSite, TheTurnBringsTheAxisOntoTheNearerSign) {
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), o = Eigen::Vector3d::UnitX();
   // An axis at 150°: its negative, at −30°, is nearer.
@@ -182,60 +147,6 @@ TEST(GripSite, AMeshIsGrippedAcrossItsNarrowSection) {
   add_box(upright.shape.mesh, {-0.03, -0.03, 0.04}, {0.03, 0.03, 0.12});
   add_box(upright.shape.mesh, {-0.07, -0.07, 0.12}, {0.07, 0.07, 0.16});
   EXPECT_FALSE(mesh_site(ObjectShape(upright), {{0, 0, 0}, kI}, grip, R0, 0.01, ctx));
-}
-
-// The thumb's and index's capsules at the pre-pose above a mesh site (grip_site.h), opened to s.
-std::vector<GripGeometry::Capsule> at_pre_pose(const GripGeometry& grip, const MeshSite& site,
-                                               const Eigen::Quaterniond& R0, double s_pre, double s,
-                                               double approach_m) {
-  const Eigen::Quaterniond R =
-      turn_onto(Eigen::Vector3d::UnitZ(), R0 * grip.opposition_H(s_pre), site.axis_W) * R0;
-  const Eigen::Vector3d wrist =
-      site.centre_W - R * grip.centre_H(s_pre) + approach_m * Eigen::Vector3d::UnitZ();
-  std::vector<GripGeometry::Capsule> caps = grip.digit_capsules_H(s);
-  for (GripGeometry::Capsule& k : caps) k.a = wrist + R * k.a, k.b = wrist + R * k.b;
-  return caps;
-}
-
-TEST(GripSite, AMeshSiteKeepsTheDigitsClearOfTheMeshAtThePrePose) {
-  // A bar 24 cm long, 6 cm wide and 8 cm tall on the table, the hand from −x above (power).
-  physics::Body b;
-  b.name = "bar";
-  b.is_static = true;
-  b.shape.kind = physics::Shape::kMesh;
-  add_box(b.shape.mesh, {-0.12, -0.03, 0}, {0.12, 0.03, 0.08});
-  const GripGeometry grip(hand::HandDimensions{}, *find_grasp_type("power"));
-  const Eigen::Quaterniond R0 = neutral_orientation(Approach::kAbove, {1, 0, 0}, false);
-  SiteContext ctx;
-  ctx.digit_radius_m = 0.01;
-  ctx.mu = 1.0;
-  const std::optional<MeshSite> s1 =
-      mesh_site(ObjectShape(b), {{0, 0, 0}, kI}, grip, R0, 0.01, ctx);
-  ASSERT_TRUE(s1.has_value());
-  const double s_pre = preshape_s(grip, s1->width_m, 0.01, 0);
-  const double s_mga = grip.s_for_aperture(max_aperture_m(s1->width_m, 0));
-  // A 1 mm cube 2 mm inside a digit capsule there, the hand opened to the MGA: beside its
-  // middle, across its axis toward +x.
-  const auto caps = at_pre_pose(grip, *s1, R0, s_pre, s_mga, ctx.approach_m);
-  const Eigen::Vector3d axis = (caps[0].b - caps[0].a).normalized();
-  const Eigen::Vector3d across =
-      (Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(axis) * axis).normalized();
-  const Eigen::Vector3d at = 0.5 * (caps[0].a + caps[0].b) + (caps[0].radius_m - 0.002) * across;
-  add_box(b.shape.mesh, at - Eigen::Vector3d::Constant(0.0005),
-          at + Eigen::Vector3d::Constant(0.0005));
-  ASSERT_LT(clearance_m(caps, ObjectShape(b).vertices_m()), 0);
-  const std::optional<MeshSite> s2 =
-      mesh_site(ObjectShape(b), {{0, 0, 0}, kI}, grip, R0, 0.01, ctx);
-  ASSERT_TRUE(s2.has_value());
-  // Another line: moved by a step (5 mm) or turned by one (5°).
-  EXPECT_TRUE((s2->centre_W - s1->centre_W).norm() > 0.004 ||
-              std::abs(s2->axis_W.dot(s1->axis_W)) < std::cos(0.08))
-      << s2->centre_W.transpose() << " " << s2->axis_W.transpose();
-  for (const double s : {s_mga, s_pre})
-    EXPECT_GE(clearance_m(at_pre_pose(grip, *s2, R0, preshape_s(grip, s2->width_m, 0.01, 0), s,
-                                      ctx.approach_m),
-                          ObjectShape(b).vertices_m()),
-              0);
 }
 
 }  // namespace
