@@ -46,6 +46,14 @@ std::optional<Hit> cross(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
 
 }  // namespace
 
+double heading_rad(const Eigen::Quaterniond& q_WO) {
+  const Eigen::Matrix3d R = q_WO.toRotationMatrix();
+  int k_best = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(R(2, k)) < std::abs(R(2, k_best)) - 1e-9) k_best = k;
+  return std::atan2(R(1, k_best), R(0, k_best));
+}
+
 bool touches(const ObjectShape& o, const Pose& X_WO, const ObjectShape& b, const Pose& X_WB,
              double tol_m) {
   const Eigen::Matrix3d R = to_eigen(X_WO.q).toRotationMatrix();
@@ -155,7 +163,9 @@ std::optional<MeshSite> mesh_site(const ObjectShape& mesh, const Pose& X_WO,
     return std::pair{*lo, *hi};
   };
   // The candidate lines: heights iz, headings k (k + 36 is the same line reversed, its
-  // offset negated) and lateral offsets id from the centre of mass.
+  // offset negated) from the object's own heading and lateral offsets id from the centre of
+  // mass, so that an object moved and turned on the table is cut by the same lines in its frame.
+  const double yaw = heading_rad(q);
   double radius = 0;
   for (const Eigen::Vector3d& x : v)
     radius = std::max(radius, std::hypot(x.x() - c.x(), x.y() - c.y()));
@@ -184,7 +194,7 @@ std::optional<MeshSite> mesh_site(const ObjectShape& mesh, const Pose& X_WO,
       if (lo <= z + reach_z && hi >= z - reach_z) slab.push_back(&t);
     }
     for (int k = 0; k < nk; ++k) {
-      const double th = k * kAxisStep_rad;
+      const double th = yaw + k * kAxisStep_rad;
       const Eigen::Vector3d h(std::cos(th), std::sin(th), 0), p_dir = up.cross(h);
       std::vector<std::pair<double, double>> span;  // each slab triangle's extent along p_dir
       for (const auto* t : slab) {

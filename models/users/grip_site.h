@@ -12,16 +12,17 @@
 //           stays). No such stretch: the centre of mass.
 //   Mesh    from above: candidate lines across the mesh every 5 mm in height (from a digit
 //           radius above its lowest point) and in lateral offset from the centre of mass, with
-//           horizontal headings every 5°. Along each, the horizontal section's width gives the
-//           preshape (reach.h preshape_s); the hand turned about the vertical to head its
-//           opposition axis at the preshape along the line keeps that axis's rise, and the line
-//           along that tilted axis through the section's middle is cut with the triangles: the
-//           outermost two hits are the contacts, w apart. A line is a site if w fits the grip
-//           (at least the path's narrowest aperture, at most the aperture the hand arrives
-//           with: the MGA or w + margin, so the digits come down outside it) and both contact
-//           normals lie within the friction cone (atan μ) of the line (antipodal). The chosen
-//           site is the one nearest the centre of mass (ties: the smaller turn) such that every
-//           line within kRobust steps of it (±1 cm in height and offset, ±10° in heading: the
+//           horizontal headings every 5° from the object's own heading (heading_rad: the same
+//           lines in the object's frame however it is turned about the vertical). Along each, the
+//           horizontal section's width gives the preshape (reach.h preshape_s); the hand turned
+//           about the vertical to head its opposition axis at the preshape along the line keeps
+//           that axis's rise, and the line along that tilted axis through the section's middle is
+//           cut with the triangles: the outermost two hits are the contacts, w apart. A line is a
+//           site if w fits the grip (at least the path's narrowest aperture, at most the aperture
+//           the hand arrives with: the MGA or w + margin, so the digits come down outside it) and
+//           both contact normals lie within the friction cone (atan μ) of the line (antipodal). The
+//           chosen site is the one nearest the centre of mass (ties: the smaller turn) such that
+//           every line within kRobust steps of it (±1 cm in height and offset, ±10° in heading: the
 //           default population's reach error is 4 mm per axis, its wrist error 5°) is a site
 //           too, the palm's face at the preshape is above every vertex within half a hand
 //           breadth of it (no backing off), and the digits come down outside each contact (a
@@ -58,6 +59,11 @@ struct SiteContext {
   double palm_half_breadth_m = 0.0425;
   double mu = 0.5;
 };
+
+// The heading of an object turned by q_WO about the vertical: the horizontal angle (atan2 of
+// its y and x in W) of the object's axis that lies most nearly horizontal (ties: the first of
+// x, y, z). An object turned about the vertical by θ has its heading moved by θ.
+double heading_rad(const Eigen::Quaterniond& q_WO);
 
 // Whether body B touches object O: their extents along each of O's axes overlap within tol_m.
 bool touches(const ObjectShape& o, const Pose& X_WO, const ObjectShape& b, const Pose& X_WB,
