@@ -149,5 +149,46 @@ TEST(GripSite, AMeshIsGrippedAcrossItsNarrowSection) {
   EXPECT_FALSE(mesh_site(ObjectShape(upright), {{0, 0, 0}, kI}, grip, R0, 0.01, ctx));
 }
 
+TEST(GripSite, AnObjectsHeadingIsThatOfItsMostNearlyHorizontalAxis) {
+  const double yaw = 0.3;
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  EXPECT_NEAR(heading_rad(Eigen::Quaterniond::Identity()), 0, 1e-15);
+  EXPECT_NEAR(heading_rad(turn), yaw, 1e-12);
+  // On its side (the bunny's mesh is rolled 90° about x): x is still the horizontal axis.
+  const Eigen::Quaterniond rolled(Eigen::AngleAxisd(1.5708, Eigen::Vector3d::UnitX()));
+  EXPECT_NEAR(heading_rad(turn * rolled), yaw, 1e-12);
+  // Pitched 80° about y (x nearly vertical): its y axis, at 90° from x.
+  const Eigen::Quaterniond pitched(Eigen::AngleAxisd(1.4, Eigen::Vector3d::UnitY()));
+  EXPECT_NEAR(heading_rad(turn * pitched), yaw + 1.5707963267948966, 1e-12);
+}
+
+TEST(GripSite, AMeshTurnedOnTheTableIsGrippedAtTheSamePlaceInItsFrame) {
+  // The dumbbell of the test above, but with a bar off its middle (so the site is not on an
+  // axis of symmetry), moved and turned 17° about the vertical: the site moves with it.
+  physics::Body b;
+  b.name = "dumbbell";
+  b.is_static = true;
+  b.shape.kind = physics::Shape::kMesh;
+  add_box(b.shape.mesh, {-0.08, -0.07, 0}, {-0.04, 0.07, 0.10});
+  add_box(b.shape.mesh, {-0.04, -0.01, 0}, {0.04, 0.05, 0.08});
+  add_box(b.shape.mesh, {0.04, -0.07, 0}, {0.08, 0.07, 0.10});
+  const ObjectShape shape(b);
+  const GripGeometry grip(hand::HandDimensions{}, *find_grasp_type("pinch"));
+  const Eigen::Quaterniond R0 = neutral_orientation(Approach::kAbove, {1, 0, 0}, false);
+  SiteContext ctx;
+  ctx.mu = 1.0;
+  const std::optional<MeshSite> s0 = mesh_site(shape, {{0, 0, 0}, kI}, grip, R0, 0.01, ctx);
+  const Eigen::Quaterniond q(
+      Eigen::AngleAxisd(17 * 3.14159265358979 / 180, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d p(0.3, -0.1, 0);
+  const std::optional<MeshSite> s1 =
+      mesh_site(shape, {to_vec3(p), to_quat(q)}, grip, R0, 0.01, ctx);
+  ASSERT_TRUE(s0 && s1);
+  EXPECT_LT((q.conjugate() * (s1->centre_W - p) - s0->centre_W).norm(), 1e-9)
+      << s0->centre_W.transpose() << " / " << (q.conjugate() * (s1->centre_W - p)).transpose();
+  EXPECT_NEAR(s1->width_m, s0->width_m, 1e-9);
+  EXPECT_NEAR(std::abs((q * s0->axis_W).dot(s1->axis_W)), 1, 1e-9);
+}
+
 }  // namespace
 }  // namespace tactus::users
