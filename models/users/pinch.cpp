@@ -157,4 +157,9 @@ GraspTarget pinch_target(const PinchPads& pads, const GripGeometry& grip, const 
   return g;
 }
 
+Eigen::Vector3d corrected_error_m(const Eigen::Vector3d& error_m, double primary_m) {
+  const double e = error_m.norm();
+  return e < primary_m ? Eigen::Vector3d(error_m * (e / primary_m)) : error_m;
+}
+
 }  // namespace tactus::users

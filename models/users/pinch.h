@@ -82,4 +82,12 @@ GraspTarget pinch_target(const PinchPads& pads, const GripGeometry& grip, const 
                          const Pose& X_WO, Approach approach, const Eigen::Vector3d& r_W, bool left,
                          const Vec3& wrist_error_rad, double margin_m);
 
+// The pinch's corrective submovement (docs/users.md "Roll"): the user, watching the pads come
+// down beside the object, corrects the reach's endpoint error before closing, by a second
+// movement of that error's length. A movement's endpoint spread grows with its length at a given
+// duration (Meyer et al., Psychol Rev 1988, the optimised submovement model: SD ∝ D / T), so the
+// error left after it is the primary's scaled by |e| / D, D the primary's length (here the
+// approach's, approach_m): e |e| / D, never larger than e.
+Eigen::Vector3d corrected_error_m(const Eigen::Vector3d& error_m, double primary_m);
+
 }  // namespace tactus::users

@@ -390,7 +390,14 @@ void TaskUser::begin(Context& ctx, Memory& m) {
               : grasp_target(grip, o.shape, X_WO, task.approach, r, hand_.left,
                              palm_power_ && task.grasp.name == "power", e.wrist_error_rad,
                              margin_m_, site);
-      g.X_WH.p_m = to_vec3(eig(g.X_WH.p_m) + eig(e.reach_error_m));
+      // A pinch's endpoint error is corrected by a submovement before the digits close (pinch.h:
+      // the pads must meet a small body at its middle); it takes its own Fitts time.
+      const Eigen::Vector3d error =
+          pinch ? corrected_error_m(eig(e.reach_error_m), approach_m_) : eig(e.reach_error_m);
+      const double correct_s = pinch && error != eig(e.reach_error_m)
+                                   ? movement_s((eig(e.reach_error_m) - error).norm(), g.width_m)
+                                   : 0;
+      g.X_WH.p_m = to_vec3(eig(g.X_WH.p_m) + error);
       if ((eig(g.X_WH.p_m) - eig(hand_.wrist.p_m)).norm() > reach_m_) {
         finish_task(ctx, m, "reach", kOutOfReach);
         return;
@@ -404,7 +411,8 @@ void TaskUser::begin(Context& ctx, Memory& m) {
       Pose pre = g.X_WH;
       pre.p_m = to_vec3(eig(g.X_WH.p_m) - approach_m_ * n);
       move(m, t, pre, o.shape.extent_m(X_WO.q, Eigen::Vector3d(r.x(), r.y(), 0).normalized()));
-      m.wrist_next = {pre, g.X_WH, m.wrist.end_ns(), ns_of(movement_s(approach_m_, g.width_m))};
+      m.wrist_next = {pre, g.X_WH, m.wrist.end_ns(),
+                      ns_of(movement_s(approach_m_, g.width_m) + correct_s)};
       m.q_from = hand_of(m, t);
       m.roll_base = {};
       m.roll_path.clear();
