@@ -51,6 +51,7 @@ add_executable(tactus_tests
   models/users/roll_pinch_test.cpp
   models/users/roll_place_test.cpp
   models/users/pinch_round_test.cpp
+  models/users/pinch_correction_test.cpp
   models/users/roll_round_test.cpp
   models/users/task_user_test.cpp
   models/users/tasks_test.cpp

@@ -135,9 +135,10 @@ TEST(TaskUser, AfterTheFirstFeltContactADigitSqueezesOnByTheGrip) {
 // so the roll's outcome is slipped with angle_rad 0.
 TEST(TaskUser, ARollMovesOnlyTheThumbAndIndexTipsOppositeWaysWithinTheLimits) {
   g_hands.clear();
-  System sys = test::make_system(
-      closing_schedule("[0.1, 0.1, 9, 9, 9]", 0.05, "grasp cube pinch above, roll 60 deg", 1),
-      "t.yaml", registry());
+  System sys =
+      test::make_system(closing_schedule("[0.1, 0.1, 9, 9, 9]", 0.05,
+                                         "grasp cube pinch above, roll 60 deg", 1, "", "4 s"),
+                        "t.yaml", registry());
   const test::RunResult r = test::run_system(sys);
   const Event* close = nullptr;
   const Event* roll = nullptr;
