@@ -1,6 +1,7 @@
 # Issue 18 item 3's figure: users of the default population (docs/users.md) each try the
 # thumb-index roll of schedules/users/roll_sim.yaml in the physical mode (the simulated hand
-# holding a 10 g capsule, 25 mm across, lying on the table, by friction alone, no coupling).
+# holding a 10 g spool, a 15 mm marker between two 40 mm balls, off the table by friction alone,
+# no coupling).
 # Developed on seeds 10001+, measured on 1-200 (docs/experiments.md, "Dextrous roll (issue 18
 # item 3)"):
 #   tactus sweep schedules/sweeps/users_roll.yaml -o DIR
