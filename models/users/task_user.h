@@ -32,7 +32,7 @@
 // target body's top face (its support along the body's own x and y axes), or within
 // carry_tolerance_m of a target point horizontally, else missed; timed_out if it has not
 // landed within kFlightLimit of the release), release, wait, roll (with `angle_rad`,
-// the object's turn about the roll axis, roll.h: success if at least half the angle asked,
+// the object's turn about the roll axis, roll.h: success once it has turned by the angle asked,
 // else slipped; dropped if the classifier lets go during it). A failure also emits
 // an event named by its outcome (`no_contact`, ..., `out_of_reach`, with `task`) and ends the
 // task list: the user opens the hand and stays. After the last task succeeds: event `done`
