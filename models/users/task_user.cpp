@@ -139,6 +139,10 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
   palm_power_ = cfg.choice("palm_contact", {"never", "power"}, "never",
                            "power: a power grasp puts the palm's face on the object; never: the "
                            "palm only backs off an object it would be inside") == "power";
+  yield_early_ = cfg.choice("early_touch", {"grip", "open"}, "open",
+                            "a digit that feels the object before the hand has arrived: grip "
+                            "holds it there; open opens it out of the way until the hand has "
+                            "arrived, then closes it again") == "open";
   regrasps_ = static_cast<int32_t>(cfg.integer(
       "regrasps", 1, "", "how many times a grasp is tried again after the closed hand held nothing",
       between(0, 10)));
@@ -551,7 +555,13 @@ void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
     int32_t& mode = m.mode[f];
     double& s = m.s[f];
     const bool closing = mode == kClosing || (mode == kPlan && t >= m.pre_t0_ns);
-    if (closing && felt) {
+    // Felt before the hand has arrived: the digit is on the object's flank above the grip; it
+    // opens out of the way and closes again once the reach ends.
+    if (mode == kPlan && closing && felt && t < m.pre_t1_ns && yield_early_) {
+      ctx.event("yield", {{"task", m.task + 1.0}, {"digit", f * 1.0}, {"s", s}});
+      mode = kYield;
+    }
+    if (closing && felt && mode != kYield) {
       ctx.event("contact", {{"task", m.task + 1.0}, {"outcome", 0}, {"digit", f * 1.0}, {"s", s}});
       mode = kGripping;
       m.s_goal[f] = std::min(1.0, s + path_step(type, f, traits_.grip_rad));
@@ -560,6 +570,8 @@ void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
       const double tau = static_cast<double>(t - m.pre_t0_ns) /
                          static_cast<double>(std::max<int64_t>(1, m.pre_t1_ns - m.pre_t0_ns));
       s = m.s_mga + (m.s_pre - m.s_mga) * devices::min_jerk(tau);
+    } else if (mode == kYield) {
+      s = std::max(0.0, s - path_step(type, f, traits_.close_speed_rad_s * dt_s));
     } else if (mode == kClosing) {
       s += path_step(type, f, traits_.close_speed_rad_s * dt_s);
       if (s >= 1) s = 1, mode = kLimit;
@@ -587,7 +599,7 @@ void TaskUser::update(Context& ctx) {
       if (t < m.wrist_next.end_ns()) return;
       ctx.event("reach", {{"task", m.task + 1.0}, {"outcome", 0}});
       for (int32_t& mode : m.mode)
-        if (mode == kPlan) mode = kClosing;
+        if (mode == kPlan || mode == kYield) mode = kClosing;
       m.phase = kClose;
       return;
     case kClose:
