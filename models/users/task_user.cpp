@@ -139,10 +139,11 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
   palm_power_ = cfg.choice("palm_contact", {"never", "power"}, "never",
                            "power: a power grasp puts the palm's face on the object; never: the "
                            "palm only backs off an object it would be inside") == "power";
-  yield_early_ = cfg.choice("early_touch", {"grip", "open"}, "open",
-                            "a digit that feels the object before the hand has arrived: grip "
-                            "holds it there; open opens it out of the way until the hand has "
-                            "arrived, then closes it again") == "open";
+  close_on_touch_ =
+      cfg.choice("first_touch", {"wait", "close"}, "close",
+                 "a digit that feels the object before the hand has arrived grips; the others "
+                 "then: wait, keep the preshape until the reach ends; close, close on from there") ==
+      "close";
   regrasps_ = static_cast<int32_t>(cfg.integer(
       "regrasps", 1, "", "how many times a grasp is tried again after the closed hand held nothing",
       between(0, 10)));
@@ -550,18 +551,18 @@ void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
   const GraspType& type = tasks_[static_cast<size_t>(m.grip_task)].grasp;
   const devices::Amplitudes& a = amplitude_.get();
   const int64_t t = ctx.now().ns;
+  // A digit that felt the object starts the others' closing (first_touch: close): the hand
+  // closes from where it is rather than from where the reach would end.
+  const bool touched =
+      close_on_touch_ && std::any_of(m.mode.begin(), m.mode.end(),
+                                     [](int32_t x) { return x == kGripping || x == kHolding; });
   for (int f = 0; f < kDigits; ++f) {
     const bool felt = type.active[f] && a[f] > traits_.feel_threshold;
     int32_t& mode = m.mode[f];
     double& s = m.s[f];
+    if (touched && mode == kPlan && t >= m.pre_t0_ns) mode = kClosing;
     const bool closing = mode == kClosing || (mode == kPlan && t >= m.pre_t0_ns);
-    // Felt before the hand has arrived: the digit is on the object's flank above the grip; it
-    // opens out of the way and closes again once the reach ends.
-    if (mode == kPlan && closing && felt && t < m.pre_t1_ns && yield_early_) {
-      ctx.event("yield", {{"task", m.task + 1.0}, {"digit", f * 1.0}, {"s", s}});
-      mode = kYield;
-    }
-    if (closing && felt && mode != kYield) {
+    if (closing && felt) {
       ctx.event("contact", {{"task", m.task + 1.0}, {"outcome", 0}, {"digit", f * 1.0}, {"s", s}});
       mode = kGripping;
       m.s_goal[f] = std::min(1.0, s + path_step(type, f, traits_.grip_rad));
@@ -570,8 +571,6 @@ void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
       const double tau = static_cast<double>(t - m.pre_t0_ns) /
                          static_cast<double>(std::max<int64_t>(1, m.pre_t1_ns - m.pre_t0_ns));
       s = m.s_mga + (m.s_pre - m.s_mga) * devices::min_jerk(tau);
-    } else if (mode == kYield) {
-      s = std::max(0.0, s - path_step(type, f, traits_.close_speed_rad_s * dt_s));
     } else if (mode == kClosing) {
       s += path_step(type, f, traits_.close_speed_rad_s * dt_s);
       if (s >= 1) s = 1, mode = kLimit;
@@ -599,7 +598,7 @@ void TaskUser::update(Context& ctx) {
       if (t < m.wrist_next.end_ns()) return;
       ctx.event("reach", {{"task", m.task + 1.0}, {"outcome", 0}});
       for (int32_t& mode : m.mode)
-        if (mode == kPlan || mode == kYield) mode = kClosing;
+        if (mode == kPlan) mode = kClosing;
       m.phase = kClose;
       return;
     case kClose:

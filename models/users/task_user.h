@@ -154,7 +154,7 @@ class TaskUser final : public Component {
     kRetreat,
     kSettle
   };
-  enum Mode : int32_t { kPlan, kClosing, kGripping, kHolding, kLimit, kYield };
+  enum Mode : int32_t { kPlan, kClosing, kGripping, kHolding, kLimit };
   struct Memory {
     static constexpr std::string_view type_name = "tactus.users.TaskMemory";
     int32_t task = 0, phase = kReact;
@@ -265,8 +265,8 @@ class TaskUser final : public Component {
   GraspType rest_;                          // the relaxed hand's path before the first grasp
   std::unique_ptr<hand::HandModel> model_;  // for planning rolls (null without a roll line)
   double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_;
-  bool palm_power_;  // palm_contact: power
-  bool yield_early_;  // early_touch: open
+  bool palm_power_;      // palm_contact: power
+  bool close_on_touch_;  // first_touch: close
   int32_t regrasps_;
   Duration hold_timeout_, open_time_;
   Output<Pose> wrist_;
