@@ -553,9 +553,7 @@ void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
   const int64_t t = ctx.now().ns;
   // A digit that felt the object starts the others' closing (first_touch: close): the hand
   // closes from where it is rather than from where the reach would end.
-  const bool touched =
-      close_on_touch_ && std::any_of(m.mode.begin(), m.mode.end(),
-                                     [](int32_t x) { return x == kGripping || x == kHolding; });
+  const bool touched = close_on_touch_ && std::any_of(m.mode.begin(), m.mode.end(), gripping);
   for (int f = 0; f < kDigits; ++f) {
     const bool felt = type.active[f] && a[f] > traits_.feel_threshold;
     int32_t& mode = m.mode[f];
@@ -595,7 +593,16 @@ void TaskUser::update(Context& ctx) {
       if (since >= traits_.reaction_s) begin(ctx, m);
       return;
     case kReach:
-      if (t < m.wrist_next.end_ns()) return;
+      if (t < m.wrist_next.end_ns()) {
+        // With first_touch: close, the thumb and a finger gripping the object before the hand
+        // has arrived end the reach where the wrist is: the object is between them.
+        if (!close_on_touch_ || !gripping(m.mode[0]) ||
+            std::none_of(m.mode.begin() + 1, m.mode.end(), gripping))
+          return;
+        const Pose here = wrist_W(m, t);
+        m.wrist = {here, here, t, 0};
+        m.wrist_next = {};
+      }
       ctx.event("reach", {{"task", m.task + 1.0}, {"outcome", 0}});
       for (int32_t& mode : m.mode)
         if (mode == kPlan) mode = kClosing;

@@ -251,6 +251,8 @@ class TaskUser final : public Component {
   // The joint change of the rolls so far at t (roll_base plus the current path's point).
   devices::JointAngles roll_offset(const Memory& m, int64_t t_ns) const;
   bool held(const Memory& m) const;
+  // A digit that felt the object and grips or holds it.
+  static bool gripping(int32_t mode) { return mode == kGripping || mode == kHolding; }
   Vec3 object_p(const Memory& m) const;
 
   physics::Scene scene_;

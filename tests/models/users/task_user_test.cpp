@@ -136,46 +136,46 @@ TEST(TaskUser, AfterTheFirstFeltContactADigitSqueezesOnByTheGrip) {
     EXPECT_NEAR(f.most[d] - f.at[d], 0.1 * 1.45 / 1.65, 1e-9) << "digit " << d;
 }
 
-// A thumb that feels the object on the way down, before the hand has arrived, opens out of the
-// way (early_touch: open, the default) and closes again after the reach; with early_touch: grip
-// it holds where it felt.
-TEST(TaskUser, ADigitFeltBeforeTheHandArrivesOpensAndClosesAfterTheReach) {
+// A thumb that feels the object on the way down, before the hand has arrived, grips there and
+// starts the other digits' closing (first_touch: close, the default); with first_touch: wait
+// they keep the preshape until the reach ends.
+TEST(TaskUser, ADigitFeltBeforeTheHandArrivesStartsTheOthersClosing) {
   // The reach ends at 1.14 s; the thumb brushes the object from 0.95 to 1.05 s.
   struct Seen {
     std::vector<std::pair<std::string, double>> events;  // the user's: type, time (s)
-    double roll_at_touch = 0, roll_after_touch = 0;      // the thumb's, at 0.95 and 1.05 s
+    double index_at_touch = 0, index_after_touch = 0;    // the index MCP at 0.95 and 1.05 s
     int count(const std::string& type, double from_s, double to_s) const {
       return static_cast<int>(std::count_if(events.begin(), events.end(), [&](const auto& e) {
         return e.first == type && e.second >= from_s && e.second < to_s;
       }));
     }
   };
-  auto run = [](const std::string& early) {
+  auto run = [](const std::string& first_touch) {
     g_hands.clear();
     System sys = test::make_system(
         closing_schedule("[0.7, 0.8, 0.9, 1.0, 9]", 0, "grasp cube power above", 0,
-                         "      early_touch: " + early + "\n", "3 s", "[0.95, 1.05]"),
+                         "      first_touch: " + first_touch + "\n", "3 s", "[0.95, 1.05]"),
         "t.yaml", registry());
     Seen r;
     for (const Event& e : test::run_system(sys).events)
       if (e.source == "user") r.events.emplace_back(e.type, e.t.to_seconds());
     for (const auto& [t, q] : g_hands) {
-      if (t == 950'000'000) r.roll_at_touch = q[0];
-      if (t == 1'050'000'000) r.roll_after_touch = q[0];
+      if (t == 950'000'000) r.index_at_touch = q[4];
+      if (t == 1'050'000'000) r.index_after_touch = q[4];
     }
     return r;
   };
-  const Seen open = run("open");
-  EXPECT_EQ(open.count("reach", 1.139, 1.141), 1);
-  EXPECT_EQ(open.count("yield", 0.95, 0.96), 1);
-  EXPECT_EQ(open.count("contact", 0, 1.14), 0);
-  EXPECT_LT(open.roll_after_touch, open.roll_at_touch - 0.05);  // opened while it felt
-  EXPECT_EQ(open.count("contact", 1.14, 2), 4);  // the thumb too: closed again onto its surface
-  const Seen grip = run("grip");
-  EXPECT_EQ(grip.count("yield", 0, 3), 0);
-  EXPECT_EQ(grip.count("contact", 0.95, 0.96), 1);  // the thumb, where it felt
-  EXPECT_GE(grip.roll_after_touch, grip.roll_at_touch);
-  EXPECT_EQ(grip.count("contact", 1.14, 2), 3);
+  const Seen close = run("close");
+  EXPECT_EQ(close.count("reach", 1.139, 1.141), 1);
+  EXPECT_EQ(close.count("contact", 0.95, 0.96), 1);  // the thumb, where it felt
+  EXPECT_GT(close.index_after_touch, close.index_at_touch + 0.1);
+  EXPECT_GE(close.count("contact", 0.96, 1.14), 1);  // the index at least, before the reach ends
+  EXPECT_EQ(close.count("contact", 0, 3), 4);
+  const Seen wait = run("wait");
+  EXPECT_EQ(wait.count("contact", 0.95, 0.96), 1);
+  EXPECT_LE(wait.index_after_touch, wait.index_at_touch + 1e-12);
+  EXPECT_EQ(wait.count("contact", 0.96, 1.14), 0);
+  EXPECT_EQ(wait.count("contact", 0, 3), 4);
 }
 
 // A roll moves the thumb and index joints alone, within the joint limits, the tips
