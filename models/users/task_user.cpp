@@ -593,16 +593,7 @@ void TaskUser::update(Context& ctx) {
       if (since >= traits_.reaction_s) begin(ctx, m);
       return;
     case kReach:
-      if (t < m.wrist_next.end_ns()) {
-        // With first_touch: close, the thumb and a finger gripping the object before the hand
-        // has arrived end the reach where the wrist is: the object is between them.
-        if (!close_on_touch_ || !gripping(m.mode[0]) ||
-            std::none_of(m.mode.begin() + 1, m.mode.end(), gripping))
-          return;
-        const Pose here = wrist_W(m, t);
-        m.wrist = {here, here, t, 0};
-        m.wrist_next = {};
-      }
+      if (t < m.wrist_next.end_ns()) return;
       ctx.event("reach", {{"task", m.task + 1.0}, {"outcome", 0}});
       for (int32_t& mode : m.mode)
         if (mode == kPlan) mode = kClosing;

@@ -144,6 +144,11 @@ TEST(TaskUser, ADigitFeltBeforeTheHandArrivesStartsTheOthersClosing) {
   struct Seen {
     std::vector<std::pair<std::string, double>> events;  // the user's: type, time (s)
     double index_at_touch = 0, index_after_touch = 0;    // the index MCP at 0.95 and 1.05 s
+    double at(const std::string& type) const {
+      for (const auto& e : events)
+        if (e.first == type) return e.second;
+      return -1;
+    }
     int count(const std::string& type, double from_s, double to_s) const {
       return static_cast<int>(std::count_if(events.begin(), events.end(), [&](const auto& e) {
         return e.first == type && e.second >= from_s && e.second < to_s;
@@ -166,15 +171,16 @@ TEST(TaskUser, ADigitFeltBeforeTheHandArrivesStartsTheOthersClosing) {
     return r;
   };
   const Seen close = run("close");
-  EXPECT_EQ(close.count("reach", 1.139, 1.141), 1);
   EXPECT_EQ(close.count("contact", 0.95, 0.96), 1);  // the thumb, where it felt
   EXPECT_GT(close.index_after_touch, close.index_at_touch + 0.1);
   EXPECT_GE(close.count("contact", 0.96, 1.14), 1);  // the index at least, before the reach ends
+  EXPECT_NEAR(close.at("reach"), 1.14, 1e-9);
   EXPECT_EQ(close.count("contact", 0, 3), 4);
   const Seen wait = run("wait");
   EXPECT_EQ(wait.count("contact", 0.95, 0.96), 1);
   EXPECT_LE(wait.index_after_touch, wait.index_at_touch + 1e-12);
   EXPECT_EQ(wait.count("contact", 0.96, 1.14), 0);
+  EXPECT_NEAR(wait.at("reach"), 1.14, 1e-9);
   EXPECT_EQ(wait.count("contact", 0, 3), 4);
 }
 
