@@ -139,11 +139,6 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
   palm_power_ = cfg.choice("palm_contact", {"never", "power"}, "never",
                            "power: a power grasp puts the palm's face on the object; never: the "
                            "palm only backs off an object it would be inside") == "power";
-  close_on_touch_ =
-      cfg.choice("first_touch", {"wait", "close"}, "close",
-                 "a digit that feels the object before the hand has arrived grips; the others "
-                 "then: wait, keep the preshape until the reach ends; close, close on from there") ==
-      "close";
   regrasps_ = static_cast<int32_t>(cfg.integer(
       "regrasps", 1, "", "how many times a grasp is tried again after the closed hand held nothing",
       between(0, 10)));
@@ -551,14 +546,10 @@ void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
   const GraspType& type = tasks_[static_cast<size_t>(m.grip_task)].grasp;
   const devices::Amplitudes& a = amplitude_.get();
   const int64_t t = ctx.now().ns;
-  // A digit that felt the object starts the others' closing (first_touch: close): the hand
-  // closes from where it is rather than from where the reach would end.
-  const bool touched = close_on_touch_ && std::any_of(m.mode.begin(), m.mode.end(), gripping);
   for (int f = 0; f < kDigits; ++f) {
     const bool felt = type.active[f] && a[f] > traits_.feel_threshold;
     int32_t& mode = m.mode[f];
     double& s = m.s[f];
-    if (touched && mode == kPlan && t >= m.pre_t0_ns) mode = kClosing;
     const bool closing = mode == kClosing || (mode == kPlan && t >= m.pre_t0_ns);
     if (closing && felt) {
       ctx.event("contact", {{"task", m.task + 1.0}, {"outcome", 0}, {"digit", f * 1.0}, {"s", s}});

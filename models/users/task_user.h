@@ -251,8 +251,6 @@ class TaskUser final : public Component {
   // The joint change of the rolls so far at t (roll_base plus the current path's point).
   devices::JointAngles roll_offset(const Memory& m, int64_t t_ns) const;
   bool held(const Memory& m) const;
-  // A digit that felt the object and grips or holds it.
-  static bool gripping(int32_t mode) { return mode == kGripping || mode == kHolding; }
   Vec3 object_p(const Memory& m) const;
 
   physics::Scene scene_;
@@ -267,8 +265,7 @@ class TaskUser final : public Component {
   GraspType rest_;                          // the relaxed hand's path before the first grasp
   std::unique_ptr<hand::HandModel> model_;  // for planning rolls (null without a roll line)
   double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_;
-  bool palm_power_;      // palm_contact: power
-  bool close_on_touch_;  // first_touch: close
+  bool palm_power_;  // palm_contact: power
   int32_t regrasps_;
   Duration hold_timeout_, open_time_;
   Output<Pose> wrist_;

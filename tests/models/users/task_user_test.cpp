@@ -17,9 +17,7 @@ namespace {
 
 // test.feel — in hand_rad (f64[22]); out amplitude (f64[6]): digit f's actuator is 1 while its
 // first joint (thumb roll, index, middle, ring, little MCP) is at least contact_rad[f]: a
-// surface each finger meets at a known angle; the thumb's is 1 too from touch_s[0] to
-// touch_s[1] (s), whatever its angle: a flank it brushes on the way down. Logs every hand it
-// sees.
+// surface each finger meets at a known angle. Logs every hand it sees.
 constexpr std::array<int, kDigits> kFirstJoint = {0, 4, 7, 11, 15};
 std::vector<std::pair<int64_t, devices::JointAngles>> g_hands;
 
@@ -28,21 +26,18 @@ class Feel final : public Component {
   explicit Feel(Config& cfg)
       : Component(cfg),
         contact_rad_(cfg.numbers("contact_rad", {9, 9, 9, 9, 9}, "rad", "per digit")),
-        touch_s_(cfg.numbers("touch_s", {0, 0}, "s", "when the thumb feels anyway")),
         hand_(this, {"hand_rad", "rad", "", "the user's joints"}),
         amplitude_(this, {"amplitude", "1", "", "the felt signal"}) {}
   void evaluate(Context& ctx) override {
     devices::Amplitudes a{};
     for (int f = 0; f < kDigits; ++f)
       a[f] = hand_.get()[kFirstJoint[f]] >= contact_rad_[f] ? 1.0 : 0.0;
-    const double t = ctx.now().to_seconds();
-    if (t >= touch_s_[0] && t < touch_s_[1]) a[0] = 1.0;
     amplitude_.set(a);
     g_hands.emplace_back(ctx.now().ns, hand_.get());
   }
 
  private:
-  std::vector<double> contact_rad_, touch_s_;
+  std::vector<double> contact_rad_;
   Input<devices::JointAngles> hand_;
   Output<devices::Amplitudes> amplitude_;
 };
@@ -64,8 +59,7 @@ const Registry& registry() {
 std::string closing_schedule(const std::string& contact_rad, double grip_rad,
                              const std::string& tasks = "grasp cube power above", int held = 0,
                              const std::string& user_params = "",
-                             const std::string& duration = "3 s",
-                             const std::string& touch_s = "[0, 0]") {
+                             const std::string& duration = "3 s") {
   return "tactus: 1\nrun: {duration: " + duration +
          ", seed: 4}\ninstances:\n"
          "  - name: user\n    impl: user.task\n    rate: 100 Hz\n"
@@ -76,7 +70,7 @@ std::string closing_schedule(const std::string& contact_rad, double grip_rad,
          "      population_params: {grip_mean_rad: " +
          std::to_string(grip_rad) + ", grip_sd_rad: 0}\n" + user_params +
          "  - {name: feel, impl: test.feel, rate: 100 Hz, params: {contact_rad: " + contact_rad +
-         ", touch_s: " + touch_s + "}}\n"
+         "}}\n"
          "  - {name: cube, impl: test.mover, rate: 100 Hz,\n"
          "     params: {x0_m: 0.45, z_m: 0.425, vx_m_s: 0}}\n"
          "connections:\n  - user.hand_rad -> feel.hand_rad\n  - feel.amplitude -> user.amplitude\n"
@@ -134,54 +128,6 @@ TEST(TaskUser, AfterTheFirstFeltContactADigitSqueezesOnByTheGrip) {
   EXPECT_NEAR(f.most[0] - f.at[0], 0.1, 1e-9);
   for (int d = 1; d < kDigits; ++d)
     EXPECT_NEAR(f.most[d] - f.at[d], 0.1 * 1.45 / 1.65, 1e-9) << "digit " << d;
-}
-
-// A thumb that feels the object on the way down, before the hand has arrived, grips there and
-// starts the other digits' closing (first_touch: close, the default); with first_touch: wait
-// they keep the preshape until the reach ends.
-TEST(TaskUser, ADigitFeltBeforeTheHandArrivesStartsTheOthersClosing) {
-  // The reach ends at 1.14 s; the thumb brushes the object from 0.95 to 1.05 s.
-  struct Seen {
-    std::vector<std::pair<std::string, double>> events;  // the user's: type, time (s)
-    double index_at_touch = 0, index_after_touch = 0;    // the index MCP at 0.95 and 1.05 s
-    double at(const std::string& type) const {
-      for (const auto& e : events)
-        if (e.first == type) return e.second;
-      return -1;
-    }
-    int count(const std::string& type, double from_s, double to_s) const {
-      return static_cast<int>(std::count_if(events.begin(), events.end(), [&](const auto& e) {
-        return e.first == type && e.second >= from_s && e.second < to_s;
-      }));
-    }
-  };
-  auto run = [](const std::string& first_touch) {
-    g_hands.clear();
-    System sys = test::make_system(
-        closing_schedule("[0.7, 0.8, 0.9, 1.0, 9]", 0, "grasp cube power above", 0,
-                         "      first_touch: " + first_touch + "\n", "3 s", "[0.95, 1.05]"),
-        "t.yaml", registry());
-    Seen r;
-    for (const Event& e : test::run_system(sys).events)
-      if (e.source == "user") r.events.emplace_back(e.type, e.t.to_seconds());
-    for (const auto& [t, q] : g_hands) {
-      if (t == 950'000'000) r.index_at_touch = q[4];
-      if (t == 1'050'000'000) r.index_after_touch = q[4];
-    }
-    return r;
-  };
-  const Seen close = run("close");
-  EXPECT_EQ(close.count("contact", 0.95, 0.96), 1);  // the thumb, where it felt
-  EXPECT_GT(close.index_after_touch, close.index_at_touch + 0.1);
-  EXPECT_GE(close.count("contact", 0.96, 1.14), 1);  // the index at least, before the reach ends
-  EXPECT_NEAR(close.at("reach"), 1.14, 1e-9);
-  EXPECT_EQ(close.count("contact", 0, 3), 4);
-  const Seen wait = run("wait");
-  EXPECT_EQ(wait.count("contact", 0.95, 0.96), 1);
-  EXPECT_LE(wait.index_after_touch, wait.index_at_touch + 1e-12);
-  EXPECT_EQ(wait.count("contact", 0.96, 1.14), 0);
-  EXPECT_NEAR(wait.at("reach"), 1.14, 1e-9);
-  EXPECT_EQ(wait.count("contact", 0, 3), 4);
 }
 
 // A roll moves the thumb and index joints alone, within the joint limits, the tips
