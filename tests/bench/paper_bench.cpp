@@ -91,6 +91,10 @@ BENCHMARK_CAPTURE(BM_Schedule, throw_sim_hand, std::string("paper/throw.yaml"),
                   std::vector<std::string>{"world.hand_mode=simulated"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Schedule, throw_sim_hand_no_stack_rule, std::string("paper/throw.yaml"),
+                  std::vector<std::string>{"world.hand_mode=simulated", "world.stack_substeps=1"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Schedule, users_throw_sim, std::string("users/throw_sim.yaml"),
                   std::vector<std::string>{})
     ->Unit(benchmark::kMillisecond)
