@@ -74,6 +74,10 @@ constexpr double kPlaceGap_m = 0.01;
 // by it (the tips slip and the simulated fingers lag the tracked ones: the 90° planned from
 // θ·d turned a lying cylinder by about 60°, docs/experiments.md "Dextrous roll").
 constexpr double kRollOn = 2;
+// user.task runs a roll's plan over this many times its duration (roll.h), a third of the
+// closing speed per joint: set with the spool's first runs (issue 18's sixth session), its
+// effect alone not measured.
+constexpr double kRollSlowdown = 3;
 
 // Whether p is over `body`'s top: within its support along the body's own x and y axes.
 bool over_body(const physics::Body& body, const Eigen::Vector3d& p) {
@@ -542,7 +546,7 @@ void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
   for (const devices::JointAngles& p : plan.path)
     m.roll_path.insert(m.roll_path.end(), p.begin(), p.end());
   m.roll_t0_ns = t;
-  m.roll_ns = ns_of(3 * plan.duration_s);
+  m.roll_ns = ns_of(kRollSlowdown * plan.duration_s);
   m.roll_q0 = o.state->get().q;
   const Eigen::Vector3d a = R_WH * plan.axis_H;
   m.roll_axis_W = to_vec3(!round ? a : c.dot(a) < 0 ? Eigen::Vector3d(-c) : c);
