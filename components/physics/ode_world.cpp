@@ -88,6 +88,13 @@ OdeWorld::OdeWorld(const Scene& scene, const WorldParams& params) : scene_(scene
     for (const int b : {j.body1, j.body2})
       if (b >= 0) driven_[static_cast<size_t>(b)] = 1;
   for (const AxialSpring& sp : scene.springs) driven_[static_cast<size_t>(sp.body)] = 1;
+  cacheable_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Body& b = scene.bodies[i];
+    cacheable_[i] = b.shape.kind != Shape::kMesh && !hand_body_[i] && region_[i] < 0 &&
+                    !exact_[i] && !b.kinematic;
+  }
+  last_pose_.resize(bodies_.size());
   set_disabled_pairs({});
   may_sleep_ = ode_build::may_sleep(scene, bodies_.size(), params.sleep_steps);
   still_.resize(bodies_.size());
@@ -117,6 +124,7 @@ void OdeWorld::set_disabled_pairs(const std::vector<std::array<int32_t, 2>>& pai
   for (const auto& p : scene_.no_collide) off(excluded_, p[0], p[1]);
   for (const auto& p : pairs) off(unpushed_, p[0], p[1]), wake(p[0]), wake(p[1]);
   runtime_pairs_ = pairs;
+  cached_pairs_.clear();  // which pairs only sense may have changed
 }
 
 OdeWorld::~OdeWorld() {
@@ -204,8 +212,8 @@ void OdeWorld::step(double h, unsigned long seed, int inner, int of) {
     // g1 < g2 and static geoms come last: g1 is a body.
     const int g = group_[static_cast<size_t>(c.g1)];
     const bool stack = g > kStack;
-    make_joint(i, stack ? h / (g - kStack) : h, stack || params_.friction_anchor, anchored,
-               in_pair);
+    make_joint(i, stack ? h / (g - kStack) : h, stack || params_.friction_anchor, g != kAsleep,
+               anchored, in_pair);
   }
   if (anchors_in_use()) anchors_.end_step();
   dRandSetSeed(seed);

@@ -143,8 +143,10 @@ class OdeWorld {
   static double dot(const dReal* a, const double* b);  // a · b of two 3-vectors
   // Each body's island group this step (group_): plain, a hand's (exact_hands: solved by
   // dWorldStep), a stack (WorldParams::stack_substeps).
-  // A stack's group is kStack + its inner steps in this step; rubble's is kStack + 1.
-  enum Group : int { kPlain = 0, kHands = 1, kStack = 2 };
+  // A stack's group is kStack + its inner steps in this step; rubble's is kStack + 1. An island
+  // without an awake body is asleep: ODE's step starts its islands from awake bodies and never
+  // reaches it, so its contacts get no joint.
+  enum Group : int { kAsleep = -1, kPlain = 0, kHands = 1, kStack = 2 };
   // Rubble (classify_islands): a stack with a body faster than kRubbleSpeed_m_s within the
   // last kRubbleQuiet_s.
   static constexpr double kRubbleSpeed_m_s = 0.25, kRubbleQuiet_s = 2.0;
@@ -160,8 +162,12 @@ class OdeWorld {
   // `only` >= 0, only pairs of that group's bodies and static geometry.
   void broad_phase(int only);
   // Contact raw_[i]'s joint for a step of h, anchored if `anchor` and raw_[i] starts its pair's
-  // run or continues an anchored one (in_pair: its index in that run).
-  void make_joint(size_t i, double h, bool anchor, bool& anchored, size_t& in_pair);
+  // run or continues an anchored one (in_pair: its index in that run). Without `joint` only
+  // the anchor is kept (touched), for a pair of an asleep island.
+  void make_joint(size_t i, double h, bool anchor, bool joint, bool& anchored, size_t& in_pair);
+  // Geoms i < j of one broad phase: collide() them, or with the cache (only in the step's own
+  // broad phase) copy their last contacts; `cursor` walks cached_pairs_.
+  void collide_pair(size_t i, size_t j, bool cache, size_t& cursor);
   bool anchors_in_use() const { return params_.friction_anchor || params_.stack_substeps > 1; }
   // Whether the pair whose contacts start at raw_[first] is anchored this step (anchor.h).
   bool anchor_pair(size_t first);
@@ -220,6 +226,21 @@ class OdeWorld {
     bool speculative;   // a hand pair short of touching: a joint, not reported
   };
   std::vector<RawContact> raw_;
+  // The collision cache (broad_phase): a pair of geoms that are static or belong to a body
+  // unmoved (bit for bit) since the last step's broad phase gets that step's contacts again
+  // instead of a new dCollide, which would give the same. Only primitive shapes of free or
+  // jointed dynamic bodies (no hand, kinematic body or mesh); cleared by set_disabled_pairs
+  // and load.
+  struct PairContacts {
+    int g1, g2;
+    uint32_t begin, end;  // its contacts in cached_raw_
+  };
+  std::vector<PairContacts> cached_pairs_, next_pairs_;  // in broad-phase order
+  std::vector<RawContact> cached_raw_, next_raw_;
+  std::vector<char> cacheable_;                   // per geom: its pairs may be cached
+  std::vector<char> unmoved_;                     // per geom: static or unmoved this step
+  std::vector<std::array<dReal, 15>> last_pose_;  // per ODE body: position, rotation there
+  void mark_unmoved();                            // unmoved_ and last_pose_ for this step
   // The contact joint of c (in raw_) for a step of h.
   // The contact joint's parameters for c (its surface, the first friction direction).
   dContact contact_of(const RawContact& c, double h);

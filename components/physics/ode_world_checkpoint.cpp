@@ -55,6 +55,7 @@ void OdeWorld::load(ByteReader& r) {
   if (anchors_in_use()) anchors_.load(r);
   if (params_.stack_substeps > 1)
     for (double& q : quiet_s_) q = r.f64();
+  cached_pairs_.clear();
 }
 
 }  // namespace tactus::physics

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 
 #include "components/physics/mesh_hand_contact.h"
@@ -116,6 +117,12 @@ void OdeWorld::broad_phase(int only) {
   // must not depend on the space's history (a restored checkpoint moves every body at once).
   const size_t n = geoms_.size(), nb = bodies_.size();
   const auto take = [&](size_t i) { return only < 0 || i >= nb || group_[i] == only; };
+  size_t cursor = 0;  // in cached_pairs_
+  if (only < 0) {
+    mark_unmoved();
+    next_pairs_.clear();
+    next_raw_.clear();
+  }
   aabb_.resize(n);
   for (size_t i = 0; i < n; ++i)
     if (take(i)) dGeomGetAABB(geoms_[i], aabb_[i].data());
@@ -131,9 +138,58 @@ void OdeWorld::broad_phase(int only) {
       };
       if (apart(kNear_m)) continue;
       if (j < nb) near_.push_back({static_cast<int>(i), static_cast<int>(j)});
-      if (!apart(0)) collide(geoms_[i], geoms_[j]);
+      if (!apart(0)) collide_pair(i, j, only < 0, cursor);
     }
   }
+  if (only < 0) {
+    std::swap(cached_pairs_, next_pairs_);
+    std::swap(cached_raw_, next_raw_);
+  }
+}
+
+void OdeWorld::mark_unmoved() {
+  const size_t n = geoms_.size(), nb = bodies_.size();
+  unmoved_.assign(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    if (!cacheable_[i]) continue;
+    if (i >= nb) {  // static geometry
+      unmoved_[i] = 1;
+      continue;
+    }
+    std::array<dReal, 15> pose;
+    const dReal* p = dBodyGetPosition(bodies_[i]);
+    const dReal* R = dBodyGetRotation(bodies_[i]);
+    std::copy(p, p + 3, pose.begin());
+    std::copy(R, R + 12, pose.begin() + 3);
+    unmoved_[i] = std::memcmp(pose.data(), last_pose_[i].data(), sizeof pose) == 0;
+    last_pose_[i] = pose;
+  }
+}
+
+void OdeWorld::collide_pair(size_t i, size_t j, bool cache, size_t& cursor) {
+  const size_t first = raw_.size();
+  const bool keep = cache && cacheable_[i] && cacheable_[j];
+  bool hit = false;
+  if (keep && unmoved_[i] && unmoved_[j]) {
+    const auto before = [&](const PairContacts& p) {
+      return static_cast<size_t>(p.g1) < i ||
+             (static_cast<size_t>(p.g1) == i && static_cast<size_t>(p.g2) < j);
+    };
+    while (cursor < cached_pairs_.size() && before(cached_pairs_[cursor])) ++cursor;
+    if (cursor < cached_pairs_.size() && static_cast<size_t>(cached_pairs_[cursor].g1) == i &&
+        static_cast<size_t>(cached_pairs_[cursor].g2) == j) {
+      const PairContacts& p = cached_pairs_[cursor];
+      raw_.insert(raw_.end(), cached_raw_.begin() + static_cast<std::ptrdiff_t>(p.begin),
+                  cached_raw_.begin() + static_cast<std::ptrdiff_t>(p.end));
+      hit = true;
+    }
+  }
+  if (!hit) collide(geoms_[i], geoms_[j]);
+  if (!keep) return;
+  const auto begin = static_cast<uint32_t>(next_raw_.size());
+  next_raw_.insert(next_raw_.end(), raw_.begin() + static_cast<std::ptrdiff_t>(first), raw_.end());
+  next_pairs_.push_back(
+      {static_cast<int>(i), static_cast<int>(j), begin, static_cast<uint32_t>(next_raw_.size())});
 }
 
 }  // namespace tactus::physics

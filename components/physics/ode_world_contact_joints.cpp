@@ -130,12 +130,14 @@ void OdeWorld::attach(const dContact& ct) {
   dJointAttach(j, dGeomGetBody(ct.geom.g1), dGeomGetBody(ct.geom.g2));
 }
 
-void OdeWorld::make_joint(size_t i, double h, bool anchor, bool& anchored, size_t& in_pair) {
+void OdeWorld::make_joint(size_t i, double h, bool anchor, bool joint, bool& anchored,
+                          size_t& in_pair) {
   const RawContact& c = raw_[i];
   if (i == 0 || raw_[i - 1].g1 != c.g1 || raw_[i - 1].g2 != c.g2) {
     anchored = anchor && anchor_pair(i);
     in_pair = 0;
   }
+  if (!joint) return;
   dContact ct = contact_of(c, h);
   if (anchored) anchors_.apply(in_pair++, dGeomGetBody(c.geom.g1), ct, h);
   attach(ct);

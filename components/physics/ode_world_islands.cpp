@@ -118,7 +118,14 @@ void OdeWorld::classify_islands(double h) {
     for (size_t i = 0; i < nb; ++i)
       if (touched[i]) group[i] = kHands;
   }
-  for (size_t i = 0; i < nb; ++i) group_[i] = group[is.find(i)];
+  std::vector<char>& awake = scratch_group_;  // per island root: has an awake body
+  awake.assign(nb, 0);
+  for (size_t i = 0; i < nb; ++i)
+    if (dBodyIsEnabled(bodies_[i])) awake[is.find(i)] = 1;
+  for (size_t i = 0; i < nb; ++i) {
+    const size_t root = is.find(i);
+    group_[i] = awake[root] ? group[root] : kAsleep;
+  }
 }
 
 int OdeWorld::stack_inner_steps(int levels) const {
@@ -186,7 +193,7 @@ void OdeWorld::step_stacks(double h, unsigned long seed, int group) {
       bool anchored = false;
       size_t in_pair = 0;
       for (size_t i = 0; i < raw_.size(); ++i)
-        if (!raw_[i].sense_only) make_joint(i, hi, true, anchored, in_pair);
+        if (!raw_[i].sense_only) make_joint(i, hi, true, true, anchored, in_pair);
       for (size_t i = 0; i < nb; ++i) {  // a sleeping body still holds its unused inputs
         if (group_[i] != group || !dBodyIsEnabled(bodies_[i])) continue;
         const auto& w = held_wrench_[i];
