@@ -151,6 +151,9 @@ class OdeWorld {
   // last kRubbleQuiet_s.
   static constexpr double kRubbleSpeed_m_s = 0.25, kRubbleQuiet_s = 2.0;
   void classify_islands(double h);
+  bool free_body(int g) const;  // a dynamic body, not driven, not a hand's
+  // Per body: how many levels its stack stands (stack_inner_steps), from near_ and raw_.
+  void stack_levels(std::vector<int>& levels);
   // ODE's steps of the awake bodies, group by group (the others paused meanwhile).
   void solve_groups(double h, unsigned long seed);
   void step_stacks(double h, unsigned long seed, int group);  // a stack group's inner steps
@@ -202,7 +205,7 @@ class OdeWorld {
   std::vector<char> hand_body_;  // scene index -> one of a hand's bodies
   std::vector<char> driven_;     // per ODE body: kinematic, jointed or on a spring (never a stack)
   std::vector<int> group_;       // per ODE body: its island's group this step (classify_islands)
-  std::vector<int> root_group_, level_, near_top_;  // classify_islands' work space
+  std::vector<int> root_group_, level_, near_top_, body_levels_;  // classify_islands' work space
   std::vector<size_t> scratch_near_root_;
   std::vector<std::pair<int, int>> near_;  // body pairs whose bounding boxes overlap (step)
   std::vector<double> quiet_s_;  // per ODE body: time since it was faster than kRubbleSpeed_m_s

@@ -26,10 +26,6 @@ void OdeWorld::classify_islands(double h) {
     enum : char { kTouching = 1, kDriven = 2, kAwake = 4, kRubble = 8 };
     std::vector<char>& flags = scratch_still_;
     flags.assign(nb, 0);
-    const auto free_body = [&](int g) {
-      const auto i = static_cast<size_t>(g);
-      return i < nb && !driven_[i] && !hand_body_[i];
-    };
     for (size_t i = 0; i < nb; ++i)
       flags[is.find(i)] |= static_cast<char>((free_body(static_cast<int>(i)) ? 0 : kDriven) |
                                              (dBodyIsEnabled(bodies_[i]) ? kAwake : 0));
@@ -57,47 +53,23 @@ void OdeWorld::classify_islands(double h) {
       return std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]) <
              FrictionAnchors::kSlipSpeed_m_s;
     };
-    for (const RawContact& c : raw_)
-      if (!c.sense_only && free_body(c.g1) && free_body(c.g2) && resting(c.geom))
-        flags[is.find(static_cast<size_t>(c.g1))] |= kTouching;
-    // How many bodies high each stack stands, counted through free bodies whose bounding boxes
-    // overlap (a column whose boxes are a hair apart in this step still weighs on its base): a
-    // body touching static geometry is level 1, one next to a level-k body (and none lower)
-    // k + 1, one without such a path to the ground 0. An island takes the highest level of the
-    // bodies so connected to it; any 0 among them, the most inner steps.
-    std::vector<int>& level = level_;
-    level.assign(nb, 0);
-    for (const RawContact& c : raw_)
-      if (!c.sense_only && static_cast<size_t>(c.g2) >= nb && free_body(c.g1))
-        level[static_cast<size_t>(c.g1)] = 1;
-    Islands near(scratch_near_root_, nb);
-    for (const auto& [i, j] : near_) {
-      if (!free_body(i) || !free_body(j)) continue;
-      near.join(i, j);
-    }
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (const auto& [i, j] : near_) {
-        if (!free_body(i) || !free_body(j)) continue;
-        int& a = level[static_cast<size_t>(i)];
-        int& b = level[static_cast<size_t>(j)];
-        for (auto [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}})
-          if (*from > 0 && (*to == 0 || *to > *from + 1)) *to = *from + 1, changed = true;
+    // (Only an awake island's contacts: the others' flags decide nothing.)
+    bool stacks = false;  // any island is a stack that is not rubble: its levels count
+    for (const RawContact& c : raw_) {
+      if (c.sense_only || !free_body(c.g1) || !free_body(c.g2)) continue;
+      char& f = flags[is.find(static_cast<size_t>(c.g1))];
+      if ((f & kAwake) && !(f & kTouching) && resting(c.geom)) {
+        f |= kTouching;
+        stacks = stacks || !(f & (kDriven | kRubble));
       }
     }
-    std::vector<int>& top = near_top_;  // per root of `near`: its highest level, -1 for a 0
-    top.assign(nb, 0);
-    for (size_t i = 0; i < nb; ++i) {
-      if (!free_body(static_cast<int>(i))) continue;
-      int& t = top[near.find(i)];
-      if (t >= 0) t = level[i] == 0 ? -1 : std::max(t, level[i]);
-    }
+    std::vector<int>& levels = body_levels_;
+    if (stacks) stack_levels(levels);
     for (size_t i = 0; i < nb; ++i)
       if (flags[i] == (kTouching | kAwake | kRubble)) {
         group[i] = kStack + 1;
       } else if (flags[i] == (kTouching | kAwake)) {
-        const int levels = std::max(top[near.find(i)], 0);
-        group[i] = kStack + (stack_inner_steps(levels) + of_ - 1) / of_;
+        group[i] = kStack + (stack_inner_steps(levels[i]) + of_ - 1) / of_;
       }
   }
   if (params_.exact_hands && !scene_.hands.empty()) {
@@ -126,6 +98,50 @@ void OdeWorld::classify_islands(double h) {
     const size_t root = is.find(i);
     group_[i] = awake[root] ? group[root] : kAsleep;
   }
+}
+
+bool OdeWorld::free_body(int g) const {
+  const auto i = static_cast<size_t>(g);
+  return i < bodies_.size() && !driven_[i] && !hand_body_[i];
+}
+
+void OdeWorld::stack_levels(std::vector<int>& levels) {
+  const size_t nb = bodies_.size();
+  // How many bodies high each stack stands, counted through free bodies whose bounding boxes
+  // overlap (a column whose boxes are a hair apart in this step still weighs on its base): a
+  // body touching static geometry is level 1, one next to a level-k body (and none lower)
+  // k + 1, one without such a path to the ground 0. An island takes the highest level of the
+  // bodies so connected to it; any 0 among them, the most inner steps.
+  std::vector<int>& level = level_;
+  level.assign(nb, 0);
+  for (const RawContact& c : raw_)
+    if (!c.sense_only && static_cast<size_t>(c.g2) >= nb && free_body(c.g1))
+      level[static_cast<size_t>(c.g1)] = 1;
+  Islands near(scratch_near_root_, nb);
+  for (const auto& [i, j] : near_) {
+    if (!free_body(i) || !free_body(j)) continue;
+    near.join(i, j);
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& [i, j] : near_) {
+      if (!free_body(i) || !free_body(j)) continue;
+      int& a = level[static_cast<size_t>(i)];
+      int& b = level[static_cast<size_t>(j)];
+      for (auto [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}})
+        if (*from > 0 && (*to == 0 || *to > *from + 1)) *to = *from + 1, changed = true;
+    }
+  }
+  std::vector<int>& top = near_top_;  // per root of `near`: its highest level, -1 for a 0
+  top.assign(nb, 0);
+  for (size_t i = 0; i < nb; ++i) {
+    if (!free_body(static_cast<int>(i))) continue;
+    int& t = top[near.find(i)];
+    if (t >= 0) t = level[i] == 0 ? -1 : std::max(t, level[i]);
+  }
+  // Per body: its island's levels (the highest of its `near` group; 0 for a group with a 0).
+  levels.resize(nb);
+  for (size_t i = 0; i < nb; ++i) levels[i] = std::max(top[near.find(i)], 0);
 }
 
 int OdeWorld::stack_inner_steps(int levels) const {
