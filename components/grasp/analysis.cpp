@@ -75,14 +75,13 @@ bool closed(const std::vector<Wrench>& w) {
   return t && *t > kClosureMargin;
 }
 
-// Epsilon of a force-closed grasp: the expanding polytope, or the full hull if rounding broke
-// it.
+}  // namespace
+
+// The expanding polytope, or the full hull if rounding broke it.
 double closed_epsilon(const std::vector<Wrench>& w) {
   if (const std::optional<double> d = nearest_facet_distance(w)) return *d;
   return full_hull(w).epsilon;
 }
-
-}  // namespace
 
 GraspObject object_from_mesh(const geometry::TriMesh& mesh) {
   const geometry::MassProperties mp = geometry::mass_properties(mesh, 1.0, mesh.name);

@@ -170,6 +170,9 @@ bool force_closure(const std::vector<Wrench>& w);
 // Ferrari–Canny epsilon of conv(w): 0 unless force_closure(w), else the nearest facet's
 // distance by the expanding polytope.
 double epsilon(const std::vector<Wrench>& w);
+// epsilon(w) of a w already known to be force closed (force_closure(w) true), without deciding
+// closure again: the same value (the classifier decides closure first).
+double closed_epsilon(const std::vector<Wrench>& w);
 
 struct GraspQuality {
   bool force_closure = false;

@@ -207,7 +207,7 @@ void Classifier::evaluate(Context&) {
       const GraspObject object{o.state->get().p_m, o.radius_m};
       const std::vector<Wrench> w = edge_wrenches(contacts, object, edges_);
       g.force_closure = force_closure(w);
-      if (g.force_closure) g.epsilon = epsilon(w);
+      if (g.force_closure) g.epsilon = closed_epsilon(w);
     }
     bool kept = g.force_closure;
     if (contact_rule_ && !kept) {

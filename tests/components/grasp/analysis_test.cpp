@@ -440,6 +440,20 @@ TEST(GraspEpsilon, LpAndHullAgreeAndFastEpsilonEqualsTheFullHull) {
   EXPECT_LE(closed, 250);
 }
 
+TEST(GraspEpsilon, ClosedEpsilonIsEpsilonOfAClosedGrasp) {
+  // The classifier decides closure first and then asks closed_epsilon: bit for bit epsilon().
+  std::mt19937_64 rng(18);
+  int closed = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const std::vector<Wrench> w =
+        edge_wrenches(random_sphere_grasp(rng, 3 + trial % 5, 0.8), kUnitSphere, 8);
+    if (!force_closure(w)) continue;
+    ++closed;
+    EXPECT_EQ(closed_epsilon(w), epsilon(w)) << trial;
+  }
+  EXPECT_GE(closed, 20);
+}
+
 // ---- Invariances
 
 TEST(GraspEpsilon, InvariantUnderARigidMotionOfEverything) {
