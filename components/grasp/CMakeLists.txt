@@ -10,3 +10,8 @@ target_link_libraries(tactus_grasp PUBLIC tactus_kernel tactus_geometry tactus_p
 
 tactus_install_library(tactus_grasp grasp)
 tactus_install_headers()
+# The epsilon's expanding polytope and the closure LP are the classifier's cost
+# (docs/performance.md, "The simulated-hand throw's real-time factor"): -O3 in Release, which
+# with -ffp-contract=off and without fast-math computes the same bits.
+set_source_files_properties(nearest_facet.cpp lp.cpp PROPERTIES COMPILE_OPTIONS
+                            "$<$<CONFIG:Release>:-O3>")
