@@ -36,6 +36,7 @@ add_executable(tactus_tests
   components/physics/rotation_test.cpp
   components/physics/stacks_test.cpp
   components/physics/stacks_rubble_test.cpp
+  components/physics/sleeping_contacts_test.cpp
   components/physics/tunnelling_test.cpp
   components/physics/rolling_test.cpp
   components/physics/bounce_test.cpp
