@@ -143,12 +143,17 @@ class OdeWorld {
   static double dot(const dReal* a, const double* b);  // a · b of two 3-vectors
   // Each body's island group this step (group_): plain, a hand's (exact_hands: solved by
   // dWorldStep), a stack (WorldParams::stack_substeps).
-  // A stack's group is kStack + its inner steps in this step; rubble's is kStack + 1.
-  enum Group : int { kPlain = 0, kHands = 1, kStack = 2 };
+  // A stack's group is kStack + its inner steps in this step; rubble's is kStack + 1. An island
+  // without an awake body is asleep: ODE's step starts its islands from awake bodies and never
+  // reaches it, so its contacts get no joint.
+  enum Group : int { kAsleep = -1, kPlain = 0, kHands = 1, kStack = 2 };
   // Rubble (classify_islands): a stack with a body faster than kRubbleSpeed_m_s within the
   // last kRubbleQuiet_s.
   static constexpr double kRubbleSpeed_m_s = 0.25, kRubbleQuiet_s = 2.0;
   void classify_islands(double h);
+  bool free_body(int g) const;  // a dynamic body, not driven, not a hand's
+  // Per body: how many levels its stack stands (stack_inner_steps), from near_ and raw_.
+  void stack_levels(std::vector<int>& levels);
   // ODE's steps of the awake bodies, group by group (the others paused meanwhile).
   void solve_groups(double h, unsigned long seed);
   void step_stacks(double h, unsigned long seed, int group);  // a stack group's inner steps
@@ -160,8 +165,12 @@ class OdeWorld {
   // `only` >= 0, only pairs of that group's bodies and static geometry.
   void broad_phase(int only);
   // Contact raw_[i]'s joint for a step of h, anchored if `anchor` and raw_[i] starts its pair's
-  // run or continues an anchored one (in_pair: its index in that run).
-  void make_joint(size_t i, double h, bool anchor, bool& anchored, size_t& in_pair);
+  // run or continues an anchored one (in_pair: its index in that run). Without `joint` only
+  // the anchor is kept (touched), for a pair of an asleep island.
+  void make_joint(size_t i, double h, bool anchor, bool joint, bool& anchored, size_t& in_pair);
+  // Geoms i < j of one broad phase: collide() them, or with the cache (only in the step's own
+  // broad phase) copy their last contacts; `cursor` walks cached_pairs_.
+  void collide_pair(size_t i, size_t j, bool cache, size_t& cursor);
   bool anchors_in_use() const { return params_.friction_anchor || params_.stack_substeps > 1; }
   // Whether the pair whose contacts start at raw_[first] is anchored this step (anchor.h).
   bool anchor_pair(size_t first);
@@ -196,7 +205,7 @@ class OdeWorld {
   std::vector<char> hand_body_;  // scene index -> one of a hand's bodies
   std::vector<char> driven_;     // per ODE body: kinematic, jointed or on a spring (never a stack)
   std::vector<int> group_;       // per ODE body: its island's group this step (classify_islands)
-  std::vector<int> root_group_, level_, near_top_;  // classify_islands' work space
+  std::vector<int> root_group_, level_, near_top_, body_levels_;  // classify_islands' work space
   std::vector<size_t> scratch_near_root_;
   std::vector<std::pair<int, int>> near_;  // body pairs whose bounding boxes overlap (step)
   std::vector<double> quiet_s_;  // per ODE body: time since it was faster than kRubbleSpeed_m_s
@@ -220,6 +229,21 @@ class OdeWorld {
     bool speculative;   // a hand pair short of touching: a joint, not reported
   };
   std::vector<RawContact> raw_;
+  // The collision cache (broad_phase): a pair of geoms that are static or belong to a body
+  // unmoved (bit for bit) since the last step's broad phase gets that step's contacts again
+  // instead of a new dCollide, which would give the same. Only primitive shapes of free or
+  // jointed dynamic bodies (no hand, kinematic body or mesh); cleared by set_disabled_pairs
+  // and load.
+  struct PairContacts {
+    int g1, g2;
+    uint32_t begin, end;  // its contacts in cached_raw_
+  };
+  std::vector<PairContacts> cached_pairs_, next_pairs_;  // in broad-phase order
+  std::vector<RawContact> cached_raw_, next_raw_;
+  std::vector<char> cacheable_;                   // per geom: its pairs may be cached
+  std::vector<char> unmoved_;                     // per geom: static or unmoved this step
+  std::vector<std::array<dReal, 15>> last_pose_;  // per ODE body: position, rotation there
+  void mark_unmoved();                            // unmoved_ and last_pose_ for this step
   // The contact joint of c (in raw_) for a step of h.
   // The contact joint's parameters for c (its surface, the first friction direction).
   dContact contact_of(const RawContact& c, double h);
