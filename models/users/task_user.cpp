@@ -66,6 +66,10 @@ constexpr double kFlightLimit_s = 3;
 // Before a regrasp the user waits for the object to come to rest (slower than kStill_m_s), but
 // no longer than kSettleLimit_s after the failed try: a rolling ball is caught where it stops.
 constexpr double kStill_m_s = 0.01;
+// A reach's correction for a moved object starts this long after the user could see the move
+// (correct_reach): the hand's path changes about 100 ms after the object is displaced
+// (Paulignan et al. 1991).
+constexpr double kCorrectionDelay_s = 0.1;
 constexpr double kSettleLimit_s = 2;
 // A placed object is let go with its lowest point at most this far above the surface, and must
 // come to rest on it (as close) within kSettleLimit_s; else it was dropped.
@@ -135,6 +139,8 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
       length("approach_m", 0.05, "the last part of a reach, along the approach axis", at_least(0));
   margin_m_ = length("preshape_margin_m", 0.01,
                      "the aperture at the end of the reach beyond the object's width", at_least(0));
+  correct_m_ = length("correct_m", 0.005,
+                      "a reach corrects for an object whose grip site moved this far", above(0));
   pushed_m_ =
       length("pushed_m", 0.02, "an object the reach moved this far was pushed away", above(0));
   carry_tol_m_ = length("carry_tolerance_m", 0.03,
@@ -215,7 +221,9 @@ Pose TaskUser::wrist_W(const Memory& m, int64_t t) const {
     return p;
   }
   const bool next = m.wrist_next.duration_ns > 0 && t >= m.wrist_next.t0_ns;
-  return next ? m.wrist_next.at(t) : m.wrist.at(t);
+  Pose p = next ? m.wrist_next.at(t) : m.wrist.at(t);
+  p.p_m = to_vec3(eig(p.p_m) + eig(m.correction.at(t).p_m));
+  return p;
 }
 
 devices::JointAngles TaskUser::hand_of(const Memory& m, int64_t t) const {
@@ -264,6 +272,27 @@ void TaskUser::move(Memory& m, int64_t t, const Pose& to, double width_m, bool l
   if (loaded) mt = std::max(mt, std::sqrt(kMinJerkPeak * d / load_acceleration_m_s2(m)));
   m.wrist = {from, to, t, ns_of(mt)};
   m.wrist_next = {};
+  m.correction = {};
+  m.seen_ns = -1;
+}
+
+void TaskUser::correct_reach(Memory& m, int64_t t) const {
+  const physics::BodyState& s = object_of(tasks_[static_cast<size_t>(m.task)].object).state->get();
+  const Eigen::Vector3d site_O = eig(m.site_O);
+  const Eigen::Vector3d moved =
+      eig(s.p_m) + to_eigen(s.q) * site_O - (eig(m.ref_m) + to_eigen(m.ref_q) * site_O);
+  const Eigen::Vector3d aim = eig(m.correction.to.p_m);
+  if ((moved - aim).norm() < correct_m_) {
+    m.seen_ns = -1;
+    return;
+  }
+  if (m.seen_ns < 0) m.seen_ns = t;
+  if (t < m.seen_ns + ns_of(kCorrectionDelay_s)) return;
+  const Pose now = m.correction.at(t);
+  Pose to;
+  to.p_m = to_vec3(moved);
+  m.correction = {now, to, t, ns_of(movement_s((moved - eig(now.p_m)).norm(), m.grip_width_m))};
+  m.seen_ns = -1;
 }
 
 double TaskUser::movement_s(double distance_m, double width_m) const {
@@ -401,6 +430,10 @@ void TaskUser::begin(Context& ctx, Memory& m) {
       const double correct_s = pinch && error != eig(e.reach_error_m)
                                    ? movement_s((eig(e.reach_error_m) - error).norm(), g.width_m)
                                    : 0;
+      m.site_O = to_vec3(to_eigen(X_WO.q).conjugate() *
+                         (eig(g.X_WH.p_m) + to_eigen(g.X_WH.q) * grip.centre_H(g.s_pre) - obj));
+      m.ref_q = X_WO.q;
+      m.grip_width_m = g.width_m;
       g.X_WH.p_m = to_vec3(eig(g.X_WH.p_m) + error);
       if ((eig(g.X_WH.p_m) - eig(hand_.wrist.p_m)).norm() > reach_m_) {
         finish_task(ctx, m, "reach", kOutOfReach);
@@ -596,6 +629,7 @@ void TaskUser::update(Context& ctx) {
       if (since >= traits_.reaction_s) begin(ctx, m);
       return;
     case kReach:
+      correct_reach(m, t);
       if (t < m.wrist_next.end_ns()) return;
       ctx.event("reach", {{"task", m.task + 1.0}, {"outcome", 0}});
       for (int32_t& mode : m.mode)

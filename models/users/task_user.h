@@ -83,6 +83,9 @@
 //                                                                  object's surface (reach.h);
 //                                                                  never: it only backs off one
 //                                                                  it would be inside
+//   correct_m           default 0.005      unit "m"  range (0,inf) a reach corrects for an
+//                                                                  object whose grip site moved
+//                                                                  this far (correct_reach)
 //   pushed_m            default 0.02       unit "m"  range (0,inf) an object moved this far
 //                                                                  by the reach was pushed away
 //   carry_tolerance_m   default 0.03       unit "m"  range (0,inf) a carried object this close
@@ -186,6 +189,16 @@ class TaskUser final : public Component {
     double roll_width_m = 0, roll_open_m = 0;
     Vec3 roll_pads_W{};
     devices::JointAngles roll_open_per_m{};
+    // The reach's online correction (docs/users.md "Reach"): the grip site in the object's frame
+    // and the object's orientation when the reach was planned (its position is ref_m), the grip's
+    // width; the wrist's offset (its position part) from the planned path, a minimum-jerk move
+    // toward where the site has gone; seen_ns: when the site was first seen away from the
+    // offset's aim (−1: it is not).
+    Vec3 site_O{};
+    Quat ref_q{};
+    double grip_width_m = 0;
+    Transport correction{};
+    int64_t seen_ns = -1;
     int32_t attempt = 0;   // the current task's regrasps so far
     int32_t regrasps = 0;  // the run's regrasps so far (numbers their reach errors)
     // Throws (throw.h): from stroke_t0_ns on (< 0: no stroke) the wrist is stroke_from moved
@@ -211,6 +224,8 @@ class TaskUser final : public Component {
       v("stroke_from", stroke_from), v("stroke_u", stroke_u);
       v("stroke_accel_m", stroke_accel_m), v("stroke_speed_m_s", stroke_speed_m_s);
       v("stroke_cruise_s", stroke_cruise_s);
+      v("site_O", site_O), v("ref_q", ref_q), v("grip_width_m", grip_width_m);
+      v("correction", correction), v("seen_ns", seen_ns);
     }
   };
 
@@ -228,8 +243,14 @@ class TaskUser final : public Component {
   void step_digits(Context& ctx, Memory& m, double dt_s);
   void finish_task(Context& ctx, Memory& m, const char* event, int32_t outcome,
                    std::vector<Field> extra = {});
-  // A Fitts'-law move of the wrist to `to`; `loaded`: with the held object, no faster than its
-  // loads allow (load_acceleration_m_s2).
+  // The online correction during a reach (docs/users.md "Reach"): once the grip site, carried
+  // with the object since the reach was planned, has been correct_m or more from the offset's
+  // aim for kCorrectionDelay_s, the wrist's offset moves on a minimum-jerk path (Fitts' time
+  // for the distance) to where the site is then.
+  void correct_reach(Memory& m, int64_t t_ns) const;
+  // A Fitts'-law move of the wrist to `to` from where it is (a reach's correction so far
+  // included; the correction ends); `loaded`: with the held object, no faster than its loads
+  // allow (load_acceleration_m_s2).
   void move(Memory& m, int64_t t_ns, const Pose& to, double width_m, bool loaded = false);
   // A movement's duration: Fitts' law for `distance_m` to a target `width_m` wide, times the
   // user's time scale.
@@ -264,7 +285,7 @@ class TaskUser final : public Component {
   std::vector<Object> objects_;
   GraspType rest_;                          // the relaxed hand's path before the first grasp
   std::unique_ptr<hand::HandModel> model_;  // for planning rolls (null without a roll line)
-  double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_;
+  double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_, correct_m_;
   bool palm_power_;  // palm_contact: power
   int32_t regrasps_;
   Duration hold_timeout_, open_time_;
