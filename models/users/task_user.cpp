@@ -67,8 +67,8 @@ constexpr double kFlightLimit_s = 3;
 // no longer than kSettleLimit_s after the failed try: a rolling ball is caught where it stops.
 constexpr double kStill_m_s = 0.01;
 // A reach's correction for a moved object starts this long after the user could see the move
-// (correct_reach): the hand's path changes about 100 ms after the object is displaced
-// (Paulignan et al. 1991).
+// (correct_reach): the hand's path follows a displaced target after about 110 ms (Brenner &
+// Smeets 1997); 145-174 ms, 40 ms less at the effective onset, in Prablanc & Martin 1992.
 constexpr double kCorrectionDelay_s = 0.1;
 constexpr double kSettleLimit_s = 2;
 // A placed object is let go with its lowest point at most this far above the surface, and must

@@ -55,11 +55,13 @@ const Registry& registry() {
 // The user grasps the cube of schedules/users/scenes/cube_table.yaml (its state from a
 // motionless test.mover), feeling what test.feel says; grip and feel threshold fixed.
 // `tasks` and `held` (the classifier's held flag, fixed) replace the defaults; `user_params`
-// adds lines to the user's params (each "      key: value\n"), `duration` the run's.
+// adds lines to the user's params (each "      key: value\n"), `duration` the run's, `cube_vx`
+// the cube's speed along x (m/s) and `tail` lines after the connections.
 std::string closing_schedule(const std::string& contact_rad, double grip_rad,
                              const std::string& tasks = "grasp cube power above", int held = 0,
                              const std::string& user_params = "",
-                             const std::string& duration = "3 s") {
+                             const std::string& duration = "3 s", const std::string& cube_vx = "0",
+                             const std::string& tail = "") {
   return "tactus: 1\nrun: {duration: " + duration +
          ", seed: 4}\ninstances:\n"
          "  - name: user\n    impl: user.task\n    rate: 100 Hz\n"
@@ -72,9 +74,12 @@ std::string closing_schedule(const std::string& contact_rad, double grip_rad,
          "  - {name: feel, impl: test.feel, rate: 100 Hz, params: {contact_rad: " + contact_rad +
          "}}\n"
          "  - {name: cube, impl: test.mover, rate: 100 Hz,\n"
-         "     params: {x0_m: 0.45, z_m: 0.425, vx_m_s: 0}}\n"
+         "     params: {x0_m: 0.45, z_m: 0.425, vx_m_s: " +
+         cube_vx +
+         "}}\n"
          "connections:\n  - user.hand_rad -> feel.hand_rad\n  - feel.amplitude -> user.amplitude\n"
-         "  - cube.pose -> user.cube_state\n";
+         "  - cube.pose -> user.cube_state\n" +
+         tail;
 }
 
 // Per digit, its first joint when it was first felt, and the most it reached afterwards.
@@ -226,6 +231,43 @@ TEST(TaskUser, AGraspThatHoldsNothingIsTriedAgainUpToRegrasps) {
     if (closed) least_index_mcp = std::min(least_index_mcp, q[4]);
   }
   EXPECT_LT(least_index_mcp, 0.8);
+}
+
+// The cube slides along x from the start: the reach planned from where it was when the user
+// began follows it (the online correction), ending where the cube has gone; a cube at rest is
+// reached as without the correction (the same digest as with correct_m too large to act).
+TEST(TaskUser, AReachFollowsAnObjectThatMovedSinceItWasPlanned) {
+  struct Run {
+    double x_m = 0, reach_s = 0;
+    uint64_t digest = 0;
+  };
+  auto run = [](const std::string& vx, const std::string& params) {
+    System sys = test::make_system(
+        closing_schedule("[0.7, 0.8, 0.9, 1.0, 9]", 0, "grasp cube power above", 1, params, "3 s",
+                         vx,
+                         "measure:\n  - {name: x, port: user.wrist, field: \"p_m[0]\", "
+                         "stat: final}\n"),
+        "t.yaml", registry());
+    const test::RunResult r = test::run_system(sys);
+    Run out;
+    out.digest = r.digest;
+    out.x_m = r.measures.at(0).value;
+    for (const Event& e : r.events)
+      if (e.type == "reach") out.reach_s = e.t.to_seconds();
+    return out;
+  };
+  const std::string off = "      correct_m: 1\n";
+  const double v = 0.02;  // m/s
+  const Run fixed = run("0.02", off), followed = run("0.02", "");
+  // The plan starts after the reaction time (the user of seed 4), at the user's 100 Hz.
+  const double plan_s = draw_user(Population::named("default"), 4, "user").reaction_s;
+  ASSERT_GT(followed.reach_s, plan_s + 0.5);
+  // By the reach's end the cube has gone v · (reach − plan); the last correction aims at where
+  // it was at most correct_m (5 mm) plus the delay's travel ago.
+  const double gone = v * (followed.reach_s - plan_s);
+  EXPECT_LT(followed.x_m - fixed.x_m, gone + 0.001);
+  EXPECT_GT(followed.x_m - fixed.x_m, gone - 0.005 - v * 0.11 - 0.001);
+  EXPECT_EQ(run("0", off).digest, run("0", "").digest);
 }
 
 TEST(TaskUser, TheSameSeedGivesTheSameUserAndDigest) {
