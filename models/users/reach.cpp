@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "components/geometry/trimesh.h"
 #include "models/devices/virtual_user.h"
@@ -189,6 +190,18 @@ GraspTarget grasp_target(const GripGeometry& grip, const ObjectShape& shape, con
   if (palm_contact || face < surface) p += (face - surface) * n_W;
   g.X_WH = {to_vec3(p), to_quat(R)};
   return g;
+}
+
+Pose clear_above(const Pose& X_WH, const GripGeometry& grip, double clear_z_m) {
+  const Eigen::Quaterniond R = to_eigen(X_WH.q);
+  const Eigen::Vector3d n = R * Eigen::Vector3d::UnitY(), p = to_eigen(X_WH.p_m);
+  if (n.z() < kWithdrawUp) return X_WH;
+  double low = std::numeric_limits<double>::infinity();
+  for (const double side : {-0.5, 0.5})
+    low = std::min(
+        low, (p + R * (grip.centre_H(0) + side * grip.aperture_m(0) * grip.opposition_H(0))).z());
+  if (low >= clear_z_m) return X_WH;
+  return {to_vec3(p + (clear_z_m - low) / n.z() * n), X_WH.q};
 }
 
 Eigen::Vector3d launch_direction(const Eigen::Vector3d& from, const Eigen::Vector3d& to,

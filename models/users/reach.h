@@ -143,6 +143,14 @@ GraspTarget grasp_target(const GripGeometry& grip, const ObjectShape& shape, con
                          bool palm_contact, const Vec3& wrist_error_rad, double margin_m,
                          const SiteContext& ctx = {});
 
+// A hand that withdraws before a regrasp (docs/users.md "Grip and closing", Regrasps): X_WH
+// (already drawn back) moved on along the palm's normal (H's +Y, away from what the palm faces)
+// until the thumb and index tips of the grip's open hand (s = 0) are at least clear_z_m high in
+// W, if the normal rises by at least kWithdrawUp (its z in W: an approach from above); else
+// X_WH.
+inline constexpr double kWithdrawUp = 0.5;
+Pose clear_above(const Pose& X_WH, const GripGeometry& grip, double clear_z_m);
+
 // The unit launch direction that carries a ball thrown at `speed_m_s` from `from` to `to`
 // under gravity g (m/s², > 0): the lower of the two ballistic angles, or 45° above the
 // horizontal when the speed cannot reach the target.

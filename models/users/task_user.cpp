@@ -70,9 +70,6 @@ constexpr double kStill_m_s = 0.01;
 // (correct_reach): the hand's path follows a displaced target after about 110 ms (Brenner &
 // Smeets 1997); 145-174 ms, 40 ms less at the effective onset, in Prablanc & Martin 1992.
 constexpr double kCorrectionDelay_s = 0.1;
-// A hand whose palm's normal rises at least this much (its z in W, of 1) approached from
-// above: before a regrasp it withdraws until it is clear of the object's top (withdrawn).
-constexpr double kWithdrawUp = 0.5;
 constexpr double kSettleLimit_s = 2;
 // A placed object is let go with its lowest point at most this far above the surface, and must
 // come to rest on it (as close) within kSettleLimit_s; else it was dropped.
@@ -314,23 +311,12 @@ Pose TaskUser::drawn_back(const Pose& X_WH) const {
 }
 
 Pose TaskUser::withdrawn(const Memory& m, const Pose& X_WH) const {
-  Pose back = drawn_back(X_WH);
-  const Eigen::Quaterniond R = to_eigen(X_WH.q);
-  const Eigen::Vector3d n = R * Eigen::Vector3d::UnitY();  // the palm's normal, away from it
-  if (n.z() < kWithdrawUp) return back;
   const Task& task = tasks_[static_cast<size_t>(m.task)];
-  const physics::BodyState& s = object_of(task.object).state->get();
-  const double top = s.p_m[2] +
-                     object_of(task.object).shape.support_m(s.q, Eigen::Vector3d::UnitZ()) +
-                     digit_radius_m(hand_);
-  const GripGeometry& grip = *grips_[static_cast<size_t>(m.task)];
-  double low = std::numeric_limits<double>::infinity();
-  for (const double side : {-0.5, 0.5})
-    low = std::min(low, (eig(back.p_m) +
-                         R * (grip.centre_H(0) + side * grip.aperture_m(0) * grip.opposition_H(0)))
-                            .z());
-  if (low < top) back.p_m = to_vec3(eig(back.p_m) + (top - low) / n.z() * n);
-  return back;
+  const Object& o = object_of(task.object);
+  const physics::BodyState& s = o.state->get();
+  const double top = s.p_m[2] + o.shape.support_m(s.q, Eigen::Vector3d::UnitZ());
+  return clear_above(drawn_back(X_WH), *grips_[static_cast<size_t>(m.task)],
+                     top + digit_radius_m(hand_));
 }
 
 double TaskUser::top_m(const physics::Body& surface) {

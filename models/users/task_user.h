@@ -263,9 +263,8 @@ class TaskUser final : public Component {
   // The wrist drawn back by approach_m along the palm's normal (H's +Y: away from what the palm
   // faces).
   Pose drawn_back(const Pose& X_WH) const;
-  // Before a regrasp: drawn back, and farther along the palm's normal if the opened hand's thumb
-  // or index tip would then be less than a digit radius above the object's top (an approach
-  // from above; from the side, drawn back only).
+  // Before a regrasp: drawn back, then clear_above (reach.h) a digit radius above the object's
+  // top.
   Pose withdrawn(const Memory& m, const Pose& X_WH) const;
   // A place surface's top (z in W, its pose in the scene) and the gap from the placed object's
   // lowest point down to it.

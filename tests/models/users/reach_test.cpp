@@ -214,6 +214,35 @@ TEST(Reach, ATraysGripGoesClearOfTheBoxOnItWithTheDigitsAcrossIt) {
   EXPECT_NEAR(transform(c.X_WH, to_vec3(grip.centre_H(c.s_pre)))[0], 0.45, 1e-9);
 }
 
+TEST(Reach, AHandFromAboveWithdrawsUntilItsOpenTipsClearAHeight) {
+  const GripGeometry grip(hand::HandDimensions{}, *find_grasp_type("power"));
+  const Eigen::Quaterniond down = neutral_orientation(Approach::kAbove, {1, 0, 0}, false);
+  const Pose low{{0.4, 0, 0.5}, to_quat(down)};
+  // The open hand's lower tip (the thumb's: the opposition axis rises toward the index).
+  auto lowest = [&](const Pose& X) {
+    const Eigen::Quaterniond R = to_eigen(X.q);
+    double z = 1e300;
+    for (const double side : {-0.5, 0.5})
+      z = std::min(z, (to_eigen(X.p_m) +
+                       R * (grip.centre_H(0) + side * grip.aperture_m(0) * grip.opposition_H(0)))
+                          .z());
+    return z;
+  };
+  const double below = lowest(low);
+  ASSERT_LT(below, 0.5);  // the tips hang below the wrist
+  // Tips 3 cm too low: the hand rises straight up by 3 cm (palm down, its normal is +z).
+  const Pose up = clear_above(low, grip, below + 0.03);
+  EXPECT_NEAR(up.p_m[2], 0.53, 1e-12);
+  EXPECT_NEAR(up.p_m[0], 0.4, 1e-12);
+  EXPECT_NEAR(up.p_m[1], 0, 1e-12);
+  EXPECT_NEAR(lowest(up), below + 0.03, 1e-12);
+  // Already clear: unchanged.
+  EXPECT_EQ(clear_above(low, grip, below - 0.01).p_m, low.p_m);
+  // From the side (the palm's normal horizontal): unchanged however low the tips are.
+  const Pose side{{0.4, 0, 0.5}, to_quat(neutral_orientation(Approach::kSide, {1, 0, 0}, false))};
+  EXPECT_EQ(clear_above(side, grip, 1.0).p_m, side.p_m);
+}
+
 TEST(Reach, TheLaunchDirectionHitsTheTarget) {
   const Eigen::Vector3d from(0, 0, 1), to(2, 0, 0.5);
   const double v = 5, g = 9.81;
