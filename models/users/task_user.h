@@ -12,11 +12,13 @@
 // hand/kinematics.h tracker_mounting) and the 22 joint angles. It starts where the scene's
 // hand is (its `hands:` entry: wrist pose, side, length and breadth) with the `relaxed`
 // posture's fingers (wrist joints 0), and every reach is planned from the objects' states at
-// the moment it starts, so no coordinate in a schedule is fitted.
+// the moment it starts, so no coordinate in a schedule is fitted. During a reach the user
+// watches the object: one moved since the plan gets a corrective submovement (correct_reach).
 //
 // A grasp whose closed hand does not hold the object when hold_timeout runs out (outcome
 // no_contact, pushed_away or timed_out) is tried again, up to `regrasps` times: the user opens
-// the hand while drawing it back by approach_m against the approach, waits for the object to
+// the hand while drawing it back by approach_m against the approach (from above, on until the
+// open hand is clear of the object's top: reach.h clear_above), waits for the object to
 // come to rest (below 1 cm/s, at most 2 s after the try), waits the reaction time and reaches
 // anew, planned from where the object is then, with the new reach's own errors
 // (population.h draw_regrasp_errors); event `regrasp` (`task`, `outcome` the reason, `attempt`
