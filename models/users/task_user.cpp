@@ -288,6 +288,8 @@ void TaskUser::correct_reach(Memory& m, int64_t t) const {
   }
   if (m.seen_ns < 0) m.seen_ns = t;
   if (t < m.seen_ns + ns_of(kCorrectionDelay_s)) return;
+  // An object gone out of the arm's reach is not followed (the plan's out_of_reach rule).
+  if ((eig(m.wrist_next.to.p_m) + moved - eig(hand_.wrist.p_m)).norm() > reach_m_) return;
   const Pose now = m.correction.at(t);
   Pose to;
   to.p_m = to_vec3(moved);

@@ -248,7 +248,8 @@ class TaskUser final : public Component {
   // The online correction during a reach (docs/users.md "Reach"): once the grip site, carried
   // with the object since the reach was planned, has been correct_m or more from the offset's
   // aim for kCorrectionDelay_s, the wrist's offset moves on a minimum-jerk path (Fitts' time
-  // for the distance) to where the site is then.
+  // for the distance) to where the site is then, unless the grasp pose would then be farther
+  // than reach_m from the wrist's start.
   void correct_reach(Memory& m, int64_t t_ns) const;
   // A Fitts'-law move of the wrist to `to` from where it is (a reach's correction so far
   // included; the correction ends); `loaded`: with the held object, no faster than its loads

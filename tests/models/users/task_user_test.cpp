@@ -268,6 +268,11 @@ TEST(TaskUser, AReachFollowsAnObjectThatMovedSinceItWasPlanned) {
   EXPECT_LT(followed.x_m - fixed.x_m, gone + 0.001);
   EXPECT_GT(followed.x_m - fixed.x_m, gone - 0.005 - v * 0.11 - 0.001);
   EXPECT_EQ(run("0", off).digest, run("0", "").digest);
+  // A cube that slides out of the arm's reach (0.6 m from the wrist's start, the scene's hand at
+  // x 0.2 m) is followed only as far as the reach goes.
+  const double far_x = run("0.6", "").x_m;
+  EXPECT_GT(far_x, run("0.6", off).x_m + 0.05);
+  EXPECT_LT(far_x, 0.2 + 0.6);
 }
 
 TEST(TaskUser, TheSameSeedGivesTheSameUserAndDigest) {
