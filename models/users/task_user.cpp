@@ -66,11 +66,11 @@ constexpr double kFlightLimit_s = 3;
 // Before a regrasp the user waits for the object to come to rest (slower than kStill_m_s), but
 // no longer than kSettleLimit_s after the failed try: a rolling ball is caught where it stops.
 constexpr double kStill_m_s = 0.01;
+constexpr double kSettleLimit_s = 2;
 // A reach's correction for a moved object starts this long after the user could see the move
 // (correct_reach): the hand's path follows a displaced target after about 110 ms (Brenner &
 // Smeets 1997); 145-174 ms, 40 ms less at the effective onset, in Prablanc & Martin 1992.
 constexpr double kCorrectionDelay_s = 0.1;
-constexpr double kSettleLimit_s = 2;
 // A placed object is let go with its lowest point at most this far above the surface, and must
 // come to rest on it (as close) within kSettleLimit_s; else it was dropped.
 constexpr double kPlaceGap_m = 0.01;
