@@ -18,7 +18,6 @@ constexpr std::array<int, 3> kIndexJoints = {4, 5, 6};     // mcp, pip, dip
 constexpr double kStep_rad = 1e-6;                         // finite differences
 constexpr double kDamping_m = 0.002;                       // λ of the damped least squares
 constexpr int kIterations = 4;                             // steps per sample
-constexpr int kSqueezeIterations = 12;                     // steps of pads_toward
 
 // The point a digit's line moves: its fingertip (proxy < 0) or a point fixed in one of its
 // proxies (`local` in the proxy's frame).
@@ -188,47 +187,6 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   const double most = *std::max_element(travel.begin(), travel.end());
   plan.duration_s = speed_rad_s > 0 ? most / speed_rad_s : 0;
   return plan;
-}
-
-Eigen::Vector3d pad_H(hand::HandModel& model, const devices::JointAngles& q, const PadPoint& p) {
-  return tip_H(model, q, Point{0, p.proxy, p.local});
-}
-
-Eigen::Vector3d capsule_point_toward(const Eigen::Vector3d& p, const Eigen::Vector3d& z, double h,
-                                     double r, const Eigen::Vector3d& c, const Eigen::Vector3d& u) {
-  // The segment's point nearest the line: minimise |p + s z − c − w u| over s in [−h, h].
-  const Eigen::Vector3d d = p - c;
-  const double zu = z.dot(u), den = 1 - zu * zu;
-  const double s = den > 1e-12 ? std::clamp((zu * d.dot(u) - d.dot(z)) / den, -h, h) : 0.0;
-  const Eigen::Vector3d q = p + s * z;
-  const Eigen::Vector3d off = (q - c) - (q - c).dot(u) * u;  // from the line to q, across it
-  return off.norm() > 0 ? Eigen::Vector3d(q - r * off.normalized()) : q;
-}
-
-std::array<Eigen::Vector3d, 2> squeeze_goals(const std::array<Eigen::Vector3d, 2>& seen,
-                                             const std::array<double, 2>& depth_m) {
-  const Eigen::Vector3d d = seen[1] - seen[0];
-  const Eigen::Vector3d n =
-      d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
-  return {seen[0] + depth_m[0] * n, seen[1] - depth_m[1] * n};
-}
-
-devices::JointAngles pads_toward(hand::HandModel& model, const devices::JointAngles& q,
-                                 const std::array<PadPoint, 2>& pads,
-                                 const std::array<Eigen::Vector3d, 2>& goal_H) {
-  devices::JointAngles at = q;
-  const auto clamp = [&] {
-    for (const hand::JointInfo& j : model.joints())
-      if (at[j.glove] != q[j.glove]) at[j.glove] = std::clamp(at[j.glove], j.min_rad, j.max_rad);
-  };
-  for (int k = 0; k < kSqueezeIterations; ++k) {
-    step_toward(model, at, Point{0, pads[0].proxy, pads[0].local}, kThumbJoints, goal_H[0]);
-    step_toward(model, at, Point{1, pads[1].proxy, pads[1].local}, kIndexJoints, goal_H[1]);
-    clamp();
-  }
-  devices::JointAngles out{};
-  for (int j = 0; j < devices::kHandJoints; ++j) out[j] = at[j] - q[j];
-  return out;
 }
 
 }  // namespace tactus::users

@@ -73,32 +73,4 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
                    double angle_rad, double speed_rad_s,
                    const Eigen::Vector3d& across_H = Eigen::Vector3d::Zero());
 
-// The hold after a roll (docs/users.md "Roll"): the pads are points fixed in the thumb's and the
-// index's distal proxies (pinch.h's pads where the roll begins). The user sees where the drawn
-// (simulated) pads are and squeezes along the line joining them, each tracked pad `depth_m` past
-// its drawn one toward the other (the grip force of the pinch, none of it along the marker's
-// surface), rather than along the closing axis the roll has turned away from.
-struct PadPoint {
-  int proxy = -1;                  // HandModel::proxies index
-  Eigen::Vector3d local{0, 0, 0};  // in the proxy's frame
-};
-// Pad p in H with the hand at q.
-Eigen::Vector3d pad_H(hand::HandModel& model, const devices::JointAngles& q, const PadPoint& p);
-// Where a capsule (segment centre p, unit axis z, half length h, radius r) touches a round body
-// whose axis is the line through c along the unit u: its surface point nearest that line (from
-// the segment's point nearest it, r toward it). The drawn pad of the hold after the roll.
-Eigen::Vector3d capsule_point_toward(const Eigen::Vector3d& p, const Eigen::Vector3d& z, double h,
-                                     double r, const Eigen::Vector3d& c, const Eigen::Vector3d& u);
-// The goals of the tracked pads for drawn pads at seen[0] (thumb) and seen[1] (index): each
-// depth_m[k] past its drawn pad along the line joining them, toward the other.
-std::array<Eigen::Vector3d, 2> squeeze_goals(const std::array<Eigen::Vector3d, 2>& seen,
-                                             const std::array<double, 2>& depth_m);
-// The joint change from q (glove order; the thumb's roll, mcp, ip, abd and the index's mcp, pip,
-// dip only) that moves the thumb's pad toward goal_H[0] and the index's toward goal_H[1], by the
-// damped least squares of the roll's lines (the index's tip moves in its flexion plane only),
-// within the joints' limits.
-devices::JointAngles pads_toward(hand::HandModel& model, const devices::JointAngles& q,
-                                 const std::array<PadPoint, 2>& pads,
-                                 const std::array<Eigen::Vector3d, 2>& goal_H);
-
 }  // namespace tactus::users

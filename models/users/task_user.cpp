@@ -184,14 +184,8 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
                           nullptr});
     }
   if (std::any_of(tasks_.begin(), tasks_.end(),
-                  [](const Task& t) { return t.kind == Task::kRoll; })) {
+                  [](const Task& t) { return t.kind == Task::kRoll; }))
     model_ = std::make_unique<hand::HandModel>(dims);
-    seen_hand_ = std::make_unique<Input<physics::HandProxies>>(
-        this,
-        PortSpec{"hand_seen", "", "W",
-                 "the drawn (simulated) hand's proxies, for the hold after a roll (roll.h)"},
-        physics::HandProxies{});
-  }
   rest_ = *find_grasp_type("relaxed");
   set_no_feedthrough();
   Memory m;
@@ -554,61 +548,9 @@ void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
   m.roll_t0_ns = t;
   m.roll_ns = ns_of(kRollSlowdown * plan.duration_s);
   m.roll_q0 = o.state->get().q;
-  // The pads the hold after the roll squeezes with, and the pinch's squeeze: how far each
-  // tracked pad is past its drawn one now along the drawn pads' line, toward the other.
-  const Pads pad = pads_H(*model_, q);
-  m.roll_pad_proxy = {pad.thumb_proxy, pad.index_proxy};
-  const PadsSeen seen = pads_seen(m, t);
-  m.roll_depth_m = {};
-  if (seen.seen) {
-    const Eigen::Vector3d line = (seen.drawn_W[1] - seen.drawn_W[0]).normalized();
-    m.roll_depth_m = {std::max(0.0, (seen.tracked_W[0] - seen.drawn_W[0]).dot(line)),
-                      std::max(0.0, (seen.drawn_W[1] - seen.tracked_W[1]).dot(line))};
-  }
   const Eigen::Vector3d a = R_WH * plan.axis_H;
   m.roll_axis_W = to_vec3(!round ? a : c.dot(a) < 0 ? Eigen::Vector3d(-c) : c);
   m.phase = kRoll;
-}
-
-TaskUser::PadsSeen TaskUser::pads_seen(const Memory& m, int64_t t) const {
-  PadsSeen out;
-  const std::vector<physics::BodyState>& drawn = seen_hand_->get().bodies;
-  out.seen = drawn.size() == model_->proxies().size();
-  if (!out.seen) return out;
-  const Pose X_WH = wrist_W(m, t);
-  const devices::JointAngles q = hand_of(m, t);
-  const physics::BodyState& o = object_of(tasks_[static_cast<size_t>(m.task)].object).state->get();
-  const Eigen::Vector3d c = to_eigen(o.q) * Eigen::Vector3d::UnitZ();
-  for (size_t k = 0; k < 2; ++k) {
-    const int proxy = m.roll_pad_proxy[k];
-    const physics::BodyState& b = drawn[static_cast<size_t>(proxy)];
-    const hand::HandModel::Proxy& shape = model_->proxies()[static_cast<size_t>(proxy)];
-    const Eigen::Quaterniond R = to_eigen(b.q);
-    out.drawn_W[k] = capsule_point_toward(eig(b.p_m), R * Eigen::Vector3d::UnitZ(), shape.size[1],
-                                          shape.size[0], eig(o.p_m), c);
-    out.pads[k] = {proxy, R.conjugate() * (out.drawn_W[k] - eig(b.p_m))};
-    out.tracked_W[k] = eig(X_WH.p_m) + to_eigen(X_WH.q) * pad_H(*model_, q, out.pads[k]);
-  }
-  return out;
-}
-
-void TaskUser::begin_squeeze(Memory& m, int64_t t) {
-  const PadsSeen seen = pads_seen(m, t);
-  const devices::JointAngles q = hand_of(m, t);
-  m.roll_base = roll_offset(m, t);
-  m.roll_path.assign(devices::kHandJoints, 0.0);
-  if (!seen.seen) return;
-  const Pose X_WH = wrist_W(m, t);
-  const Eigen::Quaterniond R_HW = to_eigen(X_WH.q).conjugate();
-  std::array<Eigen::Vector3d, 2> drawn_H;
-  for (size_t k = 0; k < 2; ++k) drawn_H[k] = R_HW * (seen.drawn_W[k] - eig(X_WH.p_m));
-  const devices::JointAngles dq =
-      pads_toward(*model_, q, seen.pads, squeeze_goals(drawn_H, m.roll_depth_m));
-  m.roll_path.insert(m.roll_path.end(), dq.begin(), dq.end());
-  double most = 0;
-  for (const double x : dq) most = std::max(most, std::abs(x));
-  m.roll_t0_ns = t;
-  m.roll_ns = ns_of(most / traits_.close_speed_rad_s);
 }
 
 void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
@@ -794,7 +736,8 @@ void TaskUser::update(Context& ctx) {
       // asked (success; the offset so far stays); at the plan's end (kRollOn times the angle)
       // short of it, the tips slipped.
       if (turned * std::copysign(1.0, task.angle_rad) >= std::abs(task.angle_rad)) {
-        begin_squeeze(m, t);
+        m.roll_base = roll_offset(m, t);
+        m.roll_path.assign(devices::kHandJoints, 0.0);
         return finish_task(ctx, m, "roll", kSuccess, {{"angle_rad", turned}});
       }
       if (t < m.roll_t0_ns + m.roll_ns) return;
