@@ -13,9 +13,11 @@
 namespace tactus::users {
 namespace {
 
-constexpr double kStep_rad = 1e-6;    // finite differences
-constexpr double kDamping_m = 0.002;  // λ of the damped least squares
-constexpr int kIterations = 4;        // steps per sample
+constexpr std::array<int, 4> kThumbJoints = {0, 1, 2, 3};  // roll, mcp, ip, abd (glove order)
+constexpr std::array<int, 3> kIndexJoints = {4, 5, 6};     // mcp, pip, dip
+constexpr double kStep_rad = 1e-6;                         // finite differences
+constexpr double kDamping_m = 0.002;                       // λ of the damped least squares
+constexpr int kIterations = 4;                             // steps per sample
 
 // The point a digit's line moves: its fingertip (proxy < 0) or a point fixed in one of its
 // proxies (`local` in the proxy's frame).
@@ -117,7 +119,7 @@ RollAxes roll_axes_H(hand::HandModel& model, const devices::JointAngles& q,
   out.opposition_H = across_H.norm() > 0 ? across_H.normalized() : (index0 - thumb0).normalized();
   // The index's flexion joints move its tip in a plane: the normal n of that plane is the
   // Jacobian's least left singular vector; t = n × o lies in it, across o, signed proximal.
-  const Eigen::MatrixXd J = jacobian(model, q, Point{1}, kRollIndexJoints);
+  const Eigen::MatrixXd J = jacobian(model, q, Point{1}, kIndexJoints);
   out.normal_H = J.jacobiSvd(Eigen::ComputeFullU).matrixU().col(2);
   const Eigen::Vector3d& o = out.opposition_H;
   out.tangent_H = out.normal_H.cross(o).normalized();
@@ -150,14 +152,14 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
     const size_t n = digit_line(model, q, digit, joints, dir, total, 2 * RollPlan::kSamples).size();
     return total * static_cast<double>(n - 1) / (2 * RollPlan::kSamples);
   };
-  const double reach_index = reach(index_point, kRollIndexJoints, u),
-               reach_thumb = reach(thumb_point, kRollThumbJoints, -u);
+  const double reach_index = reach(index_point, kIndexJoints, u),
+               reach_thumb = reach(thumb_point, kThumbJoints, -u);
   const double s_index = std::min(reach_index, std::max(0.5 * total, total - reach_thumb));
   const double s_thumb = std::min(reach_thumb, total - s_index);
   const auto index =
-      digit_line(model, q, index_point, kRollIndexJoints, u, s_index, RollPlan::kSamples);
+      digit_line(model, q, index_point, kIndexJoints, u, s_index, RollPlan::kSamples);
   const auto thumb =
-      digit_line(model, q, thumb_point, kRollThumbJoints, -u, s_thumb, RollPlan::kSamples);
+      digit_line(model, q, thumb_point, kThumbJoints, -u, s_thumb, RollPlan::kSamples);
   const size_t n = std::min(index.size(), thumb.size());
   std::array<double, devices::kHandJoints> travel{};
   for (size_t k = 0; k < n; ++k) {
@@ -176,9 +178,8 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   // Opening: each tip 0.5 mm out along o (the index in its plane: it cannot leave it).
   const Eigen::Vector3d in_plane = (o - o.dot(normal) * normal).normalized();
   const double index_out = 0.5e-3 / std::max(0.1, in_plane.dot(o));
-  const auto open_index =
-      digit_line(model, q, index_point, kRollIndexJoints, in_plane, index_out, 1);
-  const auto open_thumb = digit_line(model, q, thumb_point, kRollThumbJoints, -o, 0.5e-3, 1);
+  const auto open_index = digit_line(model, q, index_point, kIndexJoints, in_plane, index_out, 1);
+  const auto open_thumb = digit_line(model, q, thumb_point, kThumbJoints, -o, 0.5e-3, 1);
   for (int j = 0; j < devices::kHandJoints; ++j)
     plan.open_per_m[j] = ((open_index.size() > 1 ? open_index[1][j] : 0) +
                           (open_thumb.size() > 1 ? open_thumb[1][j] : 0)) /
@@ -186,21 +187,6 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   const double most = *std::max_element(travel.begin(), travel.end());
   plan.duration_s = speed_rad_s > 0 ? most / speed_rad_s : 0;
   return plan;
-}
-
-Eigen::Vector3d pad_H(hand::HandModel& model, const devices::JointAngles& q, const PadPoint& p) {
-  return tip_H(model, q, Point{0, p.proxy, p.local});
-}
-
-Eigen::Vector3d capsule_point_toward(const Eigen::Vector3d& p, const Eigen::Vector3d& z, double h,
-                                     double r, const Eigen::Vector3d& c, const Eigen::Vector3d& u) {
-  // The segment's point nearest the line: minimise |p + s z − c − w u| over s in [−h, h].
-  const Eigen::Vector3d d = p - c;
-  const double zu = z.dot(u), den = 1 - zu * zu;
-  const double s = den > 1e-12 ? std::clamp((zu * d.dot(u) - d.dot(z)) / den, -h, h) : 0.0;
-  const Eigen::Vector3d q = p + s * z;
-  const Eigen::Vector3d off = (q - c) - (q - c).dot(u) * u;  // from the line to q, across it
-  return off.norm() > 0 ? Eigen::Vector3d(q - r * off.normalized()) : q;
 }
 
 }  // namespace tactus::users

@@ -73,22 +73,4 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
                    double angle_rad, double speed_rad_s,
                    const Eigen::Vector3d& across_H = Eigen::Vector3d::Zero());
 
-// The joints a roll moves (glove order): the thumb's roll, mcp, ip, abd; the index's mcp, pip, dip.
-inline constexpr std::array<int, 4> kRollThumbJoints = {0, 1, 2, 3};
-inline constexpr std::array<int, 3> kRollIndexJoints = {4, 5, 6};
-
-// The hold after a roll (docs/users.md "Roll") compares the tracked pads with the drawn
-// (simulated) ones the user sees: a pad is a point fixed in a digit's distal proxy.
-struct PadPoint {
-  int proxy = -1;                  // HandModel::proxies index
-  Eigen::Vector3d local{0, 0, 0};  // in the proxy's frame
-};
-// Pad p in H with the hand at q.
-Eigen::Vector3d pad_H(hand::HandModel& model, const devices::JointAngles& q, const PadPoint& p);
-// Where a capsule (segment centre p, unit axis z, half length h, radius r) touches a round body
-// whose axis is the line through c along the unit u: its surface point nearest that line (from
-// the segment's point nearest it, r toward it). The drawn pad of the hold after the roll.
-Eigen::Vector3d capsule_point_toward(const Eigen::Vector3d& p, const Eigen::Vector3d& z, double h,
-                                     double r, const Eigen::Vector3d& c, const Eigen::Vector3d& u);
-
 }  // namespace tactus::users

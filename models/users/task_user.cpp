@@ -78,9 +78,6 @@ constexpr double kRollOn = 2;
 // closing speed per joint: set with the spool's first runs (issue 18's sixth session), its
 // effect alone not measured.
 constexpr double kRollSlowdown = 3;
-// The hold after a roll finds where each digit's tracked pad is level with its drawn one by this
-// many halvings of the path (begin_hold).
-constexpr int kHoldBisections = 10;
 
 // Whether p is over `body`'s top: within its support along the body's own x and y axes.
 bool over_body(const physics::Body& body, const Eigen::Vector3d& p) {
@@ -187,14 +184,8 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
                           nullptr});
     }
   if (std::any_of(tasks_.begin(), tasks_.end(),
-                  [](const Task& t) { return t.kind == Task::kRoll; })) {
+                  [](const Task& t) { return t.kind == Task::kRoll; }))
     model_ = std::make_unique<hand::HandModel>(dims);
-    seen_hand_ = std::make_unique<Input<physics::HandProxies>>(
-        this,
-        PortSpec{"hand_seen", "", "W",
-                 "the drawn (simulated) hand's proxies, for the hold after a roll (roll.h)"},
-        physics::HandProxies{});
-  }
   rest_ = *find_grasp_type("relaxed");
   set_no_feedthrough();
   Memory m;
@@ -508,14 +499,10 @@ void TaskUser::begin(Context& ctx, Memory& m) {
   }
 }
 
-double TaskUser::roll_fraction(const Memory& m, int64_t t) const {
-  if (t < m.roll_t0_ns) return 0;
-  return m.roll_ns > 0 ? devices::min_jerk(static_cast<double>(t - m.roll_t0_ns) /
-                                           static_cast<double>(m.roll_ns))
-                       : 1;
-}
-
-devices::JointAngles TaskUser::roll_path_at(const Memory& m, double r) const {
+devices::JointAngles TaskUser::roll_offset(const Memory& m, int64_t t) const {
+  double r = t >= m.roll_t0_ns ? 1 : 0;
+  if (m.roll_ns > 0 && t >= m.roll_t0_ns)
+    r = devices::min_jerk(static_cast<double>(t - m.roll_t0_ns) / static_cast<double>(m.roll_ns));
   const size_t samples = m.roll_path.size() / devices::kHandJoints;
   const double x = r * static_cast<double>(samples - 1);
   const size_t i = std::min(static_cast<size_t>(x), samples > 1 ? samples - 2 : 0);
@@ -527,10 +514,6 @@ devices::JointAngles TaskUser::roll_path_at(const Memory& m, double r) const {
     q[j] += a + f * (b - a);
   }
   return q;
-}
-
-devices::JointAngles TaskUser::roll_offset(const Memory& m, int64_t t) const {
-  return roll_path_at(m, roll_fraction(m, t));
 }
 
 void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
@@ -565,80 +548,9 @@ void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
   m.roll_t0_ns = t;
   m.roll_ns = ns_of(kRollSlowdown * plan.duration_s);
   m.roll_q0 = o.state->get().q;
-  // The pads the hold after the roll compares (begin_hold).
-  const Pads pad = pads_H(*model_, q);
-  m.roll_pad_proxy = {pad.thumb_proxy, pad.index_proxy};
-  m.roll_way_H = to_vec3((task.angle_rad < 0 ? -1.0 : 1.0) * plan.tangent_H);
   const Eigen::Vector3d a = R_WH * plan.axis_H;
   m.roll_axis_W = to_vec3(!round ? a : c.dot(a) < 0 ? Eigen::Vector3d(-c) : c);
   m.phase = kRoll;
-}
-
-TaskUser::PadsSeen TaskUser::pads_seen(const Memory& m, int64_t t) const {
-  PadsSeen out;
-  const std::vector<physics::BodyState>& drawn = seen_hand_->get().bodies;
-  out.seen = drawn.size() == model_->proxies().size();
-  if (!out.seen) return out;
-  const Pose X_WH = wrist_W(m, t);
-  const devices::JointAngles q = hand_of(m, t);
-  const physics::BodyState& o = object_of(tasks_[static_cast<size_t>(m.task)].object).state->get();
-  const Eigen::Vector3d c = to_eigen(o.q) * Eigen::Vector3d::UnitZ();
-  for (size_t k = 0; k < 2; ++k) {
-    const int proxy = m.roll_pad_proxy[k];
-    const physics::BodyState& b = drawn[static_cast<size_t>(proxy)];
-    const hand::HandModel::Proxy& shape = model_->proxies()[static_cast<size_t>(proxy)];
-    const Eigen::Quaterniond R = to_eigen(b.q);
-    out.drawn_W[k] = capsule_point_toward(eig(b.p_m), R * Eigen::Vector3d::UnitZ(), shape.size[1],
-                                          shape.size[0], eig(o.p_m), c);
-    out.pads[k] = {proxy, R.conjugate() * (out.drawn_W[k] - eig(b.p_m))};
-    out.tracked_W[k] = eig(X_WH.p_m) + to_eigen(X_WH.q) * pad_H(*model_, q, out.pads[k]);
-  }
-  return out;
-}
-
-void TaskUser::begin_hold(Memory& m, int64_t t) {
-  const PadsSeen seen = pads_seen(m, t);
-  const double r_now = roll_fraction(m, t);
-  const devices::JointAngles now = roll_offset(m, t), q = hand_of(m, t);
-  devices::JointAngles to = now;
-  if (seen.seen) {
-    const Pose X_WH = wrist_W(m, t);
-    const Eigen::Quaterniond R_HW = to_eigen(X_WH.q).conjugate();
-    for (size_t k = 0; k < 2; ++k) {
-      const Eigen::Vector3d drawn_H = R_HW * (seen.drawn_W[k] - eig(X_WH.p_m));
-      const Eigen::Vector3d way = (k == 0 ? -1.0 : 1.0) * eig(m.roll_way_H);
-      // The tracked pad's lead over the drawn one along its way at path fraction r.
-      const auto lead = [&](double r) {
-        const devices::JointAngles at = roll_path_at(m, r);
-        devices::JointAngles qr = q;
-        for (int j = 0; j < devices::kHandJoints; ++j) qr[j] += at[j] - now[j];
-        return (pad_H(*model_, qr, seen.pads[k]) - drawn_H).dot(way);
-      };
-      double r = r_now;
-      if (lead(r_now) > 0) {
-        double lo = 0, hi = r_now;
-        for (int i = 0; i < kHoldBisections; ++i) {
-          const double mid = 0.5 * (lo + hi);
-          (lead(mid) > 0 ? hi : lo) = mid;
-        }
-        r = lo;
-      }
-      const devices::JointAngles at = roll_path_at(m, r);
-      if (k == 0)
-        for (const int j : kRollThumbJoints) to[j] = at[j];
-      else
-        for (const int j : kRollIndexJoints) to[j] = at[j];
-    }
-  }
-  m.roll_base = now;
-  m.roll_path.assign(devices::kHandJoints, 0.0);
-  double most = 0;
-  for (int j = 0; j < devices::kHandJoints; ++j) {
-    m.roll_path.push_back(to[j] - now[j]);
-    most = std::max(most, std::abs(to[j] - now[j]));
-  }
-  m.roll_t0_ns = t;
-  m.roll_ns = ns_of(most / traits_.close_speed_rad_s);
 }
 
 void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
@@ -824,7 +736,8 @@ void TaskUser::update(Context& ctx) {
       // asked (success; the offset so far stays); at the plan's end (kRollOn times the angle)
       // short of it, the tips slipped.
       if (turned * std::copysign(1.0, task.angle_rad) >= std::abs(task.angle_rad)) {
-        begin_hold(m, t);
+        m.roll_base = roll_offset(m, t);
+        m.roll_path.assign(devices::kHandJoints, 0.0);
         return finish_task(ctx, m, "roll", kSuccess, {{"angle_rad", turned}});
       }
       if (t < m.roll_t0_ns + m.roll_ns) return;

@@ -56,11 +56,6 @@
 //                                                               (physics.ode's output)
 //   in  <object>_grasp  grasp.ObjectGrasp   unit ""     frame -  per such object: whether the
 //                                                               classifier holds it
-//   in  hand_seen       physics.HandProxies unit ""     frame W  with a roll line: the drawn
-//                                                               (simulated) hand's proxies
-//                                                               (physics.ode's <hand>_proxies),
-//                                                               for the hold after the roll
-//                                                               (roll.h); unconnected: none
 // Parameters:
 //   scene               default ""         unit ""   range -       the physics.ode instance's
 //                                                                  scene file (required)
@@ -191,10 +186,6 @@ class TaskUser final : public Component {
     double roll_width_m = 0, roll_open_m = 0;
     Vec3 roll_pads_W{};
     devices::JointAngles roll_open_per_m{};
-    // The hold after the roll (begin_hold): the thumb's and the index's distal proxies, and the
-    // way the index's pad moves in the roll (H; the thumb's the other way).
-    std::array<int32_t, 2> roll_pad_proxy{-1, -1};
-    Vec3 roll_way_H{};
     int32_t attempt = 0;   // the current task's regrasps so far
     int32_t regrasps = 0;  // the run's regrasps so far (numbers their reach errors)
     // Throws (throw.h): from stroke_t0_ns on (< 0: no stroke) the wrist is stroke_from moved
@@ -215,8 +206,7 @@ class TaskUser final : public Component {
       v("roll_t0_ns", roll_t0_ns), v("roll_ns", roll_ns), v("roll_q0", roll_q0);
       v("roll_axis_W", roll_axis_W), v("attempt", attempt), v("regrasps", regrasps);
       v("roll_width_m", roll_width_m), v("roll_open_m", roll_open_m), v("roll_pads_W", roll_pads_W);
-      v("roll_open_per_m", roll_open_per_m), v("roll_pad_proxy", roll_pad_proxy);
-      v("roll_way_H", roll_way_H);
+      v("roll_open_per_m", roll_open_per_m);
       v("stroke_t0_ns", stroke_t0_ns), v("open_end_ns", open_end_ns);
       v("stroke_from", stroke_from), v("stroke_u", stroke_u);
       v("stroke_accel_m", stroke_accel_m), v("stroke_speed_m_s", stroke_speed_m_s);
@@ -274,26 +264,6 @@ class TaskUser final : public Component {
   std::vector<Object> objects_;
   GraspType rest_;                          // the relaxed hand's path before the first grasp
   std::unique_ptr<hand::HandModel> model_;  // for planning rolls (null without a roll line)
-  // The drawn (simulated) hand the user sees, for the hold after a roll (null without a roll
-  // line; unconnected: no bodies, the hold is the pinch's).
-  std::unique_ptr<Input<physics::HandProxies>> seen_hand_;
-  // The roll's pads as the user sees them at t (roll.h): where each drawn distal capsule
-  // (Memory::roll_pad_proxy) touches the rolled body (capsule_point_toward its axis), that point
-  // of the proxy, and where it is on the tracked hand; seen false: the drawn hand is not seen.
-  struct PadsSeen {
-    std::array<PadPoint, 2> pads;
-    std::array<Eigen::Vector3d, 2> tracked_W, drawn_W;
-    bool seen = false;
-  };
-  PadsSeen pads_seen(const Memory& m, int64_t t_ns) const;
-  // At a roll's success (docs/users.md "Roll"): each digit goes back along the roll's path,
-  // over the digits' time, to where its tracked pad is level with the drawn one along the roll's
-  // way (no lead left to drive the object on), the squeeze across kept as the path has it.
-  void begin_hold(Memory& m, int64_t t_ns);
-  // The roll's path fraction at t (minimum jerk over [roll_t0, +roll_ns]) and the joint change
-  // of the rolls at fraction r of the current path (roll_base plus its point there).
-  double roll_fraction(const Memory& m, int64_t t_ns) const;
-  devices::JointAngles roll_path_at(const Memory& m, double r) const;
   double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_;
   bool palm_power_;  // palm_contact: power
   int32_t regrasps_;
