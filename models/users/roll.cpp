@@ -18,6 +18,7 @@ constexpr std::array<int, 3> kIndexJoints = {4, 5, 6};     // mcp, pip, dip
 constexpr double kStep_rad = 1e-6;                         // finite differences
 constexpr double kDamping_m = 0.002;                       // λ of the damped least squares
 constexpr int kIterations = 4;                             // steps per sample
+constexpr int kFitIterations = 10;                         // steps of fit_digits
 
 // The point a digit's line moves: its fingertip (proxy < 0) or a point fixed in one of its
 // proxies (`local` in the proxy's frame).
@@ -187,6 +188,39 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
   const double most = *std::max_element(travel.begin(), travel.end());
   plan.duration_s = speed_rad_s > 0 ? most / speed_rad_s : 0;
   return plan;
+}
+
+devices::JointAngles fit_digits(hand::HandModel& model, const devices::JointAngles& q,
+                                const std::vector<Eigen::Vector3d>& centre_H) {
+  devices::JointAngles at = q;
+  for (int digit = 0; digit < 2; ++digit) {
+    const std::span<const int> joints =
+        digit == 0 ? std::span<const int>(kThumbJoints) : std::span<const int>(kIndexJoints);
+    std::vector<int> proxies;
+    for (size_t i = 0; i < model.proxies().size(); ++i)
+      if (model.proxies()[i].region == digit &&
+          model.proxies()[i].shape == hand::HandModel::Proxy::kCapsule)
+        proxies.push_back(static_cast<int>(i));
+    const auto n = static_cast<Eigen::Index>(proxies.size());
+    const auto m = static_cast<Eigen::Index>(joints.size());
+    for (int iteration = 0; iteration < kFitIterations; ++iteration) {
+      Eigen::MatrixXd J(3 * n, m);
+      Eigen::VectorXd r(3 * n);
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const Point p{digit, proxies[static_cast<size_t>(k)], Eigen::Vector3d::Zero()};
+        J.block(3 * k, 0, 3, m) = jacobian(model, at, p, joints);
+        r.segment<3>(3 * k) = centre_H[static_cast<size_t>(p.proxy)] - tip_H(model, at, p);
+      }
+      const Eigen::MatrixXd A =
+          J.transpose() * J + kDamping_m * kDamping_m * Eigen::MatrixXd::Identity(m, m);
+      const Eigen::VectorXd x = A.ldlt().solve(J.transpose() * r);
+      for (Eigen::Index k = 0; k < m; ++k) at[joints[static_cast<size_t>(k)]] += x[k];
+      for (const hand::JointInfo& j : model.joints())
+        at[j.glove] =
+            at[j.glove] == q[j.glove] ? at[j.glove] : std::clamp(at[j.glove], j.min_rad, j.max_rad);
+    }
+  }
+  return at;
 }
 
 }  // namespace tactus::users

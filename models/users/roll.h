@@ -73,4 +73,13 @@ RollPlan plan_roll(hand::HandModel& model, const devices::JointAngles& q, double
                    double angle_rad, double speed_rad_s,
                    const Eigen::Vector3d& across_H = Eigen::Vector3d::Zero());
 
+// The thumb's and the index's joints (the roll's: thumb roll, mcp, ip, abd; index mcp, pip,
+// dip; the others as in q) at which those digits' capsule proxies are centred nearest centre_H
+// (in H, one per proxy in HandModel::proxies order): the posture of the drawn (simulated)
+// digits the user sees, by damped least squares from q, within the joints' limits. The hold
+// after a roll (docs/users.md "Roll") puts the tracked digits at the drawn ones' posture plus
+// the pinch's squeeze.
+devices::JointAngles fit_digits(hand::HandModel& model, const devices::JointAngles& q,
+                                const std::vector<Eigen::Vector3d>& centre_H);
+
 }  // namespace tactus::users

@@ -78,6 +78,11 @@ constexpr double kRollOn = 2;
 // closing speed per joint: set with the spool's first runs (issue 18's sixth session), its
 // effect alone not measured.
 constexpr double kRollSlowdown = 3;
+// The hold after a roll squeezes by this many times the pinch's squeeze at the roll's start (its
+// joints' offset from the drawn digits'): 1 and 2 chosen between on development users
+// 10001-10200 (188 and 190 of 200), docs/experiments.md "The roll's hold"; an assumption, as a
+// grip raised after a manipulation.
+constexpr double kHoldSqueeze = 2;
 
 // Whether p is over `body`'s top: within its support along the body's own x and y axes.
 bool over_body(const physics::Body& body, const Eigen::Vector3d& p) {
@@ -184,8 +189,14 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
                           nullptr});
     }
   if (std::any_of(tasks_.begin(), tasks_.end(),
-                  [](const Task& t) { return t.kind == Task::kRoll; }))
+                  [](const Task& t) { return t.kind == Task::kRoll; })) {
     model_ = std::make_unique<hand::HandModel>(dims);
+    seen_hand_ = std::make_unique<Input<physics::HandProxies>>(
+        this,
+        PortSpec{"hand_seen", "", "W",
+                 "the drawn (simulated) hand's proxies, for the hold after a roll (roll.h)"},
+        physics::HandProxies{});
+  }
   rest_ = *find_grasp_type("relaxed");
   set_no_feedthrough();
   Memory m;
@@ -548,9 +559,41 @@ void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
   m.roll_t0_ns = t;
   m.roll_ns = ns_of(kRollSlowdown * plan.duration_s);
   m.roll_q0 = o.state->get().q;
+  // The pinch's squeeze the hold after the roll keeps (begin_hold).
+  m.roll_squeeze = {};
+  if (const std::vector<Eigen::Vector3d> drawn = drawn_centres_H(m, t); !drawn.empty()) {
+    const devices::JointAngles fit = fit_digits(*model_, q, drawn);
+    for (int j = 0; j < devices::kHandJoints; ++j) m.roll_squeeze[j] = q[j] - fit[j];
+  }
   const Eigen::Vector3d a = R_WH * plan.axis_H;
   m.roll_axis_W = to_vec3(!round ? a : c.dot(a) < 0 ? Eigen::Vector3d(-c) : c);
   m.phase = kRoll;
+}
+
+std::vector<Eigen::Vector3d> TaskUser::drawn_centres_H(const Memory& m, int64_t t) const {
+  const std::vector<physics::BodyState>& drawn = seen_hand_->get().bodies;
+  std::vector<Eigen::Vector3d> out;
+  if (drawn.size() != model_->proxies().size()) return out;
+  const Pose X_WH = wrist_W(m, t);
+  const Eigen::Quaterniond R_HW = to_eigen(X_WH.q).conjugate();
+  for (const physics::BodyState& b : drawn) out.push_back(R_HW * (eig(b.p_m) - eig(X_WH.p_m)));
+  return out;
+}
+
+void TaskUser::begin_hold(Memory& m, int64_t t) {
+  const devices::JointAngles q = hand_of(m, t);
+  m.roll_base = roll_offset(m, t);
+  m.roll_path.assign(devices::kHandJoints, 0.0);
+  const std::vector<Eigen::Vector3d> drawn = drawn_centres_H(m, t);
+  const devices::JointAngles fit = drawn.empty() ? q : fit_digits(*model_, q, drawn);
+  double most = 0;
+  for (int j = 0; j < devices::kHandJoints; ++j) {
+    const double d = fit[j] + kHoldSqueeze * m.roll_squeeze[j] - q[j];  // 0: not a roll's joint
+    m.roll_path.push_back(d);
+    most = std::max(most, std::abs(d));
+  }
+  m.roll_t0_ns = t;
+  m.roll_ns = ns_of(most / traits_.close_speed_rad_s);
 }
 
 void TaskUser::step_digits(Context& ctx, Memory& m, double dt_s) {
@@ -736,8 +779,7 @@ void TaskUser::update(Context& ctx) {
       // asked (success; the offset so far stays); at the plan's end (kRollOn times the angle)
       // short of it, the tips slipped.
       if (turned * std::copysign(1.0, task.angle_rad) >= std::abs(task.angle_rad)) {
-        m.roll_base = roll_offset(m, t);
-        m.roll_path.assign(devices::kHandJoints, 0.0);
+        begin_hold(m, t);
         return finish_task(ctx, m, "roll", kSuccess, {{"angle_rad", turned}});
       }
       if (t < m.roll_t0_ns + m.roll_ns) return;

@@ -56,6 +56,11 @@
 //                                                               (physics.ode's output)
 //   in  <object>_grasp  grasp.ObjectGrasp   unit ""     frame -  per such object: whether the
 //                                                               classifier holds it
+//   in  hand_seen       physics.HandProxies unit ""     frame W  with a roll line: the drawn
+//                                                               (simulated) hand's proxies
+//                                                               (physics.ode's <hand>_proxies)
+//                                                               for the hold after the roll;
+//                                                               unconnected: none
 // Parameters:
 //   scene               default ""         unit ""   range -       the physics.ode instance's
 //                                                                  scene file (required)
@@ -186,6 +191,9 @@ class TaskUser final : public Component {
     double roll_width_m = 0, roll_open_m = 0;
     Vec3 roll_pads_W{};
     devices::JointAngles roll_open_per_m{};
+    // The pinch's squeeze at the roll's start: the tracked digits' joints less the drawn ones'
+    // (fit_digits; zero when the drawn hand is not seen), kept in the hold after the roll.
+    devices::JointAngles roll_squeeze{};
     int32_t attempt = 0;   // the current task's regrasps so far
     int32_t regrasps = 0;  // the run's regrasps so far (numbers their reach errors)
     // Throws (throw.h): from stroke_t0_ns on (< 0: no stroke) the wrist is stroke_from moved
@@ -206,7 +214,7 @@ class TaskUser final : public Component {
       v("roll_t0_ns", roll_t0_ns), v("roll_ns", roll_ns), v("roll_q0", roll_q0);
       v("roll_axis_W", roll_axis_W), v("attempt", attempt), v("regrasps", regrasps);
       v("roll_width_m", roll_width_m), v("roll_open_m", roll_open_m), v("roll_pads_W", roll_pads_W);
-      v("roll_open_per_m", roll_open_per_m);
+      v("roll_open_per_m", roll_open_per_m), v("roll_squeeze", roll_squeeze);
       v("stroke_t0_ns", stroke_t0_ns), v("open_end_ns", open_end_ns);
       v("stroke_from", stroke_from), v("stroke_u", stroke_u);
       v("stroke_accel_m", stroke_accel_m), v("stroke_speed_m_s", stroke_speed_m_s);
@@ -264,6 +272,14 @@ class TaskUser final : public Component {
   std::vector<Object> objects_;
   GraspType rest_;                          // the relaxed hand's path before the first grasp
   std::unique_ptr<hand::HandModel> model_;  // for planning rolls (null without a roll line)
+  // The drawn (simulated) hand the user sees, for the hold after a roll (null without a roll
+  // line; unconnected: no bodies, and the hold is the roll's end posture).
+  std::unique_ptr<Input<physics::HandProxies>> seen_hand_;
+  // The drawn hand's proxy centres in the tracked hand's frame H at t (empty: not seen).
+  std::vector<Eigen::Vector3d> drawn_centres_H(const Memory& m, int64_t t_ns) const;
+  // At a roll's success (docs/users.md "Roll"): the thumb and the index go, over the digits'
+  // time at the closing speed, to the drawn digits' posture plus the pinch's squeeze.
+  void begin_hold(Memory& m, int64_t t_ns);
   double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_;
   bool palm_power_;  // palm_contact: power
   int32_t regrasps_;

@@ -9,6 +9,8 @@
 #   no grasp.coupling: nothing pulls the marker; the simulated fingers (physics.ode hand_mode
 #     simulated) hold it by the friction of their contacts alone (classifier hold: friction,
 #     soft fingertips torsional_friction_m 0.003 m, docs/grasp.md)
+#   user.hand_seen: the user sees the drawn (simulated) hand, for the hold after the roll (the
+#     digits go to the drawn ones' posture plus the pinch's squeeze, docs/users.md Roll)
 #   the scene: skin's spin_resistance_m 0.003 gives the physics the same torsional friction as
 #     the classifier assumes
 # The pinch of a cylinder or capsule is placed for the roll (models/users/pinch.h, docs/users.md
@@ -99,6 +101,7 @@ connections:
   - haptics.amplitude -> user.amplitude
   - world.marker -> user.marker_state
   - grasp.marker -> user.marker_grasp
+  - world.hand_proxies -> user.hand_seen
 # Turned by at least 90°: the user's `roll` event, its twist about the marker's own axis since
 # the roll began (docs/users.md Roll), is success only when it reaches the 90° asked, slipped
 # otherwise. Not the orientation from where the marker lay: the pinch itself turns it by up to

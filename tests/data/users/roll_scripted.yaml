@@ -92,6 +92,7 @@ connections:
   - haptics.amplitude -> user.amplitude
   - world.marker -> user.marker_state
   - grasp.marker -> user.marker_grasp
+  - world.hand_proxies -> user.hand_seen
 # Turned by at least 90°: the user's `roll` event, its twist about the marker's own axis since
 # the roll began (docs/users.md Roll), is success only when it reaches the 90° asked, slipped
 # otherwise. Not the orientation from where the marker lay: the pinch itself turns it by up to

@@ -143,5 +143,28 @@ TEST(Roll, TheOpeningMovesTheTipsApartAlongTheOppositionAxis) {
   EXPECT_NEAR((thumb - thumb0).dot(p.tangent_H), 0, 4e-4);
 }
 
+// fit_digits finds the thumb's and the index's joints from where their capsules are (the drawn
+// hand the hold after a roll looks at) and leaves every other joint as it was.
+TEST(FitDigits, RecoversTheThumbAndIndexJointsFromTheirCapsuleCentres) {
+  hand::HandModel& m = model();
+  const devices::JointAngles truth = pinched();
+  m.set_state(model_angles(m, truth));
+  std::vector<Eigen::Vector3d> centres;
+  for (size_t i = 0; i < m.proxies().size(); ++i)
+    centres.push_back(to_eigen(m.proxy_pose(static_cast<int>(i)).p_m));
+  devices::JointAngles from = truth;
+  for (int j = 0; j <= 6; ++j) from[j] += j % 2 == 0 ? 0.08 : -0.08;
+  from[8] += 0.3;  // the middle finger's mcp: not the roll's
+  const devices::JointAngles fit = fit_digits(m, from, centres);
+  double worst = 0;
+  for (int j = 0; j <= 6; ++j) worst = std::max(worst, std::abs(fit[j] - truth[j]));
+  EXPECT_LT(worst, 0.01);
+  EXPECT_GT(std::abs(from[1] - truth[1]), 0.05);
+  for (int j = 7; j < devices::kHandJoints; ++j) EXPECT_EQ(fit[j], from[j]) << "joint " << j;
+  // From the truth itself it stays there.
+  const devices::JointAngles same = fit_digits(m, truth, centres);
+  for (int j = 0; j <= 6; ++j) EXPECT_NEAR(same[j], truth[j], 1e-6) << "joint " << j;
+}
+
 }  // namespace
 }  // namespace tactus::users
