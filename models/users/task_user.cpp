@@ -121,6 +121,10 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
       wrist_(this, {"wrist", "", "T", "the wrist in the transmitter frame"}),
       hand_rad_(this, {"hand_rad", "rad", "", "the 22 joint angles (kGloveJointNames order)"}),
       amplitude_(this, {"amplitude", "1", "", "the actuator amplitudes (kActuatorNames order)"}),
+      seen_hand_(this,
+                 {"hand_seen", "", "W",
+                  "the drawn (simulated) hand's proxies, for the hold after a roll (roll.h)"},
+                 physics::HandProxies{}),
       memory_(this, "memory", "the task, its phase and plan, the digits, the outcomes") {
   const std::string file = cfg.path("scene", "", "the physics.ode instance's scene file");
   if (file.empty()) cfg.fail("scene", "required: the scene file the physics.ode instance reads");
@@ -189,14 +193,8 @@ TaskUser::TaskUser(Config& cfg, const physics::SceneLoaders& loaders)
                           nullptr});
     }
   if (std::any_of(tasks_.begin(), tasks_.end(),
-                  [](const Task& t) { return t.kind == Task::kRoll; })) {
+                  [](const Task& t) { return t.kind == Task::kRoll; }))
     model_ = std::make_unique<hand::HandModel>(dims);
-    seen_hand_ = std::make_unique<Input<physics::HandProxies>>(
-        this,
-        PortSpec{"hand_seen", "", "W",
-                 "the drawn (simulated) hand's proxies, for the hold after a roll (roll.h)"},
-        physics::HandProxies{});
-  }
   rest_ = *find_grasp_type("relaxed");
   set_no_feedthrough();
   Memory m;
@@ -571,7 +569,7 @@ void TaskUser::begin_roll(Memory& m, int64_t t, const Task& task) {
 }
 
 std::vector<Eigen::Vector3d> TaskUser::drawn_centres_H(const Memory& m, int64_t t) const {
-  const std::vector<physics::BodyState>& drawn = seen_hand_->get().bodies;
+  const std::vector<physics::BodyState>& drawn = seen_hand_.get().bodies;
   std::vector<Eigen::Vector3d> out;
   if (drawn.size() != model_->proxies().size()) return out;
   const Pose X_WH = wrist_W(m, t);

@@ -56,8 +56,8 @@
 //                                                               (physics.ode's output)
 //   in  <object>_grasp  grasp.ObjectGrasp   unit ""     frame -  per such object: whether the
 //                                                               classifier holds it
-//   in  hand_seen       physics.HandProxies unit ""     frame W  with a roll line: the drawn
-//                                                               (simulated) hand's proxies
+//   in  hand_seen       physics.HandProxies  unit ""    frame W  the drawn (simulated) hand's
+//                                                               proxies
 //                                                               (physics.ode's <hand>_proxies)
 //                                                               for the hold after the roll;
 //                                                               unconnected: none
@@ -272,13 +272,11 @@ class TaskUser final : public Component {
   std::vector<Object> objects_;
   GraspType rest_;                          // the relaxed hand's path before the first grasp
   std::unique_ptr<hand::HandModel> model_;  // for planning rolls (null without a roll line)
-  // The drawn (simulated) hand the user sees, for the hold after a roll (null without a roll
-  // line; unconnected: no bodies, and the hold is the roll's end posture).
-  std::unique_ptr<Input<physics::HandProxies>> seen_hand_;
   // The drawn hand's proxy centres in the tracked hand's frame H at t (empty: not seen).
   std::vector<Eigen::Vector3d> drawn_centres_H(const Memory& m, int64_t t_ns) const;
   // At a roll's success (docs/users.md "Roll"): the thumb and the index go, over the digits'
-  // time at the closing speed, to the drawn digits' posture plus the pinch's squeeze.
+  // time at the closing speed, to the drawn digits' posture plus kHoldSqueeze times the
+  // pinch's squeeze (Memory::roll_squeeze).
   void begin_hold(Memory& m, int64_t t_ns);
   double reach_m_, approach_m_, margin_m_, pushed_m_, carry_tol_m_, stroke_m_;
   bool palm_power_;  // palm_contact: power
@@ -287,6 +285,9 @@ class TaskUser final : public Component {
   Output<Pose> wrist_;
   Output<devices::JointAngles> hand_rad_;
   Input<devices::Amplitudes> amplitude_;
+  // The drawn (simulated) hand the user sees, for the hold after a roll (unconnected: no
+  // bodies, and the hold is the roll's end posture).
+  Input<physics::HandProxies> seen_hand_;
   State<Memory> memory_;
 };
 
